@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(hexapod VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HEXAPOD_BUILD_TESTS "Build the test suite" ON)
+option(HEXAPOD_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+
+# src/core: Eigen only, header-only templates on the scalar type.
+add_library(hexapod_core INTERFACE)
+target_include_directories(hexapod_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(hexapod_core INTERFACE Eigen3::Eigen)
+
+# src/analysis: named metrics with units, built on the core.
+file(GLOB HEXAPOD_ANALYSIS_SOURCES CONFIGURE_DEPENDS src/analysis/*.cpp)
+add_library(hexapod_analysis STATIC ${HEXAPOD_ANALYSIS_SOURCES})
+target_link_libraries(hexapod_analysis PUBLIC hexapod_core)
+
+# src/io: YAML designs, JSON/CSV/Markdown output. The built-in default design is the shipped
+# configuration 2 file, compiled in so that the binary and configs/ cannot disagree.
+set(HEXAPOD_DEFAULT_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/configs/decam-configuration-2.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HEXAPOD_DEFAULT_CONFIG})
+file(READ ${HEXAPOD_DEFAULT_CONFIG} HEXAPOD_DEFAULT_CONFIG_TEXT)
+configure_file(src/io/default_design.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_design.cpp
+               @ONLY)
+file(GLOB HEXAPOD_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
+add_library(hexapod_io STATIC ${HEXAPOD_IO_SOURCES}
+                              ${CMAKE_CURRENT_BINARY_DIR}/generated/default_design.cpp)
+target_link_libraries(hexapod_io PUBLIC hexapod_analysis yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(hexapod_io PUBLIC HEXAPOD_VERSION="${PROJECT_VERSION}")
+
+# src/cli: the hexapod executable, one file per subcommand.
+file(GLOB HEXAPOD_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(hexapod ${HEXAPOD_CLI_SOURCES})
+target_link_libraries(hexapod PRIVATE hexapod_io CLI11::CLI11)
+
+if(HEXAPOD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HEXAPOD_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+file(GLOB HEXAPOD_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source ${HEXAPOD_BENCH_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE hexapod_io benchmark::benchmark)
+endforeach()

@@ -1,0 +1,17 @@
+# DECam hexapod, configuration 1: pairs of legs meet at three points on each ring ("difficult (or
+# impossible) to build but conceptually simple"), and A' = A.
+# Every number is from G. Gutierrez and A. Stefanik, "The math of the hexapod system", Fermilab,
+# 2008: Table 1 (joint angles) and Table 2 (r, R, A, A', B, C).
+name: DECam configuration 1
+source: Gutierrez & Stefanik (2008), Tables 1 and 2
+geometry:
+  type: rings
+  motion_ring_radius: 612.5 mm     # r
+  fixed_ring_radius: 715.0 mm      # R
+  plate_separation: 697 mm         # A
+  joint_plane_separation: 697 mm   # A'
+  motion_ring_angles: [0 deg, 120 deg, 120 deg, 240 deg, 240 deg, 360 deg]  # alpha_i
+  fixed_ring_angles: [60 deg, 60 deg, 180 deg, 180 deg, 300 deg, 300 deg]   # beta_i
+  ring_rotation: 0 deg             # delta0
+  cm_above_motion_plate: 100 mm    # B
+  focal_plane_above_cm: 578 mm     # C

@@ -1,0 +1,35 @@
+// The options every design-reading subcommand shares: an optional CONFIG file (default: the
+// built-in configuration 2 of the note) and repeatable --set KEY=VALUE overrides.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "analysis/design.hpp"
+#include "core/geometry.hpp"
+
+namespace hexapod::cli {
+
+struct DesignOptions {
+  std::string config;  // empty: the built-in default
+  std::vector<std::string> overrides;
+};
+
+struct LoadedDesign {
+  Design design;
+  std::string origin;  // the file name, or "built-in default (configs/...)"
+};
+
+void add_design_options(CLI::App& command, DesignOptions& options);
+
+// Throws io::InputError.
+LoadedDesign load_design(const DesignOptions& options);
+
+// --reference motion_plate|centre_of_mass|focal_plane
+void add_reference_option(CLI::App& command, ReferencePoint& reference);
+
+// Parses an option's quantity ("10um"); throws io::InputError naming the option.
+double option_quantity(const std::string& option, const std::string& text, int dimension);
+
+}  // namespace hexapod::cli

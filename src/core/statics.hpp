@@ -1,0 +1,119 @@
+// Actuator forces under gravity (note Section 3 and Appendix B, Eqs. 37-44; DESIGN section 3).
+//
+// Equilibrium about the centre of mass is J_cm^T F = -w [g; 0] (Eqs. 38-41, with J_cm the
+// Jacobian of kinematics.hpp at the centre of mass), so
+//   F / w = -J_cm^-T [g; 0] = U^T g,      U = -(J_cm^-1)_{rows x, y, z}      (3 x 6),
+// positive F = compression. Turning cage and camera together by R(0, theta, gamma) (Eq. 27)
+// leaves the geometry fixed in the hexapod frame and turns gravity to
+//   g = R^T (0, 0, -1) = (sin(theta) cos(gamma), -sin(theta) sin(gamma), -cos(theta)).
+// At the zenith F_i / w = (J_cm^-1)_{z, i}  (Eq. 44).
+//
+// Worst case over orientations in closed form: for u = U_i, f(theta, gamma) = u . g equals
+//   p cos(theta) + sin(theta) s(gamma),   p = -u_z,   s(gamma) = u_x cos(gamma) - u_y sin(gamma).
+// On theta in [0, pi], sin(theta) >= 0, so the maximum over gamma is taken at the gamma that
+// maximizes s whatever theta is: S = |u_xy| at gamma* = atan2(-u_y, u_x) when gamma* lies in the
+// rotation range, else the better end of the range. Then p cos(theta) + S sin(theta) =
+// rho cos(theta - beta) with beta = atan2(S, p), whose maximum on [theta_min, theta_max] is at
+// clamp(beta) or at an end of the range. The minimum is minus the maximum for -u. Angles in rad.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/types.hpp"
+#include "core/units.hpp"
+
+namespace hexapod {
+
+// The telescope's orientation range: zenith angle theta and rotation gamma about the camera axis.
+struct OrientationRange {
+  double theta_min = 0.0;
+  double theta_max = units::kPi / 2;
+  double gamma_min = 0.0;
+  double gamma_max = 2 * units::kPi;
+
+  bool full_rotation() const { return gamma_max - gamma_min >= 2 * units::kPi; }
+};
+
+template <typename T>
+Vec3<T> gravity_direction(const T& theta, const T& gamma) {
+  using std::cos;
+  using std::sin;
+  return Vec3<T>(sin(theta) * cos(gamma), -sin(theta) * sin(gamma), -cos(theta));
+}
+
+// U = -(J_cm^-1) top three rows: column i is the vector u_i with F_i / w = u_i . g.
+template <typename T>
+Eigen::Matrix<T, 3, 6> force_per_weight_vectors(const Mat6<T>& inverse_jacobian_cm) {
+  return -inverse_jacobian_cm.template topRows<3>();
+}
+
+template <typename T>
+Vec6<T> forces_per_weight(const Eigen::Matrix<T, 3, 6>& u, const Vec3<T>& gravity) {
+  return u.transpose() * gravity;
+}
+
+template <typename T>
+struct OrientationExtremum {
+  T value;  // the extreme of u . g
+  T theta;  // where it is reached, rad
+  T gamma;
+};
+
+// The maximum of u . g over the orientation range, exactly.
+template <typename T>
+OrientationExtremum<T> max_over_orientations(const Vec3<T>& u, const OrientationRange& range) {
+  using std::atan2;
+  using std::cos;
+  using std::floor;
+  using std::sin;
+  using std::sqrt;
+  const T p = -u.z();
+  const auto s_of = [&](const T& gamma) { return u.x() * cos(gamma) - u.y() * sin(gamma); };
+  // Best rotation, independent of theta.
+  T gamma_best = atan2(-u.y(), u.x());
+  T s_best = sqrt(u.x() * u.x() + u.y() * u.y());
+  if (!range.full_rotation()) {
+    // gamma_best shifted into [gamma_min, gamma_min + 2 pi) (with floor: ceres::Jet has no fmod).
+    const T offset = gamma_best - T(range.gamma_min), turn = T(2 * units::kPi);
+    T shifted = offset - turn * floor(offset / turn);
+    if (shifted < T(0)) shifted += T(2 * units::kPi);
+    if (shifted > T(range.gamma_max - range.gamma_min)) {
+      const T s_lo = s_of(T(range.gamma_min)), s_hi = s_of(T(range.gamma_max));
+      gamma_best = s_lo >= s_hi ? T(range.gamma_min) : T(range.gamma_max);
+      s_best = s_lo >= s_hi ? s_lo : s_hi;
+    } else {
+      gamma_best = shifted + T(range.gamma_min);
+    }
+  }
+  const auto f_of = [&](const T& theta) { return p * cos(theta) + s_best * sin(theta); };
+  T theta_best = atan2(s_best, p);
+  theta_best = std::clamp(theta_best, T(range.theta_min), T(range.theta_max));
+  T value = f_of(theta_best);
+  for (const double end : {range.theta_min, range.theta_max}) {
+    const T f_end = f_of(T(end));
+    if (f_end > value) {
+      value = f_end;
+      theta_best = T(end);
+    }
+  }
+  return {value, theta_best, gamma_best};
+}
+
+template <typename T>
+OrientationExtremum<T> min_over_orientations(const Vec3<T>& u, const OrientationRange& range) {
+  OrientationExtremum<T> e = max_over_orientations<T>(-u, range);
+  e.value = -e.value;
+  return e;
+}
+
+// The larger of |max| and |min|: the worst |u . g| over the range, and where it is reached.
+template <typename T>
+OrientationExtremum<T> max_abs_over_orientations(const Vec3<T>& u, const OrientationRange& range) {
+  const OrientationExtremum<T> hi = max_over_orientations(u, range);
+  OrientationExtremum<T> lo = min_over_orientations(u, range);
+  if (hi.value >= -lo.value) return hi;
+  return lo;  // value < 0: the worst case is tension
+}
+
+}  // namespace hexapod

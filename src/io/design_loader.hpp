@@ -1,0 +1,55 @@
+// Loading a design config (DESIGN section 5) from YAML into a Design, with validation whose every
+// message names the place: "FILE:LINE:COLUMN: key.path: message" (1-based, key paths dotted with
+// 1-based [i] for sequence entries, e.g. geometry.motion_ring_angles[3]), or "--set TEXT: message"
+// for a value that came from an override. All errors are InputError.
+//
+//   name: DECam configuration 2          required, not empty
+//   source: Gutierrez & Stefanik (2008)  optional
+//   geometry:
+//     type: rings                        ring parameters (note Eqs. 1-2, Tables 1-2)
+//     motion_ring_radius: 612.5 mm       r > 0          fixed_ring_radius: 715.0 mm    R > 0
+//     plate_separation: 697 mm           A > 0          joint_plane_separation: 500 mm A' > 0
+//     motion_ring_angles: [6 angles]     alpha_i        fixed_ring_angles: [6 angles]  beta_i
+//     ring_rotation: 0 deg               delta0, optional (default 0)
+//     cm_above_motion_plate: 100 mm      B              focal_plane_above_cm: 578 mm   C
+//   or
+//   geometry:
+//     type: joints                       explicit joints
+//     base_joints: [6 x [x, y, z]]       a_i, base frame
+//     platform_joints: [6 x [x, y, z]]   b_i, platform frame
+//     platform_pose:                     optional, default identity: the nominal base_T_platform
+//       translation: [x, y, z]           required in platform_pose
+//       rotation: [tx, ty, tz]           optional (default 0): R = Rx(tx) Ry(ty) Rz(tz) (Eq. 33)
+//     reference_points: {motion_plate: [x, y, z], centre_of_mass: [...], focal_plane: [...]}
+//
+// Quantities carry units (io/quantity.hpp); unknown and duplicate keys are errors. The geometry
+// must pass check_geometry (no coincident joints, nonsingular Jacobian).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analysis/design.hpp"
+
+namespace hexapod::io {
+
+// A --set option: `path` names a key ("geometry.plate_separation") or a sequence entry
+// ("geometry.motion_ring_angles[3]", 1-based); `value` is YAML ("460mm", "[10 deg, ...]").
+struct Override {
+  std::string path;
+  std::string value;
+  std::string text;  // the option as given: "path=value"
+};
+
+// Splits "path=value" at the first '='. Throws InputError if there is no '=' or the path is empty.
+Override parse_override(const std::string& text);
+
+// Reads the design in the file at `path` (named as given in messages), applying `overrides` in
+// order to the YAML tree before validation. Throws InputError.
+Design load_design_file(const std::string& path, const std::vector<Override>& overrides = {});
+
+// The same for YAML text; `display_name` stands for the file in messages.
+Design load_design_text(const std::string& yaml_text, const std::string& display_name,
+                        const std::vector<Override>& overrides = {});
+
+}  // namespace hexapod::io

@@ -1,0 +1,29 @@
+#include "io/format.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace hexapod::io {
+
+std::string fixed(double value, int decimals) {
+  if (!std::isfinite(value)) return "n/a";
+  if (value == 0) value = 0;  // no "-0.000"
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  std::string text = buffer;
+  // A value that rounds to zero prints without its sign.
+  if (text[0] == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
+  return text;
+}
+
+std::string pad_left(const std::string& text, int width) {
+  return text.size() >= static_cast<size_t>(width) ? text
+                                                   : std::string(width - text.size(), ' ') + text;
+}
+
+std::string pad_right(const std::string& text, int width) {
+  return text.size() >= static_cast<size_t>(width) ? text
+                                                   : text + std::string(width - text.size(), ' ');
+}
+
+}  // namespace hexapod::io

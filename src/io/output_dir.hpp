@@ -1,0 +1,29 @@
+// Writing a results directory all at once: files go to a temporary sibling directory that is
+// renamed to the target only when every file is written, so a failure leaves no partial output.
+// An existing target is refused unless `force` is set (then it is replaced).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace hexapod::io {
+
+class OutputDirectory {
+ public:
+  // Throws InputError when the target exists and force is false.
+  OutputDirectory(std::filesystem::path target, bool force);
+  ~OutputDirectory();  // removes the temporary directory if commit() was not reached
+  OutputDirectory(const OutputDirectory&) = delete;
+  OutputDirectory& operator=(const OutputDirectory&) = delete;
+
+  void write(const std::string& name, const std::string& contents);
+  void commit();
+
+ private:
+  std::filesystem::path target_;
+  std::filesystem::path staging_;
+  bool force_;
+  bool committed_ = false;
+};
+
+}  // namespace hexapod::io

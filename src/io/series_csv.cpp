@@ -1,0 +1,68 @@
+#include "io/series_csv.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "core/units.hpp"
+
+namespace hexapod::io {
+namespace {
+
+// Ten significant digits: far finer than any plotted or tabulated figure needs.
+std::string number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", v == 0 ? 0.0 : v);
+  return buffer;
+}
+
+void provenance(std::ostringstream& out, const Design& design, const std::string& origin,
+                const char* what) {
+  out << "# hexapod " << HEXAPOD_VERSION << ": " << what << '\n'
+      << "# design: " << design.name << " (" << origin << ")\n";
+}
+
+}  // namespace
+
+std::string force_series_csv(const Design& design, const std::string& design_origin,
+                             const std::vector<ForceSeriesPoint>& series) {
+  std::ostringstream out;
+  provenance(out, design, design_origin,
+             "actuator force per unit payload weight F/w over the telescope orientation "
+             "(note Figures 3-6); positive = compression; gravity g = (sin theta cos gamma, "
+             "-sin theta sin gamma, -cos theta) in the hexapod frame");
+  out << "theta_deg,gamma_deg";
+  for (int i = 1; i <= kLegs; ++i) out << ",F" << i << "_per_w";
+  out << '\n';
+  for (const ForceSeriesPoint& p : series) {
+    out << number(p.theta / units::kDeg) << ',' << number(p.gamma / units::kDeg);
+    for (int i = 0; i < kLegs; ++i) out << ',' << number(p.per_weight[i]);
+    out << '\n';
+  }
+  return out.str();
+}
+
+std::string resolution_series_csv(const Design& design, const std::string& design_origin,
+                                  ReferencePoint plane,
+                                  const std::vector<ResolutionSeriesPoint>& series) {
+  std::ostringstream out;
+  const std::string what = "h_i/S_L and sigma_i/sigma_L at the " +
+                           std::string(reference_point_name(plane)) +
+                           " as the joints turn about z by delta0 (note Figure 7); um per um of "
+                           "leg for x, y, z and arcsec per um for rotations";
+  provenance(out, design, design_origin, what.c_str());
+  out << "delta0_deg";
+  for (const char* axis : {"x", "y", "z", "theta_x", "theta_y", "theta_z"})
+    out << ",h_" << axis << "_per_S_L";
+  for (const char* axis : {"x", "y", "z", "theta_x", "theta_y", "theta_z"})
+    out << ",sigma_" << axis << "_per_sigma_L";
+  out << '\n';
+  for (const ResolutionSeriesPoint& p : series) {
+    out << number(p.delta0 / units::kDeg);
+    for (int k = 0; k < 6; ++k) out << ',' << number(p.h_per_S_L[k]);
+    for (int k = 0; k < 6; ++k) out << ',' << number(p.sigma_per_sigma_L[k]);
+    out << '\n';
+  }
+  return out.str();
+}
+
+}  // namespace hexapod::io

@@ -1,0 +1,21 @@
+// CSV series behind the note's figures: F/w over gamma for each theta (Figures 3, 4, 5, 6) and
+// h_i/S_L, sigma_i/sigma_L over delta0 (Figure 7). The first lines, starting with '#', say what the
+// file holds, for which design, and from where; the header row names every column with its unit.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analysis/design.hpp"
+#include "analysis/series.hpp"
+
+namespace hexapod::io {
+
+std::string force_series_csv(const Design& design, const std::string& design_origin,
+                             const std::vector<ForceSeriesPoint>& series);
+
+std::string resolution_series_csv(const Design& design, const std::string& design_origin,
+                                  ReferencePoint plane,
+                                  const std::vector<ResolutionSeriesPoint>& series);
+
+}  // namespace hexapod::io

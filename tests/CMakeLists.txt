@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test program per layer; each test is registered with CTest on its own.
+function(hexapod_add_test_dir dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  set(target hexapod_${dir}_tests)
+  add_executable(${target} ${sources})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest_main)
+  target_compile_definitions(
+    ${target} PRIVATE HEXAPOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                      HEXAPOD_EXE="$<TARGET_FILE:hexapod>")
+  gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# ceres/jet.h only (header-only autodiff scalar): the core must compile and differentiate with it.
+find_package(Ceres REQUIRED)
+add_library(hexapod_test_jet INTERFACE)
+target_include_directories(hexapod_test_jet INTERFACE ${CERES_INCLUDE_DIRS})
+target_link_libraries(hexapod_test_jet INTERFACE Ceres::ceres)
+
+hexapod_add_test_dir(core hexapod_core hexapod_test_jet)
+hexapod_add_test_dir(analysis hexapod_analysis)
+hexapod_add_test_dir(io hexapod_io)
+hexapod_add_test_dir(cli hexapod_io)
+if(TARGET hexapod_cli_tests)
+  add_dependencies(hexapod_cli_tests hexapod)
+endif()

@@ -1,0 +1,337 @@
+// Verifies core/statics.hpp (note Section 3 and Appendix B): the gravity direction in the hexapod
+// frame, static equilibrium of the leg forces, the note's zenith forces, and the closed-form
+// extremes of F/w over orientation ranges (full, restricted and wrapping) against a fine sweep.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "core/kinematics.hpp"
+#include "core/note_designs.hpp"
+#include "core/ring_geometry.hpp"
+#include "core/rotation.hpp"
+#include "core/statics.hpp"
+#include "core/units.hpp"
+
+namespace hexapod {
+namespace {
+
+using units::kDeg;
+using units::kPi;
+
+// Unit vectors and O(1) dot products: a few ulps.
+constexpr double kRoundoff = 1e-14;
+// Equilibrium residuals relative to the weight (and to weight x 1 m for moments): J_cm is well
+// conditioned (cond ~ 10), so the solve loses at most a digit or two of double precision.
+constexpr double kEquilibriumRelativeTolerance = 1e-12;
+// The note's (and our) force ratios to four digits.
+constexpr double kFourDigits = 1e-4;
+// Sweep spacing. The grid maximum falls short of the true one by at most |u| delta^2 / 4 (half a
+// step off in each angle, curvature at most |u|): 1.9e-7 |u| at 0.05 deg.
+constexpr double kSweepStep = 0.05 * kDeg;
+constexpr double kSweepRelativeTolerance = 1e-6;
+// "Never below the sweep": the closed form may only lose rounding.
+constexpr double kNeverBelowSlack = 1e-12;
+// Reported angles lie in the range up to rounding.
+constexpr double kAngleSlack = 1e-12;
+
+Geometry<double> note_geometry(int which) {
+  return ring_geometry(testing::note_configuration(which));
+}
+
+Eigen::Matrix<double, 3, 6> force_vectors(const Geometry<double>& g) {
+  return force_per_weight_vectors<double>(
+      nominal_jacobian(g, ReferencePoint::kCentreOfMass).inverse());
+}
+
+OrientationRange make_range(double theta_min_deg, double theta_max_deg, double gamma_min_deg,
+                            double gamma_max_deg) {
+  OrientationRange range;
+  range.theta_min = theta_min_deg * kDeg;
+  range.theta_max = theta_max_deg * kDeg;
+  range.gamma_min = gamma_min_deg * kDeg;
+  range.gamma_max = gamma_max_deg * kDeg;
+  return range;
+}
+
+std::vector<double> grid(double lo, double hi, double step) {
+  const int n = std::max(1, static_cast<int>(std::ceil((hi - lo) / step)));
+  std::vector<double> points(n + 1);
+  for (int k = 0; k <= n; ++k) points[k] = lo + (hi - lo) * k / n;
+  return points;
+}
+
+// A product grid theta_k x gamma_l over a range (ends included), with its sines and cosines.
+//
+// max_over(u) is the maximum of u . g over the grid. Since u . g = p cos(theta) + sin(theta) s(gamma)
+// with sin(theta_k) >= 0 for theta in [0, pi], that maximum is exactly
+// max_k [p cos(theta_k) + sin(theta_k) max_l s(gamma_l)]: the number a brute-force double loop
+// gives (checked below), in O(n_theta + n_gamma).
+class Sweep {
+ public:
+  Sweep(const OrientationRange& range, double step) {
+    for (const double theta : grid(range.theta_min, range.theta_max, step)) {
+      cos_theta_.push_back(std::cos(theta));
+      sin_theta_.push_back(std::sin(theta));
+    }
+    for (const double gamma : grid(range.gamma_min, range.gamma_max, step)) {
+      cos_gamma_.push_back(std::cos(gamma));
+      sin_gamma_.push_back(std::sin(gamma));
+    }
+  }
+
+  double max_over(const Vec3<double>& u) const {
+    double s_max = -std::numeric_limits<double>::infinity();
+    for (size_t l = 0; l < cos_gamma_.size(); ++l)
+      s_max = std::max(s_max, u.x() * cos_gamma_[l] - u.y() * sin_gamma_[l]);
+    double best = -std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < cos_theta_.size(); ++k)
+      best = std::max(best, -u.z() * cos_theta_[k] + sin_theta_[k] * s_max);
+    return best;
+  }
+  double min_over(const Vec3<double>& u) const { return -max_over((-u).eval()); }
+
+  // Every grid direction as a column, for the brute-force check.
+  Eigen::Matrix3Xd directions() const {
+    Eigen::Matrix3Xd g(3, cos_theta_.size() * cos_gamma_.size());
+    int column = 0;
+    for (size_t k = 0; k < cos_theta_.size(); ++k)
+      for (size_t l = 0; l < cos_gamma_.size(); ++l)
+        g.col(column++) << sin_theta_[k] * cos_gamma_[l], -sin_theta_[k] * sin_gamma_[l],
+            -cos_theta_[k];
+    return g;
+  }
+
+ private:
+  std::vector<double> cos_theta_, sin_theta_, cos_gamma_, sin_gamma_;
+};
+
+// The closed form is within the sweep tolerance of the sweep and never below it.
+void expect_matches_sweep(double closed_form, double sweep, double scale) {
+  EXPECT_NEAR(closed_form, sweep, kSweepRelativeTolerance * scale);
+  EXPECT_GE(closed_form, sweep - kNeverBelowSlack);
+}
+
+std::vector<OrientationRange> restricted_ranges() {
+  return {make_range(20, 50, 30, 100), make_range(20, 50, 300, 420), make_range(0, 90, 300, 420),
+          make_range(0, 90, 30, 100)};
+}
+
+// Random vectors u, plus ones whose best rotation lies outside [30, 100] deg (gamma* = 245 deg,
+// so the best s is negative): with p > 0 the best theta is theta_min, with p << 0 it is theta_max.
+std::vector<Vec3<double>> test_vectors() {
+  std::mt19937 rng(44);
+  std::normal_distribution<double> normal;
+  std::vector<Vec3<double>> us;
+  for (int k = 0; k < 200; ++k) us.emplace_back(normal(rng), normal(rng), normal(rng));
+  const double gamma_star = 245 * kDeg;
+  for (const auto& [s, p] : {std::pair{1.0, 0.3}, std::pair{0.244, -1.0}})
+    us.emplace_back(s * std::cos(gamma_star), -s * std::sin(gamma_star), -p);
+  return us;
+}
+
+TEST(StaticsTest, GravityAtTheZenithIsStraightDown) {
+  for (const double gamma : {0.0, 0.4, 2.0, 4.5, 2 * kPi}) {
+    EXPECT_LT((gravity_direction(0.0, gamma) - Vec3<double>(0, 0, -1)).norm(), kRoundoff);
+  }
+}
+
+TEST(StaticsTest, GravityDirectionIsTheDownVectorInTheRotatedFrame) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> theta(0, kPi / 2), gamma(0, 2 * kPi);
+  for (int k = 0; k < 100; ++k) {
+    const double t = theta(rng), c = gamma(rng);
+    const Vec3<double> expected = euler_zyz(0.0, t, c).transpose() * Vec3<double>(0, 0, -1);
+    EXPECT_LT((gravity_direction(t, c) - expected).norm(), kRoundoff);
+  }
+}
+
+// Net force and net moment about the centre of mass for F = w forces_per_weight(U, g).
+void equilibrium_residuals(const Geometry<double>& g, const Vec3<double>& gravity, double weight,
+                           Vec3<double>* net_force, Vec3<double>* net_moment) {
+  const Vec6<double> forces = weight * forces_per_weight(force_vectors(g), gravity);
+  const auto legs = leg_vectors(g, g.base_T_platform_nominal);
+  const Vec3<double> r_cm = g.base_T_platform_nominal * g.reference(ReferencePoint::kCentreOfMass);
+  *net_force = weight * gravity;
+  *net_moment = Vec3<double>::Zero();
+  for (int i = 0; i < kLegs; ++i) {
+    const Vec3<double> leg_force = forces[i] * legs[i].normalized();
+    *net_force += leg_force;
+    *net_moment += (g.r0_base(i) - r_cm).cross(leg_force);
+  }
+}
+
+TEST(StaticsTest, LegForcesBalanceTheWeight) {
+  std::mt19937 rng(2);
+  std::normal_distribution<double> normal;
+  const double weight = 3000 * units::kStandardGravity;  // N, the note's camera
+  for (const int which : {1, 2}) {
+    const Geometry<double> g = note_geometry(which);
+    for (int k = 0; k < 50; ++k) {
+      const Vec3<double> gravity = Vec3<double>(normal(rng), normal(rng), normal(rng)).normalized();
+      Vec3<double> force, moment;
+      equilibrium_residuals(g, gravity, weight, &force, &moment);
+      EXPECT_LT(force.norm(), kEquilibriumRelativeTolerance * weight);
+    }
+  }
+}
+
+TEST(StaticsTest, LegForcesHaveNoNetMomentAboutTheCentreOfMass) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal;
+  const double weight = 3000 * units::kStandardGravity;  // N
+  const double lever = 1.0;                               // m, the scale of the moment arms
+  for (const int which : {1, 2}) {
+    const Geometry<double> g = note_geometry(which);
+    for (int k = 0; k < 50; ++k) {
+      const Vec3<double> gravity = Vec3<double>(normal(rng), normal(rng), normal(rng)).normalized();
+      Vec3<double> force, moment;
+      equilibrium_residuals(g, gravity, weight, &force, &moment);
+      EXPECT_LT(moment.norm(), kEquilibriumRelativeTolerance * weight * lever);
+    }
+  }
+}
+
+TEST(StaticsTest, Configuration1ZenithForcesMatchTheNote) {
+  const Vec6<double> f = forces_per_weight(force_vectors(note_geometry(1)), Vec3<double>(0, 0, -1));
+  for (int i = 0; i < kLegs; ++i) EXPECT_NEAR(f[i], 0.2311, kFourDigits) << i;
+}
+
+TEST(StaticsTest, Configuration2ZenithForcesMatchTheNote) {
+  const Vec6<double> f = forces_per_weight(force_vectors(note_geometry(2)), Vec3<double>(0, 0, -1));
+  for (int i = 0; i < kLegs; ++i) EXPECT_NEAR(f[i], 0.2274, kFourDigits) << i;
+}
+
+TEST(StaticsTest, SeparableSweepEqualsBruteForceGrid) {
+  // Guards the sweep helper: on a 1 deg grid it is the brute-force double loop, exactly.
+  const Sweep sweep(OrientationRange{}, 1 * kDeg);
+  const Eigen::Matrix3Xd directions = sweep.directions();
+  const Eigen::Matrix<double, 3, 6> u = force_vectors(note_geometry(2));
+  for (int i = 0; i < kLegs; ++i) {
+    const double brute_force = (u.col(i).transpose() * directions).maxCoeff();
+    EXPECT_NEAR(sweep.max_over(u.col(i)), brute_force, kRoundoff);
+  }
+}
+
+TEST(StaticsTest, MaxOverOrientationsMatchesSweepForEveryLeg) {
+  const OrientationRange range;
+  const Sweep sweep(range, kSweepStep);
+  for (const int which : {1, 2}) {
+    const Eigen::Matrix<double, 3, 6> u = force_vectors(note_geometry(which));
+    for (int i = 0; i < kLegs; ++i) {
+      SCOPED_TRACE(::testing::PrintToString(which) + " leg " + ::testing::PrintToString(i));
+      expect_matches_sweep(max_over_orientations<double>(u.col(i), range).value,
+                           sweep.max_over(u.col(i)), u.col(i).norm());
+    }
+  }
+}
+
+TEST(StaticsTest, MinOverOrientationsMatchesSweepForEveryLeg) {
+  const OrientationRange range;
+  const Sweep sweep(range, kSweepStep);
+  for (const int which : {1, 2}) {
+    const Eigen::Matrix<double, 3, 6> u = force_vectors(note_geometry(which));
+    for (int i = 0; i < kLegs; ++i) {
+      SCOPED_TRACE(::testing::PrintToString(which) + " leg " + ::testing::PrintToString(i));
+      // The minimum is never above the sweep's: compare the negated values.
+      expect_matches_sweep(-min_over_orientations<double>(u.col(i), range).value,
+                           -sweep.min_over(u.col(i)), u.col(i).norm());
+    }
+  }
+}
+
+TEST(StaticsTest, MaxAbsOverOrientationsMatchesSweepForEveryLeg) {
+  const OrientationRange range;
+  const Sweep sweep(range, kSweepStep);
+  for (const int which : {1, 2}) {
+    const Eigen::Matrix<double, 3, 6> u = force_vectors(note_geometry(which));
+    for (int i = 0; i < kLegs; ++i) {
+      SCOPED_TRACE(::testing::PrintToString(which) + " leg " + ::testing::PrintToString(i));
+      const double worst = std::max(sweep.max_over(u.col(i)), -sweep.min_over(u.col(i)));
+      expect_matches_sweep(std::abs(max_abs_over_orientations<double>(u.col(i), range).value),
+                           worst, u.col(i).norm());
+    }
+  }
+}
+
+double largest_force_per_weight(int which) {
+  const Eigen::Matrix<double, 3, 6> u = force_vectors(note_geometry(which));
+  double largest = 0;
+  for (int i = 0; i < kLegs; ++i)
+    largest = std::max(largest, std::abs(max_abs_over_orientations<double>(u.col(i), {}).value));
+  return largest;
+}
+
+TEST(StaticsTest, Configuration1LargestForceIsAbout60PercentOfTheWeight) {
+  const double largest = largest_force_per_weight(1);
+  EXPECT_NEAR(largest, 0.6026, kFourDigits);
+  EXPECT_LT(largest, 2.0 / 3.0);  // the note's rule of thumb is an upper bound
+}
+
+TEST(StaticsTest, Configuration2LargestForceIs58PercentOfTheWeight) {
+  const double largest = largest_force_per_weight(2);
+  EXPECT_NEAR(largest, 0.5825, kFourDigits);
+  EXPECT_LT(largest, 2.0 / 3.0);
+}
+
+TEST(StaticsTest, ExtremaMatchSweepOnRestrictedAndWrappingRanges) {
+  for (const OrientationRange& range : restricted_ranges()) {
+    SCOPED_TRACE(::testing::PrintToString(range.gamma_min / kDeg) + ".." +
+                 ::testing::PrintToString(range.gamma_max / kDeg));
+    const Sweep sweep(range, kSweepStep);
+    for (const Vec3<double>& u : test_vectors()) {
+      expect_matches_sweep(max_over_orientations(u, range).value,
+                           sweep.max_over(u), u.norm());
+      expect_matches_sweep(-min_over_orientations(u, range).value,
+                           -sweep.min_over(u), u.norm());
+    }
+  }
+}
+
+TEST(StaticsTest, NegativeBestRotationTermPutsTheMaximumAtAThetaEnd) {
+  const OrientationRange range = make_range(20, 50, 30, 100);
+  const Sweep sweep(range, kSweepStep);
+  const std::vector<Vec3<double>> us = test_vectors();
+  const Vec3<double> u_low = us[us.size() - 2], u_high = us[us.size() - 1];
+  const OrientationExtremum<double> low = max_over_orientations(u_low, range);
+  const OrientationExtremum<double> high = max_over_orientations(u_high, range);
+  EXPECT_NEAR(low.theta, range.theta_min, kAngleSlack);
+  EXPECT_NEAR(high.theta, range.theta_max, kAngleSlack);
+  expect_matches_sweep(low.value, sweep.max_over(u_low), u_low.norm());
+  expect_matches_sweep(high.value, sweep.max_over(u_high), u_high.norm());
+}
+
+TEST(StaticsTest, ReportedOrientationReproducesTheValue) {
+  std::vector<OrientationRange> ranges = restricted_ranges();
+  ranges.push_back(OrientationRange{});
+  for (const OrientationRange& range : ranges) {
+    for (const Vec3<double>& u : test_vectors()) {
+      for (const OrientationExtremum<double>& e :
+           {max_over_orientations(u, range), min_over_orientations(u, range),
+            max_abs_over_orientations(u, range)}) {
+        EXPECT_NEAR(u.dot(gravity_direction(e.theta, e.gamma)), e.value, kRoundoff * u.norm());
+      }
+    }
+  }
+}
+
+TEST(StaticsTest, ReportedOrientationLiesInARestrictedRange) {
+  for (const OrientationRange& range : restricted_ranges()) {
+    for (const Vec3<double>& u : test_vectors()) {
+      for (const OrientationExtremum<double>& e :
+           {max_over_orientations(u, range), min_over_orientations(u, range)}) {
+        EXPECT_GE(e.theta, range.theta_min - kAngleSlack);
+        EXPECT_LE(e.theta, range.theta_max + kAngleSlack);
+        EXPECT_GE(e.gamma, range.gamma_min - kAngleSlack);
+        EXPECT_LE(e.gamma, range.gamma_max + kAngleSlack);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hexapod
