@@ -1,7 +1,5 @@
 #include "cli/design_options.hpp"
 
-#include <map>
-
 #include "io/default_design.hpp"
 #include "io/design_loader.hpp"
 #include "io/input_error.hpp"
@@ -28,16 +26,19 @@ LoadedDesign load_design(const DesignOptions& options) {
   return {io::load_design_file(options.config, overrides), options.config};
 }
 
-void add_reference_option(CLI::App& command, ReferencePoint& reference) {
-  static const std::map<std::string, ReferencePoint> kNames = {
-      {"motion_plate", ReferencePoint::kMotionPlate},
-      {"centre_of_mass", ReferencePoint::kCentreOfMass},
-      {"focal_plane", ReferencePoint::kFocalPlane}};
+void add_reference_option(CLI::App& command, std::string& reference_name) {
   command
-      .add_option("--reference", reference,
+      .add_option("--reference", reference_name,
                   "the point the pose is about: motion_plate, centre_of_mass or focal_plane")
-      ->transform(CLI::CheckedTransformer(kNames, CLI::ignore_case))
+      ->check(CLI::IsMember({"motion_plate", "centre_of_mass", "focal_plane"}))
       ->capture_default_str();
+}
+
+ReferencePoint reference_point(const std::string& name) {
+  for (const ReferencePoint p :
+       {ReferencePoint::kMotionPlate, ReferencePoint::kCentreOfMass, ReferencePoint::kFocalPlane})
+    if (reference_point_name(p) == name) return p;
+  throw io::InputError("--reference " + name + ": unknown reference point");
 }
 
 double option_quantity(const std::string& option, const std::string& text, int dimension) {

@@ -26,8 +26,9 @@ void add_design_options(CLI::App& command, DesignOptions& options);
 // Throws io::InputError.
 LoadedDesign load_design(const DesignOptions& options);
 
-// --reference motion_plate|centre_of_mass|focal_plane
-void add_reference_option(CLI::App& command, ReferencePoint& reference);
+// --reference motion_plate|centre_of_mass|focal_plane, stored by name (default: motion_plate).
+void add_reference_option(CLI::App& command, std::string& reference_name);
+ReferencePoint reference_point(const std::string& name);
 
 // Parses an option's quantity ("10um"); throws io::InputError naming the option.
 double option_quantity(const std::string& option, const std::string& text, int dimension);

@@ -18,7 +18,7 @@ namespace {
 
 struct FkOptionsCli {
   DesignOptions design;
-  ReferencePoint reference = ReferencePoint::kMotionPlate;
+  std::string reference = "motion_plate";
   std::string lengths;
   std::string changes;
   bool json = false;
@@ -55,9 +55,9 @@ int run_fk(const FkOptionsCli& o) {
                          " iterations)");
   Vec3<double> dt;
   Mat3<double> rotation;
-  displacement_about(g, g.reference(o.reference), fk.pose, &dt, &rotation);
+  displacement_about(g, g.reference(reference_point(o.reference)), fk.pose, &dt, &rotation);
   const Vec3<double> angles = tip_tilt_twist_angles(rotation);
-  const std::string reference(reference_point_name(o.reference));
+  const std::string& reference = o.reference;
   if (o.json) {
     nlohmann::json out = {
         {"design", {{"name", loaded.design.name}, {"file", loaded.origin}}},

@@ -16,7 +16,7 @@ namespace {
 
 struct IkOptions {
   DesignOptions design;
-  ReferencePoint reference = ReferencePoint::kMotionPlate;
+  std::string reference = "motion_plate";
   std::string x = "0 um", y = "0 um", z = "0 um";
   std::string rx = "0 arcsec", ry = "0 arcsec", rz = "0 arcsec";
   bool small_angle = false;
@@ -36,10 +36,10 @@ int run_ik(const IkOptions& o) {
   const Mat3<double> rotation = o.small_angle
                                     ? tip_tilt_twist_small(angles.x(), angles.y(), angles.z())
                                     : tip_tilt_twist(angles.x(), angles.y(), angles.z());
-  const Pose<double> pose = pose_about(g, g.reference(o.reference), dt, rotation);
+  const Pose<double> pose = pose_about(g, g.reference(reference_point(o.reference)), dt, rotation);
   const Vec6<double> lengths = leg_lengths(g, pose);
   const Vec6<double> nominal = leg_lengths(g, g.base_T_platform_nominal);
-  const std::string reference(reference_point_name(o.reference));
+  const std::string& reference = o.reference;
   if (o.json) {
     nlohmann::json out = {
         {"design", {{"name", loaded.design.name}, {"file", loaded.origin}}},

@@ -78,6 +78,27 @@ TEST(Series, ForceSeriesCoversTheNotesAngles) {
     EXPECT_NEAR(s[k].per_weight[0], a.forces.zenith_per_weight[0], 1e-12);
 }
 
+TEST(Series, Figure3AsTheNoteDescribesIt) {
+  // Section 3, configuration 1 horizontal (theta = 90 deg): at gamma = 0 legs 1 and 6 push with a
+  // small force, 2 and 5 push, 3 and 4 pull slightly harder; at gamma = 60 deg legs 2 and 3 are
+  // almost horizontal and pulling.
+  const Analysis a = analyze(configuration(1));
+  const Vec6<double> f0 =
+      forces_per_weight<double>(a.forces.vectors, gravity_direction(units::kPi / 2, 0.0));
+  EXPECT_GT(f0[0], 0);
+  EXPECT_LT(f0[0], 0.1);
+  EXPECT_NEAR(f0[0], f0[5], 1e-12);
+  EXPECT_GT(f0[1], 0.3);
+  EXPECT_NEAR(f0[1], f0[4], 1e-12);
+  EXPECT_LT(f0[2], -f0[1]);
+  EXPECT_NEAR(f0[2], f0[3], 1e-12);
+  const Vec6<double> f60 = forces_per_weight<double>(
+      a.forces.vectors, gravity_direction(units::kPi / 2, 60 * units::kDeg));
+  EXPECT_LT(f60[1], 0);
+  EXPECT_GT(f60[1], -0.1);
+  EXPECT_NEAR(f60[1], f60[2], 1e-12);
+}
+
 TEST(Series, RotatedDesignEqualsAChangeOfDelta0) {
   RingParameters<double> p = note::configuration(2);
   const Geometry<double> turned = rotated_about_base_z(ring_geometry(p), 17 * units::kDeg);

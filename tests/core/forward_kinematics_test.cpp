@@ -2,6 +2,8 @@
 // designs, convergence from the nominal seed for large poses, a failure status (never a pose) for
 // lengths that no pose can have, kInvalidLengths for non-positive or non-finite lengths, the
 // mirror-image assembly mode, a singular seed, and the status messages.
+#include "core/forward_kinematics.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +13,6 @@
 #include <set>
 #include <string>
 
-#include "core/forward_kinematics.hpp"
 #include "core/kinematics.hpp"
 #include "core/note_designs.hpp"
 #include "core/random_poses.hpp"
@@ -26,8 +27,9 @@ namespace {
 using units::kDeg;
 using units::kMm;
 
-// The brief's accuracy: 1e-9 mm in translation. FK stops at a residual below 1e-13 of the longest
-// leg (7e-14 to 1e-13 m) and the inverse Jacobian amplifies it by at most a few: 1e-12 m.
+// 1e-9 mm in translation. FK stops once every residual is below 1e-13 of the longest leg (7e-14
+// to 1e-13 m) and the inverse Jacobian amplifies that by at most a few: 1e-12 m. (Newton's last
+// step usually lands far below the threshold; the measured worst is reported.)
 constexpr double kTranslationTolerance = 1e-12;
 // The same residual through the rotation rows of J^-1 (~2 rad/m): 1e-12 rad.
 constexpr double kRotationTolerance = 1e-12;
@@ -130,8 +132,7 @@ TEST(ForwardKinematicsTest, DoubledLengthsAreReachableAndFound) {
     const Vec6<double> target = 2 * leg_lengths(g, g.base_T_platform_nominal);
     const FkResult<double> result = forward_kinematics(g, target, g.base_T_platform_nominal);
     ASSERT_EQ(result.status, FkStatus::kConverged) << fk_status_message(result.status);
-    EXPECT_LT((leg_lengths(g, result.pose) - target).cwiseAbs().maxCoeff(),
-              kTranslationTolerance);
+    EXPECT_LT((leg_lengths(g, result.pose) - target).cwiseAbs().maxCoeff(), kTranslationTolerance);
     EXPECT_GT(result.pose.translation.z(), g.base_T_platform_nominal.translation.z());
   }
 }
@@ -222,8 +223,8 @@ TEST(ForwardKinematicsTest, SingularSeedIsReported) {
 TEST(ForwardKinematicsTest, EveryStatusHasADistinctMessage) {
   std::set<std::string> messages;
   for (const FkStatus status :
-       {FkStatus::kConverged, FkStatus::kInvalidLengths, FkStatus::kSingular,
-        FkStatus::kNoProgress, FkStatus::kIterationLimit, FkStatus::kOtherAssemblyMode}) {
+       {FkStatus::kConverged, FkStatus::kInvalidLengths, FkStatus::kSingular, FkStatus::kNoProgress,
+        FkStatus::kIterationLimit, FkStatus::kOtherAssemblyMode}) {
     const std::string message = fk_status_message(status);
     EXPECT_FALSE(message.empty());
     EXPECT_NE(message, "unknown");

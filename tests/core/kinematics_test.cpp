@@ -2,24 +2,27 @@
 // (Eq. 3), the analytic Jacobian against central differences of leg_lengths and against automatic
 // differentiation with ceres::Jet, and that the core templates instantiate with Jet and give the
 // double results in their value parts.
+#include "core/kinematics.hpp"
+
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "core/compliance.hpp"
 #include "core/geometry.hpp"
-#include "core/kinematics.hpp"
+#include "core/note_designs.hpp"
+#include "core/random_poses.hpp"
 #include "core/resolution.hpp"
 #include "core/ring_geometry.hpp"
 #include "core/rotation.hpp"
 #include "core/statics.hpp"
-#include "core/units.hpp"
-#include "core/note_designs.hpp"
-#include "core/random_poses.hpp"
 #include "core/test_report.hpp"
+#include "core/units.hpp"
 
 namespace hexapod {
 namespace {
@@ -28,7 +31,7 @@ using units::kDeg;
 using units::kMm;
 using Jet6 = ceres::Jet<double, 6>;
 
-// The note prints leg lengths to 0.1 um; our value must agree to that last digit.
+// The expected leg lengths are quoted to 0.1 um (four decimals in mm): agree to that last digit.
 constexpr double kNoteLengthTolerance = 1e-4 * kMm;
 // Positions are O(1 m) and pass through a few products: a few ulps of 1 m.
 constexpr double kPositionRoundoff = 1e-14;
@@ -36,7 +39,7 @@ constexpr double kPositionRoundoff = 1e-14;
 constexpr double kRotationRoundoff = 1e-14;
 // Central differences with h = 1e-6: truncation h^2 L''' / 6 ~ 1e-12 * (lever^3 / L^2 ~ 6) / 6
 // ~ 1e-12, rounding ~ (a few ulps of L ~ 1 m) / (2 h) ~ 1e-16 * few / 2e-6 ~ 3e-10, which
-// dominates: 1e-9 (dimensionless for translation, m/rad for rotation).
+// dominates (measured worst 1.2e-10): 1e-9 (dimensionless for translation, m/rad for rotation).
 constexpr double kFiniteDifferenceStep = 1e-6;
 constexpr double kFiniteDifferenceTolerance = 1e-9;
 // Forward-mode derivatives are exact up to the rounding of the same expressions as the analytic
@@ -120,13 +123,14 @@ Eigen::Matrix<double, R, C> values(const Eigen::Matrix<Jet6, R, C>& m) {
   return out;
 }
 
-TEST(KinematicsTest, Configuration2NominalLegLengthsMatchTheNote) {
+TEST(KinematicsTest, Configuration2NominalLegsAreAll682_2185Millimetres) {
+  // The note's Eq. 20 rounds this to 0.68 m.
   const Geometry<double> g = note_geometry(2);
   const Vec6<double> lengths = leg_lengths(g, g.base_T_platform_nominal);
   for (int i = 0; i < kLegs; ++i) EXPECT_NEAR(lengths[i], 682.2185 * kMm, kNoteLengthTolerance);
 }
 
-TEST(KinematicsTest, Configuration1NominalLegLengthsMatchTheNote) {
+TEST(KinematicsTest, Configuration1NominalLegsAreAll966_5675Millimetres) {
   const Geometry<double> g = note_geometry(1);
   const Vec6<double> lengths = leg_lengths(g, g.base_T_platform_nominal);
   for (int i = 0; i < kLegs; ++i) EXPECT_NEAR(lengths[i], 966.5675 * kMm, kNoteLengthTolerance);
@@ -174,9 +178,9 @@ TEST(KinematicsTest, PureTranslationAboutAnyPointMovesEveryJointByTheTranslation
   const Geometry<double> g = note_geometry(2);
   const Vec3<double> dt(3 * kMm, -4 * kMm, 12 * kMm);
   const Vec3<double> arbitrary(0.25, -0.4, 1.3);
-  for (const Vec3<double>& p : {g.reference(ReferencePoint::kMotionPlate),
-                                g.reference(ReferencePoint::kCentreOfMass),
-                                g.reference(ReferencePoint::kFocalPlane), arbitrary}) {
+  for (const Vec3<double>& p :
+       {g.reference(ReferencePoint::kMotionPlate), g.reference(ReferencePoint::kCentreOfMass),
+        g.reference(ReferencePoint::kFocalPlane), arbitrary}) {
     const Pose<double> pose = pose_about(g, p, dt, Mat3<double>(Mat3<double>::Identity()));
     for (int i = 0; i < kLegs; ++i)
       EXPECT_LT((pose * g.b_platform[i] - (g.r0_base(i) + dt)).norm(), kPositionRoundoff);
@@ -218,12 +222,14 @@ TEST(KinematicsTest, AnalyticJacobianMatchesCentralDifferences) {
 }
 
 TEST(KinematicsTest, JacobianIsNotTheSameAtEveryReferencePoint) {
-  // Guards the previous test: the rotation columns depend on the reference point.
+  // Guards the previous test: the rotation columns depend on the reference point. The focal plane
+  // is 0.678 m above the motion plate, so moment arms (and entries) change by a good part of that.
+  constexpr double kClearlyDifferent = 0.1;  // m/rad
   const Geometry<double> g = note_geometry(2);
   const Mat6<double> mp = nominal_jacobian(g, ReferencePoint::kMotionPlate);
   const Mat6<double> fp = nominal_jacobian(g, ReferencePoint::kFocalPlane);
   EXPECT_LT((mp.leftCols<3>() - fp.leftCols<3>()).cwiseAbs().maxCoeff(), kPositionRoundoff);
-  EXPECT_GT((mp.rightCols<3>() - fp.rightCols<3>()).cwiseAbs().maxCoeff(), 0.1);
+  EXPECT_GT((mp.rightCols<3>() - fp.rightCols<3>()).cwiseAbs().maxCoeff(), kClearlyDifferent);
 }
 
 TEST(KinematicsTest, JetDerivativesOfLegLengthsEqualTheAnalyticJacobian) {
@@ -259,8 +265,8 @@ TEST(KinematicsTest, JetDerivativesOfLegLengthsEqualTheAnalyticJacobian) {
 TEST(KinematicsTest, LengthJacobianInstantiatesWithJet) {
   std::mt19937 rng(10);
   const Geometry<double> g = note_geometry(2);
-  const Pose<double> pose = testing::random_pose_about(
-      g, g.reference(ReferencePoint::kMotionPlate), 5 * kMm, 0.5 * kDeg, rng);
+  const Pose<double> pose = testing::random_pose_about(g, g.reference(ReferencePoint::kMotionPlate),
+                                                       5 * kMm, 0.5 * kDeg, rng);
   const Geometry<Jet6> gj = to_jet(g);
   for (const ReferencePoint p : kAllReferencePoints) {
     const Mat6<Jet6> jet = length_jacobian(gj, to_jet(pose), gj.reference(p));
@@ -281,10 +287,10 @@ TEST(KinematicsTest, RingGeometryInstantiatesWithJet) {
     for (int p = 0; p < kReferencePoints; ++p)
       EXPECT_LT((values(gj.reference_platform[p]) - g.reference_platform[p]).norm(),
                 kPositionRoundoff);
-    EXPECT_LT((values(gj.base_T_platform_nominal.translation) -
-               g.base_T_platform_nominal.translation)
-                  .norm(),
-              kPositionRoundoff);
+    EXPECT_LT(
+        (values(gj.base_T_platform_nominal.translation) - g.base_T_platform_nominal.translation)
+            .norm(),
+        kPositionRoundoff);
   }
 }
 
@@ -301,16 +307,16 @@ TEST(KinematicsTest, JetDerivativeOfLengthsWithRespectToRingParametersMatchesCen
   const double h = kFiniteDifferenceStep;
   for (int k = 0; k < 4; ++k) {
     RingParameters<double> plus = params, minus = params;
-    double* const fields_plus[] = {&plus.motion_radius, &plus.fixed_radius,
-                                   &plus.plate_separation, &plus.joint_separation};
+    double* const fields_plus[] = {&plus.motion_radius, &plus.fixed_radius, &plus.plate_separation,
+                                   &plus.joint_separation};
     double* const fields_minus[] = {&minus.motion_radius, &minus.fixed_radius,
                                     &minus.plate_separation, &minus.joint_separation};
     *fields_plus[k] += h;
     *fields_minus[k] -= h;
     const Geometry<double> gp = ring_geometry(plus), gm = ring_geometry(minus);
-    const Vec6<double> numeric =
-        (leg_lengths(gp, gp.base_T_platform_nominal) - leg_lengths(gm, gm.base_T_platform_nominal)) /
-        (2 * h);
+    const Vec6<double> numeric = (leg_lengths(gp, gp.base_T_platform_nominal) -
+                                  leg_lengths(gm, gm.base_T_platform_nominal)) /
+                                 (2 * h);
     for (int i = 0; i < kLegs; ++i)
       EXPECT_NEAR(lengths[i].v[k], numeric[i], kFiniteDifferenceTolerance) << k << ", " << i;
   }
@@ -338,8 +344,8 @@ TEST(KinematicsTest, OrientationExtremaInstantiateWithJetAndHaveTheEnvelopeGradi
       EXPECT_NEAR(hij.gamma.a, hi.gamma, kJetTolerance);
       const Vec3<double> gravity = gravity_direction(hi.theta, hi.gamma);
       EXPECT_LT((hij.value.v.head<3>() - gravity).norm(), kJetTolerance) << i;
-      EXPECT_NEAR(min_over_orientations(uj, range).value.a,
-                  min_over_orientations(ui, range).value, kJetTolerance);
+      EXPECT_NEAR(min_over_orientations(uj, range).value.a, min_over_orientations(ui, range).value,
+                  kJetTolerance);
       EXPECT_NEAR(max_abs_over_orientations(uj, range).value.a,
                   max_abs_over_orientations(ui, range).value, kJetTolerance);
     }
@@ -348,8 +354,7 @@ TEST(KinematicsTest, OrientationExtremaInstantiateWithJetAndHaveTheEnvelopeGradi
 
 TEST(KinematicsTest, OtherCoreTemplatesInstantiateWithJet) {
   const double phi = 0.2, theta = 0.7, gamma = -1.1;
-  EXPECT_LT((values(euler_zyz(Jet6(phi), Jet6(theta), Jet6(gamma))) -
-             euler_zyz(phi, theta, gamma))
+  EXPECT_LT((values(euler_zyz(Jet6(phi), Jet6(theta), Jet6(gamma))) - euler_zyz(phi, theta, gamma))
                 .cwiseAbs()
                 .maxCoeff(),
             kJetTolerance);
@@ -381,12 +386,11 @@ TEST(KinematicsTest, OtherCoreTemplatesInstantiateWithJet) {
   EXPECT_LT((values(note_units) - jacobian_in_note_units(jacobian)).cwiseAbs().maxCoeff(),
             kJetTolerance);
   const Mat6<double> inverse = jacobian_in_note_units(jacobian).inverse();
-  EXPECT_LT((values(sigma_per_sigma_L<Jet6>(inverse.cast<Jet6>())) - sigma_per_sigma_L(inverse))
-                .norm(),
-            kJetTolerance);
   EXPECT_LT(
-      (values(h_per_S_L<Jet6>(inverse.cast<Jet6>())) - h_per_S_L(inverse)).norm(),
+      (values(sigma_per_sigma_L<Jet6>(inverse.cast<Jet6>())) - sigma_per_sigma_L(inverse)).norm(),
       kJetTolerance);
+  EXPECT_LT((values(h_per_S_L<Jet6>(inverse.cast<Jet6>())) - h_per_S_L(inverse)).norm(),
+            kJetTolerance);
   EXPECT_DOUBLE_EQ(bar_compliance(Jet6(0.68), Jet6(5e-4), Jet6(2e11)).a,
                    bar_compliance(0.68, 5e-4, 2e11));
 }

@@ -14,8 +14,7 @@ namespace hexapod::testing {
 // +max_translation]^3 (m) and a tip, tilt and twist uniform in [-max_angle, +max_angle]^3 (rad),
 // both about the reference point p_platform.
 inline Pose<double> random_pose_about(const Geometry<double>& g, const Vec3<double>& p_platform,
-                                      double max_translation, double max_angle,
-                                      std::mt19937& rng) {
+                                      double max_translation, double max_angle, std::mt19937& rng) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const Vec3<double> dt(max_translation * unit(rng), max_translation * unit(rng),
                         max_translation * unit(rng));

@@ -1,7 +1,9 @@
 // Verifies core/rotation.hpp against the note's Appendix A: the active, right-handed Rx, Ry, Rz
-// (Eqs. 25-26), the Euler product of Eq. 27 (and that Eq. 28's printed element (1,3) is a misprint),
-// the identities of Eqs. 29-30, the small-angle error of Eqs. 35-36, the inverse of tip, tilt and
-// twist, and Rodrigues' formula across its small-angle branch.
+// (Eqs. 25-26), the Euler product of Eq. 27 (and that Eq. 28's printed element (1,3) is a
+// misprint), the identities of Eqs. 29-30, the small-angle error of Eqs. 35-36, the inverse of tip,
+// tilt and twist, and Rodrigues' formula across its small-angle branch.
+#include "core/rotation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -9,7 +11,6 @@
 #include <cmath>
 #include <random>
 
-#include "core/rotation.hpp"
 #include "core/units.hpp"
 
 namespace hexapod {
@@ -68,11 +69,10 @@ TEST(RotationTest, EulerZyzIsTheProductOfEq27) {
   for (int k = 0; k < 100; ++k) {
     const double phi = angle(rng), theta = angle(rng), gamma = angle(rng);
     // An independent construction of Rz(phi) Ry(theta) Rz(gamma).
-    const Mat3<double> expected =
-        (Eigen::AngleAxisd(phi, Vec3<double>::UnitZ()) *
-         Eigen::AngleAxisd(theta, Vec3<double>::UnitY()) *
-         Eigen::AngleAxisd(gamma, Vec3<double>::UnitZ()))
-            .toRotationMatrix();
+    const Mat3<double> expected = (Eigen::AngleAxisd(phi, Vec3<double>::UnitZ()) *
+                                   Eigen::AngleAxisd(theta, Vec3<double>::UnitY()) *
+                                   Eigen::AngleAxisd(gamma, Vec3<double>::UnitZ()))
+                                      .toRotationMatrix();
     EXPECT_LT(max_abs_diff(euler_zyz(phi, theta, gamma), expected), kRoundoff);
   }
 }

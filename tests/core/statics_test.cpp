@@ -1,6 +1,8 @@
 // Verifies core/statics.hpp (note Section 3 and Appendix B): the gravity direction in the hexapod
 // frame, static equilibrium of the leg forces, the note's zenith forces, and the closed-form
 // extremes of F/w over orientation ranges (full, restricted and wrapping) against a fine sweep.
+#include "core/statics.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
@@ -14,7 +16,6 @@
 #include "core/note_designs.hpp"
 #include "core/ring_geometry.hpp"
 #include "core/rotation.hpp"
-#include "core/statics.hpp"
 #include "core/units.hpp"
 
 namespace hexapod {
@@ -28,7 +29,7 @@ constexpr double kRoundoff = 1e-14;
 // Equilibrium residuals relative to the weight (and to weight x 1 m for moments): J_cm is well
 // conditioned (cond ~ 10), so the solve loses at most a digit or two of double precision.
 constexpr double kEquilibriumRelativeTolerance = 1e-12;
-// The note's (and our) force ratios to four digits.
+// Force ratios quoted to four digits.
 constexpr double kFourDigits = 1e-4;
 // Sweep spacing. The grid maximum falls short of the true one by at most |u| delta^2 / 4 (half a
 // step off in each angle, curvature at most |u|): 1.9e-7 |u| at 0.05 deg.
@@ -67,10 +68,11 @@ std::vector<double> grid(double lo, double hi, double step) {
 
 // A product grid theta_k x gamma_l over a range (ends included), with its sines and cosines.
 //
-// max_over(u) is the maximum of u . g over the grid. Since u . g = p cos(theta) + sin(theta) s(gamma)
-// with sin(theta_k) >= 0 for theta in [0, pi], that maximum is exactly
-// max_k [p cos(theta_k) + sin(theta_k) max_l s(gamma_l)]: the number a brute-force double loop
-// gives (checked below), in O(n_theta + n_gamma).
+// max_over(u) is the maximum of u . g over the grid. With
+//   u . g = p cos(theta) + sin(theta) s(gamma)
+// and sin(theta_k) >= 0 for theta in [0, pi], that maximum is exactly
+//   max_k [p cos(theta_k) + sin(theta_k) max_l s(gamma_l)],
+// the number a brute-force double loop gives (checked below), in O(n_theta + n_gamma).
 class Sweep {
  public:
   Sweep(const OrientationRange& range, double step) {
@@ -184,7 +186,7 @@ TEST(StaticsTest, LegForcesHaveNoNetMomentAboutTheCentreOfMass) {
   std::mt19937 rng(3);
   std::normal_distribution<double> normal;
   const double weight = 3000 * units::kStandardGravity;  // N
-  const double lever = 1.0;                               // m, the scale of the moment arms
+  const double lever = 1.0;                              // m, the scale of the moment arms
   for (const int which : {1, 2}) {
     const Geometry<double> g = note_geometry(which);
     for (int k = 0; k < 50; ++k) {
@@ -196,12 +198,13 @@ TEST(StaticsTest, LegForcesHaveNoNetMomentAboutTheCentreOfMass) {
   }
 }
 
-TEST(StaticsTest, Configuration1ZenithForcesMatchTheNote) {
+TEST(StaticsTest, Configuration1ZenithForcesAreAll0_2311) {
+  // Eq. 44; the note's Eq. 9 prints 0.231 in its z row.
   const Vec6<double> f = forces_per_weight(force_vectors(note_geometry(1)), Vec3<double>(0, 0, -1));
   for (int i = 0; i < kLegs; ++i) EXPECT_NEAR(f[i], 0.2311, kFourDigits) << i;
 }
 
-TEST(StaticsTest, Configuration2ZenithForcesMatchTheNote) {
+TEST(StaticsTest, Configuration2ZenithForcesAreAll0_2274) {
   const Vec6<double> f = forces_per_weight(force_vectors(note_geometry(2)), Vec3<double>(0, 0, -1));
   for (int i = 0; i < kLegs; ++i) EXPECT_NEAR(f[i], 0.2274, kFourDigits) << i;
 }
@@ -284,10 +287,8 @@ TEST(StaticsTest, ExtremaMatchSweepOnRestrictedAndWrappingRanges) {
                  ::testing::PrintToString(range.gamma_max / kDeg));
     const Sweep sweep(range, kSweepStep);
     for (const Vec3<double>& u : test_vectors()) {
-      expect_matches_sweep(max_over_orientations(u, range).value,
-                           sweep.max_over(u), u.norm());
-      expect_matches_sweep(-min_over_orientations(u, range).value,
-                           -sweep.min_over(u), u.norm());
+      expect_matches_sweep(max_over_orientations(u, range).value, sweep.max_over(u), u.norm());
+      expect_matches_sweep(-min_over_orientations(u, range).value, -sweep.min_over(u), u.norm());
     }
   }
 }

@@ -1,0 +1,16 @@
+# Table 3 / Figure 5.5: configuration 1 with A = A' = 350 mm.
+# Gutierrez and Stefanik, "The math of the hexapod system" (Fermilab, 2008), Table 3 (garbled in our copy; values from the text of Section 3); every
+# other value as in configs/decam-configuration-1.yaml (Tables 1 and 2).
+name: "DECam configuration 1, Table 3 / Figure 5.5"
+source: Gutierrez & Stefanik (2008), Tables 1 and 2 with Table 3 (garbled in our copy; values from the text of Section 3)
+geometry:
+  type: rings
+  motion_ring_radius: 612.5 mm    # r
+  fixed_ring_radius: 715.0 mm     # R
+  plate_separation: 350 mm         # A
+  joint_plane_separation: 350 mm   # A'
+  motion_ring_angles: [0 deg, 120 deg, 120 deg, 240 deg, 240 deg, 360 deg]  # alpha_i
+  fixed_ring_angles: [60 deg, 60 deg, 180 deg, 180 deg, 300 deg, 300 deg]   # beta_i
+  ring_rotation: 0 deg             # delta0
+  cm_above_motion_plate: 100 mm   # B
+  focal_plane_above_cm: 578 mm    # C

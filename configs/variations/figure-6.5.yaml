@@ -1,0 +1,16 @@
+# Table 4 / Figure 6.5: configuration 2 with A = 460 mm, A' = 300 mm.
+# Gutierrez and Stefanik, "The math of the hexapod system" (Fermilab, 2008), Table 4; every
+# other value as in configs/decam-configuration-2.yaml (Tables 1 and 2).
+name: "DECam configuration 2, Table 4 / Figure 6.5"
+source: Gutierrez & Stefanik (2008), Tables 1 and 2 with Table 4
+geometry:
+  type: rings
+  motion_ring_radius: 612.5 mm    # r
+  fixed_ring_radius: 715.0 mm     # R
+  plate_separation: 460 mm         # A: fixed plate to motion plate
+  joint_plane_separation: 300 mm   # A': between the planes of the joints
+  motion_ring_angles: [10 deg, 110 deg, 130 deg, 230 deg, 250 deg, 350 deg]  # alpha_i
+  fixed_ring_angles: [50 deg, 70 deg, 170 deg, 190 deg, 290 deg, 310 deg]    # beta_i
+  ring_rotation: 0 deg             # delta0
+  cm_above_motion_plate: 100 mm   # B: motion plate to the camera's centre of mass
+  focal_plane_above_cm: 578 mm    # C: centre of mass to the focal plane
