@@ -63,7 +63,9 @@ void matrix_section(std::ostringstream& out, const note::Matrix& m) {
                        : "dL [um] per dx, dy, dz [um] and dθ [arcsec]; rows legs, columns axes.")
       << " Each cell: note / ours.\n\n|   |";
   for (int j = 0; j < 6; ++j)
-    out << ' ' << (m.is_inverse ? "L" + std::to_string(j + 1) : std::string(kAxes[j])) << " |";
+    out << ' '
+        << (m.is_inverse ? std::string("L").append(std::to_string(j + 1)) : std::string(kAxes[j]))
+        << " |";
   out << "\n|---|";
   for (int j = 0; j < 6; ++j) out << "---|";
   out << '\n';
@@ -71,7 +73,10 @@ void matrix_section(std::ostringstream& out, const note::Matrix& m) {
   int worst_i = 0, worst_j = 0;
   std::ostringstream exceptions, missing;
   for (int i = 0; i < 6; ++i) {
-    out << "| " << (m.is_inverse ? std::string(kAxes[i]) : "leg " + std::to_string(i + 1)) << " |";
+    out << "| "
+        << (m.is_inverse ? std::string(kAxes[i])
+                         : std::string("leg ").append(std::to_string(i + 1)))
+        << " |";
     for (int j = 0; j < 6; ++j) {
       if (!m.legible[i][j]) {
         out << " (missing) / " << fixed(c.ours(i, j), 4) << " |";
@@ -277,7 +282,9 @@ std::string reproduction_markdown() {
          "note 1.522 and −1.505, ours ±1.5136). Eqs. 10-19 and Table 5 agree to "
       << fixed(kVectorTolerance, 2)
       << ". Eq. 28 of the note misprints element (1,3) (s_φ s_θ for c_φ s_θ); we compute from "
-         "Eq. 27. Eq. 17 is printed with the label \"(16)\", and the column-vector labels of "
+         "Eq. 27. Eq. 31 writes the second-order term of a small rotation as I(1 − θ²/2), but the "
+         "element on the rotation axis is exactly 1 (the term is M_i² θ²/2); nothing here uses "
+         "Eq. 31. Eq. 17 is printed with the label \"(16)\", and the column-vector labels of "
          "Eqs. 12, 16 and 17 are garbled in our copy; the matrices themselves are legible.\n\n"
       << "## Jacobians and inverses: Eqs. 8, 9, 12, 13, 16, 17\n\n"
       << "Tolerance " << fixed(kMatrixTolerance, 3)

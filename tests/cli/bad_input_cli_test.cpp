@@ -42,6 +42,7 @@ struct BadCase {
   std::string yaml;
   const char* fragment;  // must appear in the message
   bool has_line = true;  // the message names line:column
+  friend void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
 };
 
 class BadDesign : public ::testing::TestWithParam<BadCase> {};

@@ -14,6 +14,7 @@ struct Variation {
   const char* file;
   const char* base;
   std::vector<std::string> overrides;
+  friend void PrintTo(const Variation& v, std::ostream* os) { *os << v.file; }
 };
 
 class Variations : public ::testing::TestWithParam<Variation> {};
