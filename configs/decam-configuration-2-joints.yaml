@@ -27,3 +27,9 @@ geometry:
     motion_plate: [0 mm, 0 mm, 0 mm]
     centre_of_mass: [0 mm, 0 mm, 100 mm]   # B
     focal_plane: [0 mm, 0 mm, 678 mm]      # B + C
+payload:
+  mass: 3000 kg                    # Section 5
+  cylinder: {diameter: 1.2 m, length: 1.5 m}   # assumption, as in decam-configuration-2.yaml
+legs:
+  modulus: 200 GPa                 # Section 5
+  diameter: 1 in                   # Section 5

@@ -14,3 +14,11 @@ geometry:
   ring_rotation: 0 deg             # delta0
   cm_above_motion_plate: 200 mm    # B: motion plate to the camera's centre of mass
   focal_plane_above_cm: 578 mm    # C: centre of mass to the focal plane
+payload:
+  mass: 3000 kg                    # Section 5: "a camera weight of 3000 Kg"
+  # Assumption, not from the note: the camera as a solid cylinder, for the vibration modes.
+  # Replace with the camera's inertia tensor about its centre of mass when known.
+  cylinder: {diameter: 1.2 m, length: 1.5 m}
+legs:
+  modulus: 200 GPa                 # Section 5: steel
+  diameter: 1 in                   # Section 5: "an actuator is equivalent to a one inch diameter bar"

@@ -1,21 +1,33 @@
-// A hexapod design as the tool carries it: a name, where its numbers come from, and its joint
-// geometry (note Eqs. 1-2), with the ring parameters kept when the design was given as rings
-// (so that studies such as Figure 7's sweep of delta0 can rebuild it). SI units.
+// A hexapod design as the tool carries it: a name, where its numbers come from, its joint geometry
+// (note Eqs. 1-2), with the ring parameters kept when the design was given as rings (so that
+// studies such as Figure 7's sweep of delta0 can rebuild it), and, when given, the payload (mass
+// and inertia, Appendix C) and the legs' elastic properties (Section 5). SI units.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 
+#include "core/compliance.hpp"
 #include "core/geometry.hpp"
 #include "core/ring_geometry.hpp"
 
 namespace hexapod {
+
+struct Payload {
+  std::optional<double> mass;               // kg
+  std::optional<Mat3<double>> inertia_cm;   // kg m^2 about the centre of mass, platform axes
+  // When only the size is known: a solid cylinder about the platform z axis (radius, length; m).
+  std::optional<std::array<double, 2>> cylinder;
+};
 
 struct Design {
   std::string name;
   std::string source;
   std::optional<RingParameters<double>> rings;  // set when the design is given as rings
   Geometry<double> geometry;                    // always set
+  Payload payload;
+  std::optional<std::array<LegCompliance<double>, kLegs>> legs;  // set when `legs` is given
 };
 
 }  // namespace hexapod

@@ -1,18 +1,26 @@
 // hexapod analyze [CONFIG]: the note's analysis of a design (leg lengths, Jacobians at the motion
-// plate and the focal plane, resolution, allowed steps, forces), as text or JSON; --out DIR also
-// writes the report, the JSON and the CSV series behind Figures 3-7.
+// plate and the focal plane, resolution, allowed steps, forces; and, when the design gives its
+// payload and legs, the elastic deflection, focus-move change and vibration modes), as text or
+// JSON; --out DIR also writes the report, the JSON, the CSV series and the figures (Figures 3, 4,
+// 7, 8, 9 and a mode summary, rendered with gnuplot when it is installed).
 #include <iostream>
 #include <memory>
 
 #include "analysis/analysis.hpp"
+#include "analysis/elastic.hpp"
 #include "analysis/errors.hpp"
 #include "analysis/series.hpp"
 #include "cli/commands.hpp"
 #include "cli/design_options.hpp"
 #include "core/units.hpp"
 #include "io/analysis_report.hpp"
+#include "io/elastic_figures.hpp"
+#include "io/elastic_report.hpp"
+#include "io/force_figures.hpp"
 #include "io/input_error.hpp"
 #include "io/output_dir.hpp"
+#include "io/plot.hpp"
+#include "io/quantity.hpp"
 #include "io/series_csv.hpp"
 
 namespace hexapod::cli {
@@ -23,6 +31,7 @@ struct AnalyzeOptions {
   bool json = false;
   std::string out;
   bool force = false;
+  std::string focus_move = "10 mm";
 };
 
 constexpr const char* kToleranceSource =
@@ -30,36 +39,82 @@ constexpr const char* kToleranceSource =
     "+-1 arcsec";
 constexpr double kSeriesStep = 1 * units::kDeg;  // gamma and delta0 steps of the CSV series
 
-int run_analyze(const AnalyzeOptions& options) {
-  const LoadedDesign loaded = load_design(options.design);
-  const io::ReportContext context{loaded.origin, kToleranceSource};
+struct Results {
   Analysis analysis;
-  std::vector<ForceSeriesPoint> forces;
-  std::vector<ResolutionSeriesPoint> resolution;
+  ElasticAnalysis elastic;
+};
+
+Results compute(const LoadedDesign& loaded, double focus_move) {
   try {
-    analysis = analyze(loaded.design.geometry);
-    if (!options.out.empty()) {
-      forces = force_series(analysis.forces, note_series_thetas(), kSeriesStep);
-      resolution =
-          resolution_series(loaded.design.geometry, ReferencePoint::kFocalPlane, kSeriesStep);
-    }
+    ElasticOptions elastic;
+    elastic.focus_move = focus_move;
+    return {analyze(loaded.design.geometry), analyze_elastic(loaded.design, elastic)};
   } catch (const DesignError& e) {
     throw io::InputError(loaded.origin + ": " + e.what());
   }
-  const std::string text = io::analysis_text(loaded.design, analysis, context);
-  const std::string json = io::analysis_json(loaded.design, analysis, context).dump(2) + "\n";
-  if (!options.out.empty()) {
-    io::OutputDirectory dir(options.out, options.force);
-    dir.write("analysis.txt", text);
-    dir.write("analysis.json", json);
-    dir.write("forces_vs_gamma.csv", io::force_series_csv(loaded.design, loaded.origin, forces));
-    dir.write("resolution_vs_delta0.csv",
-              io::resolution_series_csv(loaded.design, loaded.origin, ReferencePoint::kFocalPlane,
-                                        resolution));
-    dir.commit();
-    std::cerr << "hexapod: wrote " << options.out
-              << "/{analysis.txt, analysis.json, forces_vs_gamma.csv, resolution_vs_delta0.csv}\n";
+}
+
+void write_out(const AnalyzeOptions& options, const LoadedDesign& loaded, const Results& r,
+               const std::string& text, const std::string& json) {
+  const Design& design = loaded.design;
+  io::OutputDirectory dir(options.out, options.force);
+  dir.write("analysis.txt", text);
+  dir.write("analysis.json", json);
+  dir.write(
+      "forces_vs_gamma.csv",
+      io::force_series_csv(design, loaded.origin,
+                           force_series(r.analysis.forces, note_series_thetas(), kSeriesStep)));
+  dir.write("resolution_vs_delta0.csv",
+            io::resolution_series_csv(
+                design, loaded.origin, ReferencePoint::kFocalPlane,
+                resolution_series(design.geometry, ReferencePoint::kFocalPlane, kSeriesStep)));
+  const ElasticAnalysis& e = r.elastic;
+  if (e.gravity)
+    dir.write("deflection_vs_gamma.csv",
+              io::deflection_series_csv(
+                  design, loaded.origin,
+                  "focal-plane motion from the elastic deformation of the legs under gravity "
+                  "(note Figure 8)",
+                  deflection_series(e.gravity->matrix, note_series_thetas(), kSeriesStep)));
+  if (e.focus_move)
+    dir.write("focus_move_vs_gamma.csv",
+              io::deflection_series_csv(
+                  design, loaded.origin,
+                  "change of the focal-plane motion when the camera moves " + options.focus_move +
+                      " along its axis (note Figure 9)",
+                  deflection_series(e.focus_move->matrix, note_series_thetas(), kSeriesStep)));
+  if (e.modal) dir.write("modes.csv", io::modes_csv(design, loaded.origin, *e.modal));
+
+  if (io::gnuplot_available()) {
+    const io::FigureDesign figure_design{design.name, loaded.origin};
+    std::vector<io::Figure> figures = {io::figure_3(r.analysis.forces, figure_design),
+                                       io::figure_4(r.analysis.forces, figure_design),
+                                       io::figure_7(design.geometry, figure_design)};
+    if (e.gravity) figures.push_back(io::figure_8(*e.gravity, figure_design));
+    if (e.focus_move)
+      figures.push_back(io::figure_9(*e.focus_move, e.focus_move_distance, figure_design));
+    if (e.modal) figures.push_back(io::mode_summary(*e.modal, figure_design));
+    for (const io::Figure& figure : figures) io::render_figure(figure, dir.staging_path());
+  } else {
+    std::cerr << "hexapod: gnuplot is not installed, so no figures were rendered; the CSV series "
+                 "are written (install it with: apt-get install gnuplot-nox)\n";
   }
+  dir.commit();
+  std::cerr << "hexapod: wrote " << options.out << "/\n";
+}
+
+int run_analyze(const AnalyzeOptions& options) {
+  const LoadedDesign loaded = load_design(options.design);
+  const double focus_move =
+      option_quantity("--focus-move", options.focus_move, static_cast<int>(io::Dimension::kLength));
+  const Results r = compute(loaded, focus_move);
+  const io::ReportContext context{loaded.origin, kToleranceSource};
+  const std::string text =
+      io::analysis_text(loaded.design, r.analysis, context) + io::elastic_text(r.elastic);
+  nlohmann::json report = io::analysis_json(loaded.design, r.analysis, context);
+  io::add_elastic_json(r.elastic, report);
+  const std::string json = report.dump(2) + "\n";
+  if (!options.out.empty()) write_out(options, loaded, r, text, json);
   std::cout << (options.json ? json : text);
   return 0;
 }
@@ -71,14 +126,17 @@ void setup_analyze(CLI::App& app, Command* command) {
   CLI::App* sub = app.add_subcommand(
       "analyze",
       "Analyze a design as the note does: leg lengths, Jacobians, resolution, allowed actuator "
-      "steps and actuator forces.\nExample: hexapod analyze configs/decam-configuration-1.yaml "
-      "--set geometry.plate_separation=460mm --json");
+      "steps, actuator forces, elastic deflection and vibration modes.\nExample: hexapod analyze "
+      "configs/decam-configuration-1.yaml --set geometry.plate_separation=460mm --json");
   add_design_options(*sub, options->design);
   sub->add_flag("--json", options->json, "print the report as JSON instead of text");
   sub->add_option("--out", options->out,
-                  "also write analysis.txt, analysis.json and the CSV series of Figures 3-7 to "
-                  "this new directory");
+                  "also write the report, the JSON, the CSV series and the figures to this new "
+                  "directory");
   sub->add_flag("--force", options->force, "replace the --out directory if it exists");
+  sub->add_option("--focus-move", options->focus_move,
+                  "camera move along its axis for the focus-move deflection (note Figure 9)")
+      ->capture_default_str();
   sub->callback([options, command] { *command = [options] { return run_analyze(*options); }; });
 }
 

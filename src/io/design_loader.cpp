@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -20,6 +21,7 @@
 #include "analysis/errors.hpp"
 #include "analysis/geometry_checks.hpp"
 #include "core/rotation.hpp"
+#include "core/units.hpp"
 #include "io/input_error.hpp"
 #include "io/quantity.hpp"
 
@@ -28,7 +30,12 @@ namespace {
 
 using Keys = std::span<const std::string_view>;
 
-constexpr std::string_view kDesignKeys[] = {"name", "source", "geometry"};
+constexpr std::string_view kDesignKeys[] = {"name", "source", "geometry", "payload", "legs"};
+constexpr std::string_view kPayloadKeys[] = {"mass", "inertia", "cylinder"};
+constexpr std::string_view kInertiaKeys[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+constexpr std::string_view kCylinderKeys[] = {"diameter", "length"};
+constexpr std::string_view kLegKeys[] = {
+    "modulus", "diameter", "area", "axial_stiffness", "joint_stiffness", "actuator_stiffness"};
 constexpr std::string_view kRingKeys[] = {"type",
                                           "motion_ring_radius",
                                           "fixed_ring_radius",
@@ -363,6 +370,108 @@ Geometry<double> read_joint_geometry(const Document& doc, const Mapping& geometr
   return g;
 }
 
+double read_positive(const Document& doc, const Value& value, Dimension dimension) {
+  const double si = read_quantity(doc, value, dimension);
+  if (!(si > 0)) doc.fail(value.place, "must be positive, got " + describe(value.node));
+  return si;
+}
+
+// A positive quantity for every leg: one value for all six, or a sequence of six.
+std::array<double, kLegs> read_per_leg(const Document& doc, const Value& value,
+                                       Dimension dimension) {
+  std::array<double, kLegs> per_leg;
+  if (!value.node.IsSequence()) {
+    per_leg.fill(read_positive(doc, value, dimension));
+    return per_leg;
+  }
+  const std::vector<Value> items = read_items(
+      doc, value, kLegs, std::string(dimension_name(dimension)) + " values, one per leg");
+  for (int i = 0; i < kLegs; ++i) per_leg[i] = read_positive(doc, items[i], dimension);
+  return per_leg;
+}
+
+Payload read_payload(const Document& doc, const Value& value) {
+  const Mapping payload_map(doc, value);
+  payload_map.check_known(kPayloadKeys);
+  Payload payload;
+  if (const std::optional<Value> mass = payload_map.optional("mass"))
+    payload.mass = read_positive(doc, *mass, Dimension::kMass);
+  const std::optional<Value> inertia = payload_map.optional("inertia");
+  const std::optional<Value> cylinder = payload_map.optional("cylinder");
+  if (inertia && cylinder)
+    doc.fail(cylinder->place,
+             "give either the inertia or a cylinder to estimate it from, not both");
+  if ((inertia || cylinder) && !payload.mass)
+    doc.fail(value.place, "missing required key 'mass' (the inertia needs it)");
+  if (inertia) {
+    const Mapping tensor(doc, *inertia);
+    tensor.check_known(kInertiaKeys);
+    Mat3<double> i_cm = Mat3<double>::Zero();
+    for (int k = 0; k < 3; ++k)
+      i_cm(k, k) = read_positive(doc, tensor.required(kInertiaKeys[k]), Dimension::kInertia);
+    const int rows[3] = {0, 0, 1}, cols[3] = {1, 2, 2};
+    for (int k = 0; k < 3; ++k) {
+      if (const std::optional<Value> product = tensor.optional(kInertiaKeys[3 + k]))
+        i_cm(rows[k], cols[k]) = i_cm(cols[k], rows[k]) =
+            read_quantity(doc, *product, Dimension::kInertia);
+    }
+    const Eigen::SelfAdjointEigenSolver<Mat3<double>> eigen(i_cm);
+    if (!(eigen.eigenvalues().minCoeff() > 0))
+      doc.fail(inertia->place, "is not positive definite: no rigid body has this inertia tensor");
+    payload.inertia_cm = i_cm;
+  }
+  if (cylinder) {
+    const Mapping size(doc, *cylinder);
+    size.check_known(kCylinderKeys);
+    payload.cylinder = {{read_positive_length(doc, size.required("diameter")) / 2,
+                         read_positive_length(doc, size.required("length"))}};
+  }
+  return payload;
+}
+
+std::array<LegCompliance<double>, kLegs> read_legs(const Document& doc, const Value& value) {
+  const Mapping legs_map(doc, value);
+  legs_map.check_known(kLegKeys);
+  std::array<LegCompliance<double>, kLegs> legs{};
+  const std::optional<Value> modulus = legs_map.optional("modulus");
+  const std::optional<Value> diameter = legs_map.optional("diameter");
+  const std::optional<Value> area = legs_map.optional("area");
+  const std::optional<Value> axial = legs_map.optional("axial_stiffness");
+  if (axial) {
+    for (const std::optional<Value>& other : {modulus, diameter, area})
+      if (other)
+        doc.fail(other->place,
+                 "give either axial_stiffness or the modulus and section of the legs, not both");
+    const std::array<double, kLegs> k = read_per_leg(doc, *axial, Dimension::kStiffness);
+    for (int i = 0; i < kLegs; ++i) legs[i].axial_stiffness = k[i];
+  } else {
+    if (!modulus) doc.fail(value.place, "missing required key 'modulus' (or axial_stiffness)");
+    if (diameter && area) doc.fail(area->place, "give either diameter or area, not both");
+    if (!diameter && !area) doc.fail(value.place, "missing required key 'diameter' (or area)");
+    const std::array<double, kLegs> e = read_per_leg(doc, *modulus, Dimension::kPressure);
+    std::array<double, kLegs> a;
+    if (diameter) {
+      const std::array<double, kLegs> d = read_per_leg(doc, *diameter, Dimension::kLength);
+      for (int i = 0; i < kLegs; ++i) a[i] = units::kPi * d[i] * d[i] / 4;
+    } else {
+      a = read_per_leg(doc, *area, Dimension::kArea);
+    }
+    for (int i = 0; i < kLegs; ++i) {
+      legs[i].modulus = e[i];
+      legs[i].area = a[i];
+    }
+  }
+  if (const std::optional<Value> joint = legs_map.optional("joint_stiffness")) {
+    const std::array<double, kLegs> k = read_per_leg(doc, *joint, Dimension::kStiffness);
+    for (int i = 0; i < kLegs; ++i) legs[i].joint_compliance = 1 / k[i];
+  }
+  if (const std::optional<Value> actuator = legs_map.optional("actuator_stiffness")) {
+    const std::array<double, kLegs> k = read_per_leg(doc, *actuator, Dimension::kStiffness);
+    for (int i = 0; i < kLegs; ++i) legs[i].actuator_compliance = 1 / k[i];
+  }
+  return legs;
+}
+
 Design read_design(const Document& doc, const YAML::Node& root) {
   const Mapping design_map(doc, {root, {"", root.Mark()}});
   design_map.check_known(kDesignKeys);
@@ -387,6 +496,10 @@ Design read_design(const Document& doc, const YAML::Node& root) {
   } else {
     doc.fail(type.place, "unknown geometry type '" + type_name + "' (types: rings, joints)");
   }
+  if (const std::optional<Value> payload = design_map.optional("payload"))
+    design.payload = read_payload(doc, *payload);
+  if (const std::optional<Value> legs = design_map.optional("legs"))
+    design.legs = read_legs(doc, *legs);
   try {
     check_geometry(design.geometry);
   } catch (const DesignError& e) {

@@ -21,6 +21,15 @@
 //       translation: [x, y, z]           required in platform_pose
 //       rotation: [tx, ty, tz]           optional (default 0): R = Rx(tx) Ry(ty) Rz(tz) (Eq. 33)
 //     reference_points: {motion_plate: [x, y, z], centre_of_mass: [...], focal_plane: [...]}
+//   payload:                             optional (note Section 5, Appendix C)
+//     mass: 3000 kg
+//     inertia: {xx:, yy:, zz:, xy:, xz:, yz:}   about the centre of mass, platform axes; or
+//     cylinder: {diameter: 1.2 m, length: 1.5 m} a solid-cylinder estimate about the platform z axis
+//   legs:                                optional; each value for all legs or a list of six
+//     modulus: 200 GPa                   E, with diameter: 1 in (a solid bar) or area: 5.07 cm^2;
+//     axial_stiffness: 150 N/um          or the whole leg body's stiffness instead
+//     joint_stiffness: 500 N/um          optional, in series (both joints together)
+//     actuator_stiffness: 300 N/um       optional, in series
 //
 // Quantities carry units (io/quantity.hpp); unknown and duplicate keys are errors. The geometry
 // must pass check_geometry (no coincident joints, nonsingular Jacobian).

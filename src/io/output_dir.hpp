@@ -17,6 +17,8 @@ class OutputDirectory {
   OutputDirectory& operator=(const OutputDirectory&) = delete;
 
   void write(const std::string& name, const std::string& contents);
+  // Where files are staged until commit(): for writers that produce files themselves (gnuplot).
+  const std::filesystem::path& staging_path() const { return staging_; }
   void commit();
 
  private:

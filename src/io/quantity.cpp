@@ -59,6 +59,16 @@ constexpr Unit kUnits[] = {
     {"mm2", kArea, 1, 1e6},
     {"Hz", kFrequency, 1, 1},
     {"kHz", kFrequency, 1e3, 1},
+    {"N/m", kStiffness, 1, 1},
+    {"N/mm", kStiffness, 1e3, 1},
+    {"N/um", kStiffness, 1e6, 1},
+    {"kN/mm", kStiffness, 1e6, 1},
+    {"MN/m", kStiffness, 1e6, 1},
+    {"kg m^2", kInertia, 1, 1},
+    {"kg*m^2", kInertia, 1, 1},
+    {"kg m2", kInertia, 1, 1},
+    {"kg mm^2", kInertia, 1, 1e6},
+    {"kg*mm^2", kInertia, 1, 1e6},
 };
 
 std::string_view example(Dimension dimension) {
@@ -77,6 +87,10 @@ std::string_view example(Dimension dimension) {
       return "100 mm^2";
     case kFrequency:
       return "10 Hz";
+    case kStiffness:
+      return "150 N/um";
+    case kInertia:
+      return "900 kg m^2";
     case kDimensionless:
       return "0.3";
   }
@@ -162,6 +176,10 @@ std::string_view dimension_name(Dimension dimension) {
       return "an area";
     case kFrequency:
       return "a frequency";
+    case kStiffness:
+      return "a stiffness";
+    case kInertia:
+      return "a moment of inertia";
     case kDimensionless:
       return "a bare number";
   }

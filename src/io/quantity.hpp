@@ -6,6 +6,7 @@
 //   mass       kg, g, t                                       arcsec
 //   force      N, kN, kgf, lbf                     pressure   Pa, kPa, MPa, GPa, psi
 //   area       m^2, cm^2, mm^2 (m2, cm2, mm2)      frequency  Hz, kHz
+//   stiffness  N/m, N/mm, N/um, kN/mm, MN/m         inertia    kg m^2 (kg*m^2, kg m2), kg mm^2
 #pragma once
 
 #include <stdexcept>
@@ -22,6 +23,8 @@ enum class Dimension {
   kPressure,
   kArea,
   kFrequency,
+  kStiffness,
+  kInertia,
   kDimensionless
 };
 

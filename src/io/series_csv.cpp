@@ -65,4 +65,43 @@ std::string resolution_series_csv(const Design& design, const std::string& desig
   return out.str();
 }
 
+std::string deflection_series_csv(const Design& design, const std::string& design_origin,
+                                  const std::string& what,
+                                  const std::vector<DeflectionSeriesPoint>& series) {
+  std::ostringstream out;
+  provenance(out, design, design_origin, what.c_str());
+  out << "theta_deg,gamma_deg,dx_um,dy_um,dz_um,dtheta_x_arcsec,dtheta_y_arcsec,dtheta_z_arcsec\n";
+  for (const DeflectionSeriesPoint& p : series) {
+    out << number(p.theta / units::kDeg) << ',' << number(p.gamma / units::kDeg);
+    for (int k = 0; k < 6; ++k)
+      out << ',' << number(p.dx[k] / (k < 3 ? units::kUm : units::kArcsec));
+    out << '\n';
+  }
+  return out.str();
+}
+
+std::string modes_csv(const Design& design, const std::string& design_origin,
+                      const ModalAnalysis& modal) {
+  std::ostringstream out;
+  const std::string what =
+      "vibration modes K v = omega^2 M v about the centre of mass (note Appendix C); shares of "
+      "the kinetic energy per coordinate; vector in m and rad, mass-normalized; inertia " +
+      modal.inertia_source;
+  provenance(out, design, design_origin, what.c_str());
+  out << "mode,frequency_hz,name";
+  for (const char* axis : {"x", "y", "z", "theta_x", "theta_y", "theta_z"})
+    out << ",share_" << axis;
+  for (const char* axis : {"x_m", "y_m", "z_m", "theta_x_rad", "theta_y_rad", "theta_z_rad"})
+    out << ",v_" << axis;
+  out << '\n';
+  for (int j = 0; j < 6; ++j) {
+    out << j + 1 << ',' << number(modal.modes.frequencies_hz[j]) << ",\""
+        << modal.descriptions[j].name << '"';
+    for (int k = 0; k < 6; ++k) out << ',' << number(modal.descriptions[j].energy_share[k]);
+    for (int k = 0; k < 6; ++k) out << ',' << number(modal.modes.shapes_p(k, j));
+    out << '\n';
+  }
+  return out.str();
+}
+
 }  // namespace hexapod::io

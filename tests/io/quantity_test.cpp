@@ -94,6 +94,18 @@ TEST(QuantityTest, Frequencies) {
   expect_si("1.5 kHz", kFrequency, 1500.0);
 }
 
+TEST(QuantityTest, Stiffnesses) {
+  expect_si("150 N/um", kStiffness, 150e6);
+  expect_si("2 kN/mm", kStiffness, 2e6);
+  expect_si("3e8 N/m", kStiffness, 3e8);
+}
+
+TEST(QuantityTest, MomentsOfInertia) {
+  expect_si("900 kg m^2", kInertia, 900.0);
+  expect_si("900kg*m^2", kInertia, 900.0);
+  expect_si("5e6 kg mm^2", kInertia, 5.0);
+}
+
 TEST(QuantityTest, DimensionlessIsABareNumber) {
   expect_si("0.3", kDimensionless, 0.3);
   expect_si(" -2e3 ", kDimensionless, -2000.0);
