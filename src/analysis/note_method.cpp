@@ -1,7 +1,10 @@
 #include "analysis/note_method.hpp"
 
+#include <Eigen/LU>
+
 #include "core/kinematics.hpp"
 #include "core/rotation.hpp"
+#include "core/statics.hpp"
 #include "core/units.hpp"
 
 namespace hexapod {
@@ -25,6 +28,23 @@ Mat6<double> finite_motion_jacobian(const Geometry<double>& g, ReferencePoint pl
     m.col(k) = (leg_lengths(g, moved) - nominal) / units::kUm / step_note_units;
   }
   return m;
+}
+
+DeflectionMatrix<double> note_focus_move_matrix(
+    const Geometry<double>& g, const std::array<LegCompliance<double>, kLegs>& legs,
+    ReferencePoint plane, double weight_newton, double focus_move_m) {
+  const Pose<double>& nominal = g.base_T_platform_nominal;
+  const Pose<double> moved = pose_about(
+      g, g.reference(plane), (focus_move_m * (nominal.rotation * Vec3<double>::UnitZ())).eval(),
+      Mat3<double>::Identity().eval());
+  const auto forces_at = [&](const Pose<double>& pose) {
+    return force_per_weight_vectors<double>(
+        length_jacobian(g, pose, g.reference(ReferencePoint::kCentreOfMass)).inverse());
+  };
+  const Mat6<double> inverse_plane = nominal_jacobian(g, plane).inverse();
+  const Vec6<double> compliances = leg_compliances(legs, leg_lengths(g, nominal));
+  return deflection_matrix<double>(inverse_plane, compliances,
+                                   (forces_at(moved) - forces_at(nominal)).eval(), weight_newton);
 }
 
 }  // namespace hexapod

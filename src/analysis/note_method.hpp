@@ -6,6 +6,10 @@
 // note's units: um/um and um/arcsec.
 #pragma once
 
+#include <array>
+
+#include "core/compliance.hpp"
+#include "core/deflection.hpp"
 #include "core/geometry.hpp"
 
 namespace hexapod {
@@ -16,5 +20,15 @@ inline constexpr double kNoteRotationStepArcsec = 400;
 Mat6<double> finite_motion_jacobian(const Geometry<double>& geometry, ReferencePoint plane,
                                     double translation_step = kNoteTranslationStep,
                                     double rotation_step_arcsec = kNoteRotationStepArcsec);
+
+// The note's recipe for Figure 9 (Section 5): "for a given camera position we calculated all the
+// actuator loads, we moved the camera axially by 10 millimeters and recalculated all the loads,
+// we calculated the elastic deformation on the actuators due to the change in loads and we used
+// Eq. 17 to calculate all the displacements": -w D_p(nominal) diag(c(nominal)) (U(moved) -
+// U(nominal))^T. It leaves out the change of the legs' compliance (they lengthen) and of the
+// plane's Jacobian, which are of the same first order in the move (core/deflection.hpp).
+DeflectionMatrix<double> note_focus_move_matrix(
+    const Geometry<double>& geometry, const std::array<LegCompliance<double>, kLegs>& legs,
+    ReferencePoint plane, double weight_newton, double focus_move_m);
 
 }  // namespace hexapod

@@ -87,6 +87,59 @@ RingParameters<double> configuration(int which) {
   return p;
 }
 
+Design design(int which) {
+  Design d;
+  d.name = "DECam configuration " + std::to_string(which);
+  d.source = "Gutierrez & Stefanik (2008), Tables 1 and 2 and Section 5";
+  d.rings = configuration(which);
+  d.geometry = ring_geometry(*d.rings);
+  d.payload.mass = kCameraMass;
+  LegCompliance<double> leg{};
+  leg.modulus = kLegModulus;
+  leg.area = units::kPi * kLegDiameter * kLegDiameter / 4;
+  d.legs.emplace();
+  d.legs->fill(leg);
+  return d;
+}
+
+std::vector<Variant> table3_variants() {
+  constexpr double mm = units::kMm;
+  const RingParameters<double> base = configuration(1);
+  std::vector<Variant> v(6, {"", base});
+  v[0].label = "5.1: B = 0 mm";
+  v[0].parameters.cm_above_plate = 0;
+  v[1].label = "5.2: B = 150 mm";
+  v[1].parameters.cm_above_plate = 150 * mm;
+  v[2].label = "5.3: B = 200 mm";
+  v[2].parameters.cm_above_plate = 200 * mm;
+  v[3].label = "5.4: A = A' = 460 mm";
+  v[3].parameters.plate_separation = v[3].parameters.joint_separation = 460 * mm;
+  v[4].label = "5.5: A = A' = 350 mm";
+  v[4].parameters.plate_separation = v[4].parameters.joint_separation = 350 * mm;
+  v[5].label = "5.6: R = r = 612.5 mm";
+  v[5].parameters.fixed_radius = base.motion_radius;
+  return v;
+}
+
+std::vector<Variant> table4_variants() {
+  constexpr double mm = units::kMm;
+  const RingParameters<double> base = configuration(2);
+  std::vector<Variant> v(6, {"", base});
+  v[0].label = "6.1: as Table 2";
+  v[1].label = "6.2: B = 0 mm";
+  v[1].parameters.cm_above_plate = 0;
+  v[2].label = "6.3: B = 150 mm";
+  v[2].parameters.cm_above_plate = 150 * mm;
+  v[3].label = "6.4: B = 200 mm";
+  v[3].parameters.cm_above_plate = 200 * mm;
+  v[4].label = "6.5: A = 460 mm, A' = 300 mm";
+  v[4].parameters.plate_separation = 460 * mm;
+  v[4].parameters.joint_separation = 300 * mm;
+  v[5].label = "6.6: R = r = 612.5 mm";
+  v[5].parameters.fixed_radius = base.motion_radius;
+  return v;
+}
+
 const std::vector<Matrix>& matrices() {
   static const std::vector<Matrix> kMatrices = {
       {"Eq. 8", 1, ReferencePoint::kMotionPlate, false, kEq8, kAllLegible},

@@ -8,6 +8,7 @@
 #include <array>
 #include <vector>
 
+#include "analysis/design.hpp"
 #include "core/geometry.hpp"
 #include "core/ring_geometry.hpp"
 
@@ -15,6 +16,24 @@ namespace hexapod::note {
 
 // Tables 1 and 2: configuration 1 or 2, SI units.
 RingParameters<double> configuration(int which);
+
+// Section 5: "a camera weight of 3000 Kg"; steel legs (E = 200 GPa) "equivalent to a one inch
+// diameter bar".
+inline constexpr double kCameraMass = 3000;     // kg
+inline constexpr double kLegModulus = 200e9;    // Pa
+inline constexpr double kLegDiameter = 0.0254;  // m
+
+// Configuration 1 or 2 with Section 5's legs and camera mass (the note gives no inertia).
+Design design(int which);
+
+// The designs of Table 3 (Figure 5, configuration 1; garbled in our copy, the values from the
+// text: B = 0, 150, 200 mm; A = A' = 460, 350 mm; R = r) and Table 4 (Figure 6, configuration 2).
+struct Variant {
+  const char* label;  // "5.1: B = 0 mm"
+  RingParameters<double> parameters;
+};
+std::vector<Variant> table3_variants();
+std::vector<Variant> table4_variants();
 
 struct Matrix {
   const char* equation;  // "Eq. 8"

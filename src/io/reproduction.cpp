@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "analysis/analysis.hpp"
+#include "analysis/elastic.hpp"
 #include "analysis/note_method.hpp"
 #include "analysis/note_values.hpp"
 #include "analysis/series.hpp"
@@ -256,6 +257,127 @@ void text_numbers_section(std::ostringstream& out) {
          "The 130 um for 2000 kg is 2000 × 0.066 rounded.\n";
 }
 
+// The RFI tolerances the note quotes (Section 4), per axis in um or arcsec; 0 for theta_z (none).
+double tolerance_display(int axis) {
+  const Tolerances t = note_rfi_tolerances();
+  if (!t.half_width[axis]) return 0;
+  return *t.half_width[axis] / (axis < 3 ? units::kUm : units::kArcsec);
+}
+
+double display(int axis, double si) { return si / (axis < 3 ? units::kUm : units::kArcsec); }
+const char* unit(int axis) { return axis < 3 ? " um" : " arcsec"; }
+
+void elastic_section(std::ostringstream& out) {
+  const Design d2 = note::design(2);
+  const ElasticAnalysis e2 = analyze_elastic(d2);
+  const DeflectionAnalysis& g = *e2.gravity;
+  const Vec6<double> lengths = leg_lengths(d2.geometry, d2.geometry.base_T_platform_nominal);
+  out << "## Elastic deflection: Section 5, Figures 8 and 9\n\n"
+      << "Configuration 2 with a " << fixed(note::kCameraMass, 0)
+      << " kg camera and steel legs modelled as one-inch bars (E = 200 GPa) of their own nominal "
+         "length, "
+      << fixed(lengths[0] / units::kMm, 1)
+      << " mm (Eq. 20 takes 0.68 m); focal-plane motion dx = J_fp⁻¹ (−C F) over θ = 0..90°, "
+         "γ = 0..360°, with exact extremes (DESIGN section 3). The camera is aligned at the "
+         "zenith, so what counts against a ± tolerance is the largest change from the zenith.\n\n"
+      << "| axis | zenith | peak-to-peak range | largest change from the zenith | tolerance | "
+         "change / tolerance |\n|---|---|---|---|---|---|\n";
+  for (int k = 0; k < 6; ++k) {
+    const double tol = tolerance_display(k);
+    const double change = display(k, g.from_zenith[k].max_abs);
+    out << "| " << kAxes[k] << " | " << fixed(display(k, g.zenith[k]), 2) << unit(k) << " | "
+        << fixed(display(k, g.absolute[k].range), 2) << unit(k) << " | " << fixed(change, 2)
+        << unit(k) << " | " << (tol > 0 ? "±" + fixed(tol, 0) + unit(k) : std::string("none"))
+        << " | " << (tol > 0 ? fixed(change / tol, 1) : std::string("")) << " |\n";
+  }
+  const double mean_shortening =
+      (*e2.compliances).cwiseProduct(analyze_forces(d2.geometry, {}).zenith_per_weight).mean() *
+      g.weight;
+  const PlaneAnalysis fp = analyze_plane(d2.geometry, ReferencePoint::kFocalPlane);
+  out << "\nThe note: the displacements \"exceed our specifications by at least an order of "
+         "magnitude\". Ours: focus "
+      << fixed(display(2, g.from_zenith[2].max_abs) / tolerance_display(2), 1) << "×, tip and tilt "
+      << fixed(display(3, g.from_zenith[3].max_abs) / tolerance_display(3), 1)
+      << "× the tolerance, but lateral only "
+      << fixed(display(0, g.from_zenith[0].max_abs) / tolerance_display(0), 1)
+      << "×: an order of magnitude for focus and tip/tilt, a little less for x and y. The "
+         "conclusion stands: the deflection must be corrected as the telescope moves. At the "
+         "zenith the motion is pure dz, the mean leg shortening times the focal plane's z factor: "
+      << fixed(fp.inverse.row(2).sum(), 4) << " × (" << fixed(-mean_shortening / units::kUm, 2)
+      << " um) = " << fixed(display(2, g.zenith[2]), 2) << " um.\n\n";
+
+  const Design d1 = note::design(1);
+  const ElasticAnalysis e1 = analyze_elastic(d1);
+  const double weight = note::kCameraMass * units::kStandardGravity;
+  const DeflectionMatrix<double> recipe1 = note_focus_move_matrix(
+      d1.geometry, *d1.legs, ReferencePoint::kFocalPlane, weight, e1.focus_move_distance);
+  const DeflectionMatrix<double> recipe2 = note_focus_move_matrix(
+      d2.geometry, *d2.legs, ReferencePoint::kFocalPlane, weight, e2.focus_move_distance);
+  const auto recipe_max = [](const DeflectionMatrix<double>& v, int k) {
+    return deflection_extremes(v, OrientationRange{})[k].max_abs;
+  };
+  out << "### Figure 9: moving the camera " << fixed(e2.focus_move_distance / units::kMm, 0)
+      << " mm along its axis\n\n"
+      << "The largest change of the focal-plane motion over all orientations. *Full*: the "
+         "deflection recomputed at the moved pose (loads, leg lengths and compliances, Jacobian); "
+         "*note's recipe*: the change in the loads only, through the nominal Eq. 17 and "
+         "compliances (Section 5; the note shows configuration 1).\n\n"
+      << "| axis | configuration 1, full | configuration 1, note's recipe | configuration 2, full "
+         "| configuration 2, note's recipe | tolerance |\n|---|---|---|---|---|---|\n";
+  double worst_fraction = 0;
+  for (int k = 0; k < 6; ++k) {
+    const double tol = tolerance_display(k);
+    const double full1 = display(k, e1.focus_move->absolute[k].max_abs);
+    const double full2 = display(k, e2.focus_move->absolute[k].max_abs);
+    if (tol > 0) worst_fraction = std::max({worst_fraction, full1 / tol, full2 / tol});
+    out << "| " << kAxes[k] << " | " << fixed(full1, 3) << unit(k) << " | "
+        << fixed(display(k, recipe_max(recipe1, k)), 3) << unit(k) << " | " << fixed(full2, 3)
+        << unit(k) << " | " << fixed(display(k, recipe_max(recipe2, k)), 3) << unit(k) << " | "
+        << (tol > 0 ? "±" + fixed(tol, 0) + unit(k) : std::string("none")) << " |\n";
+  }
+  out << "\nThe note: \"all motions are well within specifications\". Ours agree: the largest "
+         "change is "
+      << fixed(100 * worst_fraction, 0)
+      << "% of its tolerance. The note's recipe leaves out the lengthening of the legs (their "
+         "compliance grows with L) and the change of the focal-plane Jacobian; both are of the "
+         "same first order in the move as the change in the loads, so the recipe's lateral "
+         "change is only "
+      << fixed(100 * recipe_max(recipe1, 0) / e1.focus_move->absolute[0].max_abs, 0)
+      << "% of the full one for configuration 1 ("
+      << fixed(100 * recipe_max(recipe2, 0) / e2.focus_move->absolute[0].max_abs, 0)
+      << "% for configuration 2). Either way the focus move stays well within the "
+         "tolerances.\n\n"
+      << "## Vibration: Appendix C\n\n"
+      << "The note gives the equations (45-51) but no frequencies, and no inertia for the camera; "
+         "`hexapod analyze` computes the modes from K = J_cmᵀ diag(k) J_cm and M = diag(m, m, m) "
+         "⊕ I_cm (the shipped configurations assume a solid cylinder, stated in the files). Two "
+         "points of the note's equations: Eq. 41 writes the moment arm as n_i = f_i × Δ_i, "
+         "harmless in statics (Eq. 39 equals zero) but the dynamics of Eq. 46 need the moment "
+         "Δ_i × F_i: with the printed sign the matrix of Eq. 51 has three negative eigenvalues. "
+         "With that sign corrected and equal legs, Eq. 51's λ = ω² m/k are the eigenvalues of "
+         "our generalized problem (tests/core/modal_test.cpp).\n\n";
+}
+
+void figures_section(std::ostringstream& out) {
+  out << "## Figures\n\n"
+      << "`hexapod reproduce --out docs/figures` renders the note's figures from the note's "
+         "designs (gnuplot; SVG, PNG and the script with its data):\n\n";
+  const char* captions[7][2] = {
+      {"figure-3", "Figure 3: F/w at θ = 90° over γ, configuration 1, legs paired by joint"},
+      {"figure-4", "Figure 4: F/w of legs 1 and 6 for θ = 0, 30, 45, 60, 90°, configuration 1"},
+      {"figure-5", "Figure 5: leg 1 for the designs of Table 3 (configuration 1)"},
+      {"figure-6", "Figure 6: leg 1 for the designs of Table 4 (configuration 2)"},
+      {"figure-7", "Figure 7: h_i/S_L over δ0, configuration 2, focal plane"},
+      {"figure-8", "Figure 8: focal-plane deflection, configuration 2, 3000 kg"},
+      {"figure-9", "Figure 9: change for a 10 mm focus move, configuration 1"}};
+  for (const auto& [stem, caption] : captions)
+    out << "- [" << caption << "](figures/" << stem << ".png)\n";
+  out << "\nThey agree with the note's descriptions: at θ = 90°, γ = 0 legs 1 and 6 of "
+         "configuration 1 push lightly, 2 and 5 push and 3 and 4 pull slightly harder; the "
+         "largest F/w on the plotted curves is about 0.6; the forces change little across "
+         "Tables 3 and 4; h_i varies a little with δ0 and σ_i not at all.\n";
+}
+
 }  // namespace
 
 std::string reproduction_markdown() {
@@ -294,6 +416,8 @@ std::string reproduction_markdown() {
   forces_section(out);
   steps_section(out);
   text_numbers_section(out);
+  elastic_section(out);
+  figures_section(out);
   return out.str();
 }
 

@@ -26,15 +26,17 @@ inline std::string read_file(const std::filesystem::path& path) {
   return text.str();
 }
 
-// `arguments` is passed to /bin/sh as written: quote where needed.
-inline CommandResult run_hexapod(const std::string& arguments) {
+// `arguments` is passed to /bin/sh as written: quote where needed. `environment` ("NAME=value")
+// is set for the command only.
+inline CommandResult run_hexapod(const std::string& arguments,
+                                 const std::string& environment = "") {
   static int counter = 0;
   const std::filesystem::path dir = std::filesystem::temp_directory_path();
   const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(counter++);
   const std::filesystem::path out = dir / ("hexapod-out-" + tag),
                               err = dir / ("hexapod-err-" + tag);
-  const std::string command = std::string(HEXAPOD_EXE) + " " + arguments + " >" + out.string() +
-                              " 2>" + err.string() + " </dev/null";
+  const std::string command = environment + " " + std::string(HEXAPOD_EXE) + " " + arguments +
+                              " >" + out.string() + " 2>" + err.string() + " </dev/null";
   const int raw = std::system(command.c_str());
   CommandResult result{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(out), read_file(err)};
   std::filesystem::remove(out);

@@ -1,83 +1,71 @@
-// The shipped variations of the note's Tables 3 and 4 (Figures 5 and 6) are exactly their base
-// configuration with the changes the tables (or, for the garbled Table 3, the text) state.
+// The shipped variations of the note's Tables 3 and 4 (configs/variations/figure-5.*.yaml and
+// figure-6.*.yaml, Figures 5 and 6) are exactly the note's designs (analysis/note_values.cpp),
+// and the explicit-joint example is configuration 2.
 #include <gtest/gtest.h>
 
 #include <string>
-#include <vector>
 
+#include "analysis/note_values.hpp"
 #include "io/design_loader.hpp"
 
 namespace hexapod::io {
 namespace {
 
-struct Variation {
-  const char* file;
-  const char* base;
-  std::vector<std::string> overrides;
-  friend void PrintTo(const Variation& v, std::ostream* os) { *os << v.file; }
-};
+const std::string kConfigs = std::string(HEXAPOD_SOURCE_DIR) + "/configs/";
 
-class Variations : public ::testing::TestWithParam<Variation> {};
+// Lengths written in mm are read by dividing by 1000, the note's by multiplying by 1e-3: the
+// two may differ in the last bit.
+constexpr double kRoundingTolerance_m = 1e-15;
 
-TEST_P(Variations, EqualTheBaseWithTheTablesChanges) {
-  const Variation& v = GetParam();
-  const std::string dir = std::string(HEXAPOD_SOURCE_DIR) + "/configs/";
-  std::vector<Override> overrides;
-  for (const std::string& text : v.overrides) overrides.push_back(parse_override(text));
-  const Design expected = load_design_file(dir + v.base, overrides);
-  const Design actual = load_design_file(dir + "variations/" + v.file);
+void expect_file_is(const std::string& file, const note::Variant& v) {
+  const Design design = load_design_file(kConfigs + "variations/" + file);
+  ASSERT_TRUE(design.rings.has_value()) << file;
+  const Geometry<double> expected = ring_geometry(v.parameters);
   for (int i = 0; i < kLegs; ++i) {
-    EXPECT_EQ(actual.geometry.a_base[i], expected.geometry.a_base[i]) << v.file;
-    EXPECT_EQ(actual.geometry.b_platform[i], expected.geometry.b_platform[i]) << v.file;
+    EXPECT_LT((design.geometry.a_base[i] - expected.a_base[i]).norm(), kRoundingTolerance_m)
+        << file << " leg " << i + 1;
+    EXPECT_LT((design.geometry.r0_base(i) - expected.r0_base(i)).norm(), kRoundingTolerance_m)
+        << file << " leg " << i + 1;
   }
-  EXPECT_EQ(actual.geometry.base_T_platform_nominal.translation,
-            expected.geometry.base_T_platform_nominal.translation);
   for (int p = 0; p < kReferencePoints; ++p)
-    EXPECT_EQ(actual.geometry.reference_platform[p], expected.geometry.reference_platform[p]);
-  EXPECT_NE(actual.name.find(std::string(v.file).substr(7, 3)), std::string::npos) << actual.name;
+    EXPECT_LT((design.geometry.reference_platform[p] - expected.reference_platform[p]).norm(),
+              kRoundingTolerance_m)
+        << file;
+  EXPECT_NE(design.name.find(std::string(v.label).substr(0, 3)), std::string::npos)
+      << design.name << " / " << v.label;
 }
 
-const char* const kC1 = "decam-configuration-1.yaml";
-const char* const kC2 = "decam-configuration-2.yaml";
+TEST(Variations, Table3FilesAreTheNotesDesigns) {
+  const std::vector<note::Variant> variants = note::table3_variants();
+  ASSERT_EQ(variants.size(), 6u);
+  for (int k = 0; k < 6; ++k)
+    expect_file_is("figure-5." + std::to_string(k + 1) + ".yaml", variants[k]);
+}
 
-INSTANTIATE_TEST_SUITE_P(
-    Tables3And4, Variations,
-    ::testing::Values(
-        Variation{"figure-5.1.yaml", kC1, {"geometry.cm_above_motion_plate=0mm"}},
-        Variation{"figure-5.2.yaml", kC1, {"geometry.cm_above_motion_plate=150mm"}},
-        Variation{"figure-5.3.yaml", kC1, {"geometry.cm_above_motion_plate=200mm"}},
-        Variation{"figure-5.4.yaml",
-                  kC1,
-                  {"geometry.plate_separation=460mm", "geometry.joint_plane_separation=460mm"}},
-        Variation{"figure-5.5.yaml",
-                  kC1,
-                  {"geometry.plate_separation=350mm", "geometry.joint_plane_separation=350mm"}},
-        Variation{"figure-5.6.yaml", kC1, {"geometry.fixed_ring_radius=612.5mm"}},
-        Variation{"figure-6.1.yaml", kC2, {}},
-        Variation{"figure-6.2.yaml", kC2, {"geometry.cm_above_motion_plate=0mm"}},
-        Variation{"figure-6.3.yaml", kC2, {"geometry.cm_above_motion_plate=150mm"}},
-        Variation{"figure-6.4.yaml", kC2, {"geometry.cm_above_motion_plate=200mm"}},
-        Variation{"figure-6.5.yaml",
-                  kC2,
-                  {"geometry.plate_separation=460mm", "geometry.joint_plane_separation=300mm"}},
-        Variation{"figure-6.6.yaml", kC2, {"geometry.fixed_ring_radius=612.5mm"}}),
-    [](const ::testing::TestParamInfo<Variation>& info) {
-      std::string name = std::string(info.param.file).substr(0, 10);
-      for (char& c : name)
-        if (c == '-' || c == '.') c = '_';
-      return name;
-    });
+TEST(Variations, Table4FilesAreTheNotesDesigns) {
+  const std::vector<note::Variant> variants = note::table4_variants();
+  ASSERT_EQ(variants.size(), 6u);
+  for (int k = 0; k < 6; ++k)
+    expect_file_is("figure-6." + std::to_string(k + 1) + ".yaml", variants[k]);
+}
 
-}  // namespace
-}  // namespace hexapod::io
-
-namespace hexapod::io {
-namespace {
+TEST(ShippedConfigs, CarrySection5sLegsAndCamera) {
+  for (const int which : {1, 2}) {
+    const Design file =
+        load_design_file(kConfigs + "decam-configuration-" + std::to_string(which) + ".yaml");
+    const Design note_design = note::design(which);
+    ASSERT_TRUE(file.payload.mass && file.legs);
+    EXPECT_EQ(*file.payload.mass, *note_design.payload.mass);
+    for (int i = 0; i < kLegs; ++i) {
+      EXPECT_EQ((*file.legs)[i].modulus, (*note_design.legs)[i].modulus);
+      EXPECT_NEAR((*file.legs)[i].area, (*note_design.legs)[i].area, 1e-18);
+    }
+  }
+}
 
 TEST(ShippedJointsFile, IsConfiguration2) {
-  const std::string dir = std::string(HEXAPOD_SOURCE_DIR) + "/configs/";
-  const Design joints = load_design_file(dir + "decam-configuration-2-joints.yaml");
-  const Design rings = load_design_file(dir + "decam-configuration-2.yaml");
+  const Design joints = load_design_file(kConfigs + "decam-configuration-2-joints.yaml");
+  const Design rings = load_design_file(kConfigs + "decam-configuration-2.yaml");
   EXPECT_FALSE(joints.rings.has_value());
   // Joints are written rounded to 1 nm.
   for (int i = 0; i < kLegs; ++i) {
