@@ -11,14 +11,18 @@ namespace hexapod {
 namespace {
 
 DeflectionAnalysis deflection_analysis(const DeflectionMatrix<double>& v, ReferencePoint plane,
-                                       double weight, const OrientationRange& range) {
+                                       double weight, const ElasticOptions& options) {
+  const OrientationRange& range = options.orientations;
   DeflectionAnalysis d;
   d.plane = plane;
   d.weight = weight;
   d.matrix = v;
   d.zenith = v * gravity_direction(0.0, 0.0);
   d.absolute = deflection_extremes(v, range);
-  d.from_zenith = deflection_extremes_relative(v, range);
+  d.aligned_theta = options.aligned_theta;
+  d.aligned_gamma = options.aligned_gamma;
+  d.from_alignment = deflection_extremes_relative(
+      v, range, gravity_direction(options.aligned_theta, options.aligned_gamma));
   return d;
 }
 
@@ -55,11 +59,11 @@ ElasticAnalysis analyze_elastic(const Design& design, const ElasticOptions& opti
   const double weight = *design.payload.mass * units::kStandardGravity;
   e.gravity = deflection_analysis(
       deflection_matrix_at(g, g.base_T_platform_nominal, legs, options.plane, weight),
-      options.plane, weight, options.orientations);
+      options.plane, weight, options);
   e.focus_move_distance = options.focus_move;
   e.focus_move = deflection_analysis(
       focus_move_deflection_matrix(g, legs, options.plane, weight, options.focus_move),
-      options.plane, weight, options.orientations);
+      options.plane, weight, options);
   if (!inertia) return e;
 
   ModalAnalysis m;

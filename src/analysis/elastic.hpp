@@ -23,6 +23,10 @@ struct ElasticOptions {
   OrientationRange orientations;  // the note's Section 3: theta 0..90 deg, all gamma
   ReferencePoint plane = ReferencePoint::kFocalPlane;
   double focus_move = 0.010;  // m, the note's 10 mm (Figure 9)
+  // Where the camera is aligned (the motion that counts is the change from there): theta, gamma
+  // in rad; the zenith by default.
+  double aligned_theta = 0;
+  double aligned_gamma = 0;
 };
 
 struct DeflectionAnalysis {
@@ -31,7 +35,8 @@ struct DeflectionAnalysis {
   DeflectionMatrix<double> matrix;  // dx = V g, m and rad per unit g
   Vec6<double> zenith;              // dx at the zenith
   std::array<AxisExtremes<double>, 6> absolute;
-  std::array<AxisExtremes<double>, 6> from_zenith;  // dx - dx(zenith)
+  double aligned_theta, aligned_gamma;                 // rad, ElasticOptions
+  std::array<AxisExtremes<double>, 6> from_alignment;  // dx - dx(aligned orientation)
 };
 
 struct ModalAnalysis {

@@ -32,6 +32,8 @@ struct AnalyzeOptions {
   std::string out;
   bool force = false;
   std::string focus_move = "10 mm";
+  std::string aligned_at = "0 deg,0 deg";
+  std::string plane = "focal_plane";
 };
 
 constexpr const char* kToleranceSource =
@@ -44,10 +46,8 @@ struct Results {
   ElasticAnalysis elastic;
 };
 
-Results compute(const LoadedDesign& loaded, double focus_move) {
+Results compute(const LoadedDesign& loaded, const ElasticOptions& elastic) {
   try {
-    ElasticOptions elastic;
-    elastic.focus_move = focus_move;
     return {analyze(loaded.design.geometry), analyze_elastic(loaded.design, elastic)};
   } catch (const DesignError& e) {
     throw io::InputError(loaded.origin + ": " + e.what());
@@ -105,9 +105,20 @@ void write_out(const AnalyzeOptions& options, const LoadedDesign& loaded, const 
 
 int run_analyze(const AnalyzeOptions& options) {
   const LoadedDesign loaded = load_design(options.design);
-  const double focus_move =
+  ElasticOptions elastic;
+  elastic.focus_move =
       option_quantity("--focus-move", options.focus_move, static_cast<int>(io::Dimension::kLength));
-  const Results r = compute(loaded, focus_move);
+  const std::size_t comma = options.aligned_at.find(',');
+  if (comma == std::string::npos)
+    throw io::InputError("--aligned-at " + options.aligned_at +
+                         ": expected THETA,GAMMA with units, such as 30deg,0deg");
+  constexpr int kAngle = static_cast<int>(io::Dimension::kAngle);
+  elastic.aligned_theta =
+      option_quantity("--aligned-at (theta)", options.aligned_at.substr(0, comma), kAngle);
+  elastic.aligned_gamma =
+      option_quantity("--aligned-at (gamma)", options.aligned_at.substr(comma + 1), kAngle);
+  elastic.plane = reference_point(options.plane);
+  const Results r = compute(loaded, elastic);
   const io::ReportContext context{loaded.origin, kToleranceSource};
   const std::string text =
       io::analysis_text(loaded.design, r.analysis, context) + io::elastic_text(r.elastic);
@@ -136,6 +147,15 @@ void setup_analyze(CLI::App& app, Command* command) {
   sub->add_flag("--force", options->force, "replace the --out directory if it exists");
   sub->add_option("--focus-move", options->focus_move,
                   "camera move along its axis for the focus-move deflection (note Figure 9)")
+      ->capture_default_str();
+  sub->add_option("--aligned-at", options->aligned_at,
+                  "the orientation THETA,GAMMA where the camera is aligned: the deflection that "
+                  "counts is the change from there")
+      ->capture_default_str();
+  sub->add_option("--deflection-plane", options->plane,
+                  "the plane whose deflection is reported: focal_plane, motion_plate or "
+                  "centre_of_mass")
+      ->check(CLI::IsMember({"motion_plate", "centre_of_mass", "focal_plane"}))
       ->capture_default_str();
   sub->callback([options, command] { *command = [options] { return run_analyze(*options); }; });
 }

@@ -42,8 +42,8 @@ void write_figures(const std::string& markdown, const ReproduceOptions& options)
   io::OutputDirectory dir(options.out, options.force);
   dir.write("reproduction.md", markdown);
   const Design d1 = note::design(1), d2 = note::design(2);
-  const io::FigureDesign f1{d1.name, "note Tables 1 and 2, configs/decam-configuration-1.yaml"};
-  const io::FigureDesign f2{d2.name, "note Tables 1 and 2, configs/decam-configuration-2.yaml"};
+  const io::FigureDesign f1{d1.name, "note Tables 1-2, Section 5"};
+  const io::FigureDesign f2{d2.name, "note Tables 1-2, Section 5"};
   const ForceAnalysis forces1 = analyze_forces(d1.geometry, {});
   const ElasticAnalysis e1 = analyze_elastic(d1), e2 = analyze_elastic(d2);
   const std::vector<io::Figure> figures = {

@@ -48,7 +48,8 @@ json deflection_json(const DeflectionAnalysis& d) {
           {"min", min},
           {"range", per_axis(d.absolute, &AxisExtremes<double>::range)},
           {"max_abs", per_axis(d.absolute, &AxisExtremes<double>::max_abs)},
-          {"max_abs_from_zenith", per_axis(d.from_zenith, &AxisExtremes<double>::max_abs)},
+          {"aligned_at_deg", {deg(d.aligned_theta), gamma_deg(d.aligned_gamma)}},
+          {"max_abs_from_alignment", per_axis(d.from_alignment, &AxisExtremes<double>::max_abs)},
           {"extremes_at", where}};
 }
 
@@ -67,7 +68,7 @@ void print_extremes(std::ostream& out, const DeflectionAnalysis& d, bool with_ze
   if (with_zenith) out << pad_left("zenith", 10);
   out << pad_left("min", 10) << pad_left("max", 10) << pad_left("range", 10)
       << pad_left("max |dx|", 10);
-  if (with_zenith) out << pad_left("from zenith", 13);
+  if (with_zenith) out << pad_left("from aligned", 14);
   out << '\n';
   for (int k = 0; k < 6; ++k) {
     out << "  " << pad_right(axis_label(k), 18);
@@ -77,7 +78,7 @@ void print_extremes(std::ostream& out, const DeflectionAnalysis& d, bool with_ze
         << pad_left(fixed(motion_display(k, d.absolute[k].range), decimals), 10)
         << pad_left(fixed(motion_display(k, d.absolute[k].max_abs), decimals), 10);
     if (with_zenith)
-      out << pad_left(fixed(motion_display(k, d.from_zenith[k].max_abs), decimals), 13);
+      out << pad_left(fixed(motion_display(k, d.from_alignment[k].max_abs), decimals), 14);
     out << '\n';
   }
 }
@@ -151,8 +152,9 @@ std::string elastic_text(const ElasticAnalysis& e) {
         << fixed(d.weight / units::kStandardGravity, 0)
         << " kg (note Section 5, Figure 8; exact extremes over the orientations)\n";
     print_extremes(out, d, true, 2);
-    out << "  (\"from zenith\": the largest motion away from where the camera was aligned at the "
-           "zenith)\n";
+    out << "  (\"from aligned\": the largest change from where the camera is aligned, theta = "
+        << fixed(deg(d.aligned_theta), 1)
+        << " deg, gamma = " << fixed(gamma_deg(d.aligned_gamma), 1) << " deg)\n";
   }
   if (e.focus_move) {
     out << "\nFocus move of " << fixed(e.focus_move_distance / units::kMm, 1)

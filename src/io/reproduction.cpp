@@ -284,7 +284,7 @@ void elastic_section(std::ostringstream& out) {
          "change / tolerance |\n|---|---|---|---|---|---|\n";
   for (int k = 0; k < 6; ++k) {
     const double tol = tolerance_display(k);
-    const double change = display(k, g.from_zenith[k].max_abs);
+    const double change = display(k, g.from_alignment[k].max_abs);
     out << "| " << kAxes[k] << " | " << fixed(display(k, g.zenith[k]), 2) << unit(k) << " | "
         << fixed(display(k, g.absolute[k].range), 2) << unit(k) << " | " << fixed(change, 2)
         << unit(k) << " | " << (tol > 0 ? "±" + fixed(tol, 0) + unit(k) : std::string("none"))
@@ -296,10 +296,10 @@ void elastic_section(std::ostringstream& out) {
   const PlaneAnalysis fp = analyze_plane(d2.geometry, ReferencePoint::kFocalPlane);
   out << "\nThe note: the displacements \"exceed our specifications by at least an order of "
          "magnitude\". Ours: focus "
-      << fixed(display(2, g.from_zenith[2].max_abs) / tolerance_display(2), 1) << "×, tip and tilt "
-      << fixed(display(3, g.from_zenith[3].max_abs) / tolerance_display(3), 1)
+      << fixed(display(2, g.from_alignment[2].max_abs) / tolerance_display(2), 1) << "×, tip and tilt "
+      << fixed(display(3, g.from_alignment[3].max_abs) / tolerance_display(3), 1)
       << "× the tolerance, but lateral only "
-      << fixed(display(0, g.from_zenith[0].max_abs) / tolerance_display(0), 1)
+      << fixed(display(0, g.from_alignment[0].max_abs) / tolerance_display(0), 1)
       << "×: an order of magnitude for focus and tip/tilt, a little less for x and y. The "
          "conclusion stands: the deflection must be corrected as the telescope moves. At the "
          "zenith the motion is pure dz, the mean leg shortening times the focal plane's z factor: "
