@@ -29,13 +29,6 @@ Mat6<double> checked_inverse(const Mat6<double>& jacobian_si, double scale, cons
   return inverse;
 }
 
-std::string plane_label(ReferencePoint p) {
-  std::string name(reference_point_name(p));
-  for (char& c : name)
-    if (c == '_') c = ' ';
-  return name;
-}
-
 }  // namespace
 
 Tolerances note_rfi_tolerances() {
@@ -52,7 +45,7 @@ Tolerances note_rfi_tolerances() {
 PlaneAnalysis analyze_plane(const Geometry<double>& g, ReferencePoint plane) {
   const Mat6<double> jacobian_si = nominal_jacobian(g, plane);
   const double scale = leg_lengths(g, g.base_T_platform_nominal).maxCoeff();
-  const std::string where = plane_label(plane);
+  const std::string where(reference_point_words(plane));
   const Mat6<double> inverse_si = checked_inverse(jacobian_si, scale, where.c_str());
   PlaneAnalysis a;
   a.plane = plane;

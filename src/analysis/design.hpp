@@ -15,8 +15,8 @@
 namespace hexapod {
 
 struct Payload {
-  std::optional<double> mass;               // kg
-  std::optional<Mat3<double>> inertia_cm;   // kg m^2 about the centre of mass, platform axes
+  std::optional<double> mass;              // kg
+  std::optional<Mat3<double>> inertia_cm;  // kg m^2 about the centre of mass, platform axes
   // When only the size is known: a solid cylinder about the platform z axis (radius, length; m).
   std::optional<std::array<double, 2>> cylinder;
 };

@@ -41,6 +41,19 @@ constexpr std::string_view reference_point_name(ReferencePoint p) {
   return "";
 }
 
+// The same in words, for reports: "motion plate", "centre of mass", "focal plane".
+constexpr std::string_view reference_point_words(ReferencePoint p) {
+  switch (p) {
+    case ReferencePoint::kMotionPlate:
+      return "motion plate";
+    case ReferencePoint::kCentreOfMass:
+      return "centre of mass";
+    case ReferencePoint::kFocalPlane:
+      return "focal plane";
+  }
+  return "";
+}
+
 template <typename T>
 struct Geometry {
   std::array<Vec3<T>, kLegs> a_base;

@@ -16,14 +16,6 @@ constexpr const char* kJacobianUnits =
 constexpr const char* kInverseUnits =
     "(dx, dy, dz [um], dtheta_x, dtheta_y, dtheta_z [arcsec]) per dL [um]; columns legs 1..6";
 
-double deg(double rad) { return rad / units::kDeg; }
-// Rotation angles shown in [0, 360) deg.
-double gamma_deg(double rad) {
-  double d = std::fmod(deg(rad), 360.0);
-  if (d < 0) d += 360;
-  return std::abs(d - 360) < 1e-9 ? 0.0 : d;
-}
-
 json matrix_json(const Mat6<double>& m) {
   json rows = json::array();
   for (int i = 0; i < 6; ++i) {
@@ -54,17 +46,6 @@ json plane_json(const Geometry<double>& g, const PlaneAnalysis& p) {
 
 const char* sense(bool compression) { return compression ? "compression" : "tension"; }
 
-std::string plane_title(ReferencePoint p) {
-  return p == ReferencePoint::kMotionPlate  ? "motion plate"
-         : p == ReferencePoint::kFocalPlane ? "focal plane"
-                                            : "centre of mass";
-}
-
-// The tolerance in its display unit (um or arcsec).
-double tolerance_display(int axis, double half_width) {
-  return half_width / (axis < 3 ? units::kUm : units::kArcsec);
-}
-
 void print_matrix(std::ostream& out, const Mat6<double>& m, const char* row_label,
                   bool rows_are_legs) {
   out << "  " << pad_right(row_label, 8);
@@ -82,7 +63,7 @@ void print_matrix(std::ostream& out, const Mat6<double>& m, const char* row_labe
 
 void print_plane(std::ostream& out, const Geometry<double>& g, const PlaneAnalysis& p,
                  const char* jacobian_eqs, const char* inverse_eqs, const char* resolution_eqs) {
-  const std::string name = plane_title(p.plane);
+  const std::string name = std::string(reference_point_words(p.plane));
   const double z_mm = (g.base_T_platform_nominal * g.reference(p.plane)).z() / units::kMm;
   out << "\nJacobian at the " << name << " (z = " << fixed(z_mm, 1) << " mm; note " << jacobian_eqs
       << ")\n  dL [um] per dx, dy, dz [um] and dtheta_x, dtheta_y, dtheta_z [arcsec]\n";
@@ -110,8 +91,8 @@ json analysis_json(const Design& design, const Analysis& a, const ReportContext&
     forces_by_leg.push_back({{"leg", i + 1},
                              {"max_abs_per_weight", e.max_abs_per_weight},
                              {"sense", sense(e.compression)},
-                             {"theta_deg", deg(e.theta)},
-                             {"gamma_deg", gamma_deg(e.gamma)}});
+                             {"theta_deg", degrees(e.theta)},
+                             {"gamma_deg", turn_degrees(e.gamma)}});
   }
   const LegForceExtremum& worst = a.forces.by_leg[a.forces.worst_leg];
   json tolerances = json::object(), allowed = json::object();
@@ -119,7 +100,7 @@ json analysis_json(const Design& design, const Analysis& a, const ReportContext&
     if (!a.steps.tolerances.half_width[k]) continue;
     const std::string unit = k < 3 ? "_um" : "_arcsec";
     tolerances[std::string(kAxisNames[k]) + unit] =
-        tolerance_display(k, *a.steps.tolerances.half_width[k]);
+        motion_display(k, *a.steps.tolerances.half_width[k]);
     allowed[kAxisNames[k]] = *a.steps.allowed_step[k] / units::kUm;
   }
   return {
@@ -132,16 +113,16 @@ json analysis_json(const Design& design, const Analysis& a, const ReportContext&
       {"forces",
        {{"convention", "F/w: actuator force per unit payload weight; positive = compression"},
         {"orientation_range_deg",
-         {{"theta", {deg(a.forces.range.theta_min), deg(a.forces.range.theta_max)}},
-          {"gamma", {deg(a.forces.range.gamma_min), deg(a.forces.range.gamma_max)}}}},
+         {{"theta", {degrees(a.forces.range.theta_min), degrees(a.forces.range.theta_max)}},
+          {"gamma", {degrees(a.forces.range.gamma_min), degrees(a.forces.range.gamma_max)}}}},
         {"zenith_per_weight", vector_json(a.forces.zenith_per_weight)},
         {"max_abs_per_weight", a.forces.max_abs_per_weight},
         {"max_abs_per_weight_by_leg", max_by_leg},
         {"worst",
          {{"leg", a.forces.worst_leg + 1},
           {"sense", sense(worst.compression)},
-          {"theta_deg", deg(worst.theta)},
-          {"gamma_deg", gamma_deg(worst.gamma)}}},
+          {"theta_deg", degrees(worst.theta)},
+          {"gamma_deg", turn_degrees(worst.gamma)}}},
         {"by_leg", forces_by_leg}}},
       {"steps",
        {{"plane", std::string(reference_point_name(a.steps.tolerances.plane))},
@@ -170,9 +151,9 @@ std::string analysis_text(const Design& design, const Analysis& a, const ReportC
 
   const ForceAnalysis& f = a.forces;
   out << "\nActuator force per unit payload weight F/w (note Section 3; + = compression)\n"
-      << "  orientations: zenith angle theta " << fixed(deg(f.range.theta_min), 1) << ".."
-      << fixed(deg(f.range.theta_max), 1) << " deg, rotation gamma "
-      << fixed(deg(f.range.gamma_min), 1) << ".." << fixed(deg(f.range.gamma_max), 1)
+      << "  orientations: zenith angle theta " << fixed(degrees(f.range.theta_min), 1) << ".."
+      << fixed(degrees(f.range.theta_max), 1) << " deg, rotation gamma "
+      << fixed(degrees(f.range.gamma_min), 1) << ".." << fixed(degrees(f.range.gamma_max), 1)
       << " deg (exact extremes, closed form)\n  " << pad_right("leg", 16);
   for (int i = 0; i < kLegs; ++i) out << pad_left(std::to_string(i + 1), 12);
   out << "\n  " << pad_right("zenith F/w", 16);
@@ -182,16 +163,16 @@ std::string analysis_text(const Design& design, const Analysis& a, const ReportC
   out << "\n  " << pad_right("  sense", 16);
   for (int i = 0; i < kLegs; ++i) out << pad_left(sense(f.by_leg[i].compression), 12);
   out << "\n  " << pad_right("  at theta [deg]", 16);
-  for (int i = 0; i < kLegs; ++i) out << pad_left(fixed(deg(f.by_leg[i].theta), 2), 12);
+  for (int i = 0; i < kLegs; ++i) out << pad_left(fixed(degrees(f.by_leg[i].theta), 2), 12);
   out << "\n  " << pad_right("  at gamma [deg]", 16);
-  for (int i = 0; i < kLegs; ++i) out << pad_left(fixed(gamma_deg(f.by_leg[i].gamma), 2), 12);
+  for (int i = 0; i < kLegs; ++i) out << pad_left(fixed(turn_degrees(f.by_leg[i].gamma), 2), 12);
   const LegForceExtremum& worst = f.by_leg[f.worst_leg];
   out << "\n  maximum |F/w| = " << fixed(f.max_abs_per_weight, 4) << " (leg " << f.worst_leg + 1
-      << ", " << sense(worst.compression) << ", theta = " << fixed(deg(worst.theta), 2)
-      << " deg, gamma = " << fixed(gamma_deg(worst.gamma), 2) << " deg)\n";
+      << ", " << sense(worst.compression) << ", theta = " << fixed(degrees(worst.theta), 2)
+      << " deg, gamma = " << fixed(turn_degrees(worst.gamma), 2) << " deg)\n";
 
   const StepAnalysis& s = a.steps;
-  out << "\nAllowed actuator step S_L at the " << plane_title(s.tolerances.plane)
+  out << "\nAllowed actuator step S_L at the " << reference_point_words(s.tolerances.plane)
       << " (note Section 4: S_L <= full tolerance width / (h/S_L))\n  tolerances: "
       << context.tolerance_source << "\n  " << pad_right("axis", 10) << pad_left("tolerance", 16)
       << pad_left("h/S_L", 9) << pad_left("allowed step", 16) << '\n';
@@ -199,7 +180,7 @@ std::string analysis_text(const Design& design, const Analysis& a, const ReportC
     if (!s.tolerances.half_width[k]) continue;
     const std::string unit = k < 3 ? " um" : " arcsec";
     out << "  " << pad_right(kAxisNames[k], 10)
-        << pad_left("+-" + fixed(tolerance_display(k, *s.tolerances.half_width[k]), 1) + unit, 16)
+        << pad_left("+-" + fixed(motion_display(k, *s.tolerances.half_width[k]), 1) + unit, 16)
         << pad_left(fixed(s.h_per_S_L[k], 4), 9)
         << pad_left(fixed(*s.allowed_step[k] / units::kUm, 2) + " um", 16) << '\n';
   }

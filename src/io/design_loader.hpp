@@ -24,7 +24,8 @@
 //   payload:                             optional (note Section 5, Appendix C)
 //     mass: 3000 kg
 //     inertia: {xx:, yy:, zz:, xy:, xz:, yz:}   about the centre of mass, platform axes; or
-//     cylinder: {diameter: 1.2 m, length: 1.5 m} a solid-cylinder estimate about the platform z axis
+//     cylinder: {diameter: 1.2 m, length: 1.5 m} a solid-cylinder estimate about the platform z
+//     axis
 //   legs:                                optional; each value for all legs or a list of six
 //     modulus: 200 GPa                   E, with diameter: 1 in (a solid bar) or area: 5.07 cm^2;
 //     axial_stiffness: 150 N/um          or the whole leg body's stiffness instead

@@ -7,7 +7,6 @@
 #include "analysis/analysis.hpp"
 #include "analysis/series.hpp"
 #include "core/units.hpp"
-#include "io/elastic_report.hpp"
 #include "io/format.hpp"
 
 namespace hexapod::io {
@@ -57,9 +56,8 @@ Figure motion_figure(std::string file_stem, std::string title, const DeflectionM
 }
 
 std::string weight_note(const DeflectionAnalysis& d) {
-  std::string plane(reference_point_name(d.plane));
-  std::replace(plane.begin(), plane.end(), '_', ' ');
-  return "payload " + fixed(d.weight / units::kStandardGravity, 0) + " kg, at the " + plane;
+  return "payload " + fixed(d.weight / units::kStandardGravity, 0) + " kg, at the " +
+         std::string(reference_point_words(d.plane));
 }
 
 }  // namespace

@@ -16,13 +16,6 @@ constexpr const char* kNeglected =
     "leg mass and transverse leg vibration, plate flexibility, the geometric stiffness of the "
     "preload (each leg is a massless axial spring, note Appendix C)";
 
-double deg(double rad) { return rad / units::kDeg; }
-double gamma_deg(double rad) {
-  double d = std::fmod(deg(rad), 360.0);
-  if (d < 0) d += 360;
-  return std::abs(d - 360) < 1e-9 ? 0.0 : d;
-}
-
 json per_axis(const std::array<AxisExtremes<double>, 6>& e, double AxisExtremes<double>::*field) {
   json out = json::array();
   for (int k = 0; k < 6; ++k) out.push_back(motion_display(k, e[k].*field));
@@ -37,8 +30,9 @@ json deflection_json(const DeflectionAnalysis& d) {
     min.push_back(motion_display(k, d.absolute[k].min.value));
     where.push_back(
         {{"axis", kAxisNames[k]},
-         {"max_at_deg", {deg(d.absolute[k].max.theta), gamma_deg(d.absolute[k].max.gamma)}},
-         {"min_at_deg", {deg(d.absolute[k].min.theta), gamma_deg(d.absolute[k].min.gamma)}}});
+         {"max_at_deg", {degrees(d.absolute[k].max.theta), turn_degrees(d.absolute[k].max.gamma)}},
+         {"min_at_deg",
+          {degrees(d.absolute[k].min.theta), turn_degrees(d.absolute[k].min.gamma)}}});
   }
   return {{"plane", std::string(reference_point_name(d.plane))},
           {"weight_N", d.weight},
@@ -48,19 +42,12 @@ json deflection_json(const DeflectionAnalysis& d) {
           {"min", min},
           {"range", per_axis(d.absolute, &AxisExtremes<double>::range)},
           {"max_abs", per_axis(d.absolute, &AxisExtremes<double>::max_abs)},
-          {"aligned_at_deg", {deg(d.aligned_theta), gamma_deg(d.aligned_gamma)}},
+          {"aligned_at_deg", {degrees(d.aligned_theta), turn_degrees(d.aligned_gamma)}},
           {"max_abs_from_alignment", per_axis(d.from_alignment, &AxisExtremes<double>::max_abs)},
           {"extremes_at", where}};
 }
 
 std::string axis_label(int k) { return std::string(kAxisNames[k]) + " [" + motion_unit(k) + "]"; }
-
-std::string plane_words(ReferencePoint p) {
-  std::string name(reference_point_name(p));
-  for (char& c : name)
-    if (c == '_') c = ' ';
-  return name;
-}
 
 void print_extremes(std::ostream& out, const DeflectionAnalysis& d, bool with_zenith,
                     int decimals) {
@@ -84,12 +71,6 @@ void print_extremes(std::ostream& out, const DeflectionAnalysis& d, bool with_ze
 }
 
 }  // namespace
-
-double motion_display(int axis, double value_si) {
-  return value_si / (axis < 3 ? units::kUm : units::kArcsec);
-}
-
-const char* motion_unit(int axis) { return axis < 3 ? "um" : "arcsec"; }
 
 void add_elastic_json(const ElasticAnalysis& e, json& report) {
   if (!e.missing.empty()) report["elastic_missing"] = e.missing;
@@ -148,13 +129,13 @@ std::string elastic_text(const ElasticAnalysis& e) {
   }
   if (e.gravity) {
     const DeflectionAnalysis& d = *e.gravity;
-    out << "\nGravity deflection of the " << plane_words(d.plane) << ", payload "
+    out << "\nGravity deflection of the " << reference_point_words(d.plane) << ", payload "
         << fixed(d.weight / units::kStandardGravity, 0)
         << " kg (note Section 5, Figure 8; exact extremes over the orientations)\n";
     print_extremes(out, d, true, 2);
     out << "  (\"from aligned\": the largest change from where the camera is aligned, theta = "
-        << fixed(deg(d.aligned_theta), 1)
-        << " deg, gamma = " << fixed(gamma_deg(d.aligned_gamma), 1) << " deg)\n";
+        << fixed(degrees(d.aligned_theta), 1)
+        << " deg, gamma = " << fixed(turn_degrees(d.aligned_gamma), 1) << " deg)\n";
   }
   if (e.focus_move) {
     out << "\nFocus move of " << fixed(e.focus_move_distance / units::kMm, 1)

@@ -17,8 +17,4 @@ void add_elastic_json(const ElasticAnalysis& elastic, nlohmann::json& report);
 
 std::string elastic_text(const ElasticAnalysis& elastic);
 
-// The display value of axis k of a motion: um for translations, arcsec for rotations.
-double motion_display(int axis, double value_si);
-const char* motion_unit(int axis);
-
 }  // namespace hexapod::io

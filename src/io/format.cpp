@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/units.hpp"
+
 namespace hexapod::io {
 
 std::string fixed(double value, int decimals) {
@@ -15,6 +17,20 @@ std::string fixed(double value, int decimals) {
   if (text[0] == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
   return text;
 }
+
+double degrees(double rad) { return rad / units::kDeg; }
+
+double turn_degrees(double rad) {
+  double d = std::fmod(degrees(rad), 360.0);
+  if (d < 0) d += 360;
+  return std::abs(d - 360) < 1e-9 ? 0.0 : d;
+}
+
+double motion_display(int axis, double value_si) {
+  return value_si / (axis < 3 ? units::kUm : units::kArcsec);
+}
+
+const char* motion_unit(int axis) { return axis < 3 ? "um" : "arcsec"; }
 
 std::string pad_left(const std::string& text, int width) {
   return text.size() >= static_cast<size_t>(width) ? text

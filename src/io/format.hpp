@@ -7,6 +7,15 @@
 namespace hexapod::io {
 
 std::string fixed(double value, int decimals);
+
+// Angles for display: degrees, and a rotation gamma wrapped into [0, 360) deg.
+double degrees(double rad);
+double turn_degrees(double rad);
+
+// A motion along axis 0..5 (x, y, z, theta_x, theta_y, theta_z) in the field's units: um for
+// translations, arcsec for rotations.
+double motion_display(int axis, double value_si);
+const char* motion_unit(int axis);
 std::string pad_left(const std::string& text, int width);
 std::string pad_right(const std::string& text, int width);
 

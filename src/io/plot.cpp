@@ -201,8 +201,8 @@ std::string drawing(const Figure& figure, const std::string& terminal_line,
     for (std::size_t c = 0; c < panel.curves.size(); ++c) {
       const Curve& curve = panel.curves[c];
       out << (c > 0 ? ", \\\n     " : "") << block_name(p, c) << " using 1:2 with "
-          << (curve.points ? "linespoints pt 7 ps 1.5" : "lines") << " lw "
-          << number(kLineWidth) << " lc rgb '" << curve.color << "' title " << quoted(curve.label);
+          << (curve.points ? "linespoints pt 7 ps 1.5" : "lines") << " lw " << number(kLineWidth)
+          << " lc rgb '" << curve.color << "' title " << quoted(curve.label);
     }
     out << '\n';
     if (p == 0)

@@ -51,15 +51,11 @@ Computed compute(const note::Matrix& m) {
   return {plane.jacobian, fd};
 }
 
-std::string plane_words(ReferencePoint p) {
-  return p == ReferencePoint::kMotionPlate ? "motion plate" : "focal plane";
-}
-
 void matrix_section(std::ostringstream& out, const note::Matrix& m) {
   const Computed c = compute(m);
   out << "### " << m.equation << ": configuration " << m.configuration << ", "
-      << (m.is_inverse ? "inverse Jacobian" : "Jacobian") << " at the " << plane_words(m.plane)
-      << "\n\n"
+      << (m.is_inverse ? "inverse Jacobian" : "Jacobian") << " at the "
+      << reference_point_words(m.plane) << "\n\n"
       << (m.is_inverse ? "dx, dy, dz [um] and dθ [arcsec] per dL [um]; rows axes, columns legs."
                        : "dL [um] per dx, dy, dz [um] and dθ [arcsec]; rows legs, columns axes.")
       << " Each cell: note / ours.\n\n|   |";
@@ -131,8 +127,8 @@ void vector_section(std::ostringstream& out) {
     const PlaneAnalysis plane = analyze_plane(g, v.plane);
     const bool sigma = v.kind == note::VectorKind::kSigma;
     const Vec6<double> ours = sigma ? plane.sigma_per_sigma_L : plane.h_per_S_L;
-    out << "| " << v.equation << " | " << v.configuration << " | " << plane_words(v.plane) << " | "
-        << (sigma ? "σ/σ_L" : "h/S_L") << " |";
+    out << "| " << v.equation << " | " << v.configuration << " | " << reference_point_words(v.plane)
+        << " | " << (sigma ? "σ/σ_L" : "h/S_L") << " |";
     double worst = 0;
     bool any = false;
     for (int k = 0; k < 6; ++k) {
@@ -264,8 +260,7 @@ double tolerance_display(int axis) {
   return *t.half_width[axis] / (axis < 3 ? units::kUm : units::kArcsec);
 }
 
-double display(int axis, double si) { return si / (axis < 3 ? units::kUm : units::kArcsec); }
-const char* unit(int axis) { return axis < 3 ? " um" : " arcsec"; }
+std::string unit(int axis) { return std::string(" ") + motion_unit(axis); }
 
 void elastic_section(std::ostringstream& out) {
   const Design d2 = note::design(2);
@@ -284,9 +279,9 @@ void elastic_section(std::ostringstream& out) {
          "change / tolerance |\n|---|---|---|---|---|---|\n";
   for (int k = 0; k < 6; ++k) {
     const double tol = tolerance_display(k);
-    const double change = display(k, g.from_alignment[k].max_abs);
-    out << "| " << kAxes[k] << " | " << fixed(display(k, g.zenith[k]), 2) << unit(k) << " | "
-        << fixed(display(k, g.absolute[k].range), 2) << unit(k) << " | " << fixed(change, 2)
+    const double change = motion_display(k, g.from_alignment[k].max_abs);
+    out << "| " << kAxes[k] << " | " << fixed(motion_display(k, g.zenith[k]), 2) << unit(k) << " | "
+        << fixed(motion_display(k, g.absolute[k].range), 2) << unit(k) << " | " << fixed(change, 2)
         << unit(k) << " | " << (tol > 0 ? "±" + fixed(tol, 0) + unit(k) : std::string("none"))
         << " | " << (tol > 0 ? fixed(change / tol, 1) : std::string("")) << " |\n";
   }
@@ -296,15 +291,16 @@ void elastic_section(std::ostringstream& out) {
   const PlaneAnalysis fp = analyze_plane(d2.geometry, ReferencePoint::kFocalPlane);
   out << "\nThe note: the displacements \"exceed our specifications by at least an order of "
          "magnitude\". Ours: focus "
-      << fixed(display(2, g.from_alignment[2].max_abs) / tolerance_display(2), 1) << "×, tip and tilt "
-      << fixed(display(3, g.from_alignment[3].max_abs) / tolerance_display(3), 1)
+      << fixed(motion_display(2, g.from_alignment[2].max_abs) / tolerance_display(2), 1)
+      << "×, tip and tilt "
+      << fixed(motion_display(3, g.from_alignment[3].max_abs) / tolerance_display(3), 1)
       << "× the tolerance, but lateral only "
-      << fixed(display(0, g.from_alignment[0].max_abs) / tolerance_display(0), 1)
+      << fixed(motion_display(0, g.from_alignment[0].max_abs) / tolerance_display(0), 1)
       << "×: an order of magnitude for focus and tip/tilt, a little less for x and y. The "
          "conclusion stands: the deflection must be corrected as the telescope moves. At the "
          "zenith the motion is pure dz, the mean leg shortening times the focal plane's z factor: "
       << fixed(fp.inverse.row(2).sum(), 4) << " × (" << fixed(-mean_shortening / units::kUm, 2)
-      << " um) = " << fixed(display(2, g.zenith[2]), 2) << " um.\n\n";
+      << " um) = " << fixed(motion_display(2, g.zenith[2]), 2) << " um.\n\n";
 
   const Design d1 = note::design(1);
   const ElasticAnalysis e1 = analyze_elastic(d1);
@@ -327,12 +323,13 @@ void elastic_section(std::ostringstream& out) {
   double worst_fraction = 0;
   for (int k = 0; k < 6; ++k) {
     const double tol = tolerance_display(k);
-    const double full1 = display(k, e1.focus_move->absolute[k].max_abs);
-    const double full2 = display(k, e2.focus_move->absolute[k].max_abs);
+    const double full1 = motion_display(k, e1.focus_move->absolute[k].max_abs);
+    const double full2 = motion_display(k, e2.focus_move->absolute[k].max_abs);
     if (tol > 0) worst_fraction = std::max({worst_fraction, full1 / tol, full2 / tol});
     out << "| " << kAxes[k] << " | " << fixed(full1, 3) << unit(k) << " | "
-        << fixed(display(k, recipe_max(recipe1, k)), 3) << unit(k) << " | " << fixed(full2, 3)
-        << unit(k) << " | " << fixed(display(k, recipe_max(recipe2, k)), 3) << unit(k) << " | "
+        << fixed(motion_display(k, recipe_max(recipe1, k)), 3) << unit(k) << " | "
+        << fixed(full2, 3) << unit(k) << " | "
+        << fixed(motion_display(k, recipe_max(recipe2, k)), 3) << unit(k) << " | "
         << (tol > 0 ? "±" + fixed(tol, 0) + unit(k) : std::string("none")) << " |\n";
   }
   out << "\nThe note: \"all motions are well within specifications\". Ours agree: the largest "

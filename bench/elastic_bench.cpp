@@ -1,0 +1,184 @@
+// Measures what the elastic analysis (issue 3: note Section 5 and Appendix C) adds to a design
+// evaluation, on the note's configuration 2 with a 3000 kg camera, one-inch steel legs and a
+// solid-cylinder inertia:
+//   increment      given the nominal J_cm^-1 and J_fp^-1 a design evaluation has already: leg
+//                  compliances, the deflection matrix V, its exact extremes and range per axis
+//                  (absolute and from the zenith), K and M at the centre of mass, the six modes
+//                  (generalized eigenproblem) and their names
+//   extremes only  the closed-form extremes of the six axes of dx = V g
+//   modes only     K, M and the generalized eigenproblem
+//   analyze_elastic the whole public call, which also recomputes the Jacobians and the
+//                  focus-move matrix at the moved pose
+//   naive sweep    the deflection extremes by evaluating dx = V g on the 1 deg grid (91 x 360)
+// main() checks once, untimed, that the sweep never exceeds the closed form and trails it by less
+// than the grid's resolution, and aborts otherwise. Results per call.
+#include <benchmark/benchmark.h>
+
+#include <Eigen/LU>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "analysis/elastic.hpp"
+#include "analysis/note_values.hpp"
+#include "core/deflection.hpp"
+#include "core/kinematics.hpp"
+#include "core/modal.hpp"
+#include "core/statics.hpp"
+#include "core/units.hpp"
+
+namespace hexapod {
+namespace {
+
+struct Setup {
+  Design design;
+  Mat6<double> inverse_cm, inverse_fp;
+  Vec6<double> lengths;
+  double weight;
+  OrientationRange range;
+};
+
+const Setup& setup() {
+  static const Setup s = [] {
+    Setup out;
+    out.design = note::design(2);
+    out.design.payload.cylinder = {{0.6, 1.5}};
+    const Geometry<double>& g = out.design.geometry;
+    out.inverse_cm = nominal_jacobian(g, ReferencePoint::kCentreOfMass).inverse();
+    out.inverse_fp = nominal_jacobian(g, ReferencePoint::kFocalPlane).inverse();
+    out.lengths = leg_lengths(g, g.base_T_platform_nominal);
+    out.weight = *out.design.payload.mass * units::kStandardGravity;
+    return out;
+  }();
+  return s;
+}
+
+DeflectionMatrix<double> matrix_of(const Setup& s) {
+  const Vec6<double> c = leg_compliances(*s.design.legs, s.lengths);
+  return deflection_matrix<double>(s.inverse_fp, c, force_per_weight_vectors(s.inverse_cm),
+                                   s.weight);
+}
+
+void BM_ElasticIncrement(benchmark::State& state) {
+  const Setup& s = setup();
+  const Geometry<double>& g = s.design.geometry;
+  const Mat6<double> jacobian_cm = nominal_jacobian(g, ReferencePoint::kCentreOfMass);
+  const Vec3<double> r_cm = g.base_T_platform_nominal * g.reference(ReferencePoint::kCentreOfMass);
+  const Mat3<double> inertia =
+      solid_cylinder_inertia(*s.design.payload.mass, 0.6, 1.5, Mat3<double>::Identity().eval());
+  for (auto _ : state) {
+    const Vec6<double> c = leg_compliances(*s.design.legs, s.lengths);
+    const DeflectionMatrix<double> v = deflection_matrix<double>(
+        s.inverse_fp, c, force_per_weight_vectors(s.inverse_cm), s.weight);
+    const auto absolute = deflection_extremes(v, s.range);
+    const auto from_zenith = deflection_extremes_relative(v, s.range);
+    const Modes modes =
+        vibration_modes(stiffness_matrix<double>(jacobian_cm, c.cwiseInverse()),
+                        mass_matrix_at(*s.design.payload.mass, inertia, r_cm, r_cm));
+    ModeDescription names[6];
+    for (int j = 0; j < 6; ++j)
+      names[j] = describe_mode(modes.shapes_p.col(j), *s.design.payload.mass, inertia, r_cm, r_cm);
+    benchmark::DoNotOptimize(absolute);
+    benchmark::DoNotOptimize(from_zenith);
+    benchmark::DoNotOptimize(names);
+  }
+}
+BENCHMARK(BM_ElasticIncrement);
+
+void BM_DeflectionExtremes(benchmark::State& state) {
+  const Setup& s = setup();
+  const DeflectionMatrix<double> v = matrix_of(s);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(v);
+    const auto absolute = deflection_extremes(v, s.range);
+    benchmark::DoNotOptimize(absolute);
+  }
+}
+BENCHMARK(BM_DeflectionExtremes);
+
+void BM_Modes(benchmark::State& state) {
+  const Setup& s = setup();
+  const Geometry<double>& g = s.design.geometry;
+  const Mat6<double> jacobian_cm = nominal_jacobian(g, ReferencePoint::kCentreOfMass);
+  const Vec3<double> r_cm = g.base_T_platform_nominal * g.reference(ReferencePoint::kCentreOfMass);
+  const Mat3<double> inertia =
+      solid_cylinder_inertia(*s.design.payload.mass, 0.6, 1.5, Mat3<double>::Identity().eval());
+  const Vec6<double> k = leg_compliances(*s.design.legs, s.lengths).cwiseInverse();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(k);
+    const Modes modes =
+        vibration_modes(stiffness_matrix<double>(jacobian_cm, k),
+                        mass_matrix_at(*s.design.payload.mass, inertia, r_cm, r_cm));
+    benchmark::DoNotOptimize(modes);
+  }
+}
+BENCHMARK(BM_Modes);
+
+void BM_AnalyzeElastic(benchmark::State& state) {
+  const Setup& s = setup();
+  for (auto _ : state) {
+    const ElasticAnalysis e = analyze_elastic(s.design);
+    benchmark::DoNotOptimize(e);
+  }
+}
+BENCHMARK(BM_AnalyzeElastic);
+
+// The naive baseline: dx = V g on the 1 deg grid, max and min per axis.
+std::array<double, 12> sweep_extremes(const DeflectionMatrix<double>& v) {
+  std::array<double, 12> e;
+  for (int k = 0; k < 6; ++k) {
+    e[k] = -INFINITY;
+    e[6 + k] = INFINITY;
+  }
+  for (int t = 0; t <= 90; ++t) {
+    for (int gdeg = 0; gdeg < 360; ++gdeg) {
+      const Vec6<double> dx = v * gravity_direction(t * units::kDeg, gdeg * units::kDeg);
+      for (int k = 0; k < 6; ++k) {
+        e[k] = std::max(e[k], dx[k]);
+        e[6 + k] = std::min(e[6 + k], dx[k]);
+      }
+    }
+  }
+  return e;
+}
+
+void BM_NaiveDeflectionSweep(benchmark::State& state) {
+  const DeflectionMatrix<double> v = matrix_of(setup());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(v);
+    const std::array<double, 12> e = sweep_extremes(v);
+    benchmark::DoNotOptimize(e);
+  }
+}
+BENCHMARK(BM_NaiveDeflectionSweep);
+
+// Untimed: the sweep never passes the closed form and trails it by less than the grid allows
+// (|V_k| (1 - cos(0.5 deg)) < 4e-5 |V_k|).
+void check_agreement() {
+  const DeflectionMatrix<double> v = matrix_of(setup());
+  const auto exact = deflection_extremes(v, setup().range);
+  const std::array<double, 12> swept = sweep_extremes(v);
+  for (int k = 0; k < 6; ++k) {
+    const double scale = v.row(k).norm() + 1e-30;
+    const double tolerance = 4e-5 * scale;
+    if (swept[k] > exact[k].max.value + 1e-12 * scale ||
+        swept[6 + k] < exact[k].min.value - 1e-12 * scale ||
+        exact[k].max.value - swept[k] > tolerance ||
+        swept[6 + k] - exact[k].min.value > tolerance) {
+      std::fprintf(stderr, "elastic_bench: sweep and closed form disagree on axis %d\n", k);
+      std::exit(1);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hexapod
+
+int main(int argc, char** argv) {
+  hexapod::check_agreement();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
