@@ -3,8 +3,9 @@
 // solid-cylinder inertia:
 //   increment      given the nominal J_cm^-1 and J_fp^-1 a design evaluation has already: leg
 //                  compliances, the deflection matrix V, its exact extremes and range per axis
-//                  (absolute and from the zenith), K and M at the centre of mass, the six modes
-//                  (generalized eigenproblem) and their names
+//                  (absolute and from the zenith), K and M at the centre of mass and the six
+//                  modes (generalized eigenproblem): what an optimizer's evaluation needs
+//   mode names     the kinetic-energy shares and names of the six modes, for reports
 //   extremes only  the closed-form extremes of the six axes of dx = V g
 //   modes only     K, M and the generalized eigenproblem
 //   analyze_elastic the whole public call, which also recomputes the Jacobians and the
@@ -71,19 +72,36 @@ void BM_ElasticIncrement(benchmark::State& state) {
     const DeflectionMatrix<double> v = deflection_matrix<double>(
         s.inverse_fp, c, force_per_weight_vectors(s.inverse_cm), s.weight);
     const auto absolute = deflection_extremes(v, s.range);
-    const auto from_zenith = deflection_extremes_relative(v, s.range);
+    const auto from_zenith = shifted_extremes(absolute, v, gravity_direction(0.0, 0.0));
     const Modes modes =
         vibration_modes(stiffness_matrix<double>(jacobian_cm, c.cwiseInverse()),
                         mass_matrix_at(*s.design.payload.mass, inertia, r_cm, r_cm));
-    ModeDescription names[6];
-    for (int j = 0; j < 6; ++j)
-      names[j] = describe_mode(modes.shapes_p.col(j), *s.design.payload.mass, inertia, r_cm, r_cm);
     benchmark::DoNotOptimize(absolute);
     benchmark::DoNotOptimize(from_zenith);
-    benchmark::DoNotOptimize(names);
+    benchmark::DoNotOptimize(modes);
   }
 }
 BENCHMARK(BM_ElasticIncrement);
+
+// Naming the six modes in words: for reports, not for an optimizer's evaluation.
+void BM_ModeNames(benchmark::State& state) {
+  const Setup& s = setup();
+  const Geometry<double>& g = s.design.geometry;
+  const Vec3<double> r_cm = g.base_T_platform_nominal * g.reference(ReferencePoint::kCentreOfMass);
+  const Mat3<double> inertia =
+      solid_cylinder_inertia(*s.design.payload.mass, 0.6, 1.5, Mat3<double>::Identity().eval());
+  const Modes modes = vibration_modes(
+      stiffness_matrix<double>(nominal_jacobian(g, ReferencePoint::kCentreOfMass),
+                               leg_compliances(*s.design.legs, s.lengths).cwiseInverse()),
+      mass_matrix_at(*s.design.payload.mass, inertia, r_cm, r_cm));
+  for (auto _ : state) {
+    ModeDescription names[6];
+    for (int j = 0; j < 6; ++j)
+      names[j] = describe_mode(modes.shapes_p.col(j), *s.design.payload.mass, inertia, r_cm, r_cm);
+    benchmark::DoNotOptimize(names);
+  }
+}
+BENCHMARK(BM_ModeNames);
 
 void BM_DeflectionExtremes(benchmark::State& state) {
   const Setup& s = setup();

@@ -21,8 +21,8 @@ DeflectionAnalysis deflection_analysis(const DeflectionMatrix<double>& v, Refere
   d.absolute = deflection_extremes(v, range);
   d.aligned_theta = options.aligned_theta;
   d.aligned_gamma = options.aligned_gamma;
-  d.from_alignment = deflection_extremes_relative(
-      v, range, gravity_direction(options.aligned_theta, options.aligned_gamma));
+  d.from_alignment = shifted_extremes(
+      d.absolute, v, gravity_direction(options.aligned_theta, options.aligned_gamma));
   return d;
 }
 

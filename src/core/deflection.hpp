@@ -94,11 +94,9 @@ struct AxisExtremes {
 
 namespace detail {
 template <typename T>
-AxisExtremes<T> axis_extremes(const Vec3<T>& row, const OrientationRange& range, const T& offset) {
+AxisExtremes<T> axis_extremes(const Vec3<T>& row, const OrientationRange& range) {
   AxisExtremes<T> e{max_over_orientations(row, range), min_over_orientations(row, range), T(0),
                     T(0)};
-  e.max.value -= offset;
-  e.min.value -= offset;
   e.range = e.max.value - e.min.value;
   e.max_abs = e.max.value >= -e.min.value ? e.max.value : -e.min.value;
   return e;
@@ -111,21 +109,33 @@ template <typename T>
 std::array<AxisExtremes<T>, 6> deflection_extremes(const DeflectionMatrix<T>& v,
                                                    const OrientationRange& range) {
   std::array<AxisExtremes<T>, 6> extremes;
-  for (int k = 0; k < 6; ++k)
-    extremes[k] = detail::axis_extremes<T>(v.row(k).transpose(), range, T(0));
+  for (int k = 0; k < 6; ++k) extremes[k] = detail::axis_extremes<T>(v.row(k).transpose(), range);
   return extremes;
 }
 
-// The same for dx - V g_ref, the motion from where the camera was aligned (default: the zenith).
+// The extremes of dx - V g_ref, the motion from where the camera was aligned, from those of dx:
+// every value shifts by V_k . g_ref, the places and the ranges stay.
+template <typename T>
+std::array<AxisExtremes<T>, 6> shifted_extremes(const std::array<AxisExtremes<T>, 6>& absolute,
+                                                const DeflectionMatrix<T>& v,
+                                                const Vec3<T>& gravity_reference) {
+  std::array<AxisExtremes<T>, 6> extremes = absolute;
+  for (int k = 0; k < 6; ++k) {
+    const T offset = v.row(k).dot(gravity_reference);
+    AxisExtremes<T>& e = extremes[k];
+    e.max.value -= offset;
+    e.min.value -= offset;
+    e.max_abs = e.max.value >= -e.min.value ? e.max.value : -e.min.value;
+  }
+  return extremes;
+}
+
+// The same for dx - V g_ref directly (default: aligned at the zenith).
 template <typename T>
 std::array<AxisExtremes<T>, 6> deflection_extremes_relative(
     const DeflectionMatrix<T>& v, const OrientationRange& range,
     const Vec3<T>& gravity_reference = Vec3<T>(T(0), T(0), T(-1))) {
-  std::array<AxisExtremes<T>, 6> extremes;
-  for (int k = 0; k < 6; ++k)
-    extremes[k] =
-        detail::axis_extremes<T>(v.row(k).transpose(), range, v.row(k).dot(gravity_reference));
-  return extremes;
+  return shifted_extremes(deflection_extremes(v, range), v, gravity_reference);
 }
 
 }  // namespace hexapod

@@ -13,8 +13,9 @@
 // On theta in [0, pi], sin(theta) >= 0, so the maximum over gamma is taken at the gamma that
 // maximizes s whatever theta is: S = |u_xy| at gamma* = atan2(-u_y, u_x) when gamma* lies in the
 // rotation range, else the better end of the range. Then p cos(theta) + S sin(theta) =
-// rho cos(theta - beta) with beta = atan2(S, p), whose maximum on [theta_min, theta_max] is at
-// clamp(beta) or at an end of the range. The minimum is minus the maximum for -u. Angles in rad.
+// rho cos(theta - beta) with beta = atan2(S, p), whose maximum on [theta_min, theta_max] is rho
+// when beta lies in the range and otherwise at an end of it. The minimum is minus the maximum for
+// -u. Angles in rad.
 #pragma once
 
 #include <algorithm>
@@ -86,18 +87,16 @@ OrientationExtremum<T> max_over_orientations(const Vec3<T>& u, const Orientation
       gamma_best = shifted + T(range.gamma_min);
     }
   }
-  const auto f_of = [&](const T& theta) { return p * cos(theta) + s_best * sin(theta); };
-  T theta_best = atan2(s_best, p);
-  theta_best = std::clamp(theta_best, T(range.theta_min), T(range.theta_max));
-  T value = f_of(theta_best);
-  for (const double end : {range.theta_min, range.theta_max}) {
-    const T f_end = f_of(T(end));
-    if (f_end > value) {
-      value = f_end;
-      theta_best = T(end);
-    }
-  }
-  return {value, theta_best, gamma_best};
+  // p cos(theta) + S sin(theta) = rho cos(theta - beta) peaks at rho for theta = beta; when beta
+  // lies outside the range the maximum is at an end (the other critical point, beta + pi, is the
+  // minimum).
+  const T beta = atan2(s_best, p);
+  if (beta >= T(range.theta_min) && beta <= T(range.theta_max))
+    return {sqrt(p * p + s_best * s_best), beta, gamma_best};
+  const T f_min_end = p * T(std::cos(range.theta_min)) + s_best * T(std::sin(range.theta_min));
+  const T f_max_end = p * T(std::cos(range.theta_max)) + s_best * T(std::sin(range.theta_max));
+  if (f_min_end >= f_max_end) return {f_min_end, T(range.theta_min), gamma_best};
+  return {f_max_end, T(range.theta_max), gamma_best};
 }
 
 template <typename T>
