@@ -110,9 +110,10 @@ struct ModalOptions {
   // K counts as singular when its smallest generalized eigenvalue is below this fraction of the
   // largest (a dimensionless ratio of omega^2): rounding leaves ~1e-16 in a mechanism's zero mode.
   double min_eigenvalue_ratio = 1e-12;
-  // Eigenvalues this close (relative) form a degenerate pair: symmetry splits them only by
-  // rounding (~1e-15), while any real asymmetry splits them far more.
-  double degenerate_relative = 1e-9;
+  // Eigenvalues this close (relative) form a degenerate pair. Exact symmetry splits them only by
+  // rounding (~1e-15); joints written to 1 nm split them by ~1e-9; 1e-6 of omega^2 (5e-7 of the
+  // frequency) is far below what any measurement or model of a real hexapod resolves.
+  double degenerate_relative = 1e-6;
 };
 
 struct Modes {
