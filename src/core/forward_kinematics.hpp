@@ -32,7 +32,9 @@ struct FkOptions {
   // 0.7 m leg is 7e-14 m: a few hundred times double rounding, a thousandth of a nanometre.
   double relative_tolerance = 1e-13;
   // Below this reciprocal condition number (of the Jacobian with its rotation columns divided by
-  // the longest leg, so both halves are dimensionless) the Jacobian counts as singular.
+  // the longest leg, so both halves are dimensionless) the Jacobian at the solution counts as
+  // singular. Inside the Newton loop the cheaper ratio of the smallest to the largest LU pivot is
+  // held to the same bound (a pivot ratio bounds the condition number from below).
   double min_rcond = 1e-12;
   int max_halvings = 30;
 };
@@ -89,9 +91,9 @@ FkResult<T> forward_kinematics(const Geometry<T>& g, const Vec6<T>& target_lengt
       result.status = FkStatus::kIterationLimit;
       return result;
     }
-    const Mat6<T> jacobian = detail::scaled_jacobian(g, pose, scale);
-    const Eigen::PartialPivLU<Mat6<T>> lu(jacobian);
-    if (!(lu.rcond() > T(options.min_rcond))) {
+    const Eigen::PartialPivLU<Mat6<T>> lu(detail::scaled_jacobian(g, pose, scale));
+    const Vec6<T> pivots = lu.matrixLU().diagonal().cwiseAbs();
+    if (!(pivots.minCoeff() > T(options.min_rcond) * pivots.maxCoeff())) {
       result.status = FkStatus::kSingular;
       return result;
     }
@@ -121,6 +123,10 @@ FkResult<T> forward_kinematics(const Geometry<T>& g, const Vec6<T>& target_lengt
     }
   }
   const Eigen::PartialPivLU<Mat6<T>> lu(detail::scaled_jacobian(g, pose, scale));
+  if (!(lu.rcond() > T(options.min_rcond))) {
+    result.status = FkStatus::kSingular;
+    return result;
+  }
   if ((lu.determinant() > T(0)) != nominal_sign) {
     result.status = FkStatus::kOtherAssemblyMode;
     return result;
