@@ -5,8 +5,9 @@
 //   closed form, vectors given           max_abs_over_orientations for each u_i, all six legs
 //   closed form with J_cm factorisation  analyze_forces(g, range)
 //   naive sweep (the note's method)      for theta = 0..90 deg and gamma = 0..359 deg in 1 deg
-//                                        steps (91 x 360 = 32760 points): build the 6x6 system of
-//                                        Eq. 41, factorise it with a fresh LU, solve, keep max |F/w|
+//                                        steps (91 x 360 = 32760 points): build the 6x6 system
+//                                        of Eq. 41, factorise it with a fresh LU, solve it, and
+//                                        keep the largest |F_i / w| of each leg
 // The sweep has three variants: the system built in the hexapod frame (J_cm^T F = -w [g; 0]), the
 // headline baseline; the same with J_cm^T built once so only the LU and solve repeat (the floor
 // of any one-solve-per-point method); and the note's literal form, every joint vector rotated by
@@ -15,6 +16,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -34,7 +36,8 @@ namespace {
 constexpr int kThetaSteps = 91;   // 0..90 deg inclusive
 constexpr int kGammaSteps = 360;  // 0..359 deg
 constexpr int kGridPoints = kThetaSteps * kGammaSteps;
-// The grid maximum trails the exact one by at most |u| (1 - cos(0.5 deg)) ~ 4e-5 per leg.
+// The grid maximum trails the exact one by at most |u| (1 - cos(0.71 deg)) ~ 5e-5 per leg: the
+// nearest grid point is within 0.5 deg in theta and in gamma.
 constexpr double kSweepAgreement = 1e-3;
 
 using Forces = std::array<double, kLegs>;  // max |F_i / w| per leg
@@ -130,9 +133,12 @@ Forces sweep_note_frame(const Geometry<double>& g) {
   return worst;
 }
 
-void check(const char* name, const Forces& sweep, const Forces& exact) {
+// Aborts unless the sweep agrees with the closed form on every leg; returns the largest difference.
+double check(const char* name, const Forces& sweep, const Forces& exact) {
+  double largest = 0;
   for (int i = 0; i < kLegs; ++i) {
     const double d = std::abs(sweep[i] - exact[i]);
+    largest = std::max(largest, d);
     if (!(d < kSweepAgreement)) {
       std::fprintf(stderr,
                    "analysis_bench: %s disagrees with the closed form on leg %d: %.6f vs %.6f\n",
@@ -140,6 +146,7 @@ void check(const char* name, const Forces& sweep, const Forces& exact) {
       std::abort();
     }
   }
+  return largest;
 }
 
 // Once, untimed: every sweep agrees with the closed form, leg by leg.
@@ -148,14 +155,16 @@ void verify() {
   const Forces exact = closed_form(s.vectors, s.range);
   const Forces from_forces = closed_form(analyze_forces(s.geometry, s.range).vectors, s.range);
   check("analyze_forces", from_forces, exact);
-  check("sweep (build and solve)", sweep_build_and_solve(s.geometry), exact);
   const Mat6<double> system =
       nominal_jacobian(s.geometry, ReferencePoint::kCentreOfMass).transpose();
-  check("sweep (solve only)", sweep_solve_only(system), exact);
-  check("sweep (note frame)", sweep_note_frame(s.geometry), exact);
+  const double largest =
+      std::max({check("sweep (build and solve)", sweep_build_and_solve(s.geometry), exact),
+                check("sweep (solve only)", sweep_solve_only(system), exact),
+                check("sweep (note frame)", sweep_note_frame(s.geometry), exact)});
   std::fprintf(stderr, "analysis_bench: max |F/w| per leg (closed form):");
   for (int i = 0; i < kLegs; ++i) std::fprintf(stderr, " %.6f", exact[i]);
-  std::fprintf(stderr, "; all sweeps agree within %.0e\n", kSweepAgreement);
+  std::fprintf(stderr, "; every sweep agrees within %.1e (required %.0e)\n", largest,
+               kSweepAgreement);
 }
 
 void BM_Analyze(benchmark::State& state) {

@@ -12,6 +12,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -164,11 +165,12 @@ void verify() {
   const Setup& s = setup();
   const Geometry<double>& g = s.geometry;
   const Vec3<double>& focal = g.reference(ReferencePoint::kFocalPlane);
+  double worst_jacobian = 0, worst_fk = 0, worst_naive_fk = 0;
   for (int k = 0; k < kPoseCount; ++k) {
-    const double dj = (central_difference_jacobian(g, s.poses[k], focal) -
-                       length_jacobian(g, s.poses[k], focal))
-                          .cwiseAbs()
-                          .maxCoeff();
+    const double dj =
+        (central_difference_jacobian(g, s.poses[k], focal) - length_jacobian(g, s.poses[k], focal))
+            .cwiseAbs()
+            .maxCoeff();
     if (!(dj < kJacobianAgreement)) fail("central-difference Jacobian disagrees", k, dj);
     const FkResult<double> fk = forward_kinematics(g, s.lengths[k], g.base_T_platform_nominal);
     if (fk.status != FkStatus::kConverged) fail("forward_kinematics did not converge", k, 0);
@@ -179,19 +181,25 @@ void verify() {
     if (!naive.converged) fail("naive FK did not converge", k, 0);
     const double en = pose_error(naive.pose, s.poses[k]);
     if (!(en < kFkAgreement)) fail("naive FK missed the pose", k, en);
+    worst_jacobian = std::max(worst_jacobian, dj);
+    worst_fk = std::max(worst_fk, e);
+    worst_naive_fk = std::max(worst_naive_fk, en);
   }
+  std::fprintf(stderr,
+               "kinematics_bench: %d poses; central differences match the analytic Jacobian "
+               "within %.1e; FK and naive FK recover every pose within %.1e and %.1e\n",
+               kPoseCount, worst_jacobian, worst_fk, worst_naive_fk);
 }
 
 double mean_iterations(bool naive) {
   const Setup& s = setup();
+  const Pose<double>& seed = s.geometry.base_T_platform_nominal;
   double total = 0;
   for (int k = 0; k < kPoseCount; ++k) {
-    total += naive ? naive_forward_kinematics(s.geometry, s.lengths[k],
-                                              s.geometry.base_T_platform_nominal)
-                         .iterations
-                   : forward_kinematics(s.geometry, s.lengths[k],
-                                        s.geometry.base_T_platform_nominal)
-                         .iterations;
+    if (naive)
+      total += naive_forward_kinematics(s.geometry, s.lengths[k], seed).iterations;
+    else
+      total += forward_kinematics(s.geometry, s.lengths[k], seed).iterations;
   }
   return total / kPoseCount;
 }
