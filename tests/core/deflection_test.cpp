@@ -21,6 +21,7 @@
 #include "core/forward_kinematics.hpp"
 #include "core/kinematics.hpp"
 #include "core/note_designs.hpp"
+#include "core/orientation_sweep.hpp"
 #include "core/ring_geometry.hpp"
 #include "core/rotation.hpp"
 #include "core/statics.hpp"
@@ -29,6 +30,9 @@
 
 namespace hexapod {
 namespace {
+
+using testing::make_range;
+using testing::Sweep;
 
 using units::kArcsec;
 using units::kDeg;
@@ -89,55 +93,6 @@ DeflectionMatrix<double> nominal_deflection(int which) {
   return deflection_matrix_at(g, g.base_T_platform_nominal, note_legs(),
                               ReferencePoint::kFocalPlane, kWeight);
 }
-
-OrientationRange make_range(double theta_min_deg, double theta_max_deg, double gamma_min_deg,
-                            double gamma_max_deg) {
-  OrientationRange range;
-  range.theta_min = theta_min_deg * kDeg;
-  range.theta_max = theta_max_deg * kDeg;
-  range.gamma_min = gamma_min_deg * kDeg;
-  range.gamma_max = gamma_max_deg * kDeg;
-  return range;
-}
-
-std::vector<double> grid(double lo, double hi, double step) {
-  const int n = std::max(1, static_cast<int>(std::ceil((hi - lo) / step)));
-  std::vector<double> points(n + 1);
-  for (int k = 0; k <= n; ++k) points[k] = lo + (hi - lo) * k / n;
-  return points;
-}
-
-// The maximum of u . g over a product grid theta_k x gamma_l (ends included). With
-// u . g = -u_z cos(theta) + sin(theta) (u_x cos(gamma) - u_y sin(gamma)) and sin(theta) >= 0 it
-// is exactly max_k [-u_z cos(theta_k) + sin(theta_k) max_l s(gamma_l)], the brute-force double
-// loop's number (shown in statics_test.cpp), in O(n_theta + n_gamma).
-class Sweep {
- public:
-  Sweep(const OrientationRange& range, double step) {
-    for (const double theta : grid(range.theta_min, range.theta_max, step)) {
-      cos_theta_.push_back(std::cos(theta));
-      sin_theta_.push_back(std::sin(theta));
-    }
-    for (const double gamma : grid(range.gamma_min, range.gamma_max, step)) {
-      cos_gamma_.push_back(std::cos(gamma));
-      sin_gamma_.push_back(std::sin(gamma));
-    }
-  }
-
-  double max_over(const Vec3<double>& u) const {
-    double s_max = -std::numeric_limits<double>::infinity();
-    for (size_t l = 0; l < cos_gamma_.size(); ++l)
-      s_max = std::max(s_max, u.x() * cos_gamma_[l] - u.y() * sin_gamma_[l]);
-    double best = -std::numeric_limits<double>::infinity();
-    for (size_t k = 0; k < cos_theta_.size(); ++k)
-      best = std::max(best, -u.z() * cos_theta_[k] + sin_theta_[k] * s_max);
-    return best;
-  }
-  double min_over(const Vec3<double>& u) const { return -max_over((-u).eval()); }
-
- private:
-  std::vector<double> cos_theta_, sin_theta_, cos_gamma_, sin_gamma_;
-};
 
 const Sweep& full_cap_sweep() {
   static const Sweep sweep(OrientationRange{}, kSweepStep);
