@@ -31,6 +31,8 @@
 namespace hexapod {
 namespace {
 
+using testing::note_geometry;
+
 using testing::make_range;
 using testing::Sweep;
 
@@ -76,10 +78,6 @@ const std::array<const char*, 6> kAxisNames = {"x", "y", "z", "theta_x", "theta_
 // um for translations, arcsec for rotations.
 double to_field_units(int axis, double value) { return value / (axis < 3 ? kUm : kArcsec); }
 const char* field_unit(int axis) { return axis < 3 ? "um" : "arcsec"; }
-
-Geometry<double> note_geometry(int which) {
-  return ring_geometry(testing::note_configuration(which));
-}
 
 // Every leg a one-inch steel bar of its own length (note Section 5).
 std::array<LegCompliance<double>, kLegs> note_legs() {

@@ -24,6 +24,8 @@
 namespace hexapod {
 namespace {
 
+using testing::note_geometry;
+
 using units::kDeg;
 using units::kMm;
 
@@ -35,10 +37,6 @@ constexpr double kTranslationTolerance = 1e-12;
 constexpr double kRotationTolerance = 1e-12;
 constexpr int kSmallPoseCount = 1000;  // per configuration
 constexpr int kLargePoseCount = 200;   // per configuration
-
-Geometry<double> note_geometry(int which) {
-  return ring_geometry(testing::note_configuration(which));
-}
 
 double translation_error(const Pose<double>& a, const Pose<double>& b) {
   return (a.translation - b.translation).norm();

@@ -27,6 +27,9 @@
 namespace hexapod {
 namespace {
 
+using testing::kAllReferencePoints;
+using testing::note_geometry;
+
 using units::kDeg;
 using units::kMm;
 using Jet6 = ceres::Jet<double, 6>;
@@ -45,13 +48,6 @@ constexpr double kFiniteDifferenceTolerance = 1e-9;
 // Forward-mode derivatives are exact up to the rounding of the same expressions as the analytic
 // Jacobian: entries are O(1), so 1e-12 leaves three orders of margin over a few ulps.
 constexpr double kJetTolerance = 1e-12;
-
-constexpr std::array<ReferencePoint, kReferencePoints> kAllReferencePoints = {
-    ReferencePoint::kMotionPlate, ReferencePoint::kCentreOfMass, ReferencePoint::kFocalPlane};
-
-Geometry<double> note_geometry(int which) {
-  return ring_geometry(testing::note_configuration(which));
-}
 
 // Central differences of leg_lengths at `pose`, with translation steps of the reference point and
 // rotation steps rotation_from_vector(h e_k) about it, both applied through pose_about.

@@ -30,6 +30,9 @@
 namespace hexapod {
 namespace {
 
+using testing::kAllReferencePoints;
+using testing::note_geometry;
+
 using Jet6 = ceres::Jet<double, 6>;
 
 // The test's payload (assumptions, not the note's numbers): the note's 3000 kg camera as a solid
@@ -58,13 +61,6 @@ constexpr double kInertiaRoundoff = 1e-10;
 constexpr double kZeroComponentTolerance = 1e-15;
 // Jet value parts against double: the same arithmetic, a few ulps of the ~1e9 stiffness entries.
 constexpr double kJetRelative = 1e-14;
-
-constexpr std::array<ReferencePoint, kReferencePoints> kAllReferencePoints = {
-    ReferencePoint::kMotionPlate, ReferencePoint::kCentreOfMass, ReferencePoint::kFocalPlane};
-
-Geometry<double> note_geometry(int which) {
-  return ring_geometry(testing::note_configuration(which));
-}
 
 // The note's legs: one-inch steel bars of their nominal length (Section 5), k_i = E A / L_i.
 Vec6<double> note_leg_stiffnesses(const Geometry<double>& g) {

@@ -22,6 +22,8 @@
 namespace hexapod {
 namespace {
 
+using testing::note_geometry;
+
 using testing::make_range;
 using testing::Sweep;
 
@@ -43,10 +45,6 @@ constexpr double kSweepRelativeTolerance = 1e-6;
 constexpr double kNeverBelowSlack = 1e-12;
 // Reported angles lie in the range up to rounding.
 constexpr double kAngleSlack = 1e-12;
-
-Geometry<double> note_geometry(int which) {
-  return ring_geometry(testing::note_configuration(which));
-}
 
 Eigen::Matrix<double, 3, 6> force_vectors(const Geometry<double>& g) {
   return force_per_weight_vectors<double>(
