@@ -33,8 +33,10 @@ namespace {
 
 struct Setup {
   Design design;
-  Mat6<double> inverse_cm, inverse_fp;
+  Mat6<double> jacobian_cm, inverse_cm, inverse_fp;
   Vec6<double> lengths;
+  Vec3<double> r_cm;     // base frame
+  Mat3<double> inertia;  // about the CM, base frame (the cylinder estimate)
   double weight;
   OrientationRange range;
 };
@@ -45,7 +47,11 @@ const Setup& setup() {
     out.design = note::design(2);
     out.design.payload.cylinder = {{0.6, 1.5}};
     const Geometry<double>& g = out.design.geometry;
-    out.inverse_cm = nominal_jacobian(g, ReferencePoint::kCentreOfMass).inverse();
+    out.jacobian_cm = nominal_jacobian(g, ReferencePoint::kCentreOfMass);
+    out.inverse_cm = out.jacobian_cm.inverse();
+    out.r_cm = g.base_T_platform_nominal * g.reference(ReferencePoint::kCentreOfMass);
+    out.inertia =
+        solid_cylinder_inertia(*out.design.payload.mass, 0.6, 1.5, Mat3<double>::Identity().eval());
     out.inverse_fp = nominal_jacobian(g, ReferencePoint::kFocalPlane).inverse();
     out.lengths = leg_lengths(g, g.base_T_platform_nominal);
     out.weight = *out.design.payload.mass * units::kStandardGravity;
@@ -62,11 +68,9 @@ DeflectionMatrix<double> matrix_of(const Setup& s) {
 
 void BM_ElasticIncrement(benchmark::State& state) {
   const Setup& s = setup();
-  const Geometry<double>& g = s.design.geometry;
-  const Mat6<double> jacobian_cm = nominal_jacobian(g, ReferencePoint::kCentreOfMass);
-  const Vec3<double> r_cm = g.base_T_platform_nominal * g.reference(ReferencePoint::kCentreOfMass);
-  const Mat3<double> inertia =
-      solid_cylinder_inertia(*s.design.payload.mass, 0.6, 1.5, Mat3<double>::Identity().eval());
+  const Mat6<double>& jacobian_cm = s.jacobian_cm;
+  const Vec3<double>& r_cm = s.r_cm;
+  const Mat3<double>& inertia = s.inertia;
   for (auto _ : state) {
     const Vec6<double> c = leg_compliances(*s.design.legs, s.lengths);
     const DeflectionMatrix<double> v = deflection_matrix<double>(
@@ -86,14 +90,12 @@ BENCHMARK(BM_ElasticIncrement);
 // Naming the six modes in words: for reports, not for an optimizer's evaluation.
 void BM_ModeNames(benchmark::State& state) {
   const Setup& s = setup();
-  const Geometry<double>& g = s.design.geometry;
-  const Vec3<double> r_cm = g.base_T_platform_nominal * g.reference(ReferencePoint::kCentreOfMass);
-  const Mat3<double> inertia =
-      solid_cylinder_inertia(*s.design.payload.mass, 0.6, 1.5, Mat3<double>::Identity().eval());
-  const Modes modes = vibration_modes(
-      stiffness_matrix<double>(nominal_jacobian(g, ReferencePoint::kCentreOfMass),
-                               leg_compliances(*s.design.legs, s.lengths).cwiseInverse()),
-      mass_matrix_at(*s.design.payload.mass, inertia, r_cm, r_cm));
+  const Vec3<double>& r_cm = s.r_cm;
+  const Mat3<double>& inertia = s.inertia;
+  const Modes modes =
+      vibration_modes(stiffness_matrix<double>(
+                          s.jacobian_cm, leg_compliances(*s.design.legs, s.lengths).cwiseInverse()),
+                      mass_matrix_at(*s.design.payload.mass, inertia, r_cm, r_cm));
   for (auto _ : state) {
     ModeDescription names[6];
     for (int j = 0; j < 6; ++j)
@@ -116,11 +118,9 @@ BENCHMARK(BM_DeflectionExtremes);
 
 void BM_Modes(benchmark::State& state) {
   const Setup& s = setup();
-  const Geometry<double>& g = s.design.geometry;
-  const Mat6<double> jacobian_cm = nominal_jacobian(g, ReferencePoint::kCentreOfMass);
-  const Vec3<double> r_cm = g.base_T_platform_nominal * g.reference(ReferencePoint::kCentreOfMass);
-  const Mat3<double> inertia =
-      solid_cylinder_inertia(*s.design.payload.mass, 0.6, 1.5, Mat3<double>::Identity().eval());
+  const Mat6<double>& jacobian_cm = s.jacobian_cm;
+  const Vec3<double>& r_cm = s.r_cm;
+  const Mat3<double>& inertia = s.inertia;
   const Vec6<double> k = leg_compliances(*s.design.legs, s.lengths).cwiseInverse();
   for (auto _ : state) {
     benchmark::DoNotOptimize(k);
