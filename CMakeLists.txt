@@ -23,14 +23,29 @@ add_library(hexapod_core INTERFACE)
 target_include_directories(hexapod_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hexapod_core INTERFACE Eigen3::Eigen)
 
-# src/design: the design vector and the optimizer's terms, header-only templates on the scalar.
-add_library(hexapod_design INTERFACE)
-target_link_libraries(hexapod_design INTERFACE hexapod_core)
-
 # src/analysis: named metrics with units, built on the core.
 file(GLOB HEXAPOD_ANALYSIS_SOURCES CONFIGURE_DEPENDS src/analysis/*.cpp)
 add_library(hexapod_analysis STATIC ${HEXAPOD_ANALYSIS_SOURCES})
 target_link_libraries(hexapod_analysis PUBLIC hexapod_core)
+
+# src/design: the design vector, the problem statement and the optimizer's terms. The terms are
+# templates on the scalar, instantiated with ceres::Jet (the header-only autodiff scalar, not the
+# solver) in as few translation units as possible.
+find_package(Ceres REQUIRED)
+file(GLOB HEXAPOD_DESIGN_SOURCES CONFIGURE_DEPENDS src/design/*.cpp)
+add_library(hexapod_design STATIC ${HEXAPOD_DESIGN_SOURCES})
+target_link_libraries(hexapod_design PUBLIC hexapod_analysis hexapod_solvers)
+target_include_directories(hexapod_design PRIVATE ${CERES_INCLUDE_DIRS})
+
+# src/solvers: the NLopt and Ipopt back ends, the only place that includes their headers.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(NLopt REQUIRED)
+file(GLOB HEXAPOD_SOLVERS_SOURCES CONFIGURE_DEPENDS src/solvers/*.cpp)
+add_library(hexapod_solvers STATIC ${HEXAPOD_SOLVERS_SOURCES})
+target_link_libraries(hexapod_solvers PUBLIC hexapod_core PRIVATE PkgConfig::IPOPT NLopt::nlopt)
+find_package(Threads REQUIRED)
+target_link_libraries(hexapod_solvers PUBLIC Threads::Threads)
 
 # src/io: YAML designs, JSON/CSV/Markdown output. The built-in default design and requirement set
 # are the shipped files, compiled in so that the binary and configs/ cannot disagree.
@@ -45,13 +60,14 @@ configure_file(src/io/builtin_inputs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generate
 file(GLOB HEXAPOD_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
 add_library(hexapod_io STATIC ${HEXAPOD_IO_SOURCES}
                               ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_inputs.cpp)
-target_link_libraries(hexapod_io PUBLIC hexapod_analysis yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(hexapod_io PUBLIC hexapod_analysis hexapod_design hexapod_solvers yaml-cpp
+                                        nlohmann_json::nlohmann_json)
 target_compile_definitions(hexapod_io PUBLIC HEXAPOD_VERSION="${PROJECT_VERSION}")
 
 # src/cli: the hexapod executable, one file per subcommand.
 file(GLOB HEXAPOD_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(hexapod ${HEXAPOD_CLI_SOURCES})
-target_link_libraries(hexapod PRIVATE hexapod_io CLI11::CLI11)
+target_link_libraries(hexapod PRIVATE hexapod_io hexapod_design hexapod_solvers CLI11::CLI11)
 
 if(HEXAPOD_BUILD_TESTS)
   enable_testing()

@@ -8,3 +8,5 @@ endforeach()
 # check_bench starts the hexapod executable.
 target_compile_definitions(check_bench PRIVATE HEXAPOD_EXE="$<TARGET_FILE:hexapod>")
 add_dependencies(check_bench hexapod)
+# optimize_bench reads the shipped problem files.
+target_compile_definitions(optimize_bench PRIVATE HEXAPOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -19,14 +19,14 @@ endfunction()
 
 # ceres/jet.h only (header-only autodiff scalar): the core must compile and differentiate with it.
 # The core tests link hexapod_analysis only for the note's designs (analysis/note_values.cpp).
-find_package(Ceres REQUIRED)
 add_library(hexapod_test_jet INTERFACE)
 target_include_directories(hexapod_test_jet INTERFACE ${CERES_INCLUDE_DIRS})
 target_link_libraries(hexapod_test_jet INTERFACE Ceres::ceres)
 
 hexapod_add_test_dir(core hexapod_analysis hexapod_test_jet)
 hexapod_add_test_dir(analysis hexapod_analysis)
-hexapod_add_test_dir(design hexapod_design hexapod_analysis hexapod_test_jet)
+hexapod_add_test_dir(design hexapod_io hexapod_test_jet)
+hexapod_add_test_dir(solvers hexapod_solvers hexapod_design)
 hexapod_add_test_dir(io hexapod_io)
 hexapod_add_test_dir(cli hexapod_io)
 if(TARGET hexapod_cli_tests)

@@ -26,7 +26,8 @@ DeflectionAnalysis deflection_analysis(const DeflectionMatrix<double>& v, Refere
   return d;
 }
 
-// The inertia about the CM in the base frame, given or estimated, and where it came from.
+}  // namespace
+
 std::optional<std::pair<Mat3<double>, std::string>> payload_inertia(const Design& design) {
   const Payload& p = design.payload;
   const Mat3<double>& rotation = design.geometry.base_T_platform_nominal.rotation;
@@ -40,8 +41,6 @@ std::optional<std::pair<Mat3<double>, std::string>> payload_inertia(const Design
   }
   return std::nullopt;
 }
-
-}  // namespace
 
 ElasticAnalysis analyze_elastic(const Design& design, const ElasticOptions& options) {
   const Geometry<double>& g = design.geometry;

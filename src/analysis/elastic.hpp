@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/design.hpp"
@@ -55,6 +56,10 @@ struct ElasticAnalysis {
   std::optional<ModalAnalysis> modal;
   std::vector<std::string> missing;  // "gravity deflection needs payload.mass", ...
 };
+
+// The payload's inertia about the CM in the base frame at the nominal pose, given or estimated
+// from payload.cylinder (needs payload.mass), and where it came from in words; empty when neither.
+std::optional<std::pair<Mat3<double>, std::string>> payload_inertia(const Design& design);
 
 // Throws DesignError when the modes cannot be computed (a singular stiffness or mass matrix).
 ElasticAnalysis analyze_elastic(const Design& design, const ElasticOptions& options = {});

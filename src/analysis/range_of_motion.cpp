@@ -23,14 +23,6 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 int index_of(MotionConstraint c) { return static_cast<int>(c); }
 
-// The mean distance of the platform joints from the reference point: the lever arm that turns a
-// rotation into joint motion.
-double mean_joint_distance(const Geometry<double>& g, const Vec3<double>& p_platform) {
-  double sum = 0;
-  for (int i = 0; i < kLegs; ++i) sum += (g.b_platform[i] - p_platform).norm();
-  return sum / kLegs;
-}
-
 }  // namespace
 
 const char* motion_constraint_name(MotionConstraint c) {

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   hexapod::cli::Command command;
   hexapod::cli::setup_analyze(app, &command);
   hexapod::cli::setup_check(app, &command);
+  hexapod::cli::setup_optimize(app, &command);
   hexapod::cli::setup_ik(app, &command);
   hexapod::cli::setup_fk(app, &command);
   hexapod::cli::setup_reproduce(app, &command);

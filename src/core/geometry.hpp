@@ -80,4 +80,13 @@ Geometry<T> rotated_about_base_z(const Geometry<T>& g, const T& angle) {
   return out;
 }
 
+// The mean distance of the platform joints from a point of the platform frame: the length that
+// turns rotations into lengths when the Jacobian's columns are compared (its conditioning).
+template <typename T>
+T mean_joint_distance(const Geometry<T>& g, const Vec3<T>& p_platform) {
+  T sum = T(0);
+  for (int i = 0; i < kLegs; ++i) sum += (g.b_platform[i] - p_platform).norm();
+  return sum / T(kLegs);
+}
+
 }  // namespace hexapod

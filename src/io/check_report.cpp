@@ -17,21 +17,26 @@ int decimals(const std::string& unit) {
   return 0;  // N
 }
 
-std::string shown(double si, const CheckRow& row) {
+}  // namespace
+
+std::string check_value_text(double si, const CheckRow& row) {
   const std::string number = fixed(si / row.unit_si, decimals(row.unit));
   return row.unit.empty() ? number : number + " " + row.unit;
 }
 
-std::string required_text(const CheckRow& row) {
-  return std::string(row.sense == Sense::kAtMost ? "<= " : ">= ") + shown(row.required, row);
+std::string check_required_text(const CheckRow& row) {
+  return std::string(row.sense == Sense::kAtMost ? "<= " : ">= ") +
+         check_value_text(row.required, row);
 }
 
 // "+1.310 mm", "-0.583"; a shortfall that rounds to zero still shows its sign ("-0.00 um").
-std::string margin_text(const CheckRow& row) {
-  const std::string text = shown(row.margin, row);
+std::string check_margin_text(const CheckRow& row) {
+  const std::string text = check_value_text(row.margin, row);
   if (row.margin >= 0) return "+" + text;
   return text.front() == '-' ? text : "-" + text;
 }
+
+namespace {
 
 std::string source_text(const CheckRow& row) { return source_kind_name(row.provenance.kind); }
 
@@ -87,9 +92,9 @@ std::string check_text(const CheckResult& r, const CheckContext& context) {
   std::size_t id_width = 11, required_width = 8, achieved_width = 8, margin_width = 6;
   for (const CheckRow& row : r.rows) {
     id_width = std::max(id_width, row.id.size());
-    required_width = std::max(required_width, required_text(row).size());
-    achieved_width = std::max(achieved_width, shown(row.achieved, row).size());
-    margin_width = std::max(margin_width, margin_text(row).size());
+    required_width = std::max(required_width, check_required_text(row).size());
+    achieved_width = std::max(achieved_width, check_value_text(row.achieved, row).size());
+    margin_width = std::max(margin_width, check_margin_text(row).size());
   }
   const auto w = [](std::size_t n) { return static_cast<int>(n); };
   out << pad_right("requirement", w(id_width)) << "  " << pad_right("source", 10) << "  "
@@ -97,9 +102,9 @@ std::string check_text(const CheckResult& r, const CheckContext& context) {
       << "  " << pad_left("margin", w(margin_width)) << "  result  driven by\n";
   for (const CheckRow& row : r.rows) {
     out << pad_right(row.id, w(id_width)) << "  " << pad_right(source_text(row), 10) << "  "
-        << pad_left(required_text(row), w(required_width)) << "  "
-        << pad_left(shown(row.achieved, row), w(achieved_width)) << "  "
-        << pad_left(margin_text(row), w(margin_width)) << "  " << (row.pass ? "PASS" : "FAIL")
+        << pad_left(check_required_text(row), w(required_width)) << "  "
+        << pad_left(check_value_text(row.achieved, row), w(achieved_width)) << "  "
+        << pad_left(check_margin_text(row), w(margin_width)) << "  " << (row.pass ? "PASS" : "FAIL")
         << "    " << row.driver << "\n";
   }
   out << "\n";
@@ -144,12 +149,9 @@ nlohmann::json check_json(const CheckResult& r, const CheckContext& context) {
     }
     scales["box"] = a.box_scale.scale;
     capped["box"] = a.box_scale.capped;
-    j["range_of_motion"] = {{"corners", a.corners},
-                            {"axis_ends", a.axis_ends},
-                            {"samples", a.samples},
-                            {"all_reachable", a.all_reachable},
-                            {"largest_scale", scales},
-                            {"largest_scale_capped", capped}};
+    j["range_of_motion"] = {{"corners", a.corners},    {"axis_ends", a.axis_ends},
+                            {"samples", a.samples},    {"all_reachable", a.all_reachable},
+                            {"largest_scale", scales}, {"largest_scale_capped", capped}};
   }
   return j;
 }
@@ -169,8 +171,9 @@ std::string check_markdown(const CheckResult& r, const CheckContext& context,
       << "|---|---|---:|---:|---:|---|---|\n";
   for (const CheckRow& row : r.rows) {
     out << "| `" << row.id << "` " << cell(row.requirement) << " | " << source_text(row) << " | "
-        << required_text(row) << " | " << shown(row.achieved, row) << " | " << margin_text(row)
-        << " | " << (row.pass ? "PASS" : "FAIL") << " | " << cell(row.driver) << " |\n";
+        << check_required_text(row) << " | " << check_value_text(row.achieved, row) << " | "
+        << check_margin_text(row) << " | " << (row.pass ? "PASS" : "FAIL") << " | "
+        << cell(row.driver) << " |\n";
   }
   out << "\nRanges: the largest scale s for which s times the required range fits (>= 1 meets "
          "it). Margins are in the requirement's unit; positive is met.\n\n"

@@ -19,6 +19,12 @@ struct CheckContext {
   std::string requirements_origin;  // the requirements file, or "built-in default (...)"
 };
 
+// One row's numbers in its display unit: "12.34 um", "<= 50.00 um", "+1.310 mm" (a shortfall that
+// rounds to zero still shows its sign: "-0.00 um").
+std::string check_value_text(double si, const CheckRow& row);
+std::string check_required_text(const CheckRow& row);
+std::string check_margin_text(const CheckRow& row);
+
 // "PASS: DECam configuration 2 meets all 24 requirements of DECam RFI" or "FAIL: ... fails 2 of
 // 24 requirements: range.box, stroke".
 std::string check_verdict(const CheckResult& result);

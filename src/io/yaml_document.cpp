@@ -30,6 +30,18 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
+// The entries of a sequence node, each with its place.
+std::vector<Value> entries_of(const Value& value) {
+  std::vector<Value> items;
+  for (std::size_t i = 0; i < value.node.size(); ++i) {
+    const YAML::Node item = value.node[i];
+    // An empty entry is marked at the next token: report it at the sequence.
+    items.push_back(
+        {item, {item_path(value.place.path, i), item.IsNull() ? value.place.mark : item.Mark()}});
+  }
+  return items;
+}
+
 }  // namespace
 
 std::string join(Keys words) {
@@ -41,14 +53,16 @@ std::string join(Keys words) {
   return text;
 }
 
-std::string unknown_key_message(std::string_view key, Keys known) {
-  std::string message = "unknown key";
+std::string did_you_mean(std::string_view name, Keys known) {
   const auto closest = std::min_element(known.begin(), known.end(), [&](auto a, auto b) {
-    return edit_distance(key, a) < edit_distance(key, b);
+    return edit_distance(name, a) < edit_distance(name, b);
   });
-  if (edit_distance(key, *closest) <= kTypoEditDistance)
-    message += ", did you mean '" + std::string(*closest) + "'?";
-  return message + " (known keys: " + join(known) + ")";
+  if (closest == known.end() || edit_distance(name, *closest) > kTypoEditDistance) return "";
+  return ", did you mean '" + std::string(*closest) + "'?";
+}
+
+std::string unknown_key_message(std::string_view key, Keys known) {
+  return "unknown key" + did_you_mean(key, known) + " (known keys: " + join(known) + ")";
 }
 
 // "'612.5 mm'", "a sequence", ...: what a node is, for messages.
@@ -136,6 +150,13 @@ double read_positive_length(const Document& doc, const Value& value) {
   return length_m;
 }
 
+std::vector<Value> read_sequence(const Document& doc, const Value& value, std::string_view noun) {
+  if (!value.node.IsSequence())
+    doc.fail(value.place,
+             "expected a sequence of " + std::string(noun) + ", got " + describe(value.node));
+  return entries_of(value);
+}
+
 // The `count` entries of a sequence of `noun` ("angles").
 std::vector<Value> read_items(const Document& doc, const Value& value, std::size_t count,
                               std::string_view noun) {
@@ -144,14 +165,7 @@ std::vector<Value> read_items(const Document& doc, const Value& value, std::size
     doc.fail(value.place, expected + " in a sequence, got " + describe(value.node));
   if (value.node.size() != count)
     doc.fail(value.place, expected + ", got " + std::to_string(value.node.size()));
-  std::vector<Value> items;
-  for (std::size_t i = 0; i < count; ++i) {
-    const YAML::Node item = value.node[i];
-    // An empty entry is marked at the next token: report it at the sequence.
-    items.push_back(
-        {item, {item_path(value.place.path, i), item.IsNull() ? value.place.mark : item.Mark()}});
-  }
-  return items;
+  return entries_of(value);
 }
 
 Vec3<double> read_point_m(const Document& doc, const Value& value) {

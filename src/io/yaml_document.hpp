@@ -33,6 +33,9 @@ struct Override {
 // "a, b, c".
 std::string join(Keys words);
 
+// ", did you mean 'x'?" when `name` is a likely typo of one of `known`, else "".
+std::string did_you_mean(std::string_view name, Keys known);
+
 // "unknown key, did you mean 'x'? (known keys: ...)".
 std::string unknown_key_message(std::string_view key, Keys known);
 
@@ -153,13 +156,16 @@ class Mapping {
     doc_.fail(place_, "missing required key '" + std::string(key) + "'");
   }
 
- private:
   struct Entry {
     std::string key;
     YAML::Mark key_mark;
     Value value;
   };
 
+  // Every key in file order, for a mapping whose keys are names the caller checks itself.
+  const std::vector<Entry>& entries() const { return entries_; }
+
+ private:
   const Document& doc_;
   Place place_;
   std::vector<Entry> entries_;
@@ -169,6 +175,9 @@ std::string read_text(const Document& doc, const Value& value);
 double read_quantity(const Document& doc, const Value& value, Dimension dimension);
 double read_positive(const Document& doc, const Value& value, Dimension dimension);
 double read_positive_length(const Document& doc, const Value& value);
+
+// The entries of a sequence of `noun` ("constraints"), however many.
+std::vector<Value> read_sequence(const Document& doc, const Value& value, std::string_view noun);
 
 // The `count` entries of a sequence of `noun` ("angles").
 std::vector<Value> read_items(const Document& doc, const Value& value, std::size_t count,

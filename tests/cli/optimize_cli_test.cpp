@@ -1,0 +1,123 @@
+// `hexapod optimize` end to end (issue 5): a shipped problem converges, prints start against
+// optimum with units and the check, and writes results whose design.yaml `check` accepts
+// unchanged; a run that cannot converge exits 1 and says so; bad problems and an infeasible start
+// for a local solver exit 2 with nothing written; an existing output directory is kept.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli/run_command.hpp"
+
+namespace hexapod::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = HEXAPOD_SOURCE_DIR;
+const std::string kMinForce = kSource + "/problems/decam-min-force.yaml";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("hexapod-optimize-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(OptimizeCli, MinForceConvergesAndItsDesignPassesCheck) {
+  const fs::path dir = fresh_dir("min-force");
+  const CommandResult r = run_hexapod("optimize " + kMinForce + " --out " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.err << r.out;
+  EXPECT_NE(r.err.find("start 1/1  iteration"), std::string::npos);  // progress on stderr
+  for (const char* text : {"motion_ring_radius", " mm ", " deg ", "max_force_per_weight",
+                           "objective", "first_mode", " Hz", "resolution.theta_x", "OPTIMAL:"})
+    EXPECT_NE(r.out.find(text), std::string::npos) << text;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos);
+  for (const char* file : {"design.yaml", "history.csv", "optimize.txt", "report.md"})
+    EXPECT_TRUE(fs::exists(dir / file)) << file;
+  EXPECT_EQ(read_file(dir / "history.csv").rfind("start,iteration,objective,max_violation\n", 0),
+            0u);
+  const CommandResult check = run_hexapod("check " + (dir / "design.yaml").string());
+  EXPECT_EQ(check.status, 0) << check.err << check.out;
+  EXPECT_NE(check.out.find("PASS:"), std::string::npos);
+  const CommandResult analyze = run_hexapod("analyze " + (dir / "design.yaml").string());
+  EXPECT_EQ(analyze.status, 0) << analyze.err;
+
+  // The directory exists now: kept unless --force.
+  const CommandResult again = run_hexapod("optimize " + kMinForce + " --out " + dir.string());
+  EXPECT_EQ(again.status, 2);
+  EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
+  fs::remove_all(dir);
+}
+
+TEST(OptimizeCli, ARunThatCannotConvergeExitsOne) {
+  const fs::path problem = fs::temp_directory_path() / "hexapod-optimize-short.yaml";
+  std::ofstream(problem) << "name: short\n"
+                         << "design: " << kSource << "/configs/decam-configuration-2.yaml\n"
+                         << "requirements: " << kSource << "/configs/requirements/decam-rfi.yaml\n"
+                         << "variables:\n  motion_ring_radius: [450 mm, 700 mm]\n"
+                         << "  joint_plane_separation: [350 mm, 650 mm]\n"
+                         << "objective:\n  minimize: max_force_per_weight\n"
+                         << "constraints: [resolution, load]\n"
+                         << "solver:\n  algorithm: slsqp\n  max_evaluations: 2\n";
+  const fs::path dir = fresh_dir("short");
+  const CommandResult r =
+      run_hexapod("optimize " + problem.string() + " --quiet --out " + dir.string());
+  EXPECT_EQ(r.status, 1) << r.err << r.out;
+  EXPECT_NE(r.out.find("NOT OPTIMAL: the solver did not converge"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err, "hexapod: wrote " + dir.string() + "/\n");
+  fs::remove_all(dir);
+  fs::remove(problem);
+}
+
+TEST(OptimizeCli, BadProblemsExitTwoAndWriteNothing) {
+  const fs::path dir = fresh_dir("bad");
+  const fs::path problem = fs::temp_directory_path() / "hexapod-optimize-bad.yaml";
+  const std::string head = "name: bad\ndesign: " + kSource +
+                           "/configs/decam-configuration-2.yaml\nrequirements: " + kSource +
+                           "/configs/requirements/decam-rfi.yaml\n";
+  const std::string objective = "objective:\n  minimize: max_force_per_weight\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {head + "variables:\n  motion_ring_radiu: [450 mm, 700 mm]\n" + objective,
+       "motion_ring_radius"},
+      {head + "variables:\n  motion_ring_radius: [700 mm, 450 mm]\n" + objective, "upper bound"},
+      {head + "variables:\n  motion_ring_radius: [450 mm, 700 mm]\nobjective:\n  minimize: force\n",
+       "max_force_per_weight"},
+      // A start that violates a bound on a metric (35.6 Hz at the start) for a local solver.
+      {head + "variables:\n  motion_ring_radius: [450 mm, 700 mm]\n" + objective +
+           "constraints:\n  - {metric: first_mode, min: 60 Hz}\nsolver:\n  algorithm: slsqp\n",
+       "needs a feasible one"},
+  };
+  for (const auto& [text, fragment] : cases) {
+    std::ofstream(problem) << text;
+    const CommandResult r = run_hexapod("optimize " + problem.string() + " --out " + dir.string());
+    EXPECT_EQ(r.status, 2) << text << r.out;
+    EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(problem.string()), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_FALSE(fs::exists(dir));
+  }
+  const CommandResult missing = run_hexapod("optimize /nonexistent/problem.yaml");
+  EXPECT_EQ(missing.status, 2);
+  const CommandResult solver = run_hexapod("optimize " + kMinForce + " --solver fastest");
+  EXPECT_EQ(solver.status, 2);
+  EXPECT_NE(solver.err.find("--solver fastest"), std::string::npos) << solver.err;
+  fs::remove(problem);
+}
+
+TEST(OptimizeCli, ParetoWritesTheFrontAndADesignPerPoint) {
+  const fs::path dir = fresh_dir("pareto");
+  const CommandResult r =
+      run_hexapod("optimize " + kSource + "/problems/decam-pareto-step-mode.yaml --quiet --out " +
+                  dir.string());
+  ASSERT_EQ(r.status, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("Pareto sweep"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "pareto.csv"));
+  EXPECT_TRUE(fs::exists(dir / "pareto-1.yaml"));
+  const CommandResult check = run_hexapod("check " + (dir / "pareto-3.yaml").string());
+  EXPECT_EQ(check.status, 0) << check.out;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hexapod::testing

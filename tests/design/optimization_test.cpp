@@ -1,0 +1,161 @@
+// Design optimization end to end (src/design/optimization.hpp): a problem with a closed-form
+// optimum is solved to tolerance by Ipopt and by NLopt; on the shipped DECam problems Ipopt and
+// NLopt agree from the same start, and the optimized designs pass the check and beat
+// configuration 2 on their objective; an infeasible start for a local solver is refused; a run
+// cut short says it did not converge.
+#include "design/optimization.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "io/problem_loader.hpp"
+
+namespace hexapod {
+namespace {
+
+const std::string kSource = HEXAPOD_SOURCE_DIR;
+constexpr double kMm = units::kMm;
+
+OptimizationInput input_of(const io::LoadedProblem& p) {
+  return {p.spec, p.solver, p.design, p.requirements};
+}
+
+OptimizationInput problem(const std::string& name) {
+  return input_of(io::load_problem_file(kSource + "/problems/" + name + ".yaml"));
+}
+
+// Minimize the isotropy defect over A' alone: three-fold symmetry gives sum f f^T = diag(a, a,
+// b) with 2 a + b = 6, zero defect exactly at f_z^2 = 1/3, that is A'^2 = |r0_xy - R0_xy|^2 / 2.
+OptimizationInput isotropy_problem(Algorithm algorithm) {
+  OptimizationInput in = problem("decam-min-force");
+  in.spec.variables = {{3, 200 * kMm, 650 * kMm}};
+  in.spec.objective = {false, {{Metric::kIsotropyDefect, 1}}};
+  in.spec.constraints.clear();
+  in.spec.metric_bounds.clear();
+  in.solver.algorithm = algorithm;
+  in.solver.tolerance = 1e-12;
+  return in;
+}
+
+double isotropic_joint_separation(const RingParameters<double>& rings) {
+  const double r = rings.motion_radius, big_r = rings.fixed_radius;
+  return std::sqrt(
+      (r * r + big_r * big_r - 2 * r * big_r * std::cos(rings.alpha[0] - rings.beta[0])) / 2);
+}
+
+// The defect is quadratic in A' - A'* with curvature ~ 1e1 / m^2 relative to its start value, so
+// an objective converged to ~1e-12 puts A' within ~1e-6 m; derivative-free COBYLA stops on its
+// trust-region radius, ~1e-5 of the 0.45 m range.
+constexpr double kAnalyticWithGradients = 2e-6;   // m
+constexpr double kAnalyticDerivativeFree = 2e-5;  // m
+
+TEST(Optimization, IsotropyOptimumIsFoundByIpoptAndNlopt) {
+  const double expected = isotropic_joint_separation(*problem("decam-min-force").design.rings);
+  ASSERT_GT(expected, 200 * kMm);
+  ASSERT_LT(expected, 650 * kMm);
+  for (const auto& [algorithm, tolerance] :
+       {std::pair{Algorithm::kIpopt, kAnalyticWithGradients},
+        std::pair{Algorithm::kSlsqp, kAnalyticWithGradients},
+        std::pair{Algorithm::kCobyla, kAnalyticDerivativeFree}}) {
+    const OptimizationResult r = optimize(isotropy_problem(algorithm));
+    ASSERT_GE(r.solve.best, 0) << algorithm_name(algorithm);
+    EXPECT_TRUE(r.converged) << algorithm_name(algorithm) << ": " << r.solve.best_start().status;
+    EXPECT_NEAR(r.optimum.values[3], expected, tolerance) << algorithm_name(algorithm);
+    EXPECT_LT(*r.optimum.metrics[metric_index(Metric::kIsotropyDefect)], 1e-8);
+  }
+}
+
+// Ipopt and SLSQP from the same start on the same smooth problem reach the same local optimum:
+// the objective to 1e-6 relative (both solvers converge it to ~1e-8) and each variable to 1e-3 of
+// its range (the optima are flat along trade-offs: a change of 1e-3 of a half-angle range moves
+// the objective by ~1e-7). The start is configuration 2 for the problems with one local optimum
+// near it; decam-max-first-mode has two mirror optima (docs/optimization.md) and Ipopt and SLSQP
+// from one Sobol start may take different ones, so there Ipopt starts from SLSQP's optimum (the
+// best of its eight starts) and must stay at it: the point is a KKT point for both.
+constexpr double kObjectivesAgree = 1e-6;
+constexpr double kVariablesAgree = 1e-3;
+
+TEST(Optimization, IpoptAndNloptAgreeOnTheDecamProblemsFromTheSameStart) {
+  for (const std::string name : {"decam-min-force", "decam-max-step", "decam-max-first-mode"}) {
+    OptimizationInput in = problem(name);
+    in.solver.algorithm = Algorithm::kSlsqp;
+    const OptimizationResult nlopt = optimize(in);
+    ASSERT_TRUE(nlopt.success()) << name << ": " << nlopt.verdict;
+    const DesignNlp nlp(in.spec, in.design, in.requirements,
+                        kBackoffPerTolerance * in.solver.constraint_tolerance);
+    SolverOptions ipopt_options = in.solver;
+    ipopt_options.algorithm = Algorithm::kIpopt;
+    ipopt_options.starts = 1;
+    const bool multimodal = name == std::string("decam-max-first-mode");
+    const StartResult& best = nlopt.solve.best_start();
+    const SolveResult ipopt = solve(nlp, multimodal ? best.x : best.x0, ipopt_options);
+    if (!multimodal) {
+      EXPECT_EQ(best.start, 0) << name << ": configuration 2 is start 0";
+    }
+    ASSERT_TRUE(ipopt.feasible()) << name;
+    ASSERT_TRUE(ipopt.best_start().converged) << name << ": " << ipopt.best_start().status;
+    EXPECT_NEAR(ipopt.best_start().objective, nlopt.solve.best_start().objective,
+                kObjectivesAgree * std::abs(nlopt.solve.best_start().objective))
+        << name;
+    const std::vector<double> ipopt_values = nlp.design_values(ipopt.best_start().x.data());
+    for (const VariableBound& v : in.spec.variables)
+      EXPECT_NEAR(nlopt.optimum.values[v.index], ipopt_values[v.index],
+                  kVariablesAgree * (v.upper - v.lower))
+          << name << ": " << design_variables(in.spec.parametrization)[v.index].name;
+    // The objective improves on configuration 2 and the design passes every requirement.
+    const Metric m = in.spec.objective.terms.front().metric;
+    const double start = *nlopt.start.metrics[metric_index(m)];
+    const double optimum = *nlopt.optimum.metrics[metric_index(m)];
+    if (in.spec.objective.maximize)
+      EXPECT_GT(optimum, start * 1.01) << name;
+    else
+      EXPECT_LT(optimum, start * 0.99) << name;
+    EXPECT_TRUE(nlopt.optimum.check.pass) << name;
+    EXPECT_TRUE(nlopt.start.check.pass) << name;
+  }
+}
+
+TEST(Optimization, LocalSolverRefusesAnInfeasibleStart) {
+  OptimizationInput in = problem("decam-min-force");
+  in.spec.metric_bounds.push_back({Metric::kFirstMode, 60.0, std::nullopt});  // 35.6 Hz at start
+  try {
+    optimize(in);
+    FAIL() << "expected InfeasibleStart";
+  } catch (const InfeasibleStart& e) {
+    EXPECT_NE(std::string(e.what()).find("first_mode[mode 1] (bound)"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("solver.starts > 1"), std::string::npos);
+  }
+}
+
+TEST(Optimization, RunCutShortIsNotOptimal) {
+  OptimizationInput in = problem("decam-min-force");
+  in.solver.max_evaluations = 2;
+  const OptimizationResult r = optimize(in);
+  EXPECT_FALSE(r.converged);
+  EXPECT_FALSE(r.success());
+  EXPECT_EQ(r.verdict.rfind("NOT OPTIMAL: the solver did not converge", 0), 0u) << r.verdict;
+}
+
+TEST(Optimization, ParetoSweepMovesAlongTheFront) {
+  OptimizationInput in = problem("decam-pareto-step-mode");
+  const std::vector<ParetoPoint> points = pareto_sweep(in);
+  ASSERT_EQ(static_cast<int>(points.size()), in.spec.pareto->points);
+  double previous = 0;
+  for (const ParetoPoint& p : points) {
+    ASSERT_TRUE(p.result.success()) << p.bound << " Hz: " << p.result.verdict;
+    const double mode = *p.result.optimum.metrics[metric_index(Metric::kFirstMode)];
+    const double step = *p.result.optimum.metrics[metric_index(Metric::kAllowedStep)];
+    EXPECT_GE(mode, p.bound * (1 - 1e-6));
+    // A tighter frequency bound can only cost step (the front is monotone).
+    if (previous > 0) {
+      EXPECT_LE(step, previous * (1 + 1e-6));
+    }
+    previous = step;
+  }
+}
+
+}  // namespace
+}  // namespace hexapod

@@ -1,0 +1,85 @@
+// The report of `hexapod optimize` (src/io/optimize_report.hpp) for a real run of the shipped
+// min-force problem: every free variable and metric with its unit at the start and the optimum,
+// the check row by row, the verdict, the history CSV one row per iteration, the convergence
+// figure one curve per start, and the Pareto table and CSV.
+#include "io/optimize_report.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+
+#include "io/problem_loader.hpp"
+
+namespace hexapod::io {
+namespace {
+
+const std::string kProblems = std::string(HEXAPOD_SOURCE_DIR) + "/problems/";
+
+OptimizationInput input(const std::string& name) {
+  const LoadedProblem p = load_problem_file(kProblems + name + ".yaml");
+  return {p.spec, p.solver, p.design, p.requirements};
+}
+
+const OptimizeContext kContext{"min force", "problems/decam-min-force.yaml", "design.yaml",
+                               "requirements.yaml"};
+
+TEST(OptimizeReport, TextShowsStartAgainstOptimumWithUnits) {
+  const OptimizationInput in = input("decam-min-force");
+  const OptimizationResult r = optimize(in);
+  const std::string text = optimize_text(in, r, kContext);
+  for (const char* fragment :
+       {"hexapod optimize: min force (problems/decam-min-force.yaml)",
+        "objective: minimize "
+        "max_force_per_weight",
+        "solver: slsqp, 1 start; best start 1: FTOL_REACHED", "motion_ring_radius       612.500 mm",
+        "fixed_ring_radius", "at a bound", "max_force_per_weight     0.5825", "objective",
+        "first_mode            35.588 Hz", "allowed_step           3.257 um", "resolution.theta_x",
+        "PASS", "OPTIMAL: the solver"})
+    EXPECT_NE(text.find(fragment), std::string::npos) << fragment << "\n" << text;
+  EXPECT_EQ(text.find("nan"), std::string::npos);
+
+  const std::string csv = history_csv(r.solve);
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "start,iteration,objective,max_violation");
+  int rows = 0;
+  while (std::getline(lines, line)) ++rows;
+  EXPECT_EQ(rows, static_cast<int>(r.solve.best_start().history.size()));
+
+  const Figure figure = convergence_figure(r.solve, {"min force", "problem"});
+  ASSERT_EQ(figure.panels.size(), 2u);
+  ASSERT_EQ(figure.panels[0].curves.size(), 1u);
+  EXPECT_EQ(figure.panels[0].curves[0].label, "start 1 (best)");
+  EXPECT_EQ(figure.panels[0].curves[0].x.size(), r.solve.best_start().history.size());
+
+  const std::string markdown = optimize_markdown(in, r, kContext, {{"convergence.png", "C"}});
+  EXPECT_NE(markdown.find("| motion_ring_radius | 612.500 mm |"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("![C](convergence.png)"), std::string::npos);
+  EXPECT_NE(markdown.find("**OPTIMAL:"), std::string::npos);
+}
+
+TEST(OptimizeReport, ParetoTableAndCsvHaveOneRowPerPoint) {
+  OptimizationInput in = input("decam-pareto-step-mode");
+  in.spec.pareto->points = 2;
+  const std::vector<ParetoPoint> points = pareto_sweep(in);
+  const std::string text = pareto_text(in, points, kContext);
+  EXPECT_NE(text.find("maximize allowed_step with first_mode >= each bound"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("25.000 Hz"), std::string::npos) << text;
+  EXPECT_NE(text.find("45.000 Hz"), std::string::npos) << text;
+  const std::string csv = pareto_csv(in, points);
+  EXPECT_EQ(
+      csv.rfind("bound_first_mode_Hz,allowed_step_um,first_mode_Hz,converged,feasible,check\n", 0),
+      0u)
+      << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  const Figure figure = pareto_figure(in, points, {"sweep", "problem"});
+  ASSERT_EQ(figure.panels.size(), 1u);
+  EXPECT_EQ(figure.panels[0].x_label, "first_mode (Hz)");
+  EXPECT_EQ(figure.panels[0].y_label, "allowed_step (um)");
+}
+
+}  // namespace
+}  // namespace hexapod::io

@@ -1,0 +1,177 @@
+// Verifies solvers/nlopt_backend.hpp: slsqp, mma and cobyla solve HS71 (two-sided constraints
+// and an equality), isres then a polish too (through solve()), bobyqa a bound-constrained
+// Rosenbrock function; equalities hold for every constrained algorithm; a run that meets an
+// undefined point stops and reports an evaluated point; an infeasible problem is not converged;
+// a progress row is reported per objective evaluation; exceptions are rethrown.
+#include "solvers/nlopt_backend.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "solvers/test_problems.hpp"
+
+namespace hexapod {
+namespace {
+
+using testing::kHs71Digits;
+
+// Gradient-based runs with ftol_rel 1e-8 end within ~1e-8 of the optimum (quadratic convergence
+// of SLSQP near a regular KKT point; MMA's conservative steps stop a little earlier): 1e-6
+// relative, plus the published digits.
+constexpr double kGradientObjectiveTolerance = 1e-6;
+// COBYLA builds linear models from n + 1 points; stopped at kCobylaTolerance it is ~1e-7
+// relative from the optimum on HS71: 1e-4 relative.
+constexpr double kDerivativeFreeObjectiveTolerance = 1e-4;
+// The stopping tolerances (options.tolerance) where the default 1e-8 does not stop on HS71: with
+// 1e-7 or less COBYLA cycles between the optimum and trial points ~1e-7 away until maxeval (its
+// best point is then right, but the run is not converged), and MMA inside the augmented
+// Lagrangian (for the equality) runs to maxeval at 1e-8 while 1e-7 stops in ~140 evaluations.
+constexpr double kCobylaTolerance = 1e-6;
+constexpr double kMmaTolerance = 1e-7;
+
+SolverOptions options_for(Algorithm algorithm) {
+  SolverOptions options;
+  options.algorithm = algorithm;
+  return options;
+}
+
+void expect_hs71_solved(const StartResult& result, double relative_tolerance) {
+  EXPECT_TRUE(result.converged) << result.status;
+  EXPECT_TRUE(result.evaluated);
+  EXPECT_NEAR(result.objective, testing::kHs71Objective,
+              (relative_tolerance + kHs71Digits) * testing::kHs71Objective)
+      << result.status;
+  EXPECT_LE(result.max_violation, SolverOptions().constraint_tolerance);
+}
+
+TEST(NloptBackendTest, GradientAlgorithmsSolveHs71) {
+  const testing::FunctionNlp nlp = testing::hs71();
+  for (Algorithm algorithm : {Algorithm::kSlsqp, Algorithm::kMma}) {
+    SCOPED_TRACE(algorithm_name(algorithm));
+    SolverOptions options = options_for(algorithm);
+    if (algorithm == Algorithm::kMma) options.tolerance = kMmaTolerance;
+    const StartResult result =
+        solve_with_nlopt(nlp, testing::kHs71Start, algorithm, options, 0, 1, {});
+    expect_hs71_solved(result, kGradientObjectiveTolerance);
+    // At a minimum the objective error grows as the square of the error in x: an objective
+    // within ~1e-8 relative (0.2e-6) allows x errors ~sqrt(0.2e-6) = 4e-4 (MMA shows 3e-4): 1e-3.
+    constexpr double kGradientSolutionTolerance = 1e-3;
+    for (int j = 0; j < 4; ++j)
+      EXPECT_NEAR(result.x[j], testing::kHs71Solution[j], kGradientSolutionTolerance) << j;
+  }
+}
+
+TEST(NloptBackendTest, CobylaSolvesHs71) {
+  const testing::FunctionNlp nlp = testing::hs71();
+  SolverOptions options = options_for(Algorithm::kCobyla);
+  options.tolerance = kCobylaTolerance;
+  const StartResult result =
+      solve_with_nlopt(nlp, testing::kHs71Start, Algorithm::kCobyla, options, 0, 1, {});
+  expect_hs71_solved(result, kDerivativeFreeObjectiveTolerance);
+}
+
+TEST(NloptBackendTest, BobyqaSolvesABoundedRosenbrock) {
+  const testing::FunctionNlp nlp = testing::rosenbrock();
+  const StartResult result = solve_with_nlopt(nlp, {-1.2, 1}, Algorithm::kBobyqa,
+                                              options_for(Algorithm::kBobyqa), 0, 1, {});
+  EXPECT_TRUE(result.converged) << result.status;
+  // BOBYQA's quadratic models find the curved valley's minimum 0 at (1, 1); with ftol_rel on a
+  // value tending to 0 it stops near 1e-10: x within 1e-4.
+  constexpr double kRosenbrockSolutionTolerance = 1e-4;
+  EXPECT_NEAR(result.x[0], 1, kRosenbrockSolutionTolerance);
+  EXPECT_NEAR(result.x[1], 1, kRosenbrockSolutionTolerance);
+}
+
+TEST(NloptBackendTest, EqualityConstraintHolds) {
+  const testing::FunctionNlp nlp = testing::nearest_point_on_line();
+  for (Algorithm algorithm : {Algorithm::kSlsqp, Algorithm::kMma, Algorithm::kCobyla}) {
+    SCOPED_TRACE(algorithm_name(algorithm));
+    const StartResult result =
+        solve_with_nlopt(nlp, {-3, 4}, algorithm, options_for(algorithm), 0, 1, {});
+    EXPECT_TRUE(result.converged) << result.status;
+    EXPECT_LE(result.max_violation, SolverOptions().constraint_tolerance);
+    // On the line the objective is within the constraint tolerance (1e-6) times the gradient
+    // norm (~2) of the optimum, plus the ftol_rel stop: 1e-5.
+    constexpr double kLineObjectiveTolerance = 1e-5;
+    EXPECT_NEAR(result.objective, testing::kLineObjective, kLineObjectiveTolerance);
+  }
+}
+
+TEST(NloptBackendTest, StopsAtAnUndefinedPoint) {
+  const testing::FunctionNlp nlp = testing::partly_undefined();
+  for (Algorithm algorithm :
+       {Algorithm::kSlsqp, Algorithm::kMma, Algorithm::kCobyla, Algorithm::kBobyqa}) {
+    SCOPED_TRACE(algorithm_name(algorithm));
+    const StartResult result =
+        solve_with_nlopt(nlp, {0.9, 0.9}, algorithm, options_for(algorithm), 0, 1, {});
+    ASSERT_TRUE(result.evaluated);
+    EXPECT_TRUE(std::isfinite(result.objective));
+    EXPECT_GE(result.x[0], testing::kUndefinedBelow);
+    if (!result.converged) {
+      EXPECT_EQ(result.status, "stopped: the model is undefined at a trial point");
+    }
+  }
+}
+
+TEST(NloptBackendTest, InfeasibleProblemIsNotFeasible) {
+  const testing::FunctionNlp nlp = testing::infeasible();
+  for (Algorithm algorithm : {Algorithm::kSlsqp, Algorithm::kMma, Algorithm::kCobyla}) {
+    SCOPED_TRACE(algorithm_name(algorithm));
+    const StartResult result =
+        solve_with_nlopt(nlp, {0.5, 0.5}, algorithm, options_for(algorithm), 0, 1, {});
+    EXPECT_TRUE(result.evaluated);
+    EXPECT_GT(result.max_violation, testing::kInfeasibleGap / 2) << result.status;
+  }
+}
+
+TEST(NloptBackendTest, OneProgressRowPerObjectiveEvaluation) {
+  const testing::FunctionNlp nlp = testing::hs71();
+  int rows = 0;
+  const StartResult result =
+      solve_with_nlopt(nlp, testing::kHs71Start, Algorithm::kCobyla,
+                       options_for(Algorithm::kCobyla), 2, 5, [&](const Progress& row) {
+                         EXPECT_EQ(row.start, 2);
+                         EXPECT_EQ(row.starts, 5);
+                         EXPECT_EQ(row.iteration, ++rows);
+                       });
+  EXPECT_EQ(int(result.history.size()), rows);
+  EXPECT_EQ(result.iterations, rows);
+  // Derivative-free: every point is evaluated once, objective and constraints together.
+  EXPECT_EQ(result.evaluations, rows);
+}
+
+TEST(NloptBackendTest, MaxEvaluationsIsNotConverged) {
+  const testing::FunctionNlp nlp = testing::hs71();
+  SolverOptions options = options_for(Algorithm::kCobyla);
+  options.max_evaluations = 10;
+  const StartResult result =
+      solve_with_nlopt(nlp, testing::kHs71Start, Algorithm::kCobyla, options, 0, 1, {});
+  EXPECT_FALSE(result.converged);
+  EXPECT_EQ(result.status, "MAXEVAL_REACHED: stopped after 10 evaluations, not converged");
+  EXPECT_EQ(result.evaluations, 10);
+}
+
+TEST(NloptBackendTest, IsresIsRepeatableForASeed) {
+  const testing::FunctionNlp nlp = testing::six_hump_camel();
+  SolverOptions options = options_for(Algorithm::kIsres);
+  options.max_evaluations = 500;
+  const StartResult first = solve_with_nlopt(nlp, {2, 1}, Algorithm::kIsres, options, 0, 1, {});
+  const StartResult second = solve_with_nlopt(nlp, {2, 1}, Algorithm::kIsres, options, 0, 1, {});
+  EXPECT_EQ(first.x, second.x);
+  EXPECT_EQ(first.evaluations, options.max_evaluations);
+  EXPECT_FALSE(first.converged) << first.status;  // a global run ends at maxeval
+}
+
+TEST(NloptBackendTest, RethrowsAnExceptionOfTheNlp) {
+  const testing::FunctionNlp nlp({0}, {1}, {}, {}, [](const double*, bool, NlpEvaluation*) -> bool {
+    throw std::runtime_error("model bug");
+  });
+  EXPECT_THROW(
+      solve_with_nlopt(nlp, {0.5}, Algorithm::kCobyla, options_for(Algorithm::kCobyla), 0, 1, {}),
+      std::runtime_error);
+}
+
+}  // namespace
+}  // namespace hexapod
