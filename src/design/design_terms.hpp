@@ -286,4 +286,9 @@ bool evaluate_terms(const TermSetup& s, const std::vector<T>& values, TermPieces
   return true;
 }
 
+// Instantiated once for double, in design_terms.cpp (and for Jets in design_terms_jet.cpp): the
+// template is heavy, and every other translation unit links to those.
+extern template bool evaluate_terms<double>(const TermSetup&, const std::vector<double>&,
+                                            TermPieces<double>*);
+
 }  // namespace hexapod

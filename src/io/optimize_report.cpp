@@ -292,6 +292,18 @@ Figure pareto_figure(const OptimizationInput& input, const std::vector<ParetoPoi
   }
   if (!good.x.empty()) panel.curves.push_back(good);
   if (!bad.x.empty()) panel.curves.push_back(bad);
+  // The starting design, for comparison (the same for every point: the first one's start).
+  if (!points.empty()) {
+    const DesignEvaluation& start = points.front().result.start;
+    const std::optional<double>& o = start.metrics[metric_index(objective.metric)];
+    const std::optional<double>& s = start.metrics[metric_index(swept.metric)];
+    if (o && s)
+      panel.curves.push_back({"start: " + start.design.name,
+                              kBlack,
+                              {*s / swept.unit_si},
+                              {*o / objective.unit_si},
+                              true});
+  }
   return Figure{"pareto", "Pareto front", 1, {panel}, named(design)};
 }
 

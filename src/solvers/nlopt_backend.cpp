@@ -300,14 +300,7 @@ StartResult solve_with_nlopt(const Nlp& nlp, const std::vector<double>& x0, Algo
     result.x = x;
   }
 
-  NlpEvaluation final_evaluation;
-  result.evaluated = nlp.evaluate(result.x.data(), false, &final_evaluation);
-  if (result.evaluated) {
-    result.objective = final_evaluation.objective;
-    result.max_violation = max_violation(nlp, final_evaluation.constraints);
-  } else {
-    result.objective = result.max_violation = std::numeric_limits<double>::infinity();
-  }
+  evaluate_final_point(nlp, &result);
   return result;
 }
 

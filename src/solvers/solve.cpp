@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -219,6 +220,17 @@ bool is_global(Algorithm a) { return traits(a).global; }
 
 bool SolveResult::feasible() const {
   return best >= 0 && starts[best].max_violation <= constraint_tolerance;
+}
+
+void evaluate_final_point(const Nlp& nlp, StartResult* result) {
+  NlpEvaluation e;
+  result->evaluated = nlp.evaluate(result->x.data(), false, &e);
+  if (result->evaluated) {
+    result->objective = e.objective;
+    result->max_violation = max_violation(nlp, e.constraints);
+  } else {
+    result->objective = result->max_violation = std::numeric_limits<double>::infinity();
+  }
 }
 
 SolveResult solve(const Nlp& nlp, const std::vector<double>& x0, const SolverOptions& options,

@@ -92,6 +92,11 @@ struct SolveResult {
   double constraint_tolerance = 0;
 };
 
+// The reported objective and max_violation of a start, never the solver's internals: evaluated
+// at result->x (+infinity, with evaluated false, where the Nlp is undefined). Every back end ends
+// with it.
+void evaluate_final_point(const Nlp& nlp, StartResult* result);
+
 // Throws std::invalid_argument for an option the Nlp cannot take: x0 of the wrong size or outside
 // the variable bounds, bobyqa (also as the polish) with constraints, isres as the polish, isres
 // with starts != 1 or an infinite bound, starts > 1 with an infinite bound or more than 21

@@ -1,7 +1,8 @@
-// The worked examples in README.md and docs/check.md are real output: each fenced block that
-// starts with a command's first line must equal what that command prints now.
+// The worked examples in README.md, docs/check.md and docs/optimization.md are real output: each
+// fenced block that starts with a command's first line must equal what that command prints now.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "cli/run_command.hpp"
@@ -43,6 +44,26 @@ TEST(DocsExamples, CheckOfTheRubinHexapod) {
   // names print as the docs show them.
   expect_documented("docs/check.md", kRubinArguments, "hexapod check: Rubin");
   expect_documented("README.md", kRubinArguments, "hexapod check: Rubin");
+}
+
+// optimize writes its results too: into a scratch directory, which does not change what it prints.
+std::string optimize_arguments(const std::string& problem) {
+  const std::string out = (std::filesystem::temp_directory_path() /
+                           ("hexapod-docs-" + problem + "-" + std::to_string(::getpid())))
+                              .string();
+  return "optimize problems/" + problem + ".yaml --quiet --force --out " + out;
+}
+
+TEST(DocsExamples, OptimizeOfTheMinForceProblem) {
+  expect_documented("docs/optimization.md", optimize_arguments("decam-min-force"),
+                    "hexapod optimize: DECam: the smallest largest actuator load");
+  expect_documented("README.md", optimize_arguments("decam-min-force"),
+                    "hexapod optimize: DECam: the smallest largest actuator load");
+}
+
+TEST(DocsExamples, OptimizeParetoSweep) {
+  expect_documented("docs/optimization.md", optimize_arguments("decam-pareto-step-mode"),
+                    "hexapod optimize: DECam: the allowed actuator step");
 }
 
 }  // namespace

@@ -79,6 +79,9 @@ TEST(OptimizeReport, ParetoTableAndCsvHaveOneRowPerPoint) {
   ASSERT_EQ(figure.panels.size(), 1u);
   EXPECT_EQ(figure.panels[0].x_label, "first_mode (Hz)");
   EXPECT_EQ(figure.panels[0].y_label, "allowed_step (um)");
+  ASSERT_FALSE(figure.panels[0].curves.empty());
+  EXPECT_EQ(figure.panels[0].curves.back().label, "start: DECam configuration 2");
+  EXPECT_NEAR(figure.panels[0].curves.back().x[0], 35.588, 1e-3);  // Hz, its first mode
 }
 
 }  // namespace
