@@ -211,6 +211,7 @@ DesignNlp::DesignNlp(ProblemSpec spec, const Design& design, const Requirements&
   base_values_ = values_from_rings(spec_.parametrization, *design.rings);
   lower_.assign(spec_.variables.size(), 0.0);
   upper_.assign(spec_.variables.size(), 1.0);
+  for (const VariableBound& v : spec_.variables) free_indices_.push_back(v.index);
   TermPieces<double> pieces;
   if (!evaluate_terms<double>(setup_, base_values_, &pieces))
     throw DesignError(
@@ -352,11 +353,10 @@ void DesignNlp::complete_start(double* x) const {
 bool DesignNlp::evaluate(const double* x, bool derivatives, NlpEvaluation* out) const {
   const int n = variables();
   const int free = static_cast<int>(spec_.variables.size());
-  const int values_count = static_cast<int>(base_values_.size());
   const std::vector<double> values = design_values(x);
   TermDerivatives terms;
   if (derivatives) {
-    if (!evaluate_terms_with_gradients(setup_, values, &terms)) return false;
+    if (!evaluate_terms_with_gradients(setup_, values, free_indices_, &terms)) return false;
   } else if (!evaluate_terms<double>(setup_, values, &terms.values)) {
     return false;
   }
@@ -365,7 +365,7 @@ bool DesignNlp::evaluate(const double* x, bool derivatives, NlpEvaluation* out) 
     const std::vector<double>& gradient = terms.gradients[index_of(group)];
     for (int j = 0; j < free; ++j) {
       const VariableBound& v = spec_.variables[j];
-      row[j] += gradient[q * values_count + v.index] * (v.upper - v.lower) / scale;
+      row[j] += gradient[q * free + j] * (v.upper - v.lower) / scale;
     }
   };
 

@@ -90,6 +90,7 @@ class DesignNlp : public Nlp {
   ProblemSpec spec_;
   TermSetup setup_;
   std::vector<double> base_values_;  // the starting design's values
+  std::vector<int> free_indices_;    // the free variables' indices into the values
   std::vector<double> lower_, upper_, g_lower_, g_upper_, start_;
   std::vector<Row> rows_;
   std::vector<ObjectivePart> objective_;

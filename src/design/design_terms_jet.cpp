@@ -2,44 +2,37 @@
 
 #include <ceres/jet.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace hexapod {
-namespace {
 
-template <int N>
-bool evaluate_with(const TermSetup& setup, const std::vector<double>& values,
-                   TermDerivatives* out) {
-  using Jet = ceres::Jet<double, N>;
-  std::vector<Jet> seeded(N);
-  for (int j = 0; j < N; ++j) seeded[j] = Jet(values[j], j);
+bool evaluate_terms_with_gradients(const TermSetup& setup, const std::vector<double>& values,
+                                   const std::vector<int>& wrt, TermDerivatives* out) {
+  using Jet = ceres::Jet<double, kJetWidth>;
+  if (values.size() != design_variables(setup.parametrization).size())
+    throw std::invalid_argument("evaluate_terms_with_gradients: wrong number of values");
+  const int n = static_cast<int>(wrt.size());
+  if (n == 0) return evaluate_terms<double>(setup, values, &out->values);
   TermPieces<Jet> pieces;
-  if (!evaluate_terms<Jet>(setup, seeded, &pieces)) return false;
-  for (int group = 0; group < kTermGroups; ++group) {
-    const std::vector<Jet>& in = pieces.groups[group];
-    std::vector<double>& value = out->values.groups[group];
-    std::vector<double>& gradient = out->gradients[group];
-    value.resize(in.size());
-    gradient.resize(in.size() * N);
-    for (std::size_t q = 0; q < in.size(); ++q) {
-      value[q] = in[q].a;
-      for (int j = 0; j < N; ++j) gradient[q * N + j] = in[q].v[j];
+  for (int first = 0; first < n; first += kJetWidth) {
+    const int width = std::min(kJetWidth, n - first);
+    std::vector<Jet> seeded(values.begin(), values.end());
+    for (int k = 0; k < width; ++k) seeded[wrt.at(first + k)].v[k] = 1;
+    if (!evaluate_terms<Jet>(setup, seeded, &pieces)) return false;
+    for (int group = 0; group < kTermGroups; ++group) {
+      const std::vector<Jet>& in = pieces.groups[group];
+      std::vector<double>& gradient = out->gradients[group];
+      if (first == 0) {
+        out->values.groups[group].resize(in.size());
+        for (std::size_t q = 0; q < in.size(); ++q) out->values.groups[group][q] = in[q].a;
+        gradient.assign(in.size() * n, 0.0);
+      }
+      for (std::size_t q = 0; q < in.size(); ++q)
+        for (int k = 0; k < width; ++k) gradient[q * n + first + k] = in[q].v[k];
     }
   }
   return true;
-}
-
-}  // namespace
-
-bool evaluate_terms_with_gradients(const TermSetup& setup, const std::vector<double>& values,
-                                   TermDerivatives* out) {
-  constexpr int kSymmetricValues = 10, kFreeValues = 19;
-  const int n = static_cast<int>(design_variables(setup.parametrization).size());
-  if (static_cast<int>(values.size()) != n)
-    throw std::invalid_argument("evaluate_terms_with_gradients: wrong number of values");
-  if (n == kSymmetricValues) return evaluate_with<kSymmetricValues>(setup, values, out);
-  if (n == kFreeValues) return evaluate_with<kFreeValues>(setup, values, out);
-  throw std::logic_error("evaluate_terms_with_gradients: no Jet size for this parametrization");
 }
 
 }  // namespace hexapod

@@ -9,7 +9,8 @@
 //   multistart                start 0 is the given x0; start k >= 1 is the point x_(seed + k - 1)
 //                             of the unscrambled Sobol sequence (core/sobol.hpp's numbering: x_1,
 //                             the first, is the centre of the box) mapped into the variable box,
-//                             x_lower + u (x_upper - x_lower); every start is solved by the local
+//                             x_lower + u (x_upper - x_lower), its auxiliary variables then set
+//                             by Nlp::complete_start; every start is solved by the local
 //                             algorithm. Sampling needs finite bounds and at most 21 variables.
 //
 // Starts run in parallel on `threads` threads (0: all cores). Every start is independent and

@@ -115,8 +115,10 @@ TEST(DesignTerms, ValuesEqualTheAnalysis) {
 // Every piece of every group: the Jet gradient against central differences in each value.
 void expect_gradients_match(const TermSetup& s, const std::vector<double>& values,
                             const std::string& what) {
+  std::vector<int> all(values.size());
+  for (std::size_t j = 0; j < all.size(); ++j) all[j] = static_cast<int>(j);
   TermDerivatives d;
-  ASSERT_TRUE(evaluate_terms_with_gradients(s, values, &d)) << what;
+  ASSERT_TRUE(evaluate_terms_with_gradients(s, values, all, &d)) << what;
   TermPieces<double> plain;
   ASSERT_TRUE(evaluate_terms<double>(s, values, &plain));
   const int n = static_cast<int>(values.size());
@@ -171,6 +173,25 @@ TEST(DesignTerms, FreeGradientsEqualCentralDifferences) {
   expect_gradients_match(s, values, "an asymmetric design");
 }
 
+TEST(DesignTerms, GradientsWithRespectToASubsetAreThoseColumns) {
+  // Passes of kJetWidth seeded values: any subset, in any order, gives the same columns.
+  const Fixture f;
+  const TermSetup s = everything(Parametrization::kFree, f);
+  const std::vector<double> values = values_from_rings(Parametrization::kFree, *f.design.rings);
+  std::vector<int> all(values.size());
+  for (std::size_t j = 0; j < all.size(); ++j) all[j] = static_cast<int>(j);
+  const std::vector<int> some = {11, 0, 3, 17, 5, 9, 2, 14};  // more than one pass
+  TermDerivatives full, part;
+  ASSERT_TRUE(evaluate_terms_with_gradients(s, values, all, &full));
+  ASSERT_TRUE(evaluate_terms_with_gradients(s, values, some, &part));
+  const int n = static_cast<int>(all.size()), m = static_cast<int>(some.size());
+  for (int g = 0; g < kTermGroups; ++g)
+    for (std::size_t q = 0; q < full.values.groups[g].size(); ++q)
+      for (int k = 0; k < m; ++k)
+        EXPECT_EQ(part.gradients[g][q * m + k], full.gradients[g][q * n + some[k]])
+            << "group " << g << " piece " << q << " value " << some[k];
+}
+
 TEST(DesignTerms, IsotropyDefectVanishesForOrthogonalLegs) {
   // Three-fold symmetry makes sum f f^T = diag(a, a, b) with 2 a + b = 6, so the defect is zero
   // exactly when every leg has f_z^2 = 1/3: A'^2 = |r0_xy - R0_xy|^2 / 2.
@@ -200,7 +221,7 @@ TEST(DesignTerms, SingularGeometryIsUndefined) {
   TermPieces<double> pieces;
   EXPECT_FALSE(evaluate_terms<double>(s, values, &pieces));
   TermDerivatives d;
-  EXPECT_FALSE(evaluate_terms_with_gradients(s, values, &d));
+  EXPECT_FALSE(evaluate_terms_with_gradients(s, values, {0, 3}, &d));
 }
 
 }  // namespace
