@@ -37,13 +37,15 @@ add_library(hexapod_design STATIC ${HEXAPOD_DESIGN_SOURCES})
 target_link_libraries(hexapod_design PUBLIC hexapod_analysis hexapod_solvers)
 target_include_directories(hexapod_design PRIVATE ${CERES_INCLUDE_DIRS})
 
-# src/solvers: the NLopt and Ipopt back ends, the only place that includes their headers.
+# src/solvers: the NLopt and Ipopt back ends and the Ceres calibration, the only place that includes
+# their solver headers.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(NLopt REQUIRED)
 file(GLOB HEXAPOD_SOLVERS_SOURCES CONFIGURE_DEPENDS src/solvers/*.cpp)
 add_library(hexapod_solvers STATIC ${HEXAPOD_SOLVERS_SOURCES})
-target_link_libraries(hexapod_solvers PUBLIC hexapod_core PRIVATE PkgConfig::IPOPT NLopt::nlopt)
+target_link_libraries(hexapod_solvers PUBLIC hexapod_core PRIVATE PkgConfig::IPOPT NLopt::nlopt
+                                                             Ceres::ceres)
 find_package(Threads REQUIRED)
 target_link_libraries(hexapod_solvers PUBLIC Threads::Threads)
 

@@ -1,7 +1,8 @@
 // A hexapod design as the tool carries it: a name, where its numbers come from, its joint geometry
 // (note Eqs. 1-2), with the ring parameters kept when the design was given as rings (so that
 // studies such as Figure 7's sweep of delta0 can rebuild it), and, when given, the payload (mass
-// and inertia, Appendix C) and the legs' elastic properties (Section 5). SI units.
+// and inertia, Appendix C), the legs' elastic properties (Section 5) and how their readings
+// relate to their lengths (calibration). SI units.
 #pragma once
 
 #include <array>
@@ -21,6 +22,13 @@ struct Payload {
   std::optional<std::array<double, 2>> cylinder;
 };
 
+// How the actuators report their lengths (issue 6, calibration): L_i = offset_i + gain_i *
+// reading_i, the length between the joint centres. By default a reading is the length itself.
+struct LegReadings {
+  std::array<double, kLegs> offset{};                   // m
+  std::array<double, kLegs> gain = {1, 1, 1, 1, 1, 1};  // m of length per m of reading
+};
+
 struct Design {
   std::string name;
   std::string source;
@@ -28,6 +36,7 @@ struct Design {
   Geometry<double> geometry;                    // always set
   Payload payload;
   std::optional<std::array<LegCompliance<double>, kLegs>> legs;  // set when `legs` is given
+  LegReadings readings;
 };
 
 }  // namespace hexapod

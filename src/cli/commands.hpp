@@ -17,5 +17,7 @@ void setup_ik(CLI::App& app, Command* command);
 void setup_fk(CLI::App& app, Command* command);
 void setup_reproduce(CLI::App& app, Command* command);
 void setup_optimize(CLI::App& app, Command* command);
+void setup_simulate_metrology(CLI::App& app, Command* command);
+void setup_calibrate(CLI::App& app, Command* command);
 
 }  // namespace hexapod::cli

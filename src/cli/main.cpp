@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   hexapod::cli::setup_analyze(app, &command);
   hexapod::cli::setup_check(app, &command);
   hexapod::cli::setup_optimize(app, &command);
+  hexapod::cli::setup_calibrate(app, &command);
+  hexapod::cli::setup_simulate_metrology(app, &command);
   hexapod::cli::setup_ik(app, &command);
   hexapod::cli::setup_fk(app, &command);
   hexapod::cli::setup_reproduce(app, &command);

@@ -46,12 +46,19 @@ std::array<Vec3<T>, kLegs> leg_vectors(const Geometry<T>& g, const Pose<T>& base
   return legs;
 }
 
+// Eq. 6 for one leg: |R b_platform + t - a_base|. The joints are arguments, not a Geometry, so that
+// they can be the unknowns (calibration fits them leg by leg).
+template <typename T>
+T leg_length(const Pose<T>& base_T_platform, const Vec3<T>& a_base, const Vec3<T>& b_platform) {
+  return (base_T_platform * b_platform - a_base).norm();
+}
+
 // Eq. 6 (inverse kinematics): the six leg lengths.
 template <typename T>
 Vec6<T> leg_lengths(const Geometry<T>& g, const Pose<T>& base_T_platform) {
   Vec6<T> lengths;
   for (int i = 0; i < kLegs; ++i)
-    lengths[i] = (base_T_platform * g.b_platform[i] - g.a_base[i]).norm();
+    lengths[i] = leg_length(base_T_platform, g.a_base[i], g.b_platform[i]);
   return lengths;
 }
 

@@ -20,7 +20,9 @@
 namespace hexapod::io {
 namespace {
 
-constexpr std::string_view kDesignKeys[] = {"name", "source", "geometry", "payload", "legs"};
+constexpr std::string_view kDesignKeys[] = {"name",    "source", "geometry",
+                                            "payload", "legs",   "readings"};
+constexpr std::string_view kReadingKeys[] = {"offset", "gain"};
 constexpr std::string_view kPayloadKeys[] = {"mass", "inertia", "cylinder"};
 constexpr std::string_view kInertiaKeys[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
 constexpr std::string_view kCylinderKeys[] = {"diameter", "length"};
@@ -96,18 +98,33 @@ Geometry<double> read_joint_geometry(const Document& doc, const Mapping& geometr
   return g;
 }
 
-// A positive quantity for every leg: one value for all six, or a sequence of six.
-std::array<double, kLegs> read_per_leg(const Document& doc, const Value& value,
-                                       Dimension dimension) {
+// A quantity for every leg, positive unless `signed_values`: one value for all six, or a sequence
+// of six.
+std::array<double, kLegs> read_per_leg(const Document& doc, const Value& value, Dimension dimension,
+                                       bool signed_values = false) {
+  const auto read_one = [&](const Value& v) {
+    return signed_values ? read_quantity(doc, v, dimension) : read_positive(doc, v, dimension);
+  };
   std::array<double, kLegs> per_leg;
   if (!value.node.IsSequence()) {
-    per_leg.fill(read_positive(doc, value, dimension));
+    per_leg.fill(read_one(value));
     return per_leg;
   }
   const std::vector<Value> items = read_items(
       doc, value, kLegs, std::string(dimension_name(dimension)) + " values, one per leg");
-  for (int i = 0; i < kLegs; ++i) per_leg[i] = read_positive(doc, items[i], dimension);
+  for (int i = 0; i < kLegs; ++i) per_leg[i] = read_one(items[i]);
   return per_leg;
+}
+
+LegReadings read_readings(const Document& doc, const Value& value) {
+  const Mapping readings_map(doc, value);
+  readings_map.check_known(kReadingKeys);
+  LegReadings readings;
+  if (const std::optional<Value> offset = readings_map.optional("offset"))
+    readings.offset = read_per_leg(doc, *offset, Dimension::kLength, true);
+  if (const std::optional<Value> gain = readings_map.optional("gain"))
+    readings.gain = read_per_leg(doc, *gain, Dimension::kDimensionless);
+  return readings;
 }
 
 Payload read_payload(const Document& doc, const Value& value) {
@@ -216,6 +233,8 @@ Design read_design(const Document& doc, const YAML::Node& root) {
     design.payload = read_payload(doc, *payload);
   if (const std::optional<Value> legs = design_map.optional("legs"))
     design.legs = read_legs(doc, *legs);
+  if (const std::optional<Value> readings = design_map.optional("readings"))
+    design.readings = read_readings(doc, *readings);
   try {
     check_geometry(design.geometry);
   } catch (const DesignError& e) {

@@ -31,6 +31,9 @@
 //     axial_stiffness: 150 N/um          or the whole leg body's stiffness instead
 //     joint_stiffness: 500 N/um          optional, in series (both joints together)
 //     actuator_stiffness: 300 N/um       optional, in series
+//   readings:                            optional: how the actuators report length, L_i =
+//     offset: 0.5 mm                     offset_i + gain_i * reading_i (a length, any sign; one
+//     gain: 1.0002                       or six each; gain a positive number; defaults 0 and 1)
 //
 // Quantities carry units (io/quantity.hpp); unknown and duplicate keys are errors. The geometry
 // must pass check_geometry (no coincident joints, nonsingular Jacobian).

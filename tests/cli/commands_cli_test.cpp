@@ -8,7 +8,8 @@ namespace hexapod::testing {
 namespace {
 
 TEST(CommandsCli, EverySubcommandHelpHasAnExample) {
-  for (const char* command : {"analyze", "check", "optimize", "ik", "fk", "reproduce"}) {
+  for (const char* command : {"analyze", "check", "optimize", "calibrate", "simulate-metrology",
+                              "ik", "fk", "reproduce"}) {
     const CommandResult r = run_hexapod(std::string(command) + " --help");
     EXPECT_EQ(r.status, 0) << command;
     EXPECT_NE(r.out.find("Example: hexapod " + std::string(command)), std::string::npos)

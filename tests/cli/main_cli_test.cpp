@@ -10,7 +10,8 @@ namespace {
 TEST(MainCli, HelpListsEverySubcommand) {
   const CommandResult r = run_hexapod("--help");
   EXPECT_EQ(r.status, 0);
-  for (const char* command : {"analyze", "check", "optimize", "ik", "fk", "reproduce"})
+  for (const char* command :
+       {"analyze", "check", "optimize", "calibrate", "simulate-metrology", "ik", "fk", "reproduce"})
     EXPECT_NE(r.out.find(std::string("  ") + command), std::string::npos) << command << r.out;
 }
 

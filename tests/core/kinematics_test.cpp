@@ -258,6 +258,29 @@ TEST(KinematicsTest, JetDerivativesOfLegLengthsEqualTheAnalyticJacobian) {
   }
 }
 
+TEST(KinematicsTest, JetDerivativesOfOneLegLengthWithRespectToItsJointsAreTheLegDirection) {
+  // leg_length with the joints as the unknowns (calibration): d L / d a = -f, d L / d b = R^T f.
+  std::mt19937 rng(11);
+  const Geometry<double> g = note_geometry(2);
+  const Pose<double> pose = testing::random_pose_about(g, g.reference(ReferencePoint::kMotionPlate),
+                                                       5 * kMm, 0.5 * kDeg, rng);
+  const Vec6<double> expected_lengths = leg_lengths(g, pose);
+  for (int i = 0; i < kLegs; ++i) {
+    Vec3<Jet6> a = cast3<Jet6>(g.a_base[i]), b = cast3<Jet6>(g.b_platform[i]);
+    for (int c = 0; c < 3; ++c) {
+      a[c].v[c] = 1;
+      b[c].v[3 + c] = 1;
+    }
+    const Jet6 length = leg_length(to_jet(pose), a, b);
+    const Vec3<double> f = (pose * g.b_platform[i] - g.a_base[i]).normalized();
+    EXPECT_NEAR(length.a, expected_lengths[i], kPositionRoundoff);
+    EXPECT_LT((length.v.head<3>() + f).cwiseAbs().maxCoeff(), kJetTolerance) << "leg " << i;
+    EXPECT_LT((length.v.tail<3>() - pose.rotation.transpose() * f).cwiseAbs().maxCoeff(),
+              kJetTolerance)
+        << "leg " << i;
+  }
+}
+
 TEST(KinematicsTest, LengthJacobianInstantiatesWithJet) {
   std::mt19937 rng(10);
   const Geometry<double> g = note_geometry(2);

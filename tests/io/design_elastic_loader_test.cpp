@@ -1,5 +1,6 @@
-// Tests of the design loader's payload and legs sections (issue 3): values in SI, per-leg lists,
-// the stiffness alternatives, and every bad input reported at its file, line, column and key.
+// Tests of the design loader's payload, legs and readings sections (issues 3 and 6): values in SI,
+// per-leg lists, the stiffness alternatives, the reading offsets and gains, and every bad input
+// reported at its file, line, column and key.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -149,6 +150,35 @@ TEST(DesignElasticLoaderErrors, OverrideOfTheMass) {
               std::string::npos)
         << e.what();
   }
+}
+
+TEST(DesignReadingsLoader, DefaultsAreLengthsAsRead) {
+  const Design d = load("");
+  for (int i = 0; i < kLegs; ++i) {
+    EXPECT_EQ(d.readings.offset[i], 0);
+    EXPECT_EQ(d.readings.gain[i], 1);
+  }
+}
+
+TEST(DesignReadingsLoader, OffsetsAndGainsOneOrSix) {
+  const Design d =
+      load("readings:\n  offset: [0.5 mm, -0.25 mm, 0 mm, 1 um, 2 mm, -3 mm]\n  gain: 1.0002\n");
+  EXPECT_DOUBLE_EQ(d.readings.offset[0], 0.5e-3);
+  EXPECT_DOUBLE_EQ(d.readings.offset[1], -0.25e-3);
+  EXPECT_DOUBLE_EQ(d.readings.offset[3], 1e-6);
+  EXPECT_DOUBLE_EQ(d.readings.offset[5], -3e-3);
+  for (int i = 0; i < kLegs; ++i) EXPECT_DOUBLE_EQ(d.readings.gain[i], 1.0002);
+}
+
+TEST(DesignReadingsLoaderErrors, EachMistakeAtItsPlace) {
+  const std::string unit = error_of("readings:\n  offset: 0.5\n");
+  EXPECT_NE(unit.find("t.yaml:13:11: readings.offset: missing unit"), std::string::npos) << unit;
+  const std::string gain = error_of("readings:\n  gain: -1\n");
+  EXPECT_NE(gain.find("readings.gain: must be positive"), std::string::npos) << gain;
+  const std::string count = error_of("readings:\n  offset: [1 mm, 2 mm]\n");
+  EXPECT_NE(count.find("readings.offset"), std::string::npos) << count;
+  const std::string key = error_of("readings:\n  ofset: 1 mm\n");
+  EXPECT_NE(key.find("did you mean 'offset'"), std::string::npos) << key;
 }
 
 }  // namespace

@@ -294,7 +294,7 @@ TEST_F(DesignLoaderErrorTest, DocumentThatIsNotAMapping) {
   EXPECT_TRUE(Contains(
       error_of("- 1\n- 2\n"),
       path_ + ":1:1: expected a mapping with the keys name, source, geometry, payload, legs, "
-              "got a sequence"));
+              "readings, got a sequence"));
 }
 
 TEST_F(DesignLoaderErrorTest, SecondDocument) {
@@ -317,9 +317,8 @@ TEST_F(DesignLoaderErrorTest, UnknownKeyWithDidYouMean) {
 
 TEST_F(DesignLoaderErrorTest, UnknownKeyFarFromEveryKnownKey) {
   const std::string message = error_of(kRings + "colour: red\n");
-  EXPECT_TRUE(Contains(
-      message,
-      path_ + ":13:1: colour: unknown key (known keys: name, source, geometry, payload, legs)"));
+  EXPECT_TRUE(Contains(message, path_ + ":13:1: colour: unknown key (known keys: name, source, "
+                                        "geometry, payload, legs, readings)"));
   EXPECT_FALSE(Contains(message, "did you mean"));
 }
 

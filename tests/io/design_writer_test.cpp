@@ -1,12 +1,14 @@
-// Writing an optimized ring design (src/io/design_writer.hpp): the file loads back with the
-// design loader to the same rings (to the written precision), keeps the payload and legs, and
-// says where it came from.
+// Writing derived designs (src/io/design_writer.hpp): an optimized ring design and a calibrated
+// design of explicit joints with reading offsets and gains each load back with the design loader
+// to the same values (to the written precision), keep the payload and legs, and say where they
+// came from.
 #include "io/design_writer.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
+#include "core/rotation.hpp"
 #include "core/units.hpp"
 #include "io/design_loader.hpp"
 #include "io/yaml_document.hpp"
@@ -49,6 +51,43 @@ TEST(DesignWriter, RoundTripsThroughTheDesignLoader) {
   EXPECT_EQ(*back.payload.mass, *start.payload.mass);
   EXPECT_EQ((*back.legs)[3].area, (*start.legs)[3].area);
   EXPECT_EQ((*back.legs)[3].modulus, (*start.legs)[3].modulus);
+}
+
+// Joints and offsets with 9 decimals in mm: half a picometre; angles as above.
+constexpr double kFineLengthPrecision = 0.5e-12;  // m
+
+TEST(DesignWriter, JointsAndReadingsRoundTrip) {
+  const Design start = load_design_file(kConfig);
+  Geometry<double> g = start.geometry;
+  g.a_base[2] += Vec3<double>(0.0012345678912, -0.0004, 0.0002);
+  g.b_platform[4] -= Vec3<double>(0.0003, 0.0001234567891, -0.0006);
+  g.base_T_platform_nominal.rotation = tip_tilt_twist(1e-4, -2e-4, 3e-4);
+  LegReadings readings;
+  readings.offset = {0.001, -0.0005, 0.0000123456789, 0, 0.002, -0.003};
+  readings.gain = {1, 1.0002, 0.9999, 1, 1.00001234567, 1};
+  const std::string text = ring_design_yaml(read_file_text(kConfig), "x", "y", *start.rings, {});
+  const std::string joints =
+      joints_design_yaml(text, "calibrated", "hexapod calibrate", g, readings, {"from a test"});
+  const Design back = load_design_text(joints, "calibrated.yaml");
+  EXPECT_FALSE(back.rings.has_value());
+  for (int i = 0; i < kLegs; ++i) {
+    EXPECT_LT((back.geometry.a_base[i] - g.a_base[i]).norm(), 2 * kFineLengthPrecision) << i;
+    EXPECT_LT((back.geometry.b_platform[i] - g.b_platform[i]).norm(), 2 * kFineLengthPrecision);
+    EXPECT_NEAR(back.readings.offset[i], readings.offset[i], kFineLengthPrecision);
+    EXPECT_NEAR(back.readings.gain[i], readings.gain[i], 1e-12);
+  }
+  for (int k = 0; k < kReferencePoints; ++k)
+    EXPECT_LT((back.geometry.reference_platform[k] - g.reference_platform[k]).norm(),
+              2 * kFineLengthPrecision);
+  EXPECT_LT(
+      (back.geometry.base_T_platform_nominal.rotation - g.base_T_platform_nominal.rotation).norm(),
+      4 * kAnglePrecision);
+  EXPECT_LT(
+      (back.geometry.base_T_platform_nominal.translation - g.base_T_platform_nominal.translation)
+          .norm(),
+      2 * kFineLengthPrecision);
+  ASSERT_TRUE(back.payload.mass && back.legs);
+  EXPECT_EQ(*back.payload.mass, *start.payload.mass);
 }
 
 TEST(DesignWriter, RefusesAStartThatIsNotAMapping) {

@@ -488,7 +488,8 @@ TEST(ProblemLoaderErrorTest, ErrorInsideTheDesignNamesBothPlaces) {
   const std::string design = dir.write("design.yaml", kRings + "colour: red\n");
   EXPECT_EQ(error_of(head(design, shipped_requirements()) + kVariables + kObjective),
             "p.yaml:2:9: design: cannot load the design: " + design +
-                ":12:1: colour: unknown key (known keys: name, source, geometry, payload, legs)");
+                ":12:1: colour: unknown key (known keys: name, source, geometry, payload, legs, "
+                "readings)");
 }
 
 TEST(ProblemLoaderErrorTest, ExplicitJointsCannotBeOptimized) {

@@ -1,0 +1,112 @@
+// `hexapod calibrate` end to end (issue 6), on data from `hexapod simulate-metrology`: data of an
+// as-built configuration 2 over a generous range calibrates to the truth within its reported
+// uncertainty, with the residual RMS at the injected noise, and on fresh poses the calibrated
+// model's pose error is at noise level while the nominal model's is not; --json carries the keys
+// other tools read; bad data and bad options exit 2 naming the place; --out writes a calibrated
+// design that check accepts.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli/run_command.hpp"
+
+namespace hexapod::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = HEXAPOD_SOURCE_DIR;
+const std::string kDesign = kSource + "/configs/decam-configuration-2.yaml";
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("hexapod-calibrate-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+// Simulated data: configuration 2 as built with 0.5 mm joint and 1 mm offset errors, 1 um
+// reading noise, poses in +-20 mm and +-1 deg.
+fs::path simulate(const std::string& name, int poses, int seed, const std::string& extra = "") {
+  const fs::path dir = scratch(name);
+  const CommandResult r =
+      run_hexapod("simulate-metrology " + kDesign + " --poses " + std::to_string(poses) +
+                  " --seed " + std::to_string(seed) + extra + " --out " + dir.string());
+  EXPECT_EQ(r.status, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("poses of DECam configuration 2 as built (simulated)"), std::string::npos)
+      << r.out;
+  return dir;
+}
+
+TEST(CalibrateCli, RecoversTheTruthAndRemovesThePoseError) {
+  // Fresh poses of the same as-built hexapod: the same seed, another pose seed.
+  const fs::path fit = simulate("fit", 200, 11),
+                 fresh = simulate("fresh", 50, 11, " --pose-seed 12");
+  const CommandResult r = run_hexapod("calibrate " + kDesign + " " + (fit / "data.csv").string() +
+                                      " --validate " + (fresh / "data.csv").string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.err << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  // The injected noise is 1 um: the residual RMS after matches it (within 10 %: 1200 residuals
+  // less 42 parameters), and before it is the as-built error, ~mm.
+  EXPECT_NEAR(j["residual_rms_mm"]["after"].get<double>(), 1e-3, 1e-4);
+  EXPECT_GT(j["residual_rms_mm"]["before"].get<double>(), 0.1);
+  ASSERT_EQ(j["base_joints_mm"].size(), 6u);
+  ASSERT_EQ(j["base_joints_mm"][0].size(), 3u);
+  ASSERT_EQ(j["platform_joints_mm"].size(), 6u);
+  ASSERT_EQ(j["offsets_mm"].size(), 6u);
+  ASSERT_EQ(j["sigma"]["base_joints_mm"].size(), 6u);
+  ASSERT_EQ(j["sigma"]["offsets_mm"].size(), 6u);
+  const double calibrated = j["validation"]["pose_error"]["calibrated"]["position_rms_um"];
+  const double nominal = j["validation"]["pose_error"]["nominal"]["position_rms_um"];
+  EXPECT_LT(calibrated, 20.0) << "at noise level: 1 um readings through the Jacobian";
+  EXPECT_GT(nominal, 100 * calibrated);
+  fs::remove_all(fit);
+  fs::remove_all(fresh);
+}
+
+TEST(CalibrateCli, TextReportAndOutputDesign) {
+  const fs::path fit = simulate("text", 120, 5);
+  const fs::path out = scratch("out");
+  const CommandResult r = run_hexapod("calibrate " + kDesign + " " + (fit / "data.csv").string() +
+                                      " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err << r.out;
+  for (const char* fragment : {"hexapod calibrate: DECam configuration 2", "rms before",
+                               "parameter changes from nominal", "offset", " um"})
+    EXPECT_NE(r.out.find(fragment), std::string::npos) << fragment << "\n" << r.out;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "design.yaml"));
+  EXPECT_TRUE(fs::exists(out / "calibrate.json"));
+  const CommandResult analyze = run_hexapod("analyze " + (out / "design.yaml").string());
+  EXPECT_EQ(analyze.status, 0) << analyze.err;
+  fs::remove_all(fit);
+  fs::remove_all(out);
+}
+
+TEST(CalibrateCli, BadDataAndOptionsExitTwo) {
+  const fs::path bad = fs::temp_directory_path() / "hexapod-calibrate-bad.csv";
+  std::ofstream(bad) << "x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,L1_mm,L2_mm,L3_mm,L4_mm,L5_mm,L6_mm\n"
+                     << "0,0,697,0,0,0,1,2,3,4,5,6\n"
+                     << "0,0,697,0,0,zero,1,2,3,4,5,6\n";
+  const CommandResult r = run_hexapod("calibrate " + kDesign + " " + bad.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(bad.string() + ":3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("rz_deg"), std::string::npos) << r.err;
+  // Two poses cannot determine seven parameters per leg.
+  std::ofstream(bad) << "x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,L1_mm,L2_mm,L3_mm,L4_mm,L5_mm,L6_mm\n"
+                     << "0,0,697,0,0,0,1,2,3,4,5,6\n"
+                     << "1,0,697,0,0,0,1,2,3,4,5,6\n";
+  const CommandResult few = run_hexapod("calibrate " + kDesign + " " + bad.string());
+  EXPECT_EQ(few.status, 2) << few.out;
+  EXPECT_NE(few.err.find(bad.string()), std::string::npos) << few.err;
+  const CommandResult hold =
+      run_hexapod("calibrate " + kDesign + " " + bad.string() + " --hold 7.offset");
+  EXPECT_EQ(hold.status, 2);
+  EXPECT_NE(hold.err.find("--hold 7.offset"), std::string::npos) << hold.err;
+  fs::remove(bad);
+}
+
+}  // namespace
+}  // namespace hexapod::testing
