@@ -10,3 +10,5 @@ target_compile_definitions(check_bench PRIVATE HEXAPOD_EXE="$<TARGET_FILE:hexapo
 add_dependencies(check_bench hexapod)
 # optimize_bench reads the shipped problem files.
 target_compile_definitions(optimize_bench PRIVATE HEXAPOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# calibrate_bench's naive baseline builds its own ceres::Problem.
+target_link_libraries(calibrate_bench PRIVATE Ceres::ceres)

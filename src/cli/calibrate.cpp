@@ -4,7 +4,9 @@
 // data cannot determine in words; with --validate OTHER.csv the leg-length residuals and the pose
 // error through forward kinematics, nominal model against calibrated, on other data. --json for
 // machines; --out DIR writes the calibrated design (explicit joints with its readings block,
-// loadable by analyze and check), calibrate.txt, calibrate.json and the residual figure.
+// loadable by analyze and check), calibrate.txt, calibrate.json, report.md and the residual
+// figure.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -218,8 +220,19 @@ int run_calibrate(const CalibrateOptions& o) {
            << change_text(p, leg.sigma[p]);
     }
     out << line.str() << "\n";
-    for (int k = 0; k < leg.null_directions.cols(); ++k)
-      warnings.push_back(describe_null_direction(i, leg.null_directions.col(k), design.geometry));
+    // One line per distinct description, with the number of directions it stands for.
+    std::vector<std::pair<std::string, int>> described;
+    for (int k = 0; k < leg.null_directions.cols(); ++k) {
+      const std::string d = describe_null_direction(i, leg.null_directions.col(k), design.geometry);
+      const auto same = std::find_if(described.begin(), described.end(),
+                                     [&](const auto& e) { return e.first == d; });
+      if (same == described.end())
+        described.emplace_back(d, 1);
+      else
+        ++same->second;
+    }
+    for (const auto& [d, count] : described)
+      warnings.push_back(count == 1 ? d : d + " (" + std::to_string(count) + " directions)");
   }
   out << "\n";
   std::vector<std::string> outliers;
@@ -335,7 +348,13 @@ int run_calibrate(const CalibrateOptions& o) {
                                       "starting from the design " + loaded.origin}));
     dir.write("calibrate.txt", text);
     dir.write("calibrate.json", json_text);
-    if (io::gnuplot_available()) {
+    const bool figures = io::gnuplot_available();
+    dir.write("report.md", "# " + design.name + " calibrated from " + o.data + "\n\n```\n" + text +
+                               "```\n" +
+                               (figures ? "\n![Leg-length residuals before and after the "
+                                          "calibration](residuals.png)\n"
+                                        : ""));
+    if (figures) {
       io::Panel before{
           "Leg-length residuals, nominal model", "pose", "residual (um)", {}, {}, {}, {}};
       io::Panel after{
@@ -407,8 +426,8 @@ void setup_calibrate(CLI::App& app, Command* command) {
   sub->add_option("--hold", options->hold, "hold LEG.PARAMETER at nominal, e.g. 3.offset");
   sub->add_flag("--json", options->json, "print the result as JSON");
   add_output_options(*sub, options->output,
-                     "design.yaml (calibrated, explicit joints), calibrate.txt, calibrate.json "
-                     "and the residual figure");
+                     "design.yaml (calibrated, explicit joints), calibrate.txt, calibrate.json, "
+                     "report.md and the residual figure");
   sub->callback([options, command] { *command = [options] { return run_calibrate(*options); }; });
 }
 

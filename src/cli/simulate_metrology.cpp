@@ -76,12 +76,11 @@ int run_simulate(const SimulateOptions& o) {
   }
   const std::string settings =
       "seed " + std::to_string(o.seed) +
-      (o.pose_seed ? ", pose seed " + std::to_string(*o.pose_seed) : std::string()) + ", " +
-      std::to_string(o.poses) + " poses in +-" + o.translation + " and +-" + o.rotation +
-      " about the " + std::string(reference_point_words(s.about)) + "; joint errors " +
-      o.joint_error + ", offset errors " + o.offset_error + ", gain errors " + o.gain_error +
-      " (1 sigma); noise " + o.noise + " on readings, " + o.position_noise + " and " +
-      o.angle_noise + " on poses";
+      (o.pose_seed ? ", pose seed " + std::to_string(*o.pose_seed) : std::string()) +
+      "; poses in +-" + o.translation + " and +-" + o.rotation + " about the " +
+      std::string(reference_point_words(s.about)) + "; joint errors " + o.joint_error +
+      ", offset errors " + o.offset_error + ", gain errors " + o.gain_error + " (1 sigma); noise " +
+      o.noise + " on readings, " + o.position_noise + " and " + o.angle_noise + " on poses";
   const std::vector<std::string> header = {
       "Simulated by hexapod simulate-metrology from " + loaded.origin, settings};
   io::OutputDirectory dir(o.output.dir, o.output.force);

@@ -79,6 +79,7 @@ TEST(CalibrateCli, TextReportAndOutputDesign) {
   EXPECT_EQ(r.out.find("nan"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "design.yaml"));
   EXPECT_TRUE(fs::exists(out / "calibrate.json"));
+  EXPECT_NE(read_file(out / "report.md").find("rms before"), std::string::npos);
   const CommandResult analyze = run_hexapod("analyze " + (out / "design.yaml").string());
   EXPECT_EQ(analyze.status, 0) << analyze.err;
   fs::remove_all(fit);
