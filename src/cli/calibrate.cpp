@@ -120,12 +120,18 @@ struct LegResiduals {
   double rms = 0, max = 0;  // m
 };
 
+// The model's residual of one leg at one measurement, m: length minus offset plus gain * reading.
+double model_residual(const Geometry<double>& g, double offset, double gain, int leg,
+                      const Measurement& m) {
+  return leg_length(m.base_T_platform, g.a_base[leg], g.b_platform[leg]) - offset -
+         gain * m.readings[leg];
+}
+
 LegResiduals residuals(const Geometry<double>& g, double offset, double gain, int leg,
                        const std::vector<Measurement>& data) {
   LegResiduals r;
   for (const Measurement& m : data) {
-    const double e = (m.base_T_platform * g.b_platform[leg] - g.a_base[leg]).norm() - offset -
-                     gain * m.readings[leg];
+    const double e = model_residual(g, offset, gain, leg, m);
     r.rms += e * e;
     r.max = std::max(r.max, std::abs(e));
   }
@@ -367,11 +373,9 @@ int run_calibrate(const CalibrateOptions& o) {
         for (std::size_t n = 0; n < measured.size(); ++n) {
           const Measurement& m = measured[n];
           b.x.push_back(static_cast<double>(n + 1));
-          b.y.push_back(
-              ((m.base_T_platform * design.geometry.b_platform[i] - design.geometry.a_base[i])
-                   .norm() -
-               design.readings.offset[i] - design.readings.gain[i] * m.readings[i]) /
-              kUm);
+          b.y.push_back(model_residual(design.geometry, design.readings.offset[i],
+                                       design.readings.gain[i], i, m) /
+                        kUm);
           a.x.push_back(static_cast<double>(n + 1));
           a.y.push_back(c.legs[i].residuals_after[n] / kUm);
         }
