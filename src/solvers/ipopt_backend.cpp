@@ -11,6 +11,8 @@
 #include <mutex>
 #include <string>
 
+#include "solvers/evaluation_cache.hpp"
+
 namespace hexapod {
 namespace {
 
@@ -31,7 +33,13 @@ class NlpAdapter : public Ipopt::TNLP {
  public:
   NlpAdapter(const Nlp& nlp, const std::vector<double>& x0, int start, int starts,
              const ProgressCallback& progress, StartResult* result)
-      : nlp_(nlp), x0_(x0), start_(start), starts_(starts), progress_(progress), result_(result) {}
+      : nlp_(nlp),
+        x0_(x0),
+        start_(start),
+        starts_(starts),
+        progress_(progress),
+        result_(result),
+        cache_(nlp, &result->evaluations) {}
 
   // The first exception thrown by the Nlp or the progress callback (null when none).
   const std::exception_ptr& failure() const { return failure_; }
@@ -147,16 +155,8 @@ class NlpAdapter : public Ipopt::TNLP {
   // The Nlp at x, with derivatives when asked; null where the Nlp is undefined. Reuses the last
   // evaluation when x is its point (and it has the derivatives asked for).
   const NlpEvaluation* evaluation_at(const Number* x, bool derivatives) {
-    const int n = nlp_.variables();
-    const bool same_x = cached_ && std::equal(x, x + n, cached_x_.begin());
-    if (!same_x || (derivatives && !cached_derivatives_)) {
-      cached_x_.assign(x, x + n);
-      cached_ = true;
-      cached_derivatives_ = derivatives;
-      ++result_->evaluations;
-      cached_defined_ = nlp_.evaluate(x, derivatives, &cached_evaluation_);
-    }
-    return cached_defined_ ? &cached_evaluation_ : nullptr;
+    const NlpEvaluation* e = cache_.at(x, derivatives);
+    return e;
   }
 
   const Nlp& nlp_;
@@ -168,11 +168,7 @@ class NlpAdapter : public Ipopt::TNLP {
   std::exception_ptr failure_;
   bool finalized_ = false;
 
-  bool cached_ = false;  // cached_x_ and the fields below hold an evaluation
-  std::vector<double> cached_x_;
-  bool cached_derivatives_ = false;
-  bool cached_defined_ = false;
-  NlpEvaluation cached_evaluation_;
+  EvaluationCache cache_;
 };
 
 // Ipopt's return status in its own words (the messages of IpoptApplication's final output).

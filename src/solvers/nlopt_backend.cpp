@@ -14,6 +14,8 @@
 #include <string>
 #include <utility>
 
+#include "solvers/evaluation_cache.hpp"
+
 namespace hexapod {
 namespace {
 
@@ -55,7 +57,8 @@ class Run {
         starts_(starts),
         constraint_tolerance_(constraint_tolerance),
         progress_(progress),
-        result_(result) {}
+        result_(result),
+        cache_(nlp, &result->evaluations) {}
 
   void set_opt(nlopt_opt opt) { opt_ = opt; }
   const std::vector<InequalityRow>& inequalities() const { return inequalities_; }
@@ -134,16 +137,8 @@ class Run {
   // The Nlp at x, with derivatives when asked; null (after stopping the run) where the Nlp is
   // undefined. Reuses the last evaluation when x is its point (and it has the derivatives).
   const NlpEvaluation* evaluation_at(const double* x, bool derivatives) {
-    const int n = nlp_.variables();
-    const bool same_x = cached_ && std::equal(x, x + n, cached_x_.begin());
-    if (!same_x || (derivatives && !cached_derivatives_)) {
-      cached_x_.assign(x, x + n);
-      cached_ = true;
-      cached_derivatives_ = derivatives;
-      ++result_->evaluations;
-      cached_defined_ = nlp_.evaluate(x, derivatives, &cached_evaluation_);
-    }
-    if (cached_defined_) return &cached_evaluation_;
+    const NlpEvaluation* e = cache_.at(x, derivatives);
+    if (e) return e;
     undefined_seen_ = true;
     nlopt_force_stop(opt_);
     return nullptr;
@@ -180,11 +175,7 @@ class Run {
   std::exception_ptr failure_;
   bool undefined_seen_ = false;
 
-  bool cached_ = false;  // cached_x_ and the fields below hold an evaluation
-  std::vector<double> cached_x_;
-  bool cached_derivatives_ = false;
-  bool cached_defined_ = false;
-  NlpEvaluation cached_evaluation_;
+  EvaluationCache cache_;
 
   bool has_best_ = false;
   std::vector<double> best_x_;

@@ -1,0 +1,43 @@
+// The back ends' evaluation cache (src/solvers/evaluation_cache.hpp): the same point is evaluated
+// once, derivatives asked after values evaluate again, a new point evaluates again, and an
+// undefined point gives null.
+#include "solvers/evaluation_cache.hpp"
+
+#include <gtest/gtest.h>
+
+#include "test_problems.hpp"
+
+namespace hexapod {
+namespace {
+
+TEST(EvaluationCache, EvaluatesOncePerPointAndDerivativeNeed) {
+  const testing::FunctionNlp nlp = testing::hs71();
+  int evaluations = 0;
+  EvaluationCache cache(nlp, &evaluations);
+  const std::vector<double> x = testing::kHs71Start;
+  const NlpEvaluation* e = cache.at(x.data(), false);
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->objective, 1 * 1 * (1 + 5 + 5) + 5);  // x1 x4 (x1 + x2 + x3) + x3
+  EXPECT_EQ(evaluations, 1);
+  cache.at(x.data(), false);
+  EXPECT_EQ(evaluations, 1);  // the same point
+  EXPECT_EQ(cache.at(x.data(), true)->gradient.size(), 4u);
+  EXPECT_EQ(evaluations, 2);  // derivatives were not there
+  cache.at(x.data(), false);
+  EXPECT_EQ(evaluations, 2);  // the cached one has them
+  const std::vector<double> y = {1, 4, 4, 1};
+  cache.at(y.data(), false);
+  EXPECT_EQ(evaluations, 3);
+}
+
+TEST(EvaluationCache, UndefinedPointIsNull) {
+  const testing::FunctionNlp nlp = testing::partly_undefined();
+  int evaluations = 0;
+  EvaluationCache cache(nlp, &evaluations);
+  const std::vector<double> undefined = {0.3, 0.5};  // x1 < 0.5
+  EXPECT_EQ(cache.at(undefined.data(), false), nullptr);
+  EXPECT_EQ(evaluations, 1);
+}
+
+}  // namespace
+}  // namespace hexapod
