@@ -15,27 +15,12 @@
 namespace hexapod {
 namespace {
 
+using testing::kCobylaTolerance;
+using testing::kDerivativeFreeObjectiveTolerance;
+using testing::kGradientObjectiveTolerance;
 using testing::kHs71Digits;
-
-// Gradient-based runs with ftol_rel 1e-8 end within ~1e-8 of the optimum (quadratic convergence
-// of SLSQP near a regular KKT point; MMA's conservative steps stop a little earlier): 1e-6
-// relative, plus the published digits.
-constexpr double kGradientObjectiveTolerance = 1e-6;
-// COBYLA builds linear models from n + 1 points; stopped at kCobylaTolerance it is ~1e-7
-// relative from the optimum on HS71: 1e-4 relative.
-constexpr double kDerivativeFreeObjectiveTolerance = 1e-4;
-// The stopping tolerances (options.tolerance) where the default 1e-8 does not stop on HS71: with
-// 1e-7 or less COBYLA cycles between the optimum and trial points ~1e-7 away until maxeval (its
-// best point is then right, but the run is not converged), and MMA inside the augmented
-// Lagrangian (for the equality) runs to maxeval at 1e-8 while 1e-7 stops in ~140 evaluations.
-constexpr double kCobylaTolerance = 1e-6;
-constexpr double kMmaTolerance = 1e-7;
-
-SolverOptions options_for(Algorithm algorithm) {
-  SolverOptions options;
-  options.algorithm = algorithm;
-  return options;
-}
+using testing::kMmaTolerance;
+using testing::options_for;
 
 void expect_hs71_solved(const StartResult& result, double relative_tolerance) {
   EXPECT_TRUE(result.converged) << result.status;

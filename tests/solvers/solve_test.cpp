@@ -16,26 +16,16 @@
 namespace hexapod {
 namespace {
 
+using testing::kCobylaTolerance;
+using testing::kDerivativeFreeObjectiveTolerance;
+using testing::kGradientObjectiveTolerance;
 using testing::kHs71Digits;
+using testing::kMmaTolerance;
+using testing::options_for;
 
-// Gradient-based local algorithms (and isres polished by slsqp) with tolerance 1e-8 stop within
-// ~1e-8 relative of HS71's optimum: 1e-6 relative.
-constexpr double kGradientObjectiveTolerance = 1e-6;
-// COBYLA's linear models leave ~1e-7 relative on HS71 at kCobylaTolerance: 1e-4 relative.
-constexpr double kDerivativeFreeObjectiveTolerance = 1e-4;
-// Stopping tolerances for HS71 where the default 1e-8 runs to maxeval (nlopt_backend_test.cpp):
-// COBYLA cycles at 1e-7 and below, MMA in the augmented Lagrangian needs 1e-7.
-constexpr double kCobylaTolerance = 1e-6;
-constexpr double kMmaTolerance = 1e-7;
 // The camel's minima are given to 10 (global) and 7 (second) digits; a converged local run is
 // within 1e-8 of them: 1e-6 absolute.
 constexpr double kCamelTolerance = 1e-6;
-
-SolverOptions options_for(Algorithm algorithm) {
-  SolverOptions options;
-  options.algorithm = algorithm;
-  return options;
-}
 
 TEST(SolveTest, AlgorithmNamesRoundTrip) {
   for (Algorithm a : {Algorithm::kIpopt, Algorithm::kSlsqp, Algorithm::kMma, Algorithm::kCobyla,

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "design/nlp.hpp"
+#include "solvers/solve.hpp"
 
 namespace hexapod::testing {
 
@@ -80,6 +81,27 @@ inline const std::vector<double> kHs71Solution = {1, 4.7429994, 3.8211503, 1.379
 constexpr double kHs71Objective = 17.0140173;
 // The published optimum has 9 significant digits: objective within 1e-8 relative of it.
 constexpr double kHs71Digits = 1e-8;
+
+// What HS71 needs from each algorithm, shared by the back-end and solve tests. Gradient-based runs
+// with ftol_rel 1e-8 end within ~1e-8 of the optimum (quadratic convergence of SLSQP near a
+// regular KKT point; MMA's conservative steps stop a little earlier): 1e-6 relative, plus the
+// published digits. COBYLA builds linear models from n + 1 points; stopped at kCobylaTolerance it
+// is ~1e-7 relative from the optimum: 1e-4 relative.
+constexpr double kGradientObjectiveTolerance = 1e-6;
+constexpr double kDerivativeFreeObjectiveTolerance = 1e-4;
+// The stopping tolerances (options.tolerance) where the default 1e-8 does not stop on HS71: with
+// 1e-7 or less COBYLA cycles between the optimum and trial points ~1e-7 away until maxeval (its
+// best point is then right, but the run is not converged), and MMA inside the augmented
+// Lagrangian (for the equality) runs to maxeval at 1e-8 while 1e-7 stops in ~140 evaluations.
+constexpr double kCobylaTolerance = 1e-6;
+constexpr double kMmaTolerance = 1e-7;
+
+// The default options with another algorithm.
+inline SolverOptions options_for(Algorithm algorithm) {
+  SolverOptions options;
+  options.algorithm = algorithm;
+  return options;
+}
 
 // (1 - x1)^2 + 100 (x2 - x1^2)^2 on [-2, 2]^2, the minimum 0 at (1, 1).
 inline FunctionNlp rosenbrock() {
