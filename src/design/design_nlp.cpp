@@ -31,13 +31,19 @@ std::string pose_label(int pose) {
   return pose == 0 ? std::string("nominal pose") : "corner " + std::to_string(pose);
 }
 
+// A group's name: its metric's or its constraint family's (metric_infos, constraint_family_name).
+std::string group_name(TermGroup group) {
+  for (const MetricInfo& info : metric_infos())
+    if (metric_group(info.metric) == group) return info.name;
+  for (int f = 0; f <= static_cast<int>(ConstraintFamily::kFirstMode); ++f)
+    if (family_group(static_cast<ConstraintFamily>(f)) == group)
+      return constraint_family_name(static_cast<ConstraintFamily>(f));
+  throw std::logic_error("group_name: a group of neither a metric nor a family");
+}
+
 // "allowed_step[theta_x, corner 3]", "clearance[legs 1-2, nominal pose]", "first_mode[mode 2]".
 std::string piece_label(const TermSetup& s, TermGroup group, int q) {
-  static const char* kGroupNames[kTermGroups] = {
-      "max_force_per_weight", "allowed_step", "first_mode",   "stroke_use",
-      "isotropy_defect",      "resolution",   "load",         "stroke",
-      "joint_angle",          "clearance",    "conditioning", "first_mode"};
-  std::string label = std::string(kGroupNames[index_of(group)]) + "[";
+  std::string label = group_name(group) + "[";
   const std::vector<int> axes = toleranced_axes(s);
   const auto leg = [](int i) { return "leg " + std::to_string(i + 1); };
   switch (group) {
