@@ -47,10 +47,13 @@ std::array<Vec3<T>, kLegs> leg_vectors(const Geometry<T>& g, const Pose<T>& base
 }
 
 // Eq. 6 for one leg: |R b_platform + t - a_base|. The joints are arguments, not a Geometry, so that
-// they can be the unknowns (calibration fits them leg by leg).
-template <typename T>
-T leg_length(const Pose<T>& base_T_platform, const Vec3<T>& a_base, const Vec3<T>& b_platform) {
-  return (base_T_platform * b_platform - a_base).norm();
+// they can be the unknowns (calibration fits them leg by leg); the pose may then stay in plain
+// numbers (P = double, T = ceres::Jet: the measured pose carries no derivatives, so R b costs 9
+// Jet-by-double products instead of 9 Jet-by-Jet ones).
+template <typename P, typename T>
+T leg_length(const Pose<P>& base_T_platform, const Vec3<T>& a_base, const Vec3<T>& b_platform) {
+  const Vec3<T> leg = base_T_platform.rotation * b_platform + base_T_platform.translation - a_base;
+  return leg.norm();
 }
 
 // Eq. 6 (inverse kinematics): the six leg lengths.

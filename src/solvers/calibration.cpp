@@ -29,22 +29,24 @@ constexpr std::array<const char*, kLegParameters> kParameterNames = {
 // are O(1) sums over at most a few thousand rows): the covariance leaves its direction out.
 constexpr double kRankTolerance = 1e-12;
 
-// The model's residual for one pose, in units of reading_sigma: `scale` = sqrt(weight) /
-// reading_sigma. p = (a_base, b_platform, offset, gain) of the leg.
-struct LegLengthResidual {
-  Pose<double> base_T_platform;
-  double reading;
-  double scale;
+// The model's residuals for the poses [begin, end) of the data, in units of reading_sigma:
+// scale[k] = sqrt(weight_k) / reading_sigma. p = (a_base, b_platform, offset, gain) of the leg.
+// Without a loss the whole leg is one residual block (one call per evaluation); a robust loss
+// acts on each block's squared norm, so then each pose is a block of its own.
+struct LegLengthResiduals {
+  const std::vector<Measurement>* data;
+  int leg, begin, end;
+  const std::vector<double>* scale;
 
   template <typename T>
   bool operator()(const T* p, T* residual) const {
-    Pose<T> pose;
-    pose.rotation = base_T_platform.rotation.cast<T>();
-    pose.translation = base_T_platform.translation.cast<T>();
     const Vec3<T> a_base(p[kAx], p[kAy], p[kAz]);
     const Vec3<T> b_platform(p[kBx], p[kBy], p[kBz]);
-    residual[0] =
-        T(scale) * (leg_length(pose, a_base, b_platform) - p[kOffset] - p[kGain] * T(reading));
+    for (int k = begin; k < end; ++k) {
+      const Measurement& m = (*data)[k];
+      residual[k - begin] = (*scale)[k] * (leg_length(m.base_T_platform, a_base, b_platform) -
+                                           p[kOffset] - p[kGain] * m.readings[leg]);
+    }
     return true;
   }
 };
@@ -80,17 +82,20 @@ struct LegProblem {
   ceres::Problem problem;
   int residual_rows = 0;
 
-  LegProblem(int leg, const std::vector<Measurement>& data, const CalibrationOptions& options,
-             const LegVector& nominal, const std::array<bool, kLegParameters>& free,
-             ceres::LossFunction* loss, double* p)
+  // `scale` (see LegLengthResiduals) must outlive the problem.
+  LegProblem(int leg, const std::vector<Measurement>& data, const std::vector<double>& scale,
+             const CalibrationOptions& options, const LegVector& nominal,
+             const std::array<bool, kLegParameters>& free, ceres::LossFunction* loss, double* p)
       : problem(problem_options()) {
-    for (const Measurement& m : data) {
-      auto* cost = new ceres::AutoDiffCostFunction<LegLengthResidual, 1, kLegParameters>(
-          new LegLengthResidual{m.base_T_platform, m.readings[leg],
-                                std::sqrt(m.weight) / options.reading_sigma});
+    const int poses = static_cast<int>(data.size());
+    const int block = loss == nullptr ? poses : 1;
+    for (int begin = 0; begin < poses; begin += block) {
+      auto* cost = new ceres::AutoDiffCostFunction<LegLengthResiduals, ceres::DYNAMIC,
+                                                   kLegParameters>(
+          new LegLengthResiduals{&data, leg, begin, begin + block, &scale}, block);
       problem.AddResidualBlock(cost, loss, p);
     }
-    residual_rows = static_cast<int>(data.size());
+    residual_rows = poses;
     std::vector<int> priors, held;
     for (int j = 0; j < kLegParameters; ++j) {
       if (!free[j])
@@ -236,6 +241,8 @@ LegCalibration calibrate_leg(int leg, const LegVector& nominal,
   out.null_directions.resize(kLegParameters, 0);
   const int poses = static_cast<int>(data.size());
   LegVector p = nominal;
+  std::vector<double> scale(poses);
+  for (int k = 0; k < poses; ++k) scale[k] = std::sqrt(data[k].weight) / options.reading_sigma;
   Eigen::VectorXd before(poses), after(poses);
   for (int k = 0; k < poses; ++k) before[k] = model_residual(data[k], leg, p);
 
@@ -246,7 +253,7 @@ LegCalibration calibrate_leg(int leg, const LegVector& nominal,
     std::vector<ceres::LossFunction*> stages = {nullptr};
     if (loss != nullptr) stages.push_back(loss);
     for (ceres::LossFunction* stage : stages) {
-      LegProblem lp(leg, data, options, nominal, out.free, stage, p.data());
+      LegProblem lp(leg, data, scale, options, nominal, out.free, stage, p.data());
       const ceres::Solver::Summary summary = solve(&lp.problem, options);
       out.converged = out.converged && summary.termination_type == ceres::CONVERGENCE;
       out.status = summary.message;

@@ -8,7 +8,8 @@
 // with a_i the base joint (base frame), b_i the platform joint (platform frame), o_i the reading
 // offset and g_i the gain (held at nominal unless fit_gains). Leg i's eight parameters
 // p_i = (a_x, a_y, a_z, b_x, b_y, b_z, offset, gain) enter only its own residuals, so the fit is
-// six independent least-squares problems (one ceres::Problem each; Levenberg-Marquardt, dense QR):
+// six independent least-squares problems (one ceres::Problem each, its poses in one residual block
+// unless a robust loss needs one block per pose; Levenberg-Marquardt, dense QR):
 //
 //   minimise  sum_k rho(e_ik^2)  +  sum_j ((p_ij - nominal_ij) / sigma_j)^2        (free j only)
 //   e_ik = sqrt(weight_k) * (|t_k + R_k b_i - a_i| - o_i - g_i reading_ik) / reading_sigma

@@ -259,7 +259,8 @@ TEST(KinematicsTest, JetDerivativesOfLegLengthsEqualTheAnalyticJacobian) {
 }
 
 TEST(KinematicsTest, JetDerivativesOfOneLegLengthWithRespectToItsJointsAreTheLegDirection) {
-  // leg_length with the joints as the unknowns (calibration): d L / d a = -f, d L / d b = R^T f.
+  // leg_length with the joints as the unknowns (calibration): d L / d a = -f, d L / d b = R^T f;
+  // with the pose as Jets (no derivatives) and as plain doubles (how calibration calls it) alike.
   std::mt19937 rng(11);
   const Geometry<double> g = note_geometry(2);
   const Pose<double> pose = testing::random_pose_about(g, g.reference(ReferencePoint::kMotionPlate),
@@ -272,6 +273,9 @@ TEST(KinematicsTest, JetDerivativesOfOneLegLengthWithRespectToItsJointsAreTheLeg
       b[c].v[3 + c] = 1;
     }
     const Jet6 length = leg_length(to_jet(pose), a, b);
+    const Jet6 mixed = leg_length(pose, a, b);
+    EXPECT_NEAR(mixed.a, length.a, kPositionRoundoff);
+    EXPECT_LT((mixed.v - length.v).cwiseAbs().maxCoeff(), kJetTolerance) << "leg " << i;
     const Vec3<double> f = (pose * g.b_platform[i] - g.a_base[i]).normalized();
     EXPECT_NEAR(length.a, expected_lengths[i], kPositionRoundoff);
     EXPECT_LT((length.v.head<3>() + f).cwiseAbs().maxCoeff(), kJetTolerance) << "leg " << i;
