@@ -90,9 +90,9 @@ struct LegProblem {
     const int poses = static_cast<int>(data.size());
     const int block = loss == nullptr ? poses : 1;
     for (int begin = 0; begin < poses; begin += block) {
-      auto* cost = new ceres::AutoDiffCostFunction<LegLengthResiduals, ceres::DYNAMIC,
-                                                   kLegParameters>(
-          new LegLengthResiduals{&data, leg, begin, begin + block, &scale}, block);
+      auto* cost =
+          new ceres::AutoDiffCostFunction<LegLengthResiduals, ceres::DYNAMIC, kLegParameters>(
+              new LegLengthResiduals{&data, leg, begin, begin + block, &scale}, block);
       problem.AddResidualBlock(cost, loss, p);
     }
     residual_rows = poses;
