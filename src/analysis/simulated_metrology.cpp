@@ -43,14 +43,20 @@ SimulatedMetrology simulate_metrology(const Design& design, const SimulationOpti
     s.truth_readings.gain[i] = design.readings.gain[i] * (1 + draw.normal(o.gain_error));
   }
   const Vec3<double> about = design.geometry.reference(o.about);
-  for (int n = 0; n < o.poses; ++n) {
-    Vec3<double> dt;
-    for (int k = 0; k < 3; ++k) dt[k] = pose_draw.symmetric(o.translation_range);
-    const double rx = pose_draw.symmetric(o.rotation_range),
-                 ry = pose_draw.symmetric(o.rotation_range),
-                 rz = pose_draw.symmetric(o.rotation_range);
-    // The pose is defined on the nominal geometry's frames, which the truth shares.
-    const Pose<double> pose = pose_about(design.geometry, about, dt, tip_tilt_twist(rx, ry, rz));
+  const int count = o.at.empty() ? o.poses : static_cast<int>(o.at.size());
+  for (int n = 0; n < count; ++n) {
+    Pose<double> pose;
+    if (o.at.empty()) {
+      Vec3<double> dt;
+      for (int k = 0; k < 3; ++k) dt[k] = pose_draw.symmetric(o.translation_range);
+      const double rx = pose_draw.symmetric(o.rotation_range),
+                   ry = pose_draw.symmetric(o.rotation_range),
+                   rz = pose_draw.symmetric(o.rotation_range);
+      // The pose is defined on the nominal geometry's frames, which the truth shares.
+      pose = pose_about(design.geometry, about, dt, tip_tilt_twist(rx, ry, rz));
+    } else {
+      pose = o.at[n];
+    }
     const Vec6<double> lengths = leg_lengths(s.truth, pose);
     Measurement m;
     for (int i = 0; i < kLegs; ++i) {

@@ -4,7 +4,8 @@
 //   truth      a_i + da_i, b_i + db_i with every coordinate of da, db ~ N(0, joint_error^2);
 //              offset_i ~ o_i + N(0, offset_error^2); gain_i ~ g_i (1 + N(0, gain_error^2))
 //   poses      uniform in the box +-translation_range on x, y, z and +-rotation_range on the
-//              three angles (R = Rx Ry Rz) about the reference point, around the nominal pose
+//              three angles (R = Rx Ry Rz) about the reference point, around the nominal pose;
+//              or the given ones (`at`)
 //   readings   (|R b_i + t - a_i| - offset_i) / gain_i + N(0, reading_noise^2) with the truth
 //   measured   the pose as the instrument reports it: t + N(0, position_noise^2) per axis, R
 //              turned by N(0, angle_noise^2) per axis
@@ -39,6 +40,9 @@ struct SimulationOptions {
   double translation_range = 20e-3;        // m, +-
   double rotation_range = units::kDeg;     // rad, +-
   ReferencePoint about = ReferencePoint::kMotionPlate;
+  // When not empty: measure at these poses (base_T_platform) instead of drawing `poses` of them
+  // (a plan from plan-calibration); the noise is drawn as before.
+  std::vector<Pose<double>> at;
 };
 
 struct SimulatedMetrology {

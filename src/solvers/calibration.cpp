@@ -71,12 +71,6 @@ std::unique_ptr<ceres::LossFunction> make_loss(const CalibrationOptions& options
   return nullptr;
 }
 
-double prior_sigma(const CalibrationOptions& options, int parameter) {
-  if (parameter == kOffset) return options.offset_prior_sigma;
-  if (parameter == kGain) return options.gain_prior_sigma;
-  return options.joint_prior_sigma;
-}
-
 // One leg's least-squares problem over `p` (which it holds by pointer), with or without the loss.
 struct LegProblem {
   ceres::Problem problem;
@@ -100,14 +94,14 @@ struct LegProblem {
     for (int j = 0; j < kLegParameters; ++j) {
       if (!free[j])
         held.push_back(j);
-      else if (prior_sigma(options, j) > 0)
+      else if (calibration_prior_sigma(options, j) > 0)
         priors.push_back(j);
     }
     if (!priors.empty()) {
       ceres::Matrix stiffness =
           ceres::Matrix::Zero(static_cast<int>(priors.size()), kLegParameters);
       for (std::size_t r = 0; r < priors.size(); ++r)
-        stiffness(r, priors[r]) = 1 / prior_sigma(options, priors[r]);
+        stiffness(r, priors[r]) = 1 / calibration_prior_sigma(options, priors[r]);
       problem.AddResidualBlock(new ceres::NormalPrior(stiffness, nominal), nullptr, p);
       residual_rows += static_cast<int>(priors.size());
     }
@@ -150,15 +144,10 @@ Eigen::MatrixXd evaluate_jacobian(ceres::Problem* problem, double* cost) {
   return jacobian;
 }
 
-// Which of leg `leg`'s parameters are fitted.
-std::array<bool, kLegParameters> free_mask(const CalibrationOptions& options, int leg) {
-  std::array<bool, kLegParameters> free{};
-  for (int j = 0; j < kLegParameters; ++j)
-    free[j] = !options.held[leg][j] && (j != kGain || options.fit_gains);
-  return free;
-}
+}  // namespace
 
-void check_arguments(const std::vector<Measurement>& data, const CalibrationOptions& options) {
+void check_calibration_input(const std::vector<Measurement>& data,
+                             const CalibrationOptions& options) {
   if (!(options.reading_sigma > 0) || !std::isfinite(options.reading_sigma))
     throw std::invalid_argument("calibrate: reading_sigma must be positive (m)");
   if (options.loss != Loss::kNone &&
@@ -173,7 +162,7 @@ void check_arguments(const std::vector<Measurement>& data, const CalibrationOpti
     throw std::invalid_argument("calibrate: max_iterations must be at least 1");
   if (data.empty()) throw std::invalid_argument("calibrate: the data has no measured poses");
   for (int i = 0; i < kLegs; ++i) {
-    const std::array<bool, kLegParameters> free = free_mask(options, i);
+    const std::array<bool, kLegParameters> free = free_parameters(options, i);
     const int count = static_cast<int>(std::count(free.begin(), free.end(), true));
     if (static_cast<int>(data.size()) < count)
       throw std::invalid_argument(
@@ -195,50 +184,14 @@ void check_arguments(const std::vector<Measurement>& data, const CalibrationOpti
   }
 }
 
-// The singular values, near-null directions, covariance and sigmas of `out` from the Jacobian
-// (columns: the free parameters in order), the cost and the number of residual rows.
-void set_uncertainty(const Eigen::MatrixXd& jacobian, double cost, int residual_rows,
-                     LegCalibration* out) {
-  const int dof = residual_rows - out->free_parameters;
-  out->variance_factor = dof > 0 ? 2 * cost / dof : std::numeric_limits<double>::infinity();
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeThinV);
-  out->singular_values = svd.singularValues();
-  const Eigen::MatrixXd& v = svd.matrixV();
-  const double largest = out->singular_values[0];
-  std::vector<int> free_index;
-  for (int j = 0; j < kLegParameters; ++j)
-    if (out->free[j]) free_index.push_back(j);
-  std::vector<LegVector> null;
-  for (int c = out->free_parameters - 1; c >= 0; --c) {
-    LegVector d = LegVector::Zero();  // the singular vector in the leg's eight parameters
-    for (int f = 0; f < out->free_parameters; ++f) d[free_index[f]] = v(f, c);
-    const double s = out->singular_values[c];
-    if (s > kRankTolerance * largest)
-      out->covariance += d * d.transpose() / (s * s);
-    else
-      out->covariance_full_rank = false;
-    if (s < kIdentifiableRatio * largest) {
-      Eigen::Index biggest = 0;
-      d.cwiseAbs().maxCoeff(&biggest);
-      null.push_back(d[biggest] < 0 ? LegVector(-d) : d);
-    }
-  }
-  out->null_directions.resize(kLegParameters, static_cast<int>(null.size()));
-  for (std::size_t c = 0; c < null.size(); ++c) out->null_directions.col(c) = null[c];
-  for (int j = 0; j < kLegParameters; ++j) {
-    if (!out->free[j]) continue;
-    out->sigma[j] = std::sqrt(out->covariance(j, j));
-    out->sigma_scaled[j] = out->sigma[j] * std::sqrt(out->variance_factor);
-  }
-}
+namespace {
 
 LegCalibration calibrate_leg(int leg, const LegVector& nominal,
                              const std::vector<Measurement>& data,
                              const CalibrationOptions& options, ceres::LossFunction* loss) {
   LegCalibration out;
-  out.free = free_mask(options, leg);
+  out.free = free_parameters(options, leg);
   out.free_parameters = static_cast<int>(std::count(out.free.begin(), out.free.end(), true));
-  out.null_directions.resize(kLegParameters, 0);
   const int poses = static_cast<int>(data.size());
   LegVector p = nominal;
   std::vector<double> scale(poses);
@@ -259,8 +212,12 @@ LegCalibration calibrate_leg(int leg, const LegVector& nominal,
       out.status = summary.message;
       if (stage != stages.back()) continue;
       double cost = 0;
-      const Eigen::MatrixXd jacobian = evaluate_jacobian(&lp.problem, &cost);
-      set_uncertainty(jacobian, cost, lp.residual_rows, &out);
+      static_cast<LegUncertainty&>(out) =
+          leg_uncertainty(evaluate_jacobian(&lp.problem, &cost), out.free);
+      const int dof = lp.residual_rows - out.free_parameters;
+      out.variance_factor = dof > 0 ? 2 * cost / dof : std::numeric_limits<double>::infinity();
+      for (int j = 0; j < kLegParameters; ++j)
+        out.sigma_scaled[j] = out.sigma[j] * std::sqrt(out.variance_factor);
     }
   }
 
@@ -295,6 +252,58 @@ std::string format_component(int j, double value) {
 
 }  // namespace
 
+double calibration_prior_sigma(const CalibrationOptions& options, int parameter) {
+  if (parameter == kOffset) return options.offset_prior_sigma;
+  if (parameter == kGain) return options.gain_prior_sigma;
+  return options.joint_prior_sigma;
+}
+
+std::array<bool, kLegParameters> free_parameters(const CalibrationOptions& options, int leg) {
+  std::array<bool, kLegParameters> free{};
+  for (int j = 0; j < kLegParameters; ++j)
+    free[j] = !options.held[leg][j] && (j != kGain || options.fit_gains);
+  return free;
+}
+
+LegUncertainty leg_uncertainty(const Eigen::MatrixXd& jacobian,
+                               const std::array<bool, kLegParameters>& free) {
+  LegUncertainty out;
+  out.free = free;
+  out.free_parameters = static_cast<int>(std::count(free.begin(), free.end(), true));
+  if (out.free_parameters == 0 || jacobian.cols() != out.free_parameters ||
+      jacobian.rows() < jacobian.cols())
+    throw std::invalid_argument(
+        "leg_uncertainty: the Jacobian needs one column per free parameter and at least as many "
+        "rows");
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeThinV);
+  out.singular_values = svd.singularValues();
+  const Eigen::MatrixXd& v = svd.matrixV();
+  const double largest = out.singular_values[0];
+  std::vector<int> free_index;
+  for (int j = 0; j < kLegParameters; ++j)
+    if (free[j]) free_index.push_back(j);
+  std::vector<LegVector> null;
+  for (int c = out.free_parameters - 1; c >= 0; --c) {
+    LegVector d = LegVector::Zero();  // the singular vector in the leg's eight parameters
+    for (int f = 0; f < out.free_parameters; ++f) d[free_index[f]] = v(f, c);
+    const double s = out.singular_values[c];
+    if (s > kRankTolerance * largest)
+      out.covariance += d * d.transpose() / (s * s);
+    else
+      out.covariance_full_rank = false;
+    if (s < kIdentifiableRatio * largest) {
+      Eigen::Index biggest = 0;
+      d.cwiseAbs().maxCoeff(&biggest);
+      null.push_back(d[biggest] < 0 ? LegVector(-d) : d);
+    }
+  }
+  out.null_directions.resize(kLegParameters, static_cast<int>(null.size()));
+  for (std::size_t c = 0; c < null.size(); ++c) out.null_directions.col(c) = null[c];
+  for (int j = 0; j < kLegParameters; ++j)
+    if (free[j]) out.sigma[j] = std::sqrt(out.covariance(j, j));
+  return out;
+}
+
 const char* leg_parameter_name(int parameter) {
   if (parameter < 0 || parameter >= kLegParameters)
     throw std::invalid_argument("leg_parameter_name: no parameter " + std::to_string(parameter));
@@ -305,7 +314,7 @@ Calibration calibrate(const Geometry<double>& nominal,
                       const std::array<double, kLegs>& nominal_offsets,
                       const std::array<double, kLegs>& nominal_gains,
                       const std::vector<Measurement>& data, const CalibrationOptions& options) {
-  check_arguments(data, options);
+  check_calibration_input(data, options);
   const std::unique_ptr<ceres::LossFunction> loss = make_loss(options);
   Calibration out;
   out.geometry = nominal;

@@ -81,29 +81,41 @@ struct CalibrationOptions {
   int max_iterations = 100;  // per leg and stage
 };
 
-struct LegCalibration {
-  Vec3<double> a_base = Vec3<double>::Zero();      // m, base frame
-  Vec3<double> b_platform = Vec3<double>::Zero();  // m, platform frame
-  double offset = 0;                               // m
-  double gain = 1;                                 // unitless
-  std::array<bool, kLegParameters> free{};         // the parameters fitted (not held)
+// What a leg's Jacobian J says about its parameters (the a priori part of the uncertainty).
+struct LegUncertainty {
+  std::array<bool, kLegParameters> free{};  // the parameters fitted (not held)
   int free_parameters = 0;
-  // Indexed by LegParameter, zero for a held parameter. sigma: a priori, 1-sigma (m or unitless);
-  // sigma_scaled = sigma * sqrt(variance_factor).
-  std::array<double, kLegParameters> sigma{}, sigma_scaled{};
+  // Indexed by LegParameter, zero for a held parameter: a priori 1-sigma (m or unitless).
+  std::array<double, kLegParameters> sigma{};
   Eigen::Matrix<double, kLegParameters, kLegParameters> covariance =
       Eigen::Matrix<double, kLegParameters, kLegParameters>::Zero();  // a priori, zero rows held
-  // (2 cost / (residuals - free parameters)); +infinity when there are no more residuals
-  // (data and prior rows) than free parameters.
-  double variance_factor = 0;
   // Of J (the free columns, SI parameters, residuals in units of reading_sigma), descending.
   Eigen::VectorXd singular_values;
   // Columns: 8-vectors (held rows zero), unit length, the largest component positive; the right
   // singular vectors with singular value < kIdentifiableRatio * largest, smallest first.
-  Eigen::MatrixXd null_directions;
+  Eigen::MatrixXd null_directions = Eigen::MatrixXd(kLegParameters, 0);
   // The covariance is V S^-2 V^T over every direction; false when a singular value is zero to
   // rounding (below 1e-12 of the largest), and the covariance ignores those directions.
   bool covariance_full_rank = true;
+};
+
+// The uncertainty from J: rows the residuals in units of reading_sigma (data rows and prior rows,
+// see calibrate), columns the free parameters of `free` in LegParameter order (SI units). Throws
+// std::invalid_argument unless J has one column per free parameter (at least one) and at least
+// as many rows.
+LegUncertainty leg_uncertainty(const Eigen::MatrixXd& jacobian,
+                               const std::array<bool, kLegParameters>& free);
+
+struct LegCalibration : LegUncertainty {
+  Vec3<double> a_base = Vec3<double>::Zero();      // m, base frame
+  Vec3<double> b_platform = Vec3<double>::Zero();  // m, platform frame
+  double offset = 0;                               // m
+  double gain = 1;                                 // unitless
+  // sigma * sqrt(variance_factor), indexed by LegParameter.
+  std::array<double, kLegParameters> sigma_scaled{};
+  // (2 cost / (residuals - free parameters)); +infinity when there are no more residuals
+  // (data and prior rows) than free parameters.
+  double variance_factor = 0;
   // m, e_ik without weight, loss or reading_sigma: the model length minus offset plus gain times
   // the reading, over the poses, at the nominal parameters (before) and at the fit (after).
   double rms_before = 0, rms_after = 0, max_before = 0, max_after = 0;
@@ -120,6 +132,17 @@ struct Calibration {
   Geometry<double> geometry;  // the nominal with the fitted joints (pose and reference points kept)
   std::array<double, kLegs> offsets, gains;
 };
+
+// Which of leg `leg`'s (0-based) parameters the options fit: not held, and the gain only with
+// fit_gains.
+std::array<bool, kLegParameters> free_parameters(const CalibrationOptions& options, int leg);
+
+// The prior's sigma of a parameter (LegParameter) under the options: 0 for none.
+double calibration_prior_sigma(const CalibrationOptions& options, int parameter);
+
+// Throws std::invalid_argument as calibrate does for bad data or options (below).
+void check_calibration_input(const std::vector<Measurement>& data,
+                             const CalibrationOptions& options);
 
 // nominal: the design's geometry and its per-leg offsets (m) and gains (offset 0 and gain 1 when
 // the design has none: then readings are lengths); the fit starts there. A leg with every

@@ -1,6 +1,6 @@
 // The synthetic as-built hexapod (src/analysis/simulated_metrology.hpp): a seed gives the same
 // data every time; without noise the readings satisfy the model exactly; the drawn errors have
-// the requested sizes; every pose lies in the requested box.
+// the requested sizes; every pose lies in the requested box; given poses are measured as given.
 #include "analysis/simulated_metrology.hpp"
 
 #include <gtest/gtest.h>
@@ -96,6 +96,21 @@ TEST(SimulatedMetrology, ErrorsHaveTheirSizesAndPosesStayInTheBox) {
   }
   EXPECT_NEAR(std::sqrt(joint_sum2 / joints), o.joint_error, 0.03 * o.joint_error);
   EXPECT_NEAR(std::sqrt(noise_sum2 / readings), o.reading_noise, 0.05 * o.reading_noise);
+}
+
+TEST(SimulatedMetrology, GivenPosesAreMeasuredAsTheyAreWithTheSameHexapod) {
+  SimulationOptions o;
+  o.poses = 5;
+  o.reading_noise = 0;
+  const SimulatedMetrology drawn = simulate_metrology(configuration_2(), o);
+  o.at = {drawn.true_poses[3], drawn.true_poses[1]};
+  const SimulatedMetrology given = simulate_metrology(configuration_2(), o);
+  ASSERT_EQ(given.measurements.size(), 2u);
+  EXPECT_EQ(given.truth.a_base[2], drawn.truth.a_base[2]);  // the as-built errors: same seed
+  EXPECT_EQ(given.true_poses[0].translation, drawn.true_poses[3].translation);
+  EXPECT_EQ(given.true_poses[1].rotation, drawn.true_poses[1].rotation);
+  for (int i = 0; i < kLegs; ++i)
+    EXPECT_NEAR(given.measurements[0].readings[i], drawn.measurements[3].readings[i], kModelExact);
 }
 
 }  // namespace
