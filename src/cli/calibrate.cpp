@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/calibration_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/design_options.hpp"
 #include "core/forward_kinematics.hpp"
@@ -38,12 +39,9 @@ struct CalibrateOptions {
   std::string design;
   std::string data;
   std::string validate;
-  bool fit_gains = false;
+  CalibrationModelOptions model;
   std::string loss = "none";
   std::string loss_scale = "100 um";
-  std::string noise = "1 um";
-  std::string joint_prior = "0 mm", offset_prior = "0 mm", gain_prior = "0";
-  std::vector<std::string> hold;
   bool json = false;
   OutputOptions output;
 };
@@ -57,24 +55,6 @@ std::vector<Measurement> measurements_of(const io::MetrologyData& data) {
   for (const io::MetrologyRow& row : data.rows)
     m.push_back({row.base_T_platform, row.readings, row.weight});
   return m;
-}
-
-// "3.offset" or "1.a_z": leg 1-6 and a parameter name.
-void hold_parameter(const std::string& text, CalibrationOptions* options) {
-  const std::size_t dot = text.find('.');
-  const std::string leg = text.substr(0, dot);
-  if (dot != std::string::npos && leg.size() == 1 && leg[0] >= '1' && leg[0] <= '6') {
-    const std::string name = text.substr(dot + 1);
-    for (int p = 0; p < kLegParameters; ++p) {
-      if (name == leg_parameter_name(p)) {
-        options->held[leg[0] - '1'][p] = true;
-        return;
-      }
-    }
-  }
-  throw io::InputError("--hold " + text +
-                       ": expected LEG.PARAMETER, LEG 1-6 and PARAMETER one of a_x, a_y, a_z, "
-                       "b_x, b_y, b_z, offset, gain (e.g. --hold 3.offset)");
 }
 
 struct PoseErrors {
@@ -151,12 +131,7 @@ std::string change_text(int p, double change) {
 int run_calibrate(const CalibrateOptions& o) {
   const LoadedDesign loaded = load_design({o.design, {}});
   const Design& design = loaded.design;
-  const io::MetrologyData data = io::read_metrology_file(o.data);
-  const std::vector<Measurement> measured = measurements_of(data);
-  constexpr int kLength = static_cast<int>(io::Dimension::kLength);
-  constexpr int kNumber = static_cast<int>(io::Dimension::kDimensionless);
-  CalibrationOptions options;
-  options.fit_gains = o.fit_gains;
+  CalibrationOptions options = calibration_options(o.model);  // the options first, then the data
   if (o.loss == "none") {
     options.loss = Loss::kNone;
   } else if (o.loss == "huber") {
@@ -166,12 +141,10 @@ int run_calibrate(const CalibrateOptions& o) {
   } else {
     throw io::InputError("--loss " + o.loss + ": expected none, huber or cauchy");
   }
-  options.loss_scale = option_quantity("--loss-scale", o.loss_scale, kLength);
-  options.reading_sigma = option_quantity("--noise", o.noise, kLength);
-  options.joint_prior_sigma = option_quantity("--joint-prior", o.joint_prior, kLength);
-  options.offset_prior_sigma = option_quantity("--offset-prior", o.offset_prior, kLength);
-  options.gain_prior_sigma = option_quantity("--gain-prior", o.gain_prior, kNumber);
-  for (const std::string& h : o.hold) hold_parameter(h, &options);
+  options.loss_scale =
+      option_quantity("--loss-scale", o.loss_scale, static_cast<int>(io::Dimension::kLength));
+  const io::MetrologyData data = io::read_metrology_file(o.data);
+  const std::vector<Measurement> measured = measurements_of(data);
 
   Calibration c;
   try {
@@ -184,11 +157,9 @@ int run_calibrate(const CalibrateOptions& o) {
   std::ostringstream out;
   out << "hexapod calibrate: " << design.name << " (" << loaded.origin << ") from " << o.data
       << " (" << measured.size() << " poses)\n"
-      << "model: |t + R b_i - a_i| = offset_i + gain_i reading_i; free: joints, offsets"
-      << (o.fit_gains ? ", gains" : "") << "; loss " << o.loss
-      << (o.loss == "none" ? "" : " at " + o.loss_scale) << "; noise " << o.noise
-      << "; priors: joints " << o.joint_prior << ", offsets " << o.offset_prior
-      << (o.fit_gains ? ", gains " + o.gain_prior : "") << "\n\n";
+      << "model: |t + R b_i - a_i| = offset_i + gain_i reading_i; "
+      << calibration_model_text(o.model) << "; loss " << o.loss
+      << (o.loss == "none" ? "" : " at " + o.loss_scale) << "\n\n";
   out << "leg  rms before    max before    rms after     max after  converged\n";
   double before2 = 0, after2 = 0;
   for (int i = 0; i < kLegs; ++i) {
@@ -204,7 +175,7 @@ int run_calibrate(const CalibrateOptions& o) {
   out << "all  " << io::pad_left(um(rms_before), 11) << "                "
       << io::pad_left(um(rms_after), 11) << "\n\n";
 
-  out << "parameter changes from nominal (1 sigma a priori, for " << o.noise << " noise):\n";
+  out << "parameter changes from nominal (1 sigma a priori, for " << o.model.noise << " noise):\n";
   std::vector<std::string> warnings;
   for (int i = 0; i < kLegs; ++i) {
     const LegCalibration& leg = c.legs[i];
@@ -226,19 +197,8 @@ int run_calibrate(const CalibrateOptions& o) {
            << change_text(p, leg.sigma[p]);
     }
     out << line.str() << "\n";
-    // One line per distinct description, with the number of directions it stands for.
-    std::vector<std::pair<std::string, int>> described;
-    for (int k = 0; k < leg.null_directions.cols(); ++k) {
-      const std::string d = describe_null_direction(i, leg.null_directions.col(k), design.geometry);
-      const auto same = std::find_if(described.begin(), described.end(),
-                                     [&](const auto& e) { return e.first == d; });
-      if (same == described.end())
-        described.emplace_back(d, 1);
-      else
-        ++same->second;
-    }
-    for (const auto& [d, count] : described)
-      warnings.push_back(count == 1 ? d : d + " (" + std::to_string(count) + " directions)");
+    for (const std::string& d : undetermined_directions(i, leg, design.geometry))
+      warnings.push_back(d);
   }
   out << "\n";
   std::vector<std::string> outliers;
@@ -412,22 +372,10 @@ void setup_calibrate(CLI::App& app, Command* command) {
   sub->add_option("design", options->design, "the nominal design (YAML)")->required();
   sub->add_option("data", options->data, "metrology data (CSV)")->required();
   sub->add_option("--validate", options->validate, "other metrology data to validate on (CSV)");
-  sub->add_flag("--fit-gains", options->fit_gains, "fit each leg's reading gain too");
+  add_calibration_model_options(*sub, options->model);
   sub->add_option("--loss", options->loss, "none, huber or cauchy")->capture_default_str();
   sub->add_option("--loss-scale", options->loss_scale, "where the robust loss bends")
       ->capture_default_str();
-  sub->add_option("--noise", options->noise,
-                  "1 sigma of a leg-length residual (metrology and encoder)")
-      ->capture_default_str();
-  sub->add_option("--joint-prior", options->joint_prior,
-                  "1 sigma of each joint coordinate about nominal (0: no prior)")
-      ->capture_default_str();
-  sub->add_option("--offset-prior", options->offset_prior,
-                  "1 sigma of each offset about nominal (0: no prior)")
-      ->capture_default_str();
-  sub->add_option("--gain-prior", options->gain_prior, "1 sigma of each gain about nominal")
-      ->capture_default_str();
-  sub->add_option("--hold", options->hold, "hold LEG.PARAMETER at nominal, e.g. 3.offset");
   sub->add_flag("--json", options->json, "print the result as JSON");
   add_output_options(*sub, options->output,
                      "design.yaml (calibrated, explicit joints), calibrate.txt, calibrate.json, "

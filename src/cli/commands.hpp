@@ -19,5 +19,6 @@ void setup_reproduce(CLI::App& app, Command* command);
 void setup_optimize(CLI::App& app, Command* command);
 void setup_simulate_metrology(CLI::App& app, Command* command);
 void setup_calibrate(CLI::App& app, Command* command);
+void setup_plan_calibration(CLI::App& app, Command* command);
 
 }  // namespace hexapod::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   hexapod::cli::setup_optimize(app, &command);
   hexapod::cli::setup_calibrate(app, &command);
   hexapod::cli::setup_simulate_metrology(app, &command);
+  hexapod::cli::setup_plan_calibration(app, &command);
   hexapod::cli::setup_ik(app, &command);
   hexapod::cli::setup_fk(app, &command);
   hexapod::cli::setup_reproduce(app, &command);

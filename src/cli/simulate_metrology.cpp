@@ -31,6 +31,7 @@ struct SimulateOptions {
   std::string noise = "1 um", position_noise = "0 um", angle_noise = "0 arcsec";
   std::string translation = "20 mm", rotation = "1 deg";
   std::string reference = "motion_plate";
+  std::string at;  // a metrology CSV whose poses to measure at
   OutputOptions output;
 };
 
@@ -52,6 +53,9 @@ int run_simulate(const SimulateOptions& o) {
   s.translation_range = option_quantity("--translation", o.translation, kLength);
   s.rotation_range = option_quantity("--rotation", o.rotation, kAngle);
   s.about = reference_point(o.reference);
+  if (!o.at.empty())
+    for (const io::MetrologyRow& row : io::read_metrology_file(o.at).rows)
+      s.at.push_back(row.base_T_platform);
   for (const auto& [name, value] : {std::pair{"--joint-error", s.joint_error},
                                     {"--offset-error", s.offset_error},
                                     {"--gain-error", s.gain_error},
@@ -74,13 +78,16 @@ int run_simulate(const SimulateOptions& o) {
     row.weight = sim.measurements[n].weight;
     data.rows.push_back(row);
   }
+  const std::string poses_text = o.at.empty() ? "poses in +-" + o.translation + " and +-" +
+                                                    o.rotation + " about the " +
+                                                    std::string(reference_point_words(s.about))
+                                              : "the poses of " + o.at;
   const std::string settings =
       "seed " + std::to_string(o.seed) +
-      (o.pose_seed ? ", pose seed " + std::to_string(*o.pose_seed) : std::string()) +
-      "; poses in +-" + o.translation + " and +-" + o.rotation + " about the " +
-      std::string(reference_point_words(s.about)) + "; joint errors " + o.joint_error +
-      ", offset errors " + o.offset_error + ", gain errors " + o.gain_error + " (1 sigma); noise " +
-      o.noise + " on readings, " + o.position_noise + " and " + o.angle_noise + " on poses";
+      (o.pose_seed ? ", pose seed " + std::to_string(*o.pose_seed) : std::string()) + "; " +
+      poses_text + "; joint errors " + o.joint_error + ", offset errors " + o.offset_error +
+      ", gain errors " + o.gain_error + " (1 sigma); noise " + o.noise + " on readings, " +
+      o.position_noise + " and " + o.angle_noise + " on poses";
   const std::vector<std::string> header = {
       "Simulated by hexapod simulate-metrology from " + loaded.origin, settings};
   io::OutputDirectory dir(o.output.dir, o.output.force);
@@ -93,8 +100,8 @@ int run_simulate(const SimulateOptions& o) {
                               start_text, loaded.design.name + " as built (simulated)",
                               "hexapod simulate-metrology", sim.truth, sim.truth_readings, header));
   dir.commit();
-  std::cout << "hexapod simulate-metrology: " << o.poses << " poses of " << loaded.design.name
-            << " as built (simulated), " << settings << "\n"
+  std::cout << "hexapod simulate-metrology: " << sim.measurements.size() << " poses of "
+            << loaded.design.name << " as built (simulated), " << settings << "\n"
             << "wrote " << o.output.dir << "/data.csv (the measurements) and " << o.output.dir
             << "/truth.yaml (the as-built design)\n";
   return 0;
@@ -137,6 +144,9 @@ void setup_simulate_metrology(CLI::App& app, Command* command) {
   sub->add_option("--rotation", options->rotation, "pose range +- on each angle")
       ->capture_default_str();
   add_reference_option(*sub, options->reference);
+  sub->add_option("--at", options->at,
+                  "measure at the poses of this metrology CSV (e.g. plan-calibration's "
+                  "poses.csv; its readings are ignored) instead of drawing --poses of them");
   sub->add_option("--out", options->output.dir, "the new directory for data.csv and truth.yaml")
       ->required();
   sub->add_flag("--force", options->output.force, "replace the --out directory if it exists");

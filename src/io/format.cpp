@@ -18,6 +18,13 @@ std::string fixed(double value, int decimals) {
   return text;
 }
 
+std::string scientific(double value, int digits) {
+  if (!std::isfinite(value)) return "n/a";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*e", digits, value);
+  return buffer;
+}
+
 double degrees(double rad) { return rad / units::kDeg; }
 
 double turn_degrees(double rad) {

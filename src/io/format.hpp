@@ -7,6 +7,8 @@
 namespace hexapod::io {
 
 std::string fixed(double value, int decimals);
+// "1.23e-05": `digits` after the point in scientific notation ("n/a" when not finite).
+std::string scientific(double value, int digits);
 
 // Angles for display: degrees, and a rotation gamma wrapped into [0, 360) deg.
 double degrees(double rad);

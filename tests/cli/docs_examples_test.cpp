@@ -1,9 +1,11 @@
-// The worked examples in README.md, docs/check.md and docs/optimization.md are real output: each
-// fenced block that starts with a command's first line must equal what that command prints now.
+// The worked examples in README.md, docs/check.md, docs/optimization.md and docs/calibration.md
+// are real output: each fenced block that starts with a command's first line must equal what that
+// command prints now.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include "cli/run_command.hpp"
 
@@ -21,14 +23,26 @@ std::string block_starting_with(const std::string& doc, const std::string& first
   return doc.substr(begin, end - begin);
 }
 
+// `from` replaced by `to` everywhere in `text`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at))
+    text.replace(at, from.size(), to), at += to.size();
+  return text;
+}
+
+// `rename` maps a scratch directory back to the one the doc shows (commands that read files
+// another documented command wrote).
 void expect_documented(const std::string& doc_name, const std::string& arguments,
-                       const std::string& first_line) {
+                       const std::string& first_line,
+                       const std::pair<std::string, std::string>& rename = {}) {
   const std::string doc = read_file(kSource + "/" + doc_name);
   const std::string block = block_starting_with(doc, first_line);
   ASSERT_FALSE(block.empty()) << doc_name << " has no example starting with: " << first_line;
   const CommandResult r = run_hexapod(arguments);
-  EXPECT_EQ(block, r.out) << doc_name << " is out of date: regenerate the example of `hexapod "
-                          << arguments << "`";
+  const std::string out =
+      rename.first.empty() ? r.out : replaced(r.out, rename.first, rename.second);
+  EXPECT_EQ(block, out) << doc_name << " is out of date: regenerate the example of `hexapod "
+                        << arguments << "`";
 }
 
 constexpr const char* kRubinArguments =
@@ -64,6 +78,33 @@ TEST(DocsExamples, OptimizeOfTheMinForceProblem) {
 TEST(DocsExamples, OptimizeParetoSweep) {
   expect_documented("docs/optimization.md", optimize_arguments("decam-pareto-step-mode"),
                     "hexapod optimize: DECam: the allowed actuator step");
+}
+
+TEST(DocsExamples, CalibrateOnSimulatedMetrology) {
+  // The doc's results/ directories, written here into a scratch directory instead.
+  const std::filesystem::path scratch =
+      std::filesystem::temp_directory_path() / ("hexapod-docs-cal-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(scratch);
+  std::filesystem::create_directories(scratch);
+  const std::string dir = scratch.string();
+  const std::string design = "configs/decam-configuration-2.yaml";
+  ASSERT_EQ(run_hexapod("simulate-metrology " + design + " --poses 200 --seed 11 --out " + dir +
+                        "/sim-fit")
+                .status,
+            0);
+  ASSERT_EQ(run_hexapod("simulate-metrology " + design +
+                        " --poses 50 --seed 11 --pose-seed 12 "
+                        "--out " +
+                        dir + "/sim-fresh")
+                .status,
+            0);
+  expect_documented("docs/calibration.md",
+                    "calibrate " + design + " " + dir + "/sim-fit/data.csv --validate " + dir +
+                        "/sim-fresh/data.csv",
+                    "hexapod calibrate: DECam configuration 2", {dir, "results"});
+  expect_documented("docs/calibration.md", "plan-calibration " + design + " --poses 30",
+                    "hexapod plan-calibration: 30 poses");
+  std::filesystem::remove_all(scratch);
 }
 
 }  // namespace

@@ -1,0 +1,40 @@
+// The calibration-model options shared by `calibrate` and `plan-calibration`
+// (cli/calibration_options.hpp): both accept them alike, a held parameter is held (printed as
+// such), a bad --hold or a quantity without its unit names the option, status 2.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "cli/run_command.hpp"
+
+namespace hexapod::testing {
+namespace {
+
+const std::string kDesign = std::string(HEXAPOD_SOURCE_DIR) + "/configs/decam-configuration-2.yaml";
+
+TEST(CalibrationOptionsCli, HeldParametersAndPriorsReachTheModel) {
+  const CommandResult r = run_hexapod(
+      "plan-calibration " + kDesign +
+      " --poses 20 --hold 3.offset --hold 3.b_z --fit-gains --joint-prior 0.5mm --gain-prior 1e-3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("free: joints, offsets, gains; noise 1 um; priors: joints 0.5mm, offsets "
+                       "0 mm, gains 1e-3; held: 2 parameters"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("held"), std::string::npos);
+}
+
+TEST(CalibrationOptionsCli, BadOptionsNameThemselvesInBothCommands) {
+  for (const std::string& command : {std::string("plan-calibration ") + kDesign + " --poses 20",
+                                     std::string("calibrate ") + kDesign + " /nonexistent.csv"}) {
+    const CommandResult hold = run_hexapod(command + " --hold 3.c_x");
+    EXPECT_EQ(hold.status, 2);
+    EXPECT_NE(hold.err.find("--hold 3.c_x: expected LEG.PARAMETER"), std::string::npos) << hold.err;
+    const CommandResult prior = run_hexapod(command + " --joint-prior 3");
+    EXPECT_EQ(prior.status, 2);
+    EXPECT_NE(prior.err.find("--joint-prior 3"), std::string::npos) << prior.err;
+  }
+}
+
+}  // namespace
+}  // namespace hexapod::testing

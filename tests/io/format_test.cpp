@@ -1,0 +1,50 @@
+// Report number formatting (io/format.hpp): fixed decimals without "-0.000", scientific notation,
+// "n/a" instead of NaN or infinity, padding, and the field's display units for motions.
+#include "io/format.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "core/units.hpp"
+
+namespace hexapod::io {
+namespace {
+
+TEST(Format, FixedRoundsAndDropsTheSignOfZero) {
+  EXPECT_EQ(fixed(1.23456, 3), "1.235");
+  EXPECT_EQ(fixed(-0.0001, 3), "0.000");
+  EXPECT_EQ(fixed(-0.0, 2), "0.00");
+  EXPECT_EQ(fixed(-2.5, 1), "-2.5");
+}
+
+TEST(Format, ScientificKeepsTheGivenDigits) {
+  EXPECT_EQ(scientific(6.0912e-5, 2), "6.09e-05");
+  EXPECT_EQ(scientific(-1234.5, 3), "-1.234e+03");  // round half to even of the binary value
+  EXPECT_EQ(scientific(0, 1), "0.0e+00");
+}
+
+TEST(Format, NotFiniteIsNeverPrintedAsANumber) {
+  for (const double v : {std::numeric_limits<double>::quiet_NaN(),
+                         std::numeric_limits<double>::infinity(),
+                         -std::numeric_limits<double>::infinity()}) {
+    EXPECT_EQ(fixed(v, 2), "n/a");
+    EXPECT_EQ(scientific(v, 2), "n/a");
+  }
+}
+
+TEST(Format, PaddingAlignsColumns) {
+  EXPECT_EQ(pad_left("ab", 5), "   ab");
+  EXPECT_EQ(pad_right("ab", 5), "ab   ");
+  EXPECT_EQ(pad_left("abcdef", 3), "abcdef");  // never truncated
+}
+
+TEST(Format, MotionsInTheFieldsUnits) {
+  EXPECT_DOUBLE_EQ(motion_display(0, 2 * units::kUm), 2.0);
+  EXPECT_DOUBLE_EQ(motion_display(4, 3 * units::kArcsec), 3.0);
+  EXPECT_STREQ(motion_unit(2), "um");
+  EXPECT_STREQ(motion_unit(5), "arcsec");
+}
+
+}  // namespace
+}  // namespace hexapod::io
