@@ -17,8 +17,8 @@ const char* const kAxisNames[6] = {"x", "y", "z", "theta_x", "theta_y", "theta_z
 double length_scale(const Geometry<double>& g) {
   double scale = 0;
   for (int i = 0; i < kLegs; ++i) {
-    scale = std::max(scale, g.a_base[i].norm());
-    scale = std::max(scale, g.r0_base(i).norm());
+    scale = std::max(scale, g.a_base[i].stableNorm());  // stable: no overflow of huge values
+    scale = std::max(scale, g.r0_base(i).stableNorm());
   }
   return scale;
 }
@@ -78,7 +78,14 @@ void check_geometry(const Geometry<double>& g) {
                           "five independent legs");
     }
   }
-  const Eigen::JacobiSVD<Mat6<double>> svd(scaled_nominal_jacobian(g), Eigen::ComputeFullV);
+  const Mat6<double> jacobian = scaled_nominal_jacobian(g);
+  if (!leg_lengths(g, g.base_T_platform_nominal).allFinite() || !jacobian.allFinite()) {
+    std::ostringstream out;
+    out << "the geometry is too large to compute with in double precision (a joint is " << scale
+        << " m from the base origin)";
+    throw DesignError(out.str());
+  }
+  const Eigen::JacobiSVD<Mat6<double>> svd(jacobian, Eigen::ComputeFullV);
   const Vec6<double> s = svd.singularValues();
   if (!(s[5] > kSingularRcond * s[0])) {
     std::ostringstream out;

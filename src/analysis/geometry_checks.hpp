@@ -1,5 +1,6 @@
-// Checks that a joint geometry describes a hexapod that can hold a payload: finite coordinates,
-// no leg of zero length, no two legs joining the same pair of joints, and a nonsingular Jacobian
+// Checks that a joint geometry describes a hexapod that can hold a payload: finite coordinates
+// (and a Jacobian that does not overflow), no leg of zero length, no two legs joining the same
+// pair of joints (one shared joint is allowed: 6-3 and 3-3 platforms), and a nonsingular Jacobian
 // at the nominal pose (the note's "not over-constrained" argument, Section 4, made a test).
 #pragma once
 

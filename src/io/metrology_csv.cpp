@@ -155,8 +155,9 @@ class Reader {
   [[noreturn]] void fail_file(const std::string& message) const {
     throw InputError(source_ + ": " + message);
   }
-  [[noreturn]] void fail_line(const std::string& message) const {
-    throw InputError(source_ + ":" + std::to_string(line_) + ": " + message);
+  [[noreturn]] void fail_line(const std::string& message) const { fail_at(line_, message); }
+  [[noreturn]] void fail_at(int line, const std::string& message) const {
+    throw InputError(source_ + ":" + std::to_string(line) + ": " + message);
   }
   [[noreturn]] void fail_cell(int column, const std::string& name,
                               const std::string& message) const {
@@ -468,7 +469,7 @@ MetrologyData read_metrology_text(const std::string& text, const std::string& di
         read_row(reader, layout, line, static_cast<int>(data.rows.size()) + 1, &pose_id_lines));
   }
   if (data.rows.empty())
-    reader.fail_file("no data rows after the header (line " + std::to_string(header_line) + ")");
+    reader.fail_at(header_line, "no data rows after the header");
   return data;
 }
 

@@ -172,6 +172,23 @@ TEST(GeometryChecks, NonFiniteJointIsRejected) {
   EXPECT_NE(message_of(g).find("leg 6"), std::string::npos);
 }
 
+TEST(GeometryChecks, AGeometryTooLargeForDoublesIsRejectedWithoutANaNInTheMessage) {
+  // Found by the bad-input corpus (tests/bad_inputs/design/huge.yaml): a ring radius of 1e305 m
+  // is finite, but the Jacobian's lengths overflow, and the message printed "-nan".
+  RingParameters<double> p = note::configuration(2);
+  p.motion_radius = 1e305;
+  const std::string m = message_of(ring_geometry(p));
+  EXPECT_NE(m.find("too large to compute with"), std::string::npos) << m;
+  EXPECT_EQ(m.find("nan"), std::string::npos) << m;
+}
+
+TEST(GeometryChecks, OneSharedJointIsAllowed) {
+  // Legs 1 and 2 meet at one platform joint (a 6-3 pairing) but not at the base: not degenerate.
+  RingParameters<double> p = note::configuration(2);
+  p.alpha[1] = p.alpha[0];
+  EXPECT_NO_THROW(check_geometry(ring_geometry(p)));
+}
+
 TEST(GeometryChecks, AnalyzeRefusesASingularDesign) {
   RingParameters<double> p = note::configuration(2);
   p.fixed_radius = p.motion_radius;

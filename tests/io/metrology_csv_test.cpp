@@ -290,7 +290,7 @@ TEST(MetrologyCsvTest, EmptyFileOrNoHeaderOrNoRows) {
   EXPECT_TRUE(Contains(error_of(""), "m.csv: no header row (the file is empty"));
   EXPECT_TRUE(Contains(error_of("# only\n\n# comments\n"), "m.csv: no header row"));
   EXPECT_TRUE(Contains(error_of("# c\n" + kHeader + "# no rows\n"),
-                       "m.csv: no data rows after the header (line 2)"));
+                       "m.csv:2: no data rows after the header"));
 }
 
 // Errors: the header.
