@@ -20,7 +20,8 @@ add_compile_options(-Wall -Wextra)
 
 # src/core: Eigen only, header-only templates on the scalar type.
 add_library(hexapod_core INTERFACE)
-target_include_directories(hexapod_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(hexapod_core INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+                                                  $<INSTALL_INTERFACE:include/hexapod>)
 target_link_libraries(hexapod_core INTERFACE Eigen3::Eigen)
 
 # src/analysis: named metrics with units, built on the core.
@@ -70,6 +71,29 @@ target_compile_definitions(hexapod_io PUBLIC HEXAPOD_VERSION="${PROJECT_VERSION}
 file(GLOB HEXAPOD_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(hexapod ${HEXAPOD_CLI_SOURCES})
 target_link_libraries(hexapod PRIVATE hexapod_io hexapod_design hexapod_solvers CLI11::CLI11)
+
+# cmake --install: the executable, and the core (header-only) and analysis libraries with their
+# headers and a package config, so that find_package(hexapod) gives hexapod::core and
+# hexapod::analysis downstream (tests/consumer is such a project).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS hexapod RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set_target_properties(hexapod_core PROPERTIES EXPORT_NAME core)
+set_target_properties(hexapod_analysis PROPERTIES EXPORT_NAME analysis)
+install(TARGETS hexapod_core hexapod_analysis EXPORT hexapodTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY src/core src/analysis DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hexapod
+        FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT hexapodTargets NAMESPACE hexapod::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexapod)
+configure_package_config_file(cmake/hexapodConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/hexapodConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexapod)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hexapodConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hexapodConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/hexapodConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexapod)
 
 if(HEXAPOD_BUILD_TESTS)
   enable_testing()

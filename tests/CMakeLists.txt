@@ -32,3 +32,10 @@ hexapod_add_test_dir(cli hexapod_io)
 if(TARGET hexapod_cli_tests)
   add_dependencies(hexapod_cli_tests hexapod)
 endif()
+
+# cmake --install into a scratch prefix, then build and run tests/consumer against it.
+add_test(NAME InstallAndConsume
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/install_and_consume
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/install_and_consume.cmake)

@@ -1,0 +1,34 @@
+# Run by the InstallAndConsume test: installs BUILD_DIR into SCRATCH/prefix, configures and builds
+# the consumer project against it with find_package(hexapod), runs it, and checks what it prints.
+file(REMOVE_RECURSE ${SCRATCH})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${SCRATCH}/prefix
+                RESULT_VARIABLE status OUTPUT_QUIET)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "cmake --install failed (${status})")
+endif()
+foreach(installed bin/hexapod include/hexapod/core/kinematics.hpp lib/cmake/hexapod/hexapodConfig.cmake)
+  if(NOT EXISTS ${SCRATCH}/prefix/${installed})
+    message(FATAL_ERROR "not installed: ${installed}")
+  endif()
+endforeach()
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${SCRATCH}/build
+                        -DCMAKE_PREFIX_PATH=${SCRATCH}/prefix -DCMAKE_BUILD_TYPE=Release
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "configuring the consumer failed:\n${out}\n${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${SCRATCH}/build RESULT_VARIABLE status
+                OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "building the consumer failed:\n${out}\n${err}")
+endif()
+execute_process(COMMAND ${SCRATCH}/build/consumer RESULT_VARIABLE status OUTPUT_VARIABLE out)
+if(NOT status EQUAL 0 OR NOT out MATCHES "configuration 2: leg 1 is [0-9.]+ mm long")
+  message(FATAL_ERROR "the consumer failed (${status}): ${out}")
+endif()
+execute_process(COMMAND ${SCRATCH}/prefix/bin/hexapod --version OUTPUT_VARIABLE version)
+if(NOT version MATCHES "^hexapod [0-9]+\\.[0-9]+\\.[0-9]+")
+  message(FATAL_ERROR "the installed hexapod --version printed: ${version}")
+endif()
+message(STATUS "installed, found and used: ${out}")
+file(REMOVE_RECURSE ${SCRATCH})
