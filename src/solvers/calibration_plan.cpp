@@ -85,16 +85,37 @@ std::vector<Measurement> nominal_measurements(const Geometry<double>& g,
   return data;
 }
 
-// The per-leg state of the search: the candidates' rows and the information of the chosen ones.
+// The per-leg state of the search: the candidates' rows, the prior and the ridge.
 struct LegSearch {
-  Eigen::MatrixXd rows;  // free x candidates
-  Eigen::MatrixXd base;  // priors + ridge
-  Eigen::MatrixXd inverse;
+  Eigen::MatrixXd rows;        // free x candidates
+  Eigen::MatrixXd prior;       // P_i
+  double ridge = 0;            // delta_i
+  bool exchange_ridge = true;  // whether the exchange keeps the ridge (the greedy start does)
 
-  void refresh(const std::vector<int>& chosen) {
-    Eigen::MatrixXd m = base;
-    for (const int c : chosen) m.noalias() += rows.col(c) * rows.col(c).transpose();
-    inverse = m.llt().solve(Eigen::MatrixXd::Identity(m.rows(), m.cols()));
+  // M: P + sum of rows.col(c) rows.col(c)^T over `chosen` leaving out chosen[skip] (-1: none),
+  // plus delta I when `with_ridge`.
+  Eigen::MatrixXd information(const std::vector<int>& chosen, bool with_ridge,
+                              int skip = -1) const {
+    Eigen::MatrixXd m = prior;
+    if (with_ridge) m.diagonal().array() += ridge;
+    for (std::size_t k = 0; k < chosen.size(); ++k)
+      if (static_cast<int>(k) != skip)
+        m.noalias() += rows.col(chosen[k]) * rows.col(chosen[k]).transpose();
+    return m;
+  }
+
+  // log(1 + j_c^T M^-1 j_c) for every candidate c, and log det M, from the Cholesky factor of M
+  // (Z = L^-1 J: d_c = |z_c|^2, no cancellation); every entry -infinity when M is not positive
+  // definite.
+  Eigen::ArrayXd log_gain(const Eigen::MatrixXd& m, double* log_det) const {
+    const Eigen::LLT<Eigen::MatrixXd> llt(m);
+    if (llt.info() != Eigen::Success) {
+      *log_det = -std::numeric_limits<double>::infinity();
+      return Eigen::ArrayXd::Constant(rows.cols(), *log_det);
+    }
+    const Eigen::MatrixXd z = llt.matrixL().solve(rows);
+    *log_det = 2 * llt.matrixLLT().diagonal().array().log().sum();
+    return (1 + z.colwise().squaredNorm().array().transpose()).log();
   }
 };
 
@@ -149,9 +170,13 @@ CalibrationPlan plan_calibration(const Geometry<double>& nominal,
     LegSearch s;
     s.rows = data_rows(nominal, nominal_offsets[i], nominal_gains[i], i, candidates, model,
                        options.reading_sigma);
-    const double ridge = kRidge * s.rows.squaredNorm() / n;
-    s.base = Eigen::MatrixXd(model.prior.asDiagonal());
-    s.base.diagonal().array() += ridge;
+    s.ridge = kRidge * s.rows.squaredNorm() / n;
+    s.prior = Eigen::MatrixXd(model.prior.asDiagonal());
+    // The exchange drops the ridge unless one pose less could leave M singular: near a
+    // degeneracy the smallest eigenvalue of M can be as small as the ridge, which would then bias
+    // the criterion.
+    s.exchange_ridge =
+        count <= static_cast<int>(model.columns.size()) && !(model.prior.minCoeff() > 0);
     legs.push_back(std::move(s));
   }
 
@@ -161,10 +186,9 @@ CalibrationPlan plan_calibration(const Geometry<double>& nominal,
   // Greedy: the largest sum_i log(1 + j^T M_i^-1 j).
   for (int step = 0; step < count; ++step) {
     Eigen::ArrayXd gain = Eigen::ArrayXd::Zero(n);
-    for (LegSearch& s : legs) {
-      s.refresh(chosen);
-      const Eigen::MatrixXd w = s.inverse * s.rows;
-      gain += (1 + s.rows.cwiseProduct(w).colwise().sum().array().transpose()).log();
+    for (const LegSearch& s : legs) {
+      double log_det = 0;
+      gain += s.log_gain(s.information(chosen, true), &log_det);
     }
     int best = -1;
     for (int c = 0; c < n; ++c)
@@ -172,31 +196,35 @@ CalibrationPlan plan_calibration(const Geometry<double>& nominal,
     chosen.push_back(best);
     is_chosen[best] = 1;
   }
-  // Exchange: the best swap while it improves.
+  // Exchange: the best swap while it improves. Swapping chosen k for c gives, per leg,
+  // log det(M_k + j_c j_c^T) = log det M_k + log(1 + j_c^T M_k^-1 j_c) with M_k the information
+  // without pose k, formed and factorised afresh: the update formula in terms of M alone,
+  // (1 + d(c)) (1 - d(k)) + d(k, c)^2, cancels catastrophically when pose k's leverage d(k) is
+  // near 1 (few poses more than parameters), and then misses swaps that do improve.
   plan.converged = false;
   while (max_exchanges < 0 || plan.exchanges < max_exchanges) {
-    Eigen::ArrayXXd ratio = Eigen::ArrayXXd::Ones(count, n);  // det ratio of swapping (s, c)
-    for (LegSearch& s : legs) {
-      s.refresh(chosen);
-      const Eigen::MatrixXd w = s.inverse * s.rows;
-      const Eigen::ArrayXd d = s.rows.cwiseProduct(w).colwise().sum().array().transpose();
-      Eigen::MatrixXd cross(count, n);  // d(s, c)
-      for (int k = 0; k < count; ++k) cross.row(k) = w.col(chosen[k]).transpose() * s.rows;
-      for (int k = 0; k < count; ++k)
-        ratio.row(k) *= ((1 + d.transpose()) * (1 - d[chosen[k]]) + cross.row(k).array().square());
+    double current = 0;
+    for (const LegSearch& s : legs) {
+      const Eigen::LLT<Eigen::MatrixXd> llt(s.information(chosen, s.exchange_ridge));
+      current += llt.info() == Eigen::Success ? 2 * llt.matrixLLT().diagonal().array().log().sum()
+                                              : -std::numeric_limits<double>::infinity();
     }
-    double best = kPlanImprovement;
+    double best = current + kPlanImprovement;
     int best_k = -1, best_c = -1;
-    for (int k = 0; k < count; ++k)
-      for (int c = 0; c < n; ++c) {
-        if (is_chosen[c] || !(ratio(k, c) > 0)) continue;
-        const double change = std::log(ratio(k, c));
-        if (change > best) {
-          best = change;
-          best_k = k;
-          best_c = c;
-        }
+    for (int k = 0; k < count; ++k) {
+      Eigen::ArrayXd swapped = Eigen::ArrayXd::Zero(n);  // sum_i log det after swapping k for c
+      for (const LegSearch& s : legs) {
+        double log_det = 0;
+        swapped += s.log_gain(s.information(chosen, s.exchange_ridge, k), &log_det);
+        swapped += log_det;
       }
+      for (int c = 0; c < n; ++c) {
+        if (is_chosen[c] || !(swapped[c] > best)) continue;
+        best = swapped[c];
+        best_k = k;
+        best_c = c;
+      }
+    }
     if (best_k < 0) {
       plan.converged = true;
       break;

@@ -18,9 +18,11 @@
 //   greedy     from none, add the candidate with the largest gain sum_i log(1 + j^T M_i^-1 j)
 //              (a tiny ridge delta_i I, 1e-9 of a candidate's mean information, keeps M_i
 //              invertible before there are enough poses);
-//   exchange   Fedorov: swap the chosen s and unchosen c with the largest
-//              sum_i log[(1 + d_i(c)) (1 - d_i(s)) + d_i(s, c)^2],  d_i(x, y) = j_x^T M_i^-1 j_y,
-//              the exact change of sum_i log det M_i, while it exceeds kPlanImprovement.
+//   exchange   Fedorov: swap the chosen s and unchosen c with the largest sum_i log det of the
+//              swapped information, evaluated as log det M_i,-s + log(1 + j_c^T M_i,-s^-1 j_c)
+//              with M_i,-s the information without s, formed and factorised afresh (the update
+//              formula (1 + d(c)) (1 - d(s)) + d(s, c)^2 on M_i alone cancels catastrophically
+//              when a pose's leverage d(s) is near 1), while it gains more than kPlanImprovement.
 // A pose is chosen at most once. Deterministic: ties go to the lowest index.
 #pragma once
 

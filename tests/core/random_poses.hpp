@@ -16,9 +16,13 @@ namespace hexapod::testing {
 inline Pose<double> random_pose_about(const Geometry<double>& g, const Vec3<double>& p_platform,
                                       double max_translation, double max_angle, std::mt19937& rng) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const Vec3<double> dt(max_translation * unit(rng), max_translation * unit(rng),
-                        max_translation * unit(rng));
-  const double tx = max_angle * unit(rng), ty = max_angle * unit(rng), tz = max_angle * unit(rng);
+  // One draw per statement: the order in which a function's arguments are evaluated is
+  // unspecified (GCC and clang differ), and the poses must not depend on the compiler.
+  Vec3<double> dt;
+  for (int k = 0; k < 3; ++k) dt[k] = max_translation * unit(rng);
+  const double tx = max_angle * unit(rng);
+  const double ty = max_angle * unit(rng);
+  const double tz = max_angle * unit(rng);
   return pose_about(g, p_platform, dt, tip_tilt_twist(tx, ty, tz));
 }
 
