@@ -1,6 +1,7 @@
 #include "io/yaml_document.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -196,23 +197,70 @@ std::string read_file_text(const std::string& path) {
   return text.str();
 }
 
+namespace {
+
+// The lines of `text` that hold YAML content: not blank, not only a comment, not a document
+// marker (---, ...) or a directive (%), 1-based, with the column (1-based) of the first character.
+struct ContentLine {
+  int line, column;
+  char first;
+};
+std::vector<ContentLine> content_lines(const std::string& text, std::vector<int>* markers) {
+  std::vector<ContentLine> lines;
+  std::istringstream in(text);
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    const std::size_t at = line.find_first_not_of(" \t\r");
+    if (at == std::string::npos || line[at] == '#') continue;
+    const bool marker = at == 0 && (line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) &&
+                        (line.size() == 3 || std::isspace(static_cast<unsigned char>(line[3])));
+    if (marker) {
+      markers->push_back(number);
+      const std::size_t rest = line.find_first_not_of(" \t\r", 3);
+      if (rest != std::string::npos && line[rest] != '#')
+        lines.push_back({number, static_cast<int>(rest) + 1, line[rest]});
+      continue;
+    }
+    if (at == 0 && line[0] == '%') continue;
+    lines.push_back({number, static_cast<int>(at) + 1, line[at]});
+  }
+  return lines;
+}
+
+}  // namespace
+
 YAML::Node load_mapping_document(const std::string& text, const std::string& display_name,
                                  std::string_view what, Keys keys) {
-  std::vector<YAML::Node> documents;
+  // YAML::Load, not YAML::LoadAll: yaml-cpp 0.7's LoadAll never returns on a document that
+  // starts with ',' (found by tests/fuzz; it yields empty documents forever, and memory grows).
+  // A second document is found from the document markers instead.
+  std::vector<int> markers;
+  const std::vector<ContentLine> content = content_lines(text, &markers);
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text);
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(position(display_name, e.mark) + ": YAML syntax error: " + e.msg);
   }
   const std::string expected = "expected a mapping with the keys " + join(keys);
-  if (documents.empty() || documents[0].IsNull())
-    throw InputError(display_name + ": the " + std::string(what) + " is empty: " + expected);
-  for (std::size_t i = 1; i < documents.size(); ++i) {
-    if (!documents[i].IsNull())
-      throw InputError(position(display_name, documents[i].Mark()) +
-                       ": a second YAML document: a " + std::string(what) + " file holds one");
+  if (root.IsNull()) {
+    if (content.empty())
+      throw InputError(display_name + ": the " + std::string(what) + " is empty: " + expected);
+    // Content that yaml-cpp reads as no node at all, such as a ',' outside a flow collection.
+    throw InputError(display_name + ":" + std::to_string(content[0].line) + ":" +
+                     std::to_string(content[0].column) + ": YAML syntax error: '" +
+                     std::string(1, content[0].first) + "' does not start a YAML node");
   }
-  const YAML::Node root = documents[0];
+  // A document marker after the first content line starts a second document; content after it
+  // is an error (an empty second document, such as a trailing '---' or '...', is not).
+  for (const int marker : markers) {
+    if (marker <= content.front().line) continue;
+    for (const ContentLine& c : content)
+      if (c.line >= marker)
+        throw InputError(display_name + ":" + std::to_string(c.line) + ":" +
+                         std::to_string(c.column) + ": a second YAML document: a " +
+                         std::string(what) + " file holds one");
+  }
   if (!root.IsMap())
     throw InputError(position(display_name, root.Mark()) + ": " + expected + ", got " +
                      describe(root));

@@ -133,6 +133,19 @@ TEST(YamlDocumentTest, LoadMappingDocument) {
       error_of([] { load_thing("name: [x\n"); }).starts_with("f.yaml:2:1: YAML syntax error: "));
 }
 
+TEST(YamlDocumentTest, DocumentsAndMarkersFoundByTheFuzzers) {
+  // yaml-cpp 0.7's LoadAll never returned on a document starting with ',' (tests/fuzz found it).
+  EXPECT_EQ(error_of([] { load_thing(","); }),
+            "f.yaml:1:1: YAML syntax error: ',' does not start a YAML node");
+  EXPECT_EQ(error_of([] { load_thing("# c\n  , x\n"); }),
+            "f.yaml:2:3: YAML syntax error: ',' does not start a YAML node");
+  EXPECT_EQ(error_of([] { load_thing("name: x\n---\n,\n"); }),
+            "f.yaml:3:1: a second YAML document: a thing file holds one");
+  // Markers that open the only document, or close it with nothing after, are fine.
+  EXPECT_EQ(load_thing("%YAML 1.2\n---\nname: x\n...\n")["name"].Scalar(), "x");
+  EXPECT_EQ(load_thing("--- {name: x}\n---\n# nothing\n")["name"].Scalar(), "x");
+}
+
 TEST(YamlDocumentTest, ReadItemsCounts) {
   const std::vector<Override> none;
   const Document doc("f.yaml", none);
