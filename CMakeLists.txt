@@ -18,6 +18,23 @@ find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
+# The hardening build of .ci/run (issue 7): AddressSanitizer and UndefinedBehaviorSanitizer on
+# everything (any report aborts), and with clang the libFuzzer targets of tests/fuzz, with the
+# code under test instrumented for the fuzzer's coverage.
+option(HEXAPOD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HEXAPOD_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(HEXAPOD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(HEXAPOD_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HEXAPOD_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # src/core: Eigen only, header-only templates on the scalar type.
 add_library(hexapod_core INTERFACE)
 target_include_directories(hexapod_core INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
@@ -66,11 +83,16 @@ add_library(hexapod_io STATIC ${HEXAPOD_IO_SOURCES}
 target_link_libraries(hexapod_io PUBLIC hexapod_analysis hexapod_design hexapod_solvers yaml-cpp
                                         nlohmann_json::nlohmann_json)
 target_compile_definitions(hexapod_io PUBLIC HEXAPOD_VERSION="${PROJECT_VERSION}")
+# The heavy third-party headers, parsed once per target instead of once per file (CI time).
+target_precompile_headers(hexapod_io PRIVATE <yaml-cpp/yaml.h> <nlohmann/json.hpp> <Eigen/Dense>
+                          <string> <vector>)
 
 # src/cli: the hexapod executable, one file per subcommand.
 file(GLOB HEXAPOD_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(hexapod ${HEXAPOD_CLI_SOURCES})
 target_link_libraries(hexapod PRIVATE hexapod_io hexapod_design hexapod_solvers CLI11::CLI11)
+target_precompile_headers(hexapod PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Dense> <string>
+                          <vector>)
 
 # cmake --install: the executable, and the core (header-only) and analysis libraries with their
 # headers and a package config, so that find_package(hexapod) gives hexapod::core and

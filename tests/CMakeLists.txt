@@ -11,6 +11,10 @@ function(hexapod_add_test_dir dir)
   add_executable(${target} ${sources})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest_main)
+  # Test code needs no -O3 (the libraries it tests keep the build type's flags), and gtest and
+  # Eigen are parsed once per test program: both for the build time of CI.
+  target_compile_options(${target} PRIVATE -O1)
+  target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <Eigen/Dense> <string> <vector>)
   target_compile_definitions(
     ${target} PRIVATE HEXAPOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                       HEXAPOD_EXE="$<TARGET_FILE:hexapod>")
@@ -39,3 +43,16 @@ add_test(NAME InstallAndConsume
                  -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/install_and_consume
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/install_and_consume.cmake)
+
+# libFuzzer targets (HEXAPOD_BUILD_FUZZERS, clang): one per loader, run by .ci/fuzz.
+if(HEXAPOD_BUILD_FUZZERS)
+  file(GLOB fuzzers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*_fuzz.cpp)
+  foreach(source ${fuzzers})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+    target_link_libraries(${name} PRIVATE hexapod_io)
+    target_compile_definitions(${name} PRIVATE HEXAPOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

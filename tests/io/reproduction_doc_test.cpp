@@ -11,7 +11,8 @@ namespace hexapod::io {
 namespace {
 
 TEST(ReproductionDoc, IsCurrent) {
-  std::ifstream in(std::string(HEXAPOD_SOURCE_DIR) + "/docs/reproduction.md", std::ios::binary);
+  std::ifstream in(std::string(HEXAPOD_SOURCE_DIR).append("/docs/reproduction.md"),
+                   std::ios::binary);
   ASSERT_TRUE(in) << "docs/reproduction.md is missing";
   std::ostringstream committed;
   committed << in.rdbuf();
