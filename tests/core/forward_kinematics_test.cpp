@@ -15,6 +15,7 @@
 
 #include "core/kinematics.hpp"
 #include "core/note_designs.hpp"
+#include "core/pose_checks.hpp"
 #include "core/random_poses.hpp"
 #include "core/ring_geometry.hpp"
 #include "core/rotation.hpp"
@@ -37,17 +38,6 @@ constexpr double kTranslationTolerance = 1e-12;
 constexpr double kRotationTolerance = 1e-12;
 constexpr int kSmallPoseCount = 1000;  // per configuration
 constexpr int kLargePoseCount = 200;   // per configuration
-
-double translation_error(const Pose<double>& a, const Pose<double>& b) {
-  return (a.translation - b.translation).norm();
-}
-
-// The angle of a.rotation * b.rotation^T, from its antisymmetric part (exact for small angles).
-double rotation_error(const Pose<double>& a, const Pose<double>& b) {
-  const Mat3<double> d = a.rotation * b.rotation.transpose();
-  const Vec3<double> sine_axis(d(2, 1) - d(1, 2), d(0, 2) - d(2, 0), d(1, 0) - d(0, 1));
-  return std::asin(std::min(1.0, 0.5 * sine_axis.norm()));
-}
 
 // A lower bound on the largest leg-length residual of every pose. The platform and base are rigid,
 // so for legs i, j with platform-joint distance d and base-joint distance D the triangle
@@ -96,8 +86,9 @@ TEST(ForwardKinematicsTest, RecoversSmallPosesToPicometres) {
       const FkResult<double> result =
           forward_kinematics(g, leg_lengths(g, pose), g.base_T_platform_nominal);
       ASSERT_EQ(result.status, FkStatus::kConverged) << fk_status_message(result.status);
-      worst_translation = std::max(worst_translation, translation_error(result.pose, pose));
-      worst_rotation = std::max(worst_rotation, rotation_error(result.pose, pose));
+      worst_translation =
+          std::max(worst_translation, testing::translation_error(result.pose, pose));
+      worst_rotation = std::max(worst_rotation, testing::rotation_error(result.pose, pose));
     }
   }
   testing::report_measurement("worst_fk_translation_error", worst_translation, "m");
@@ -116,8 +107,8 @@ TEST(ForwardKinematicsTest, ConvergesFromTheNominalSeedForLargePoses) {
       const FkResult<double> result =
           forward_kinematics(g, leg_lengths(g, pose), g.base_T_platform_nominal);
       ASSERT_EQ(result.status, FkStatus::kConverged) << fk_status_message(result.status);
-      EXPECT_LT(translation_error(result.pose, pose), kTranslationTolerance);
-      EXPECT_LT(rotation_error(result.pose, pose), kRotationTolerance);
+      EXPECT_LT(testing::translation_error(result.pose, pose), kTranslationTolerance);
+      EXPECT_LT(testing::rotation_error(result.pose, pose), kRotationTolerance);
     }
   }
 }

@@ -16,6 +16,7 @@
 #include "core/compliance.hpp"
 #include "core/geometry.hpp"
 #include "core/note_designs.hpp"
+#include "core/pose_checks.hpp"
 #include "core/random_poses.hpp"
 #include "core/resolution.hpp"
 #include "core/ring_geometry.hpp"
@@ -48,27 +49,6 @@ constexpr double kFiniteDifferenceTolerance = 1e-9;
 // Forward-mode derivatives are exact up to the rounding of the same expressions as the analytic
 // Jacobian: entries are O(1), so 1e-12 leaves three orders of margin over a few ulps.
 constexpr double kJetTolerance = 1e-12;
-
-// Central differences of leg_lengths at `pose`, with translation steps of the reference point and
-// rotation steps rotation_from_vector(h e_k) about it, both applied through pose_about.
-Mat6<double> central_difference_jacobian(const Geometry<double>& g, const Pose<double>& pose,
-                                         const Vec3<double>& p_platform, double h) {
-  const Geometry<double> at = testing::with_nominal(g, pose);
-  const Mat3<double> identity = Mat3<double>::Identity();
-  const Vec3<double> zero = Vec3<double>::Zero();
-  Mat6<double> jacobian;
-  for (int k = 0; k < 3; ++k) {
-    const Vec3<double> step = h * Vec3<double>::Unit(k);
-    jacobian.col(k) = (leg_lengths(at, pose_about(at, p_platform, step, identity)) -
-                       leg_lengths(at, pose_about(at, p_platform, (-step).eval(), identity))) /
-                      (2 * h);
-    jacobian.col(3 + k) =
-        (leg_lengths(at, pose_about(at, p_platform, zero, rotation_from_vector(step))) -
-         leg_lengths(at, pose_about(at, p_platform, zero, rotation_from_vector((-step).eval())))) /
-        (2 * h);
-  }
-  return jacobian;
-}
 
 template <typename T>
 Vec3<T> cast3(const Vec3<double>& v) {
@@ -206,7 +186,7 @@ TEST(KinematicsTest, AnalyticJacobianMatchesCentralDifferences) {
       for (const ReferencePoint p : kAllReferencePoints) {
         const Mat6<double> analytic = length_jacobian(g, pose, g.reference(p));
         const Mat6<double> numeric =
-            central_difference_jacobian(g, pose, g.reference(p), kFiniteDifferenceStep);
+            testing::central_difference_jacobian(g, pose, g.reference(p), kFiniteDifferenceStep);
         const double error = (analytic - numeric).cwiseAbs().maxCoeff();
         worst = std::max(worst, error);
         EXPECT_LT(error, kFiniteDifferenceTolerance)

@@ -30,6 +30,7 @@
 #include "core/kinematics.hpp"
 #include "core/modal.hpp"
 #include "core/orientation_sweep.hpp"
+#include "core/pose_checks.hpp"
 #include "core/random_poses.hpp"
 #include "core/resolution.hpp"
 #include "core/ring_geometry.hpp"
@@ -154,38 +155,6 @@ Vec3<double> random_unit_vector(std::mt19937& rng) {
   return Vec3<double>(normal(rng), normal(rng), normal(rng)).normalized();
 }
 
-double translation_error(const Pose<double>& a, const Pose<double>& b) {
-  return (a.translation - b.translation).norm();
-}
-
-// The angle of a.rotation * b.rotation^T, from its antisymmetric part (exact for small angles).
-double rotation_error(const Pose<double>& a, const Pose<double>& b) {
-  const Mat3<double> d = a.rotation * b.rotation.transpose();
-  const Vec3<double> sine_axis(d(2, 1) - d(1, 2), d(0, 2) - d(2, 0), d(1, 0) - d(0, 1));
-  return std::asin(std::min(1.0, 0.5 * sine_axis.norm()));
-}
-
-// Central differences of leg_lengths at `pose`, with translation steps of the reference point and
-// rotation steps rotation_from_vector(h e_k) about it, both applied through pose_about.
-Mat6<double> central_difference_jacobian(const Geometry<double>& g, const Pose<double>& pose,
-                                         const Vec3<double>& p_platform, double h) {
-  const Geometry<double> at = testing::with_nominal(g, pose);
-  const Mat3<double> identity = Mat3<double>::Identity();
-  const Vec3<double> zero = Vec3<double>::Zero();
-  Mat6<double> jacobian;
-  for (int k = 0; k < 3; ++k) {
-    const Vec3<double> step = h * Vec3<double>::Unit(k);
-    jacobian.col(k) = (leg_lengths(at, pose_about(at, p_platform, step, identity)) -
-                       leg_lengths(at, pose_about(at, p_platform, (-step).eval(), identity))) /
-                      (2 * h);
-    jacobian.col(3 + k) =
-        (leg_lengths(at, pose_about(at, p_platform, zero, rotation_from_vector(step))) -
-         leg_lengths(at, pose_about(at, p_platform, zero, rotation_from_vector((-step).eval())))) /
-        (2 * h);
-  }
-  return jacobian;
-}
-
 Eigen::Matrix<double, 3, 6> force_vectors(const Geometry<double>& g) {
   return force_per_weight_vectors<double>(
       nominal_jacobian(g, ReferencePoint::kCentreOfMass).inverse());
@@ -235,8 +204,8 @@ TEST(Properties, ForwardKinematicsInvertsInverseKinematics) {
         continue;
       }
       // Converged means right: the pose is the one the lengths came from.
-      const double dt = translation_error(result.pose, pose);
-      const double dr = rotation_error(result.pose, pose);
+      const double dt = testing::translation_error(result.pose, pose);
+      const double dr = testing::rotation_error(result.pose, pose);
       EXPECT_LT(dt, kFkTranslationTolerance);
       EXPECT_LT(dr, kFkRotationTolerance);
       worst_translation = std::max(worst_translation, dt);
@@ -260,7 +229,7 @@ TEST(Properties, AnalyticJacobianMatchesCentralDifferences) {
       const Vec3<double>& point = g.reference_platform[p];
       const Mat6<double> analytic = length_jacobian(g, pose, point);
       const Mat6<double> numeric =
-          central_difference_jacobian(g, pose, point, kFiniteDifferenceStep);
+          testing::central_difference_jacobian(g, pose, point, kFiniteDifferenceStep);
       const double error =
           (analytic - numeric).cwiseAbs().maxCoeff() / analytic.cwiseAbs().maxCoeff();
       EXPECT_LT(error, kFiniteDifferenceRelative) << "reference point " << p;
