@@ -17,7 +17,8 @@
 // weigh fairly. Search:
 //   greedy     from none, add the candidate with the largest gain sum_i log(1 + j^T M_i^-1 j)
 //              (a tiny ridge delta_i I, 1e-9 of a candidate's mean information, keeps M_i
-//              invertible before there are enough poses);
+//              invertible before there are enough poses; the exchange drops it once every leg
+//              has more poses than free parameters, or a prior on each);
 //   exchange   Fedorov: swap the chosen s and unchosen c with the largest sum_i log det of the
 //              swapped information, evaluated as log det M_i,-s + log(1 + j_c^T M_i,-s^-1 j_c)
 //              with M_i,-s the information without s, formed and factorised afresh (the update
