@@ -19,7 +19,6 @@
 #include "cli/calibration_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/design_options.hpp"
-#include "core/kinematics.hpp"
 #include "core/rotation.hpp"
 #include "core/units.hpp"
 #include "io/format.hpp"
@@ -134,12 +133,11 @@ int run_plan(const PlanOptions& o) {
       << "baseline: " << o.poses << " of the same candidates at random (--seed " << o.seed
       << ")\n\n";
 
-  const std::array<bool, kLegParameters>& shown = free_parameters(model, 0);
-  std::vector<int> columns;
+  std::vector<int> columns;  // the parameters free on any leg
   for (int p = 0; p < kLegParameters; ++p) {
     bool any = false;
     for (int i = 0; i < kLegs; ++i) any = any || free_parameters(model, i)[p];
-    if (any || shown[p]) columns.push_back(p);
+    if (any) columns.push_back(p);
   }
   out << "predicted 1 sigma for " << o.model.noise << " noise (um; gain in ppm):\n"
       << "leg  poses   ";
@@ -191,6 +189,10 @@ int run_plan(const PlanOptions& o) {
   io::MetrologyData poses_csv;
   poses_csv.source = "hexapod plan-calibration";
   nlohmann::json poses_json = nlohmann::json::array();
+  std::vector<Pose<double>> planned;
+  for (const int c : plan.chosen) planned.push_back(candidates.poses[c]);
+  const std::vector<Measurement> expected =
+      nominal_measurements(design.geometry, design.readings.offset, design.readings.gain, planned);
   for (std::size_t k = 0; k < plan.chosen.size(); ++k) {
     const Vec6<double>& d = candidates.displacements[plan.chosen[k]];
     const std::string id = "P" + std::to_string(k + 1);
@@ -205,10 +207,8 @@ int run_plan(const PlanOptions& o) {
          {"rotation_deg", {d[3] / units::kDeg, d[4] / units::kDeg, d[5] / units::kDeg}}});
     io::MetrologyRow row;
     row.pose_id = id;
-    row.base_T_platform = candidates.poses[plan.chosen[k]];
-    const Vec6<double> lengths = leg_lengths(design.geometry, row.base_T_platform);
-    for (int i = 0; i < kLegs; ++i)
-      row.readings[i] = (lengths[i] - design.readings.offset[i]) / design.readings.gain[i];
+    row.base_T_platform = expected[k].base_T_platform;
+    row.readings = expected[k].readings;
     poses_csv.rows.push_back(row);
   }
   out << "\n";

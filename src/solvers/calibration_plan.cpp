@@ -70,21 +70,6 @@ Eigen::MatrixXd stacked_jacobian(const Eigen::MatrixXd& data, const LegModel& mo
   return j;
 }
 
-std::vector<Measurement> nominal_measurements(const Geometry<double>& g,
-                                              const std::array<double, kLegs>& offsets,
-                                              const std::array<double, kLegs>& gains,
-                                              const std::vector<Pose<double>>& poses) {
-  std::vector<Measurement> data;
-  for (const Pose<double>& pose : poses) {
-    Measurement m;
-    m.base_T_platform = pose;
-    const Vec6<double> lengths = leg_lengths(g, pose);
-    for (int i = 0; i < kLegs; ++i) m.readings[i] = (lengths[i] - offsets[i]) / gains[i];
-    data.push_back(m);
-  }
-  return data;
-}
-
 // The per-leg state of the search: the candidates' rows, the prior and the ridge.
 struct LegSearch {
   Eigen::MatrixXd rows;        // free x candidates
@@ -120,6 +105,21 @@ struct LegSearch {
 };
 
 }  // namespace
+
+std::vector<Measurement> nominal_measurements(const Geometry<double>& g,
+                                              const std::array<double, kLegs>& offsets,
+                                              const std::array<double, kLegs>& gains,
+                                              const std::vector<Pose<double>>& poses) {
+  std::vector<Measurement> data;
+  for (const Pose<double>& pose : poses) {
+    Measurement m;
+    m.base_T_platform = pose;
+    const Vec6<double> lengths = leg_lengths(g, pose);
+    for (int i = 0; i < kLegs; ++i) m.readings[i] = (lengths[i] - offsets[i]) / gains[i];
+    data.push_back(m);
+  }
+  return data;
+}
 
 std::array<LegUncertainty, kLegs> predict_calibration(
     const Geometry<double>& nominal, const std::array<double, kLegs>& nominal_offsets,

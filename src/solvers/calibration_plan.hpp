@@ -46,6 +46,13 @@ struct CalibrationPlan {
   bool converged = false;  // no swap improves (false: stopped at max_exchanges)
 };
 
+// What a hexapod at the nominal parameters reads at `poses` (weight 1, no noise): reading_i =
+// (L_i - offset_i) / gain_i.
+std::vector<Measurement> nominal_measurements(const Geometry<double>& nominal,
+                                              const std::array<double, kLegs>& nominal_offsets,
+                                              const std::array<double, kLegs>& nominal_gains,
+                                              const std::vector<Pose<double>>& poses);
+
 // The predicted uncertainty (a priori: the noise is options.reading_sigma) of calibrate with
 // `options` from measurements at `poses` (weight 1) of a hexapod at the nominal parameters.
 // Throws std::invalid_argument as calibrate does (fewer poses than a leg's free parameters, bad

@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "analysis/note_values.hpp"
-#include "core/kinematics.hpp"
 #include "core/random_poses.hpp"
 #include "core/ring_geometry.hpp"
 #include "core/units.hpp"
@@ -48,18 +47,6 @@ std::vector<Pose<double>> random_poses(const Geometry<double>& g, int count, dou
   return poses;
 }
 
-std::vector<Measurement> exact_data(const Geometry<double>& g, const std::vector<Pose<double>>& p,
-                                    double offset) {
-  std::vector<Measurement> data;
-  for (const Pose<double>& pose : p) {
-    Measurement m;
-    m.base_T_platform = pose;
-    m.readings = leg_lengths(g, pose).array() - offset;
-    data.push_back(m);
-  }
-  return data;
-}
-
 double worst_sigma(const LegUncertainty& leg) {
   return *std::max_element(leg.sigma.begin(), leg.sigma.end());
 }
@@ -80,7 +67,8 @@ TEST(CalibrationPlanTest, PredictionEqualsCalibratesSigmasOnDataAtThePoses) {
   for (const CalibrationOptions& o : {plain, with_priors}) {
     const std::array<LegUncertainty, kLegs> predicted =
         predict_calibration(g, offsets, kUnitGains, poses, o);
-    const Calibration fit = calibrate(g, offsets, kUnitGains, exact_data(g, poses, 0.2 * kMm), o);
+    const Calibration fit =
+        calibrate(g, offsets, kUnitGains, nominal_measurements(g, offsets, kUnitGains, poses), o);
     for (int i = 0; i < kLegs; ++i) {
       EXPECT_EQ(predicted[i].free, fit.legs[i].free);
       ASSERT_EQ(predicted[i].singular_values.size(), fit.legs[i].singular_values.size());
