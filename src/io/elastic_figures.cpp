@@ -12,7 +12,6 @@
 namespace hexapod::io {
 namespace {
 
-constexpr double kStep_rad = 1 * units::kDeg;
 constexpr double kNarrowTicStep_deg = 90;  // six panels with outside legends are narrow
 constexpr const char* kMotionNames[6] = {"Δx", "Δy", "Δz", "Δθx", "Δθy", "Δθz"};
 
@@ -33,7 +32,7 @@ void zero_rounding_noise(Panel& panel) {
 Figure motion_figure(std::string file_stem, std::string title, const DeflectionMatrix<double>& v,
                      std::string footnote) {
   const std::vector<double> thetas = note_series_thetas();
-  const std::vector<DeflectionSeriesPoint> series = deflection_series(v, thetas, kStep_rad);
+  const std::vector<DeflectionSeriesPoint> series = deflection_series(v, thetas, kCurveStep_rad);
   Figure figure{std::move(file_stem), std::move(title), 3, {}, std::move(footnote)};
   for (int axis = 0; axis < 6; ++axis) {
     const std::string unit = axis < 3 ? "μm" : "arcsec";

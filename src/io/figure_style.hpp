@@ -6,6 +6,7 @@
 #include <array>
 #include <string>
 
+#include "core/units.hpp"
 #include "io/plot.hpp"
 
 namespace hexapod::io {
@@ -26,6 +27,9 @@ inline constexpr const char* kLightBlue = "#3cb8f0";
 inline constexpr std::array<const char*, 5> kThetaColors = {kLightBlue, kBlue, kGreen, kRed,
                                                             kBlack};
 inline constexpr const char* kGammaLabel = "γ (deg)";
+// The step of the figures' curves along their x axis, a turn in gamma or delta0: 1 deg, as
+// smooth as the note's figures.
+inline constexpr double kCurveStep_rad = 1 * units::kDeg;
 
 // "θ = 30°"
 std::string theta_label(double theta_rad);

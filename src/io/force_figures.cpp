@@ -13,7 +13,6 @@ namespace hexapod::io {
 namespace {
 namespace fs = std::filesystem;
 
-constexpr double kStep_rad = 1 * units::kDeg;
 constexpr double kForceRangeStep = 0.1, kForceRangeMargin = 1.05;
 
 const char* const kForceLabel = "F/w (+ = compression)";
@@ -48,7 +47,7 @@ Curve force_curve(const std::vector<ForceSeriesPoint>& series, double theta_rad,
 
 Panel theta_panel(const ForceAnalysis& forces, int leg, std::string title) {
   const std::vector<double> thetas = note_series_thetas();  // rad
-  const std::vector<ForceSeriesPoint> series = force_series(forces, thetas, kStep_rad);
+  const std::vector<ForceSeriesPoint> series = force_series(forces, thetas, kCurveStep_rad);
   Panel panel = full_turn_panel(std::move(title), kGammaLabel, kForceLabel);
   for (std::size_t k = 0; k < thetas.size(); ++k)
     panel.curves.push_back(
@@ -80,7 +79,7 @@ Figure leg_1_figure(std::string file_stem, std::string title,
 
 Figure figure_3(const ForceAnalysis& forces, const FigureDesign& design) {
   const double theta_rad = 90 * units::kDeg;
-  const std::vector<ForceSeriesPoint> series = force_series(forces, {theta_rad}, kStep_rad);
+  const std::vector<ForceSeriesPoint> series = force_series(forces, {theta_rad}, kCurveStep_rad);
   Figure figure{"figure-3",
                 "Figure 3. F/w for θ = 90° as a function of γ, the legs paired by their "
                 "motion-ring joint",
@@ -126,7 +125,7 @@ Figure figure_6(const std::vector<LabelledForces>& designs) {
 
 Figure figure_7(const Geometry<double>& geometry, const FigureDesign& design) {
   const std::vector<ResolutionSeriesPoint> series =
-      resolution_series(geometry, ReferencePoint::kFocalPlane, kStep_rad);
+      resolution_series(geometry, ReferencePoint::kFocalPlane, kCurveStep_rad);
   Panel panel = full_turn_panel(design.name, "δ0 (deg)", "h/S_L (μm/μm, arcsec/μm)");
   constexpr std::array<const char*, 6> kLabels = {"h_x", "h_y", "h_z", "h_θx", "h_θy", "h_θz"};
   constexpr std::array<const char*, 6> kColors = {kBlack, kRed,     kGreen,

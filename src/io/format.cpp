@@ -25,6 +25,20 @@ std::string scientific(double value, int digits) {
   return buffer;
 }
 
+std::string significant(double value, int digits) {
+  if (!std::isfinite(value)) return "n/a";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value == 0 ? 0.0 : value);
+  return buffer;
+}
+
+std::string_view trim(std::string_view text) {
+  constexpr std::string_view kSpace = " \t\r\n\f\v";
+  const std::size_t first = text.find_first_not_of(kSpace);
+  if (first == std::string_view::npos) return {};
+  return text.substr(first, text.find_last_not_of(kSpace) - first + 1);
+}
+
 double degrees(double rad) { return rad / units::kDeg; }
 
 double turn_degrees(double rad) {

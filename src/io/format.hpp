@@ -3,12 +3,20 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 namespace hexapod::io {
 
 std::string fixed(double value, int decimals);
 // "1.23e-05": `digits` after the point in scientific notation ("n/a" when not finite).
 std::string scientific(double value, int digits);
+
+// "0.1234567891", "1.5e-07": `digits` significant digits, the shorter of fixed and scientific
+// notation ("%.*g"); zero without a sign; "n/a" when not finite.
+std::string significant(double value, int digits);
+
+// `text` without its leading and trailing white space (space, tab, CR, LF, FF, VT).
+std::string_view trim(std::string_view text);
 
 // Angles for display: degrees, and a rotation gamma wrapped into [0, 360) deg.
 double degrees(double rad);

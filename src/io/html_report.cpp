@@ -10,6 +10,7 @@
 #include <system_error>
 #include <vector>
 
+#include "io/format.hpp"
 #include "io/input_error.hpp"
 
 namespace hexapod::io {
@@ -62,12 +63,6 @@ bool is_ascii_punctuation(char c) {
 bool is_word_byte(char c) {
   const auto u = static_cast<unsigned char>(c);
   return u >= 0x80 || std::isalnum(u) != 0 || c == '_';
-}
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
-  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
-  return s;
 }
 
 std::string_view trim_left(std::string_view s) {

@@ -14,6 +14,7 @@
 
 #include "core/rotation.hpp"
 #include "core/units.hpp"
+#include "io/format.hpp"
 #include "io/input_error.hpp"
 #include "io/yaml_document.hpp"
 
@@ -26,14 +27,18 @@ namespace {
 constexpr double kMaxLength_m = 100.0;
 constexpr double kMaxAngle_rad = 2 * units::kPi;
 constexpr double kMaxWeight = 1e6;
+// Fifteen significant digits: a decimal of 15 digits survives the trip through a double
+// unchanged, so values read from a file are written back as they were.
+constexpr int kRoundTripDigits = 15;
 
-struct Unit {
+struct ColumnUnit {
   std::string_view suffix;  // "mm": the column name ends in "_mm"
   double si;                // SI units per unit
 };
 
-constexpr std::array<Unit, 3> kLengthUnits = {{{"mm", units::kMm}, {"m", 1.0}, {"um", units::kUm}}};
-constexpr std::array<Unit, 3> kAngleUnits = {
+constexpr std::array<ColumnUnit, 3> kLengthUnits = {
+    {{"mm", units::kMm}, {"m", 1.0}, {"um", units::kUm}}};
+constexpr std::array<ColumnUnit, 3> kAngleUnits = {
     {{"deg", units::kDeg}, {"rad", 1.0}, {"arcsec", units::kArcsec}}};
 
 // The column families; the values index group_specs().
@@ -46,7 +51,7 @@ constexpr int kGroups = 6;
 struct GroupSpec {
   Group group;
   std::vector<std::string_view> members;
-  const std::array<Unit, 3>* units;
+  const std::array<ColumnUnit, 3>* units;
   std::string_view what;
   double max_si;
 };
@@ -73,11 +78,11 @@ const GroupSpec& spec_of(Group group) { return group_specs()[static_cast<int>(gr
 // What a header cell names.
 struct ColumnKind {
   Group group;
-  int member;        // index in the group's members
-  const Unit* unit;  // null for a column without a unit
+  int member;              // index in the group's members
+  const ColumnUnit* unit;  // null for a column without a unit
 };
 
-std::string column_name(std::string_view member, const Unit* unit) {
+std::string column_name(std::string_view member, const ColumnUnit* unit) {
   std::string name(member);
   if (unit != nullptr) name.append("_").append(unit->suffix);
   return name;
@@ -90,7 +95,7 @@ std::optional<ColumnKind> column_kind(std::string_view name) {
         if (name == spec.members[m]) return ColumnKind{spec.group, m, nullptr};
         continue;
       }
-      for (const Unit& unit : *spec.units)
+      for (const ColumnUnit& unit : *spec.units)
         if (name == column_name(spec.members[m], &unit)) return ColumnKind{spec.group, m, &unit};
     }
   }
@@ -107,7 +112,7 @@ const std::vector<std::string_view>& known_column_names() {
           all.emplace_back(member);
           continue;
         }
-        for (const Unit& unit : *spec.units) all.push_back(column_name(member, &unit));
+        for (const ColumnUnit& unit : *spec.units) all.push_back(column_name(member, &unit));
       }
     }
     return all;
@@ -119,12 +124,6 @@ const std::vector<std::string_view>& known_column_names() {
 constexpr std::string_view kKnownColumns =
     "known columns: pose_id; x_mm, y_mm, z_mm (or _m, _um); rx_deg, ry_deg, rz_deg (or _rad, "
     "_arcsec) or qw, qx, qy, qz; L1_mm to L6_mm (or _m, _um); weight";
-
-std::string_view trim(std::string_view text) {
-  const std::size_t first = text.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return {};
-  return text.substr(first, text.find_last_not_of(" \t") - first + 1);
-}
 
 // A file's text, line by line, with the place of every message.
 class Reader {
@@ -223,8 +222,8 @@ struct GroupColumns {
 
   // The names of the members not given, in the group's unit (its first unit if none is given).
   std::vector<std::string> missing(const GroupSpec& spec, const Layout& layout) const {
-    const Unit* unit = first ? layout.kinds[*first].unit
-                             : (spec.units != nullptr ? &spec.units->front() : nullptr);
+    const ColumnUnit* unit = first ? layout.kinds[*first].unit
+                                   : (spec.units != nullptr ? &spec.units->front() : nullptr);
     std::vector<std::string> names;
     for (int m = 0; m < static_cast<int>(spec.members.size()); ++m)
       if (!columns[m]) names.push_back(column_name(spec.members[m], unit));
@@ -432,14 +431,6 @@ MetrologyRow read_row(const Reader& reader, const Layout& layout, std::string_vi
   return row;
 }
 
-// Fifteen significant digits: a decimal of 15 digits survives the trip through a double
-// unchanged, so values read from a file are written back as they were.
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.15g", v == 0 ? 0.0 : v);
-  return buffer;
-}
-
 // A pose_id as a cell: quoted when it would otherwise read back differently.
 std::string pose_id_cell(const std::string& pose_id) {
   const bool plain = pose_id.find_first_of(",\"") == std::string::npos &&
@@ -468,8 +459,7 @@ MetrologyData read_metrology_text(const std::string& text, const std::string& di
     data.rows.push_back(
         read_row(reader, layout, line, static_cast<int>(data.rows.size()) + 1, &pose_id_lines));
   }
-  if (data.rows.empty())
-    reader.fail_at(header_line, "no data rows after the header");
+  if (data.rows.empty()) reader.fail_at(header_line, "no data rows after the header");
   return data;
 }
 
@@ -492,10 +482,12 @@ std::string metrology_csv(const MetrologyData& data,
     const Vec3<double> angles_rad = tip_tilt_twist_angles(row.base_T_platform.rotation);
     out << pose_id_cell(row.pose_id);
     for (int k = 0; k < 3; ++k)
-      out << ',' << number(row.base_T_platform.translation[k] / units::kMm);
-    for (int k = 0; k < 3; ++k) out << ',' << number(angles_rad[k] / units::kDeg);
-    for (int i = 0; i < kLegs; ++i) out << ',' << number(row.readings[i] / units::kMm);
-    out << ',' << number(row.weight) << '\n';
+      out << ',' << significant(row.base_T_platform.translation[k] / units::kMm, kRoundTripDigits);
+    for (int k = 0; k < 3; ++k)
+      out << ',' << significant(angles_rad[k] / units::kDeg, kRoundTripDigits);
+    for (int i = 0; i < kLegs; ++i)
+      out << ',' << significant(row.readings[i] / units::kMm, kRoundTripDigits);
+    out << ',' << significant(row.weight, kRoundTripDigits) << '\n';
   }
   return out.str();
 }

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/format.hpp"
 #include "io/input_error.hpp"
 
 namespace hexapod::io {
@@ -26,13 +27,8 @@ constexpr double kLineWidth = 2;
 constexpr double kSvgFontScale = 96.0 / 72;
 // The screen fraction kept free at the bottom for each line of the footnote.
 constexpr double kFootnoteLineHeight = 0.025;
-
 // Ten significant digits, as in the CSV series: far finer than a plot resolves.
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v == 0 ? 0.0 : v);
-  return buffer;
-}
+constexpr int kPlotDigits = 10;
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -68,7 +64,10 @@ bool is_color(const std::string& color) {
 std::string range(const std::optional<std::array<double, 2>>& limits) {
   if (!limits) return "[*:*]";
   std::string text = "[";
-  return text.append(number((*limits)[0])).append(":").append(number((*limits)[1])).append("]");
+  return text.append(significant((*limits)[0], kPlotDigits))
+      .append(":")
+      .append(significant((*limits)[1], kPlotDigits))
+      .append("]");
 }
 
 std::string block_name(std::size_t panel, std::size_t curve) {
@@ -102,7 +101,8 @@ double layout_scale(int rows, double footnote_height) {
 std::string layout_scale_and_offset(int rows, double footnote_height) {
   const double scale = layout_scale(rows, footnote_height);
   const double offset = footnote_height - (1 - scale) / (2 * rows);
-  return " scale 1," + number(scale) + " offset 0," + number(offset);
+  return " scale 1," + significant(scale, kPlotDigits) + " offset 0," +
+         significant(offset, kPlotDigits);
 }
 
 bool is_file_stem(const std::string& stem) {
@@ -139,8 +139,9 @@ void check(const Figure& figure) {
                          std::to_string(curve.y.size()) + " y values");
       for (std::size_t k = 0; k < curve.x.size(); ++k)
         if (!std::isfinite(curve.x[k]) || !std::isfinite(curve.y[k]))
-          throw InputError(on + ", point " + std::to_string(k + 1) + ": (" + number(curve.x[k]) +
-                           ", " + number(curve.y[k]) + ") is not finite");
+          throw InputError(on + ", point " + std::to_string(k + 1) + ": (" +
+                           significant(curve.x[k], kPlotDigits) + ", " +
+                           significant(curve.y[k], kPlotDigits) + ") is not finite");
     }
   }
 }
@@ -155,7 +156,8 @@ std::string preamble(const Figure& figure) {
       const Curve& curve = figure.panels[p].curves[c];
       out << '\n' << block_name(p, c) << " << EOD\n";
       for (std::size_t k = 0; k < curve.x.size(); ++k)
-        out << number(curve.x[k]) << ' ' << number(curve.y[k]) << '\n';
+        out << significant(curve.x[k], kPlotDigits) << ' ' << significant(curve.y[k], kPlotDigits)
+            << '\n';
       out << "EOD\n";
     }
   }
@@ -178,7 +180,8 @@ std::string drawing(const Figure& figure, const std::string& terminal_line,
   // Footnote lines as screen labels, drawn with the first panel only.
   for (std::size_t k = 0; k < footnote.size(); ++k)
     out << "set label " << k + 1 << ' ' << quoted(footnote[k]) << " at screen 0.01,"
-        << number(kFootnoteLineHeight * (static_cast<double>(footnote.size() - k) - 0.6))
+        << significant(kFootnoteLineHeight * (static_cast<double>(footnote.size() - k) - 0.6),
+                       kPlotDigits)
         << " left font '," << kFootnoteFont_pt << "'\n";
   out << "set grid\n"
       << "set key outside right top vertical Left reverse samplen 2 width 1\n";
@@ -194,15 +197,16 @@ std::string drawing(const Figure& figure, const std::string& terminal_line,
     } else {
       out << "set xtics (";
       for (std::size_t k = 0; k < panel.x_tics.size(); ++k)
-        out << (k > 0 ? ", " : "") << number(panel.x_tics[k]);
+        out << (k > 0 ? ", " : "") << significant(panel.x_tics[k], kPlotDigits);
       out << ")\n";
     }
     out << "plot ";
     for (std::size_t c = 0; c < panel.curves.size(); ++c) {
       const Curve& curve = panel.curves[c];
       out << (c > 0 ? ", \\\n     " : "") << block_name(p, c) << " using 1:2 with "
-          << (curve.points ? "linespoints pt 7 ps 1.5" : "lines") << " lw " << number(kLineWidth)
-          << " lc rgb '" << curve.color << "' title " << quoted(curve.label);
+          << (curve.points ? "linespoints pt 7 ps 1.5" : "lines") << " lw "
+          << significant(kLineWidth, kPlotDigits) << " lc rgb '" << curve.color << "' title "
+          << quoted(curve.label);
     }
     out << '\n';
     if (p == 0)
@@ -287,7 +291,7 @@ void render_figure(const Figure& figure, const fs::path& dir) {
       preamble(figure) +
       drawing(figure,
               "set terminal svg size " + terminal_size(figure) + " dynamic fontscale " +
-                  number(kSvgFontScale) + ' ' + font + " background '#ffffff'",
+                  significant(kSvgFontScale, kPlotDigits) + ' ' + font + " background '#ffffff'",
               stem + ".svg") +
       drawing(figure, "set terminal pngcairo size " + terminal_size(figure) + ' ' + font,
               stem + ".png");

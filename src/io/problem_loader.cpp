@@ -20,7 +20,7 @@
 namespace hexapod::io {
 namespace {
 
-constexpr std::string_view kTopKeys[] = {
+constexpr std::string_view kProblemKeys[] = {
     "name",      "description", "design",      "requirements", "parametrization",
     "variables", "objective",   "constraints", "pareto",       "solver"};
 constexpr std::string_view kParametrizations[] = {"symmetric", "free"};  // Parametrization
@@ -469,7 +469,7 @@ SolverOptions read_solver(const Document& doc, const Value& value, bool constrai
 LoadedProblem read_problem(const Document& doc, const YAML::Node& root, const std::string& path,
                            const std::string& base_dir) {
   const Mapping top(doc, {root, {"", root.Mark()}});
-  top.check_known(kTopKeys);
+  top.check_known(kProblemKeys);
   LoadedProblem problem;
   problem.path = path;
   ProblemSpec& spec = problem.spec;
@@ -520,13 +520,11 @@ LoadedProblem read_problem(const Document& doc, const YAML::Node& root, const st
   return problem;
 }
 
-const std::vector<Override> kNoOverrides;
-
 }  // namespace
 
 LoadedProblem load_problem_text(const std::string& yaml_text, const std::string& display_name,
                                 const std::string& base_dir) {
-  const YAML::Node root = load_mapping_document(yaml_text, display_name, "problem", kTopKeys);
+  const YAML::Node root = load_mapping_document(yaml_text, display_name, "problem", kProblemKeys);
   return read_problem(Document(display_name, kNoOverrides), root, display_name, base_dir);
 }
 

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/units.hpp"
+#include "io/format.hpp"
 
 namespace hexapod::io {
 namespace {
@@ -114,13 +115,6 @@ std::string expectation(Dimension dimension) {
                      std::string(example(dimension)) + "'";
   if (dimension != kDimensionless) text += " (units: " + unit_list(dimension) + ")";
   return text;
-}
-
-std::string_view trim(std::string_view text) {
-  constexpr std::string_view kSpace = " \t\r\n";
-  const std::size_t first = text.find_first_not_of(kSpace);
-  if (first == std::string_view::npos) return {};
-  return text.substr(first, text.find_last_not_of(kSpace) - first + 1);
 }
 
 // The micro sign (U+00B5) and the Greek mu (U+03BC) look alike; both mean the "u" prefix.

@@ -13,7 +13,7 @@
 namespace hexapod::io {
 namespace {
 
-constexpr std::string_view kTopKeys[] = {
+constexpr std::string_view kRequirementKeys[] = {
     "name",         "source",          "plane",      "orientations", "tolerances",
     "actuator",     "range_of_motion", "stroke",     "joint_cone",   "clearance",
     "conditioning", "deflection",      "focus_move", "first_mode"};
@@ -263,7 +263,7 @@ FocusMoveRequirement read_focus(const Document& doc, const Value& value) {
 
 Requirements read_requirements(const Document& doc, const YAML::Node& root) {
   const Mapping top(doc, {root, {"", root.Mark()}});
-  top.check_known(kTopKeys);
+  top.check_known(kRequirementKeys);
   Requirements r;
   read_name_and_source(doc, top, &r.name, &r.source);
   if (const std::optional<Value> plane = top.optional("plane"))
@@ -330,13 +330,11 @@ Requirements read_requirements(const Document& doc, const YAML::Node& root) {
   return r;
 }
 
-const std::vector<Override> kNoOverrides;
-
 }  // namespace
 
 Requirements load_requirements_text(const std::string& yaml_text, const std::string& display_name) {
   const YAML::Node root =
-      load_mapping_document(yaml_text, display_name, "requirement set", kTopKeys);
+      load_mapping_document(yaml_text, display_name, "requirement set", kRequirementKeys);
   return read_requirements(Document(display_name, kNoOverrides), root);
 }
 

@@ -4,16 +4,13 @@
 #include <sstream>
 
 #include "core/units.hpp"
+#include "io/format.hpp"
 
 namespace hexapod::io {
 namespace {
 
 // Ten significant digits: far finer than any plotted or tabulated figure needs.
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v == 0 ? 0.0 : v);
-  return buffer;
-}
+constexpr int kSeriesDigits = 10;
 
 void provenance(std::ostringstream& out, const Design& design, const std::string& origin,
                 const char* what) {
@@ -34,8 +31,9 @@ std::string force_series_csv(const Design& design, const std::string& design_ori
   for (int i = 1; i <= kLegs; ++i) out << ",F" << i << "_per_w";
   out << '\n';
   for (const ForceSeriesPoint& p : series) {
-    out << number(p.theta / units::kDeg) << ',' << number(p.gamma / units::kDeg);
-    for (int i = 0; i < kLegs; ++i) out << ',' << number(p.per_weight[i]);
+    out << significant(p.theta / units::kDeg, kSeriesDigits) << ','
+        << significant(p.gamma / units::kDeg, kSeriesDigits);
+    for (int i = 0; i < kLegs; ++i) out << ',' << significant(p.per_weight[i], kSeriesDigits);
     out << '\n';
   }
   return out.str();
@@ -57,9 +55,9 @@ std::string resolution_series_csv(const Design& design, const std::string& desig
     out << ",sigma_" << axis << "_per_sigma_L";
   out << '\n';
   for (const ResolutionSeriesPoint& p : series) {
-    out << number(p.delta0 / units::kDeg);
-    for (int k = 0; k < 6; ++k) out << ',' << number(p.h_per_S_L[k]);
-    for (int k = 0; k < 6; ++k) out << ',' << number(p.sigma_per_sigma_L[k]);
+    out << significant(p.delta0 / units::kDeg, kSeriesDigits);
+    for (int k = 0; k < 6; ++k) out << ',' << significant(p.h_per_S_L[k], kSeriesDigits);
+    for (int k = 0; k < 6; ++k) out << ',' << significant(p.sigma_per_sigma_L[k], kSeriesDigits);
     out << '\n';
   }
   return out.str();
@@ -72,9 +70,10 @@ std::string deflection_series_csv(const Design& design, const std::string& desig
   provenance(out, design, design_origin, what.c_str());
   out << "theta_deg,gamma_deg,dx_um,dy_um,dz_um,dtheta_x_arcsec,dtheta_y_arcsec,dtheta_z_arcsec\n";
   for (const DeflectionSeriesPoint& p : series) {
-    out << number(p.theta / units::kDeg) << ',' << number(p.gamma / units::kDeg);
+    out << significant(p.theta / units::kDeg, kSeriesDigits) << ','
+        << significant(p.gamma / units::kDeg, kSeriesDigits);
     for (int k = 0; k < 6; ++k)
-      out << ',' << number(p.dx[k] / (k < 3 ? units::kUm : units::kArcsec));
+      out << ',' << significant(p.dx[k] / (k < 3 ? units::kUm : units::kArcsec), kSeriesDigits);
     out << '\n';
   }
   return out.str();
@@ -95,10 +94,12 @@ std::string modes_csv(const Design& design, const std::string& design_origin,
     out << ",v_" << axis;
   out << '\n';
   for (int j = 0; j < 6; ++j) {
-    out << j + 1 << ',' << number(modal.modes.frequencies_hz[j]) << ",\""
+    out << j + 1 << ',' << significant(modal.modes.frequencies_hz[j], kSeriesDigits) << ",\""
         << modal.descriptions[j].name << '"';
-    for (int k = 0; k < 6; ++k) out << ',' << number(modal.descriptions[j].energy_share[k]);
-    for (int k = 0; k < 6; ++k) out << ',' << number(modal.modes.shapes_p(k, j));
+    for (int k = 0; k < 6; ++k)
+      out << ',' << significant(modal.descriptions[j].energy_share[k], kSeriesDigits);
+    for (int k = 0; k < 6; ++k)
+      out << ',' << significant(modal.modes.shapes_p(k, j), kSeriesDigits);
     out << '\n';
   }
   return out.str();

@@ -30,6 +30,9 @@ struct Override {
   std::string text;  // the option as given: "path=value"
 };
 
+// A document read without --set options.
+inline const std::vector<Override> kNoOverrides;
+
 // "a, b, c".
 std::string join(Keys words);
 
