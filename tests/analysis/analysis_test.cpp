@@ -15,7 +15,7 @@
 #include "core/kinematics.hpp"
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::analysis_test {
 namespace {
 
 Geometry<double> configuration(int which) { return ring_geometry(note::configuration(which)); }
@@ -197,4 +197,4 @@ TEST(GeometryChecks, AnalyzeRefusesASingularDesign) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::analysis_test

@@ -12,7 +12,7 @@
 #include "core/units.hpp"
 #include "requirement_fixtures.hpp"
 
-namespace hexapod {
+namespace hexapod::calibration_poses_test {
 namespace {
 
 using units::kDeg;
@@ -84,4 +84,4 @@ TEST(CalibrationPosesTest, ABoxEntirelyOutsideTheLimitsIsAnError) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::calibration_poses_test

@@ -12,7 +12,7 @@
 #include "analysis/requirement_fixtures.hpp"
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::check_test {
 namespace {
 
 using testing::assumed;
@@ -271,4 +271,4 @@ TEST(Check, DescribeDisplacement) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::check_test

@@ -11,7 +11,7 @@
 #include "analysis/series.hpp"
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::elastic_test {
 namespace {
 
 Design configuration2_with_inertia() {
@@ -94,4 +94,4 @@ TEST(Elastic, StifferLegsRaiseEveryFrequency) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::elastic_test

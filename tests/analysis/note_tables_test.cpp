@@ -16,7 +16,7 @@
 #include "core/compliance.hpp"
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::note_tables_test {
 namespace {
 
 // Three printed decimals: half a unit of rounding plus one unit in the last place.
@@ -160,4 +160,4 @@ TEST(NoteTables, StepSizesAfterEq19) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::note_tables_test

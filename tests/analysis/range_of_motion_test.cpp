@@ -28,7 +28,7 @@
 #include "core/test_report.hpp"
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::range_of_motion_test {
 namespace {
 
 using testing::assumed;
@@ -926,4 +926,4 @@ TEST(RangeOfMotion, AnalysisThrowsWithoutAnActiveAxis) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::range_of_motion_test

@@ -12,7 +12,7 @@
 #include "core/ring_geometry.hpp"
 #include "core/rotation.hpp"
 
-namespace hexapod {
+namespace hexapod::simulated_metrology_test {
 namespace {
 
 Design configuration_2() {
@@ -114,4 +114,4 @@ TEST(SimulatedMetrology, GivenPosesAreMeasuredAsTheyAreWithTheSameHexapod) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::simulated_metrology_test

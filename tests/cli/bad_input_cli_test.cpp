@@ -9,7 +9,7 @@
 
 #include "cli/run_command.hpp"
 
-namespace hexapod::testing {
+namespace hexapod::testing::bad_input_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -139,4 +139,4 @@ TEST(BadDesignFile, UnknownSubcommandOrOptionExitsTwo) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing
+}  // namespace hexapod::testing::bad_input_cli_test

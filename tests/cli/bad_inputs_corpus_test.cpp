@@ -16,7 +16,7 @@
 
 #include "cli/run_command.hpp"
 
-namespace hexapod::testing {
+namespace hexapod::testing::bad_inputs_corpus_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -113,4 +113,4 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadInputsCorpusCase, ::testing::ValuesIn(corpus
                          });
 
 }  // namespace
-}  // namespace hexapod::testing
+}  // namespace hexapod::testing::bad_inputs_corpus_test

@@ -9,7 +9,7 @@
 #include "cli/run_command.hpp"
 #include "support/browser.hpp"
 
-namespace hexapod::testing {
+namespace hexapod::testing::check_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -141,4 +141,4 @@ TEST(CheckCli, OutWritesTheReportAndABrowserRendersIt) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing
+}  // namespace hexapod::testing::check_cli_test

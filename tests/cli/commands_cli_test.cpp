@@ -9,7 +9,7 @@
 
 #include "cli/run_command.hpp"
 
-namespace hexapod::testing {
+namespace hexapod::testing::commands_cli_test {
 namespace {
 
 // The subcommands `hexapod --help` lists (the lines of its Subcommands section that start with
@@ -34,9 +34,8 @@ TEST(CommandsCli, EverySubcommandHelpHasAnExample) {
   for (const std::string& command : commands) {
     const CommandResult r = run_hexapod(command + " --help");
     EXPECT_EQ(r.status, 0) << command;
-    EXPECT_NE(r.out.find("Example: hexapod " + command), std::string::npos)
-        << command << ":\n"
-        << r.out;
+    EXPECT_NE(r.out.find("Example: hexapod " + command), std::string::npos) << command << ":\n"
+                                                                            << r.out;
   }
 }
 
@@ -53,4 +52,4 @@ TEST(CommandsCli, ExitStatuses) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing
+}  // namespace hexapod::testing::commands_cli_test

@@ -5,7 +5,7 @@
 
 #include "cli/run_command.hpp"
 
-namespace hexapod::testing {
+namespace hexapod::testing::kinematics_cli_test {
 namespace {
 
 TEST(KinematicsCli, IkThenFkRoundTrip) {
@@ -56,4 +56,4 @@ TEST(KinematicsCli, OptionWithoutUnitIsRejected) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing
+}  // namespace hexapod::testing::kinematics_cli_test

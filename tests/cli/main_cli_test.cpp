@@ -4,7 +4,7 @@
 
 #include "cli/run_command.hpp"
 
-namespace hexapod::testing {
+namespace hexapod::testing::main_cli_test {
 namespace {
 
 TEST(MainCli, HelpListsEverySubcommand) {
@@ -22,4 +22,4 @@ TEST(MainCli, VersionNamesTheRelease) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing
+}  // namespace hexapod::testing::main_cli_test

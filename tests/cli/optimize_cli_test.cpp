@@ -9,7 +9,7 @@
 
 #include "cli/run_command.hpp"
 
-namespace hexapod::testing {
+namespace hexapod::testing::optimize_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -120,4 +120,4 @@ TEST(OptimizeCli, ParetoWritesTheFrontAndADesignPerPoint) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing
+}  // namespace hexapod::testing::optimize_cli_test

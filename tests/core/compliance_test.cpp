@@ -11,7 +11,7 @@
 
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::compliance_test {
 namespace {
 
 using Jet2 = ceres::Jet<double, 2>;
@@ -87,4 +87,4 @@ TEST(ComplianceTest, InstantiatesWithJetAndDifferentiatesTheLength) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::compliance_test

@@ -22,7 +22,7 @@
 #include "core/test_report.hpp"
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::condition_test {
 namespace {
 
 using testing::kAllReferencePoints;
@@ -307,4 +307,4 @@ TEST(Condition, Symmetric2x2EigenvaluesMatchTheClosedForm) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::condition_test

@@ -28,7 +28,7 @@
 #include "core/test_report.hpp"
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::deflection_test {
 namespace {
 
 using testing::note_geometry;
@@ -416,4 +416,4 @@ TEST(DeflectionTest, InstantiatesWithJetAndDifferentiatesTheWeight) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::deflection_test

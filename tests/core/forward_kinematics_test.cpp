@@ -22,7 +22,7 @@
 #include "core/test_report.hpp"
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::forward_kinematics_test {
 namespace {
 
 using testing::note_geometry;
@@ -223,4 +223,4 @@ TEST(ForwardKinematicsTest, EveryStatusHasADistinctMessage) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::forward_kinematics_test

@@ -10,7 +10,7 @@
 #include "core/kinematics.hpp"
 #include "core/ring_geometry.hpp"
 
-namespace hexapod {
+namespace hexapod::geometry_test {
 namespace {
 
 constexpr double kRounding = 1e-12;  // m: sums and products of ~1 m values
@@ -36,4 +36,4 @@ TEST(Geometry, TurningAboutBaseZKeepsLegLengths) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::geometry_test

@@ -21,7 +21,7 @@
 #include "core/test_report.hpp"
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::joint_angles_test {
 namespace {
 
 using testing::note_geometry;
@@ -294,4 +294,4 @@ TEST(JointAngles, JetDerivativesMatchCentralDifferences) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::joint_angles_test

@@ -25,7 +25,7 @@
 #include "core/test_report.hpp"
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::kinematics_test {
 namespace {
 
 using testing::kAllReferencePoints;
@@ -399,4 +399,4 @@ TEST(KinematicsTest, OtherCoreTemplatesInstantiateWithJet) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::kinematics_test

@@ -10,7 +10,7 @@
 #include "core/ring_geometry.hpp"
 #include "core/rotation.hpp"
 
-namespace hexapod {
+namespace hexapod::measurement_test {
 namespace {
 
 TEST(Measurement, DefaultsAndTheModelAtOffsetZeroGainOne) {
@@ -27,4 +27,4 @@ TEST(Measurement, DefaultsAndTheModelAtOffsetZeroGainOne) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::measurement_test

@@ -27,7 +27,7 @@
 #include "core/test_report.hpp"
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::modal_test {
 namespace {
 
 using testing::kAllReferencePoints;
@@ -420,4 +420,4 @@ TEST(ModalTest, BuildersInstantiateWithJetAndDifferentiateTheLegStiffnesses) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::modal_test

@@ -8,7 +8,7 @@
 
 #include <random>
 
-namespace hexapod {
+namespace hexapod::pencil_eigenvalues_test {
 namespace {
 
 using Jet = ceres::Jet<double, 1>;
@@ -84,4 +84,4 @@ TEST(PencilEigenvaluesTest, IndefiniteMassIsRefused) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::pencil_eigenvalues_test

@@ -39,7 +39,7 @@
 #include "core/test_report.hpp"
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::properties_test {
 namespace {
 
 using units::kDeg;
@@ -393,4 +393,4 @@ TEST(Properties, TurningTheDesignAboutZChangesNothing) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::properties_test

@@ -10,7 +10,7 @@
 #include "core/compliance.hpp"
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::resolution_test {
 namespace {
 
 // Sums and norms of a few O(1) numbers: a few ulps.
@@ -69,4 +69,4 @@ TEST(ResolutionTest, Eq20OneInchSteelBarOf68Centimetres) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::resolution_test

@@ -13,7 +13,7 @@
 
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::rotation_test {
 namespace {
 
 using units::kArcsec;
@@ -188,4 +188,4 @@ TEST(RotationTest, RotationFromVectorIsContinuousThroughTheSmallAngleBranch) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::rotation_test

@@ -4,7 +4,7 @@
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
-namespace hexapod {
+namespace hexapod::scalar_value_test {
 namespace {
 
 TEST(ScalarValue, DoubleFloatAndJet) {
@@ -16,4 +16,4 @@ TEST(ScalarValue, DoubleFloatAndJet) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::scalar_value_test

@@ -18,7 +18,7 @@
 #include "core/test_report.hpp"
 #include "core/types.hpp"
 
-namespace hexapod {
+namespace hexapod::segment_distance_test {
 namespace {
 
 using V = Vec3<double>;
@@ -395,4 +395,4 @@ TEST(SegmentDistance, JetValuesAndDerivatives) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::segment_distance_test

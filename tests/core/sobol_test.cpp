@@ -23,7 +23,7 @@
 #include <utility>
 #include <vector>
 
-namespace hexapod {
+namespace hexapod::sobol_test {
 namespace {
 
 constexpr int kBits = SobolSequence::kBits;
@@ -333,4 +333,4 @@ TEST(SobolSequence, InvalidDimensionThrows) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::sobol_test

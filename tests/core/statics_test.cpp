@@ -20,7 +20,7 @@
 #include "core/test_report.hpp"
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::statics_test {
 namespace {
 
 using testing::note_geometry;
@@ -352,4 +352,4 @@ TEST(StaticsTest, ZenithCapOfZeroIsZero) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::statics_test

@@ -12,7 +12,7 @@
 #include "io/design_loader.hpp"
 #include "io/requirements_loader.hpp"
 
-namespace hexapod {
+namespace hexapod::design_nlp_test {
 namespace {
 
 const std::string kSource = HEXAPOD_SOURCE_DIR;
@@ -131,4 +131,4 @@ TEST(DesignNlp, MissingDataIsADesignError) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::design_nlp_test

@@ -19,7 +19,7 @@
 #include "io/design_loader.hpp"
 #include "io/requirements_loader.hpp"
 
-namespace hexapod {
+namespace hexapod::design_terms_jet_test {
 namespace {
 
 const std::string kSource = HEXAPOD_SOURCE_DIR;
@@ -225,4 +225,4 @@ TEST(DesignTerms, SingularGeometryIsUndefined) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::design_terms_jet_test

@@ -12,7 +12,7 @@
 
 #include "io/problem_loader.hpp"
 
-namespace hexapod {
+namespace hexapod::optimization_test {
 namespace {
 
 const std::string kSource = HEXAPOD_SOURCE_DIR;
@@ -158,4 +158,4 @@ TEST(Optimization, ParetoSweepMovesAlongTheFront) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::optimization_test

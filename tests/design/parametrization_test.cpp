@@ -12,7 +12,7 @@
 #include "analysis/note_values.hpp"
 #include "core/kinematics.hpp"
 
-namespace hexapod {
+namespace hexapod::parametrization_test {
 namespace {
 
 constexpr double kDeg = units::kDeg;
@@ -113,4 +113,4 @@ TEST(Parametrization, JetDerivativesMatchCentralDifferences) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::parametrization_test

@@ -7,7 +7,7 @@
 #include <set>
 #include <string>
 
-namespace hexapod {
+namespace hexapod::problem_spec_test {
 namespace {
 
 TEST(ProblemSpec, MetricNamesAreUniqueAndIndexed) {
@@ -38,4 +38,4 @@ TEST(ProblemSpec, ConstraintFamilyNamesRoundTrip) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::problem_spec_test

@@ -9,7 +9,7 @@
 #include "analysis/note_values.hpp"
 #include "core/units.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::analysis_report_test {
 namespace {
 
 const ReportContext kContext{"test design file", "test tolerances"};
@@ -45,4 +45,4 @@ TEST(AnalysisReport, NoToleranceMeansNoRequiredStep) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::analysis_report_test

@@ -11,7 +11,7 @@
 #include "io/design_loader.hpp"
 #include "io/requirements_loader.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::builtin_inputs_test {
 namespace {
 
 const std::string kSourceDir = HEXAPOD_SOURCE_DIR;
@@ -52,4 +52,4 @@ TEST(BuiltinInputs, BothLoad) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::builtin_inputs_test

@@ -16,7 +16,7 @@
 #include "analysis/range_of_motion.hpp"
 #include "core/units.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::check_figures_test {
 namespace {
 
 constexpr double kMm = units::kMm;
@@ -163,4 +163,4 @@ TEST(CheckFigures, ScalesFigureHasEachAxisTheBoxAndTheRequiredLine) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::check_figures_test

@@ -17,7 +17,7 @@
 #include "analysis/note_values.hpp"
 #include "core/units.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::check_report_test {
 namespace {
 
 constexpr double kMm = units::kMm;
@@ -303,4 +303,4 @@ TEST(CheckReport, MarkdownLinksEachFigureOnce) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::check_report_test

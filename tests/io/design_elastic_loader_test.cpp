@@ -9,7 +9,7 @@
 #include "io/design_loader.hpp"
 #include "io/input_error.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::design_elastic_loader_test {
 namespace {
 
 const std::string kGeometry =
@@ -182,4 +182,4 @@ TEST(DesignReadingsLoaderErrors, EachMistakeAtItsPlace) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::design_elastic_loader_test

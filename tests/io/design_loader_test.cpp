@@ -18,7 +18,7 @@
 #include "io/builtin_inputs.hpp"
 #include "io/input_error.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::design_loader_test {
 namespace {
 
 constexpr double kDeg = units::kDeg;
@@ -508,4 +508,4 @@ TEST_F(DesignLoaderErrorTest, UnknownKeyFromAnOverride) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::design_loader_test

@@ -13,7 +13,7 @@
 #include "io/design_loader.hpp"
 #include "io/yaml_document.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::design_writer_test {
 namespace {
 
 const std::string kConfig = std::string(HEXAPOD_SOURCE_DIR) + "/configs/decam-configuration-2.yaml";
@@ -96,4 +96,4 @@ TEST(DesignWriter, RefusesAStartThatIsNotAMapping) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::design_writer_test

@@ -13,7 +13,7 @@
 #include "core/statics.hpp"
 #include "core/units.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::force_figures_test {
 namespace {
 
 constexpr double kDeg = units::kDeg;
@@ -113,4 +113,4 @@ TEST_F(ForceFigures, FootnoteNamesTheDesignAndItsFile) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::force_figures_test

@@ -8,7 +8,7 @@
 
 #include "core/units.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::format_test {
 namespace {
 
 TEST(Format, FixedRoundsAndDropsTheSignOfZero) {
@@ -25,9 +25,9 @@ TEST(Format, ScientificKeepsTheGivenDigits) {
 }
 
 TEST(Format, NotFiniteIsNeverPrintedAsANumber) {
-  for (const double v : {std::numeric_limits<double>::quiet_NaN(),
-                         std::numeric_limits<double>::infinity(),
-                         -std::numeric_limits<double>::infinity()}) {
+  for (const double v :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+        -std::numeric_limits<double>::infinity()}) {
     EXPECT_EQ(fixed(v, 2), "n/a");
     EXPECT_EQ(scientific(v, 2), "n/a");
   }
@@ -47,4 +47,4 @@ TEST(Format, MotionsInTheFieldsUnits) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::format_test

@@ -18,7 +18,7 @@
 #include "io/html_report.hpp"
 #include "support/browser.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::html_browser_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -236,4 +236,4 @@ TEST(BrowserReport, ReportsAMissingPage) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::html_browser_test

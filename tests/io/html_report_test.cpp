@@ -14,7 +14,7 @@
 
 #include "io/input_error.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::html_report_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -328,4 +328,4 @@ TEST(HtmlReport, ConvertsTheReproductionDocument) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::html_report_test

@@ -16,7 +16,7 @@
 #include "core/units.hpp"
 #include "io/input_error.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::metrology_csv_test {
 namespace {
 
 constexpr double kMm = units::kMm;
@@ -441,4 +441,4 @@ TEST(MetrologyCsvTest, BadQuoting) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::metrology_csv_test

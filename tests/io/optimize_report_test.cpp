@@ -11,7 +11,7 @@
 
 #include "io/problem_loader.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::optimize_report_test {
 namespace {
 
 const std::string kProblems = std::string(HEXAPOD_SOURCE_DIR) + "/problems/";
@@ -85,4 +85,4 @@ TEST(OptimizeReport, ParetoTableAndCsvHaveOneRowPerPoint) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::optimize_report_test

@@ -15,7 +15,7 @@
 
 #include "io/input_error.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::plot_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -221,4 +221,4 @@ TEST(PlotRenderDirectory, RefusesAMissingDirectory) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::plot_test

@@ -13,7 +13,7 @@
 #include "core/units.hpp"
 #include "io/input_error.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::problem_loader_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -908,4 +908,4 @@ TEST(ProblemLoaderErrorTest, BadSolverNumbers) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::problem_loader_test

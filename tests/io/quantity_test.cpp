@@ -8,7 +8,7 @@
 
 #include "core/units.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::quantity_test {
 namespace {
 
 // SI values are a product or quotient of the number and an exact factor: one rounding at most.
@@ -192,4 +192,4 @@ TEST(QuantityTest, DimensionNames) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::quantity_test

@@ -7,7 +7,7 @@
 
 #include "io/reproduction.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::reproduction_doc_test {
 namespace {
 
 TEST(ReproductionDoc, IsCurrent) {
@@ -32,4 +32,4 @@ TEST(ReproductionDoc, ListsEveryEquation) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::reproduction_doc_test

@@ -14,7 +14,7 @@
 #include "core/units.hpp"
 #include "io/input_error.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::requirements_loader_test {
 namespace {
 
 constexpr double kDeg = units::kDeg;
@@ -736,4 +736,4 @@ TEST(RequirementsFileTest, MessagesNameTheFileAsGiven) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::requirements_loader_test

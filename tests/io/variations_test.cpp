@@ -8,7 +8,7 @@
 #include "analysis/note_values.hpp"
 #include "io/design_loader.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::variations_test {
 namespace {
 
 const std::string kConfigs = std::string(HEXAPOD_SOURCE_DIR) + "/configs/";
@@ -75,4 +75,4 @@ TEST(ShippedJointsFile, IsConfiguration2) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::variations_test

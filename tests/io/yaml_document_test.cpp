@@ -10,7 +10,7 @@
 
 #include "io/input_error.hpp"
 
-namespace hexapod::io {
+namespace hexapod::io::yaml_document_test {
 namespace {
 
 constexpr std::string_view kKnown[] = {"alpha", "beta", "gamma"};
@@ -196,4 +196,4 @@ TEST(YamlDocumentTest, ReadFileTextOfAMissingFile) {
 }
 
 }  // namespace
-}  // namespace hexapod::io
+}  // namespace hexapod::io::yaml_document_test

@@ -17,7 +17,7 @@
 #include "core/ring_geometry.hpp"
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::calibration_plan_test {
 namespace {
 
 using units::kDeg;
@@ -161,4 +161,4 @@ TEST(CalibrationPlanTest, ArgumentsAreChecked) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::calibration_plan_test

@@ -21,7 +21,7 @@
 #include "core/test_report.hpp"
 #include "core/units.hpp"
 
-namespace hexapod {
+namespace hexapod::calibration_test {
 namespace {
 
 using units::kDeg;
@@ -407,4 +407,4 @@ TEST(CalibrationTest, DescribeNullDirectionNamesTheKnownDegeneracies) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::calibration_test

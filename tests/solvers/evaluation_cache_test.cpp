@@ -7,7 +7,7 @@
 
 #include "test_problems.hpp"
 
-namespace hexapod {
+namespace hexapod::evaluation_cache_test {
 namespace {
 
 TEST(EvaluationCache, EvaluatesOncePerPointAndDerivativeNeed) {
@@ -40,4 +40,4 @@ TEST(EvaluationCache, UndefinedPointIsNull) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::evaluation_cache_test

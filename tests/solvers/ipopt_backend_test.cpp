@@ -11,7 +11,7 @@
 
 #include "solvers/test_problems.hpp"
 
-namespace hexapod {
+namespace hexapod::ipopt_backend_test {
 namespace {
 
 using testing::kHs71Digits;
@@ -130,4 +130,4 @@ TEST(IpoptBackendTest, StopsAtMaxIterations) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::ipopt_backend_test

@@ -12,7 +12,7 @@
 
 #include "solvers/test_problems.hpp"
 
-namespace hexapod {
+namespace hexapod::nlopt_backend_test {
 namespace {
 
 using testing::kCobylaTolerance;
@@ -159,4 +159,4 @@ TEST(NloptBackendTest, RethrowsAnExceptionOfTheNlp) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::nlopt_backend_test

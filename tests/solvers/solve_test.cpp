@@ -13,7 +13,7 @@
 #include "core/sobol.hpp"
 #include "solvers/test_problems.hpp"
 
-namespace hexapod {
+namespace hexapod::solve_test {
 namespace {
 
 using testing::kCobylaTolerance;
@@ -347,4 +347,4 @@ TEST(SolveTest, RethrowsAnExceptionFromAnyThread) {
 }
 
 }  // namespace
-}  // namespace hexapod
+}  // namespace hexapod::solve_test
