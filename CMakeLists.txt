@@ -18,6 +18,17 @@ find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
+# Unity builds: every library, the executable and every test program compiles as one translation
+# unit, so the heavy headers (Eigen, Ceres's Jet, yaml-cpp, nlohmann/json, CLI11, gtest) are parsed
+# and their templates instantiated and compiled once per target instead of once per file (CLI11,
+# header-only, was compiled again in each of the 13 subcommand files). This halves the build's CPU
+# time (docs/performance.md, "Build time"). Each source file keeps its file-local names in a
+# namespace of its own, so the files also build one by one: -DHEXAPOD_UNITY_BUILD=OFF, for a
+# quicker rebuild of one edited file.
+option(HEXAPOD_UNITY_BUILD "Compile each target as one translation unit" ON)
+set(CMAKE_UNITY_BUILD ${HEXAPOD_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 0)
+
 # The hardening build of .ci/run (issue 7): AddressSanitizer and UndefinedBehaviorSanitizer on
 # everything (any report aborts), and with clang the libFuzzer targets of tests/fuzz, with the
 # code under test instrumented for the fuzzer's coverage.
@@ -83,16 +94,11 @@ add_library(hexapod_io STATIC ${HEXAPOD_IO_SOURCES}
 target_link_libraries(hexapod_io PUBLIC hexapod_analysis hexapod_design hexapod_solvers yaml-cpp
                                         nlohmann_json::nlohmann_json)
 target_compile_definitions(hexapod_io PUBLIC HEXAPOD_VERSION="${PROJECT_VERSION}")
-# The heavy third-party headers, parsed once per target instead of once per file (CI time).
-target_precompile_headers(hexapod_io PRIVATE <yaml-cpp/yaml.h> <nlohmann/json.hpp> <Eigen/Dense>
-                          <string> <vector>)
 
 # src/cli: the hexapod executable, one file per subcommand.
 file(GLOB HEXAPOD_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(hexapod ${HEXAPOD_CLI_SOURCES})
 target_link_libraries(hexapod PRIVATE hexapod_io hexapod_design hexapod_solvers CLI11::CLI11)
-target_precompile_headers(hexapod PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Dense> <string>
-                          <vector>)
 
 # cmake --install: the executable, and the core (header-only) and analysis libraries with their
 # headers and a package config, so that find_package(hexapod) gives hexapod::core and

@@ -11,10 +11,8 @@ function(hexapod_add_test_dir dir)
   add_executable(${target} ${sources})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest_main)
-  # Test code needs no -O3 (the libraries it tests keep the build type's flags), and gtest and
-  # Eigen are parsed once per test program: both for the build time of CI.
+  # Test code needs no -O3 (the libraries it tests keep the build type's flags): build time.
   target_compile_options(${target} PRIVATE -O1)
-  target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <Eigen/Dense> <string> <vector>)
   target_compile_definitions(
     ${target} PRIVATE HEXAPOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                       HEXAPOD_EXE="$<TARGET_FILE:hexapod>")
