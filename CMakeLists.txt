@@ -100,18 +100,20 @@ file(GLOB HEXAPOD_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(hexapod ${HEXAPOD_CLI_SOURCES})
 target_link_libraries(hexapod PRIVATE hexapod_io hexapod_design hexapod_solvers CLI11::CLI11)
 
-# cmake --install: the executable, and the core (header-only) and analysis libraries with their
-# headers and a package config, so that find_package(hexapod) gives hexapod::core and
-# hexapod::analysis downstream (tests/consumer is such a project).
+# cmake --install: the executable, and every library with its headers and a package config, so
+# that find_package(hexapod) gives hexapod::core (header-only), hexapod::analysis,
+# hexapod::design, hexapod::solvers and hexapod::io downstream (tests/consumer is such a
+# project; the config finds the libraries they link).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS hexapod RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-set_target_properties(hexapod_core PROPERTIES EXPORT_NAME core)
-set_target_properties(hexapod_analysis PROPERTIES EXPORT_NAME analysis)
-install(TARGETS hexapod_core hexapod_analysis EXPORT hexapodTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY src/core src/analysis DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hexapod
-        FILES_MATCHING PATTERN "*.hpp")
+foreach(layer core analysis design solvers io)
+  set_target_properties(hexapod_${layer} PROPERTIES EXPORT_NAME ${layer})
+endforeach()
+install(TARGETS hexapod_core hexapod_analysis hexapod_design hexapod_solvers hexapod_io
+        EXPORT hexapodTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY src/core src/analysis src/design src/solvers src/io
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hexapod FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT hexapodTargets NAMESPACE hexapod::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexapod)
 configure_package_config_file(cmake/hexapodConfig.cmake.in

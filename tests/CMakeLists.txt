@@ -35,11 +35,15 @@ if(TARGET hexapod_cli_tests)
   add_dependencies(hexapod_cli_tests hexapod)
 endif()
 
-# cmake --install into a scratch prefix, then build and run tests/consumer against it.
+# cmake --install into a scratch prefix, then build and run tests/consumer against it, with this
+# build's compiler (and, in the sanitized build, its sanitizers: the installed library needs
+# their runtimes).
 add_test(NAME InstallAndConsume
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DDESIGN=${PROJECT_SOURCE_DIR}/configs/decam-configuration-2.yaml
                  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/install_and_consume
+                 -DCONSUMER_CXX=${CMAKE_CXX_COMPILER} -DSANITIZE=${HEXAPOD_SANITIZE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/install_and_consume.cmake)
 
 # libFuzzer targets (HEXAPOD_BUILD_FUZZERS, clang): one per loader, run by .ci/fuzz.

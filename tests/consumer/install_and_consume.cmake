@@ -1,18 +1,26 @@
 # Run by the InstallAndConsume test: installs BUILD_DIR into SCRATCH/prefix, configures and builds
-# the consumer project against it with find_package(hexapod), runs it, and checks what it prints.
+# the consumer project against it with find_package(hexapod), runs it on DESIGN, and checks what
+# it prints.
 file(REMOVE_RECURSE ${SCRATCH})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${SCRATCH}/prefix
                 RESULT_VARIABLE status OUTPUT_QUIET)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "cmake --install failed (${status})")
 endif()
-foreach(installed bin/hexapod include/hexapod/core/kinematics.hpp lib/cmake/hexapod/hexapodConfig.cmake)
+foreach(installed bin/hexapod include/hexapod/core/kinematics.hpp include/hexapod/io/design_loader.hpp
+                  lib/libhexapod_io.a lib/cmake/hexapod/hexapodConfig.cmake)
   if(NOT EXISTS ${SCRATCH}/prefix/${installed})
     message(FATAL_ERROR "not installed: ${installed}")
   endif()
 endforeach()
+set(flags)
+if(SANITIZE)
+  set(flags -DCMAKE_CXX_FLAGS=-fsanitize=address,undefined
+            -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined)
+endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${SCRATCH}/build
                         -DCMAKE_PREFIX_PATH=${SCRATCH}/prefix -DCMAKE_BUILD_TYPE=Release
+                        -DCMAKE_CXX_COMPILER=${CONSUMER_CXX} ${flags}
                 RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "configuring the consumer failed:\n${out}\n${err}")
@@ -22,8 +30,10 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build ${SCRATCH}/build RESULT_VARIABL
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "building the consumer failed:\n${out}\n${err}")
 endif()
-execute_process(COMMAND ${SCRATCH}/build/consumer RESULT_VARIABLE status OUTPUT_VARIABLE out)
-if(NOT status EQUAL 0 OR NOT out MATCHES "configuration 2: leg 1 is [0-9.]+ mm long")
+execute_process(COMMAND ${SCRATCH}/build/consumer ${DESIGN} RESULT_VARIABLE status
+                OUTPUT_VARIABLE out)
+if(NOT status EQUAL 0 OR NOT out MATCHES "DECam configuration 2: leg 1 is [0-9.]+ mm long"
+   OR NOT out MATCHES "bad.yaml:[0-9]+")
   message(FATAL_ERROR "the consumer failed (${status}): ${out}")
 endif()
 execute_process(COMMAND ${SCRATCH}/prefix/bin/hexapod --version OUTPUT_VARIABLE version)
