@@ -1,6 +1,7 @@
-// Same inputs, same outputs (issue 7): every file that analyze, check, optimize and
-// plan-calibration write with --out, and what they print, is byte for byte the same on a second
-// run; and a results directory that exists is not replaced without --force.
+// Same inputs, same outputs (issue 7): every file that analyze, check, optimize,
+// plan-calibration, simulate-metrology and calibrate write with --out, and what they print, is
+// byte for byte the same on a second run; and a results directory that exists is not replaced
+// without --force.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,7 +11,7 @@
 
 #include "cli/run_command.hpp"
 
-namespace hexapod::testing {
+namespace hexapod::testing::determinism_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -31,25 +32,58 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
-TEST(DeterminismCli, TwoRunsWriteTheSameBytes) {
-  for (const std::string& command : {std::string("analyze"), std::string("check"),
-                                     std::string("optimize problems/decam-min-force.yaml --quiet"),
-                                     std::string("plan-calibration --poses 20")}) {
-    const fs::path a = scratch("a"), b = scratch("b");
-    const CommandResult first = run_hexapod(command + " --out " + a.string());
-    const CommandResult second = run_hexapod(command + " --out " + b.string());
-    ASSERT_EQ(first.status, second.status) << command;
-    EXPECT_EQ(first.out, second.out) << command;
-    const std::map<std::string, std::string> files_a = files_under(a), files_b = files_under(b);
-    EXPECT_FALSE(files_a.empty()) << command;
-    ASSERT_EQ(files_a.size(), files_b.size()) << command;
-    for (const auto& [name, bytes] : files_a) {
-      ASSERT_TRUE(files_b.count(name)) << command << ": " << name;
-      EXPECT_TRUE(bytes == files_b.at(name)) << command << ": " << name << " differs";
-    }
-    fs::remove_all(a);
-    fs::remove_all(b);
+// `text` with every occurrence of `dir` written as "OUT".
+std::string without_dir(std::string text, const fs::path& dir) {
+  const std::string name = dir.string();
+  for (std::size_t at = text.find(name); at != std::string::npos; at = text.find(name, at))
+    text.replace(at, name.size(), "OUT");
+  return text;
+}
+
+// Runs `command --out DIR` twice into two new directories and expects the same status, the same
+// standard output (where it names DIR, as simulate-metrology does, up to the name) and the same
+// files with the same bytes.
+void expect_two_runs_alike(const std::string& command) {
+  const fs::path a = scratch("a"), b = scratch("b");
+  const CommandResult first = run_hexapod(command + " --out " + a.string());
+  const CommandResult second = run_hexapod(command + " --out " + b.string());
+  ASSERT_EQ(first.status, second.status) << command;
+  EXPECT_EQ(without_dir(first.out, a), without_dir(second.out, b)) << command;
+  const std::map<std::string, std::string> files_a = files_under(a), files_b = files_under(b);
+  EXPECT_FALSE(files_a.empty()) << command;
+  ASSERT_EQ(files_a.size(), files_b.size()) << command;
+  for (const auto& [name, bytes] : files_a) {
+    ASSERT_TRUE(files_b.count(name)) << command << ": " << name;
+    EXPECT_TRUE(bytes == files_b.at(name)) << command << ": " << name << " differs";
   }
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(DeterminismCli, TwoRunsWriteTheSameBytes) {
+  for (const std::string& command :
+       {std::string("analyze"), std::string("check"),
+        std::string("optimize problems/decam-min-force.yaml --quiet"),
+        std::string("plan-calibration --poses 20"),
+        std::string("simulate-metrology --poses 60 --seed 3 --gain-error 1e-4")})
+    expect_two_runs_alike(command);
+}
+
+TEST(DeterminismCli, CalibrateTwiceOnTheSameDataWritesTheSameBytes) {
+  const fs::path data = scratch("data");
+  const CommandResult simulated =
+      run_hexapod("simulate-metrology --poses 60 --seed 3 --out " + data.string());
+  ASSERT_EQ(simulated.status, 0) << simulated.err;
+  const fs::path validation = scratch("validation");
+  ASSERT_EQ(run_hexapod("simulate-metrology --poses 30 --seed 3 --pose-seed 4 --out " +
+                        validation.string())
+                .status,
+            0);
+  expect_two_runs_alike("calibrate configs/decam-configuration-2.yaml " +
+                        (data / "data.csv").string() + " --validate " +
+                        (validation / "data.csv").string() + " --fit-gains --loss huber");
+  fs::remove_all(data);
+  fs::remove_all(validation);
 }
 
 TEST(DeterminismCli, AnExistingResultsDirectoryIsKeptWithoutForce) {
@@ -67,4 +101,4 @@ TEST(DeterminismCli, AnExistingResultsDirectoryIsKeptWithoutForce) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing
+}  // namespace hexapod::testing::determinism_cli_test
