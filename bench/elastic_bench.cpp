@@ -11,11 +11,18 @@
 //   analyze_elastic the whole public call, which also recomputes the Jacobians and the
 //                  focus-move matrix at the moved pose
 //   naive sweep    the deflection extremes by evaluating dx = V g on the 1 deg grid (91 x 360)
+//   naive modes    the frequencies as a script finds them: the general (nonsymmetric) eigenvalues
+//                  of M^-1 K, their real parts sorted
+//   naive increment the increment done that way: the sweep (absolute, and from the zenith, on
+//                  the same grid) and the naive modes
 // main() checks once, untimed, that the sweep never exceeds the closed form and trails it by less
-// than the grid's resolution, and aborts otherwise. Results per call.
+// than the grid's resolution, and that the naive frequencies equal vibration_modes's, and aborts
+// otherwise. Results per call.
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -170,15 +177,65 @@ void BM_NaiveDeflectionSweep(benchmark::State& state) {
 }
 BENCHMARK(BM_NaiveDeflectionSweep);
 
+// The naive baseline of the modes: omega^2 as the eigenvalues of M^-1 K by the general
+// eigensolver (a script's np.linalg.eig(inv(M) @ K)), real parts, ascending, in Hz.
+Vec6<double> naive_frequencies_hz(const Mat6<double>& stiffness, const Mat6<double>& mass) {
+  const Eigen::EigenSolver<Mat6<double>> eigen(mass.inverse() * stiffness, false);
+  Vec6<double> f = eigen.eigenvalues().real().cwiseMax(0.0).cwiseSqrt() / (2 * units::kPi);
+  std::sort(f.data(), f.data() + 6);
+  return f;
+}
+
+void BM_NaiveModes(benchmark::State& state) {
+  const Setup& s = setup();
+  const Vec6<double> k = leg_compliances(*s.design.legs, s.lengths).cwiseInverse();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(k);
+    const Vec6<double> f =
+        naive_frequencies_hz(stiffness_matrix<double>(s.jacobian_cm, k),
+                             mass_matrix_at(*s.design.payload.mass, s.inertia, s.r_cm, s.r_cm));
+    benchmark::DoNotOptimize(f);
+  }
+}
+BENCHMARK(BM_NaiveModes);
+
+// The naive baseline of BM_ElasticIncrement: the same quantities by the grid and the general
+// eigensolver. The extremes from the zenith are those of dx - V g_zenith over the same grid.
+void BM_NaiveElasticIncrement(benchmark::State& state) {
+  const Setup& s = setup();
+  for (auto _ : state) {
+    const Vec6<double> c = leg_compliances(*s.design.legs, s.lengths);
+    const DeflectionMatrix<double> v = deflection_matrix<double>(
+        s.inverse_fp, c, force_per_weight_vectors(s.inverse_cm), s.weight);
+    const std::array<double, 12> absolute = sweep_extremes(v);
+    const Vec6<double> at_zenith = v * gravity_direction(0.0, 0.0);
+    std::array<double, 12> from_zenith;
+    for (int k = 0; k < 6; ++k) {
+      from_zenith[k] = absolute[k] - at_zenith[k];
+      from_zenith[6 + k] = absolute[6 + k] - at_zenith[k];
+    }
+    const Vec6<double> f =
+        naive_frequencies_hz(stiffness_matrix<double>(s.jacobian_cm, c.cwiseInverse()),
+                             mass_matrix_at(*s.design.payload.mass, s.inertia, s.r_cm, s.r_cm));
+    benchmark::DoNotOptimize(absolute);
+    benchmark::DoNotOptimize(from_zenith);
+    benchmark::DoNotOptimize(f);
+  }
+}
+BENCHMARK(BM_NaiveElasticIncrement);
+
 // Untimed: the sweep never passes the closed form and trails it by less than the grid allows
 // (|V_k| (1 - cos(0.5 deg)) < 4e-5 |V_k|).
 void check_agreement() {
   const DeflectionMatrix<double> v = matrix_of(setup());
   const auto exact = deflection_extremes(v, setup().range);
   const std::array<double, 12> swept = sweep_extremes(v);
+  double worst_gap = 0;  // relative to |V_k|
   for (int k = 0; k < 6; ++k) {
     const double scale = v.row(k).norm() + 1e-30;
     const double tolerance = 4e-5 * scale;
+    worst_gap = std::max({worst_gap, (exact[k].max.value - swept[k]) / scale,
+                          (swept[6 + k] - exact[k].min.value) / scale});
     if (swept[k] > exact[k].max.value + 1e-12 * scale ||
         swept[6 + k] < exact[k].min.value - 1e-12 * scale ||
         exact[k].max.value - swept[k] > tolerance ||
@@ -187,6 +244,23 @@ void check_agreement() {
       std::exit(1);
     }
   }
+  // The two eigensolvers: the same frequencies to rounding (1e-9 relative is far above it).
+  const Setup& s = setup();
+  const Vec6<double> k = leg_compliances(*s.design.legs, s.lengths).cwiseInverse();
+  const Mat6<double> stiffness = stiffness_matrix<double>(s.jacobian_cm, k);
+  const Mat6<double> mass = mass_matrix_at(*s.design.payload.mass, s.inertia, s.r_cm, s.r_cm);
+  const Modes modes = vibration_modes(stiffness, mass);
+  const Vec6<double> naive = naive_frequencies_hz(stiffness, mass);
+  if (modes.status != ModalStatus::kOk || (naive - modes.frequencies_hz).cwiseAbs().maxCoeff() >
+                                              1e-9 * modes.frequencies_hz.maxCoeff()) {
+    std::fprintf(stderr, "elastic_bench: the naive frequencies differ from vibration_modes\n");
+    std::exit(1);
+  }
+  std::printf(
+      "elastic_bench: the sweep trails the closed form by at most %.1e |V_k| (allowed 4e-5); "
+      "the naive frequencies are within %.1e Hz of vibration_modes (%.2f to %.2f Hz)\n",
+      worst_gap, (naive - modes.frequencies_hz).cwiseAbs().maxCoeff(), modes.frequencies_hz[0],
+      modes.frequencies_hz[5]);
 }
 
 }  // namespace
