@@ -11,8 +11,8 @@
 //   analyze_elastic the whole public call, which also recomputes the Jacobians and the
 //                  focus-move matrix at the moved pose
 //   naive sweep    the deflection extremes by evaluating dx = V g on the 1 deg grid (91 x 360)
-//   naive modes    the frequencies as a script finds them: the general (nonsymmetric) eigenvalues
-//                  of M^-1 K, their real parts sorted
+//   naive modes    the modes as a script finds them: the general (nonsymmetric) eigenvalues and
+//                  eigenvectors of M^-1 K, their real parts sorted
 //   naive increment the increment done that way: the sweep (absolute, and from the zenith, on
 //                  the same grid) and the naive modes
 // main() checks once, untimed, that the sweep never exceeds the closed form and trails it by less
@@ -177,13 +177,25 @@ void BM_NaiveDeflectionSweep(benchmark::State& state) {
 }
 BENCHMARK(BM_NaiveDeflectionSweep);
 
-// The naive baseline of the modes: omega^2 as the eigenvalues of M^-1 K by the general
-// eigensolver (a script's np.linalg.eig(inv(M) @ K)), real parts, ascending, in Hz.
-Vec6<double> naive_frequencies_hz(const Mat6<double>& stiffness, const Mat6<double>& mass) {
-  const Eigen::EigenSolver<Mat6<double>> eigen(mass.inverse() * stiffness, false);
-  Vec6<double> f = eigen.eigenvalues().real().cwiseMax(0.0).cwiseSqrt() / (2 * units::kPi);
-  std::sort(f.data(), f.data() + 6);
-  return f;
+// The naive baseline of the modes, as a script finds them (np.linalg.eig(inv(M) @ K)): the
+// general eigensolver on M^-1 K, eigenvalues and eigenvectors, real parts, in ascending order of
+// frequency (Hz). The same outputs as vibration_modes but for the M-normalisation of the shapes.
+struct NaiveModes {
+  Vec6<double> frequencies_hz;
+  Mat6<double> shapes;
+};
+
+NaiveModes naive_modes(const Mat6<double>& stiffness, const Mat6<double>& mass) {
+  const Eigen::EigenSolver<Mat6<double>> eigen(mass.inverse() * stiffness);
+  const Vec6<double> f = eigen.eigenvalues().real().cwiseMax(0.0).cwiseSqrt() / (2 * units::kPi);
+  std::array<int, 6> order = {0, 1, 2, 3, 4, 5};
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return f[a] < f[b]; });
+  NaiveModes modes;
+  for (int j = 0; j < 6; ++j) {
+    modes.frequencies_hz[j] = f[order[j]];
+    modes.shapes.col(j) = eigen.eigenvectors().col(order[j]).real();
+  }
+  return modes;
 }
 
 void BM_NaiveModes(benchmark::State& state) {
@@ -191,10 +203,10 @@ void BM_NaiveModes(benchmark::State& state) {
   const Vec6<double> k = leg_compliances(*s.design.legs, s.lengths).cwiseInverse();
   for (auto _ : state) {
     benchmark::DoNotOptimize(k);
-    const Vec6<double> f =
-        naive_frequencies_hz(stiffness_matrix<double>(s.jacobian_cm, k),
-                             mass_matrix_at(*s.design.payload.mass, s.inertia, s.r_cm, s.r_cm));
-    benchmark::DoNotOptimize(f);
+    const NaiveModes modes =
+        naive_modes(stiffness_matrix<double>(s.jacobian_cm, k),
+                    mass_matrix_at(*s.design.payload.mass, s.inertia, s.r_cm, s.r_cm));
+    benchmark::DoNotOptimize(modes);
   }
 }
 BENCHMARK(BM_NaiveModes);
@@ -214,12 +226,12 @@ void BM_NaiveElasticIncrement(benchmark::State& state) {
       from_zenith[k] = absolute[k] - at_zenith[k];
       from_zenith[6 + k] = absolute[6 + k] - at_zenith[k];
     }
-    const Vec6<double> f =
-        naive_frequencies_hz(stiffness_matrix<double>(s.jacobian_cm, c.cwiseInverse()),
-                             mass_matrix_at(*s.design.payload.mass, s.inertia, s.r_cm, s.r_cm));
+    const NaiveModes modes =
+        naive_modes(stiffness_matrix<double>(s.jacobian_cm, c.cwiseInverse()),
+                    mass_matrix_at(*s.design.payload.mass, s.inertia, s.r_cm, s.r_cm));
     benchmark::DoNotOptimize(absolute);
     benchmark::DoNotOptimize(from_zenith);
-    benchmark::DoNotOptimize(f);
+    benchmark::DoNotOptimize(modes);
   }
 }
 BENCHMARK(BM_NaiveElasticIncrement);
@@ -250,7 +262,7 @@ void check_agreement() {
   const Mat6<double> stiffness = stiffness_matrix<double>(s.jacobian_cm, k);
   const Mat6<double> mass = mass_matrix_at(*s.design.payload.mass, s.inertia, s.r_cm, s.r_cm);
   const Modes modes = vibration_modes(stiffness, mass);
-  const Vec6<double> naive = naive_frequencies_hz(stiffness, mass);
+  const Vec6<double> naive = naive_modes(stiffness, mass).frequencies_hz;
   if (modes.status != ModalStatus::kOk || (naive - modes.frequencies_hz).cwiseAbs().maxCoeff() >
                                               1e-9 * modes.frequencies_hz.maxCoeff()) {
     std::fprintf(stderr, "elastic_bench: the naive frequencies differ from vibration_modes\n");

@@ -9,8 +9,10 @@
 //   4x rfi     four times that on every axis, plus +-1600 arcsec of twist
 //   40x rfi    +-200 mm lateral, +-400 mm focus, +-4.4 deg on every angle: far beyond any
 //              stroke, to see how far Newton from the nominal pose still converges
-// One iteration is the whole million (poses drawn once, untimed, from a fixed seed). The naive
-// baseline of one FK call (Newton with a central-difference Jacobian) is in kinematics_bench.
+// One iteration is the whole million (poses drawn once, untimed, from a fixed seed). Beside each
+// box, the naive baseline on the same million: Newton with a central-difference Jacobian and no
+// safety checks (naive_kinematics.hpp), with the same counters (a non-converged naive solve counts
+// as failed; it has no statuses).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
@@ -26,6 +28,7 @@
 #include "core/ring_geometry.hpp"
 #include "core/rotation.hpp"
 #include "core/units.hpp"
+#include "naive_kinematics.hpp"
 
 namespace hexapod {
 namespace {
@@ -69,7 +72,25 @@ Sweep sweep(const Box& box) {
   return s;
 }
 
-void run(benchmark::State& state, const Box& box) {
+// The pose and status of one solve, from forward_kinematics or the naive baseline.
+struct Solved {
+  bool converged;
+  int status;  // FkStatus, or 0 / 1 (converged / not) for the naive solver
+  int iterations;
+  Pose<double> pose;
+};
+
+Solved solve(const Geometry<double>& g, const Vec6<double>& lengths, bool naive) {
+  if (naive) {
+    const naive::NaiveFkResult fk =
+        naive::naive_forward_kinematics(g, lengths, g.base_T_platform_nominal);
+    return {fk.converged, fk.converged ? 0 : 1, fk.iterations, fk.pose};
+  }
+  const FkResult<double> fk = forward_kinematics(g, lengths, g.base_T_platform_nominal);
+  return {fk.status == FkStatus::kConverged, static_cast<int>(fk.status), fk.iterations, fk.pose};
+}
+
+void run(benchmark::State& state, const Box& box, bool naive) {
   const Sweep s = sweep(box);
   const Geometry<double>& g = geometry();
   const Vec3<double> p = g.reference(ReferencePoint::kFocalPlane);
@@ -81,10 +102,10 @@ void run(benchmark::State& state, const Box& box) {
     worst_position = worst_angle = 0;
     wrong = iterations = 0;
     for (int k = 0; k < kPoses; ++k) {
-      const FkResult<double> fk = forward_kinematics(g, s.lengths[k], g.base_T_platform_nominal);
-      ++by_status[static_cast<int>(fk.status)];
+      const Solved fk = solve(g, s.lengths[k], naive);
+      ++by_status[fk.status];
       iterations += fk.iterations;
-      if (fk.status != FkStatus::kConverged) continue;
+      if (!fk.converged) continue;
       const double dp = (fk.pose * p - s.poses[k] * p).norm();
       const double da =
           Eigen::AngleAxisd(Mat3<double>(fk.pose.rotation * s.poses[k].rotation.transpose()))
@@ -94,8 +115,7 @@ void run(benchmark::State& state, const Box& box) {
       if (dp > kWrongPose || std::abs(da) > kWrongPose) ++wrong;
     }
   }
-  state.counters["converged_fraction"] =
-      static_cast<double>(by_status[static_cast<int>(FkStatus::kConverged)]) / kPoses;
+  state.counters["converged_fraction"] = static_cast<double>(by_status[0]) / kPoses;
   state.counters["worst_position_error_m"] = worst_position;
   state.counters["worst_angle_error_rad"] = worst_angle;
   state.counters["wrong_poses"] = static_cast<double>(wrong);
@@ -107,20 +127,30 @@ void run(benchmark::State& state, const Box& box) {
 
 constexpr double mm = units::kMm, arcsec = units::kArcsec;
 
+const Box kRfiBox = Box{{5 * mm, 5 * mm, 10 * mm, 400 * arcsec, 400 * arcsec, 0}};
 void BM_ForwardKinematicsMillionPoses_RfiBox(benchmark::State& state) {
-  run(state, Box{{5 * mm, 5 * mm, 10 * mm, 400 * arcsec, 400 * arcsec, 0}});
+  run(state, kRfiBox, false);
 }
 BENCHMARK(BM_ForwardKinematicsMillionPoses_RfiBox)->Unit(benchmark::kMillisecond)->Iterations(1);
+void BM_NaiveNewtonMillionPoses_RfiBox(benchmark::State& state) { run(state, kRfiBox, true); }
+BENCHMARK(BM_NaiveNewtonMillionPoses_RfiBox)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+const Box k4xRfiBox = Box{{20 * mm, 20 * mm, 40 * mm, 1600 * arcsec, 1600 * arcsec, 1600 * arcsec}};
 void BM_ForwardKinematicsMillionPoses_4xRfiBox(benchmark::State& state) {
-  run(state, Box{{20 * mm, 20 * mm, 40 * mm, 1600 * arcsec, 1600 * arcsec, 1600 * arcsec}});
+  run(state, k4xRfiBox, false);
 }
 BENCHMARK(BM_ForwardKinematicsMillionPoses_4xRfiBox)->Unit(benchmark::kMillisecond)->Iterations(1);
+void BM_NaiveNewtonMillionPoses_4xRfiBox(benchmark::State& state) { run(state, k4xRfiBox, true); }
+BENCHMARK(BM_NaiveNewtonMillionPoses_4xRfiBox)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+const Box k40xRfiBox =
+    Box{{200 * mm, 200 * mm, 400 * mm, 16000 * arcsec, 16000 * arcsec, 16000 * arcsec}};
 void BM_ForwardKinematicsMillionPoses_40xRfiBox(benchmark::State& state) {
-  run(state, Box{{200 * mm, 200 * mm, 400 * mm, 16000 * arcsec, 16000 * arcsec, 16000 * arcsec}});
+  run(state, k40xRfiBox, false);
 }
 BENCHMARK(BM_ForwardKinematicsMillionPoses_40xRfiBox)->Unit(benchmark::kMillisecond)->Iterations(1);
+void BM_NaiveNewtonMillionPoses_40xRfiBox(benchmark::State& state) { run(state, k40xRfiBox, true); }
+BENCHMARK(BM_NaiveNewtonMillionPoses_40xRfiBox)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace hexapod

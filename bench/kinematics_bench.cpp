@@ -25,22 +25,21 @@
 #include "core/ring_geometry.hpp"
 #include "core/rotation.hpp"
 #include "core/units.hpp"
+#include "naive_kinematics.hpp"
 
 namespace hexapod {
 namespace {
 
+using naive::central_difference_jacobian;
+using naive::naive_forward_kinematics;
+using naive::NaiveFkResult;
+
 constexpr int kPoseCount = 64;  // a power of two: the index wraps with a mask
 constexpr double kMinTranslation = 1 * units::kMm, kMaxTranslation = 5 * units::kMm;
 constexpr double kMinAngle = 0.1 * units::kDeg, kMaxAngle = 0.5 * units::kDeg;
-// Central-difference steps of the baselines: 1 um and 1 urad. Truncation error ~ h^2 / L ~ 1e-12,
-// rounding ~ eps L / h ~ 1e-10 (relative to entries of order 1).
-constexpr double kTranslationStep = 1e-6;  // m
-constexpr double kRotationStep = 1e-6;     // rad
 // How closely the baselines must agree with the code they are compared with.
 constexpr double kJacobianAgreement = 1e-7;  // entries are O(1) m/m and O(0.1-1) m/rad
 constexpr double kFkAgreement = 1e-11;       // m and rad; both stop at a residual ~7e-14 m
-constexpr int kFkMaxIterations = 50;
-constexpr double kFkRelativeTolerance = 1e-13;  // the same stopping rule as FkOptions
 
 struct Setup {
   Geometry<double> geometry;
@@ -76,78 +75,6 @@ const Setup& setup() {
     return out;
   }();
   return s;
-}
-
-// The small rotations about the base x, y, z axes by +h and -h, built once.
-struct SmallRotations {
-  std::array<Mat3<double>, 3> plus, minus;
-};
-const SmallRotations& small_rotations() {
-  static const SmallRotations r = [] {
-    SmallRotations out;
-    for (int k = 0; k < 3; ++k) {
-      Vec3<double> v = Vec3<double>::Zero();
-      v[k] = kRotationStep;
-      out.plus[k] = rotation_from_vector<double>(v);
-      out.minus[k] = rotation_from_vector<double>((-v).eval());
-    }
-    return out;
-  }();
-  return r;
-}
-
-// Baseline: the Jacobian at p_platform by central differences of IK, 12 leg_lengths calls.
-// Translations move the platform; rotations turn it about the reference point's current position.
-Mat6<double> central_difference_jacobian(const Geometry<double>& g, const Pose<double>& pose,
-                                         const Vec3<double>& p_platform) {
-  const SmallRotations& rot = small_rotations();
-  const Vec3<double> p_base = pose * p_platform;
-  Mat6<double> j;
-  for (int k = 0; k < 3; ++k) {
-    Pose<double> plus = pose, minus = pose;
-    plus.translation[k] += kTranslationStep;
-    minus.translation[k] -= kTranslationStep;
-    j.col(k) = (leg_lengths(g, plus) - leg_lengths(g, minus)) / (2 * kTranslationStep);
-  }
-  for (int k = 0; k < 3; ++k) {
-    Pose<double> plus, minus;
-    plus.rotation = rot.plus[k] * pose.rotation;
-    plus.translation = rot.plus[k] * (pose.translation - p_base) + p_base;
-    minus.rotation = rot.minus[k] * pose.rotation;
-    minus.translation = rot.minus[k] * (pose.translation - p_base) + p_base;
-    j.col(3 + k) = (leg_lengths(g, plus) - leg_lengths(g, minus)) / (2 * kRotationStep);
-  }
-  return j;
-}
-
-struct NaiveFkResult {
-  bool converged = false;
-  Pose<double> pose;
-  int iterations = 0;
-};
-
-// Baseline: plain Newton from the seed with the central-difference Jacobian at the platform
-// origin, t <- t + dt, R <- exp(dtheta) R; no line search, no singularity or assembly-mode tests.
-// Same stopping rule as forward_kinematics: every residual below 1e-13 of the longest leg.
-NaiveFkResult naive_forward_kinematics(const Geometry<double>& g, const Vec6<double>& target,
-                                       const Pose<double>& seed) {
-  NaiveFkResult result;
-  result.pose = seed;
-  const double tolerance = kFkRelativeTolerance * target.maxCoeff();
-  const Vec3<double> origin = Vec3<double>::Zero();
-  for (result.iterations = 0; result.iterations <= kFkMaxIterations; ++result.iterations) {
-    const Vec6<double> residual = target - leg_lengths(g, result.pose);
-    if (residual.cwiseAbs().maxCoeff() <= tolerance) {
-      result.converged = true;
-      return result;
-    }
-    const Mat6<double> j = central_difference_jacobian(g, result.pose, origin);
-    const Vec6<double> step = Eigen::PartialPivLU<Mat6<double>>(j).solve(residual);
-    result.pose.rotation =
-        rotation_from_vector<double>(step.tail<3>().eval()) * result.pose.rotation;
-    result.pose.translation += step.head<3>();
-  }
-  return result;
 }
 
 double pose_error(const Pose<double>& a, const Pose<double>& b) {
