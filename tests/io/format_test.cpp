@@ -1,10 +1,13 @@
 // Report number formatting (io/format.hpp): fixed decimals without "-0.000", scientific notation,
-// "n/a" instead of NaN or infinity, padding, and the field's display units for motions.
+// significant digits, "n/a" instead of NaN or infinity, padding, trimming, and the field's display
+// units for motions.
 #include "io/format.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
+#include <string>
 
 #include "core/units.hpp"
 
@@ -31,6 +34,28 @@ TEST(Format, NotFiniteIsNeverPrintedAsANumber) {
     EXPECT_EQ(fixed(v, 2), "n/a");
     EXPECT_EQ(scientific(v, 2), "n/a");
   }
+}
+
+TEST(Format, SignificantDigitsRoundTripAndNeverPrintNan) {
+  EXPECT_EQ(significant(0.1234567891234, 10), "0.1234567891");
+  EXPECT_EQ(significant(1.5e-7, 10), "1.5e-07");
+  EXPECT_EQ(significant(-0.0, 10), "0");
+  EXPECT_EQ(significant(612.5, 15), "612.5");
+  // 15 digits give a decimal of up to 15 digits back as it was written (0.1 + 0.2 is not the
+  // double nearest 0.3, yet prints as 0.3); 17 digits give back the very double.
+  const double v = 0.1 + 0.2;
+  EXPECT_EQ(std::stod(significant(v, 15)), 0.3);
+  EXPECT_EQ(std::stod(significant(v, 17)), v);
+  for (double bad : {std::nan(""), std::numeric_limits<double>::infinity(), -1e308 * 10})
+    EXPECT_EQ(significant(bad, 10), "n/a");
+}
+
+TEST(Format, TrimRemovesSurroundingWhiteSpaceOnly) {
+  EXPECT_EQ(trim("  a b \t\r\n"), "a b");
+  EXPECT_EQ(trim("\f\vx"), "x");
+  EXPECT_EQ(trim(" \t "), "");
+  EXPECT_EQ(trim(""), "");
+  EXPECT_EQ(trim("a"), "a");
 }
 
 TEST(Format, PaddingAlignsColumns) {
