@@ -21,10 +21,10 @@ add_compile_options(-Wall -Wextra)
 # Unity builds: every library, the executable and every test program compiles as one translation
 # unit, so the heavy headers (Eigen, Ceres's Jet, yaml-cpp, nlohmann/json, CLI11, gtest) are parsed
 # and their templates instantiated and compiled once per target instead of once per file (CLI11,
-# header-only, was compiled again in each of the 13 subcommand files). This halves the build's CPU
-# time (docs/performance.md, "Build time"). Each source file keeps its file-local names in a
-# namespace of its own, so the files also build one by one: -DHEXAPOD_UNITY_BUILD=OFF, for a
-# quicker rebuild of one edited file.
+# header-only, was compiled again in each of the 12 files of the CLI). This halves the build's CPU
+# time (docs/performance.md, "Build and CI time"). So the files of a target must not share a
+# file-local name (each test file keeps its helpers in a namespace named after the file); they
+# still build one by one with -DHEXAPOD_UNITY_BUILD=OFF, for a quicker rebuild of one edited file.
 option(HEXAPOD_UNITY_BUILD "Compile each target as one translation unit" ON)
 set(CMAKE_UNITY_BUILD ${HEXAPOD_UNITY_BUILD})
 set(CMAKE_UNITY_BUILD_BATCH_SIZE 0)
