@@ -262,17 +262,17 @@ void check_agreement() {
   const Mat6<double> stiffness = stiffness_matrix<double>(s.jacobian_cm, k);
   const Mat6<double> mass = mass_matrix_at(*s.design.payload.mass, s.inertia, s.r_cm, s.r_cm);
   const Modes modes = vibration_modes(stiffness, mass);
-  const Vec6<double> naive = naive_modes(stiffness, mass).frequencies_hz;
-  if (modes.status != ModalStatus::kOk || (naive - modes.frequencies_hz).cwiseAbs().maxCoeff() >
-                                              1e-9 * modes.frequencies_hz.maxCoeff()) {
+  const double naive_difference_hz =
+      (naive_modes(stiffness, mass).frequencies_hz - modes.frequencies_hz).cwiseAbs().maxCoeff();
+  if (modes.status != ModalStatus::kOk ||
+      !(naive_difference_hz <= 1e-9 * modes.frequencies_hz.maxCoeff())) {
     std::fprintf(stderr, "elastic_bench: the naive frequencies differ from vibration_modes\n");
     std::exit(1);
   }
   std::printf(
       "elastic_bench: the sweep trails the closed form by at most %.1e |V_k| (allowed 4e-5); "
       "the naive frequencies are within %.1e Hz of vibration_modes (%.2f to %.2f Hz)\n",
-      worst_gap, (naive - modes.frequencies_hz).cwiseAbs().maxCoeff(), modes.frequencies_hz[0],
-      modes.frequencies_hz[5]);
+      worst_gap, naive_difference_hz, modes.frequencies_hz[0], modes.frequencies_hz[5]);
 }
 
 }  // namespace

@@ -74,20 +74,20 @@ Sweep sweep(const Box& box) {
 
 // The pose and status of one solve, from forward_kinematics or the naive baseline.
 struct Solved {
-  bool converged;
-  int status;  // FkStatus, or 0 / 1 (converged / not) for the naive solver
+  int status;  // FkStatus (0: converged), or 0 / 1 (converged / not) for the naive solver
   int iterations;
   Pose<double> pose;
 };
+static_assert(static_cast<int>(FkStatus::kConverged) == 0);
 
 Solved solve(const Geometry<double>& g, const Vec6<double>& lengths, bool naive) {
   if (naive) {
     const naive::NaiveFkResult fk =
         naive::naive_forward_kinematics(g, lengths, g.base_T_platform_nominal);
-    return {fk.converged, fk.converged ? 0 : 1, fk.iterations, fk.pose};
+    return {fk.converged ? 0 : 1, fk.iterations, fk.pose};
   }
   const FkResult<double> fk = forward_kinematics(g, lengths, g.base_T_platform_nominal);
-  return {fk.status == FkStatus::kConverged, static_cast<int>(fk.status), fk.iterations, fk.pose};
+  return {static_cast<int>(fk.status), fk.iterations, fk.pose};
 }
 
 void run(benchmark::State& state, const Box& box, bool naive) {
@@ -105,7 +105,7 @@ void run(benchmark::State& state, const Box& box, bool naive) {
       const Solved fk = solve(g, s.lengths[k], naive);
       ++by_status[fk.status];
       iterations += fk.iterations;
-      if (!fk.converged) continue;
+      if (fk.status != 0) continue;
       const double dp = (fk.pose * p - s.poses[k] * p).norm();
       const double da =
           Eigen::AngleAxisd(Mat3<double>(fk.pose.rotation * s.poses[k].rotation.transpose()))
