@@ -14,6 +14,7 @@
 #include "analysis/geometry_checks.hpp"
 #include "core/rotation.hpp"
 #include "core/units.hpp"
+#include "io/format.hpp"
 #include "io/input_error.hpp"
 #include "io/quantity.hpp"
 
@@ -335,11 +336,8 @@ Override parse_override(const std::string& text) {
   if (equals == std::string::npos)
     throw InputError("--set " + text +
                      ": expected KEY=VALUE, such as geometry.plate_separation=460mm");
-  const std::string key = text.substr(0, equals);
-  const std::size_t first = key.find_first_not_of(" \t");
-  if (first == std::string::npos)
-    throw InputError("--set " + text + ": the key before '=' is empty");
-  const std::string path = key.substr(first, key.find_last_not_of(" \t") - first + 1);
+  const std::string path(trim(std::string_view(text).substr(0, equals)));
+  if (path.empty()) throw InputError("--set " + text + ": the key before '=' is empty");
   return {path, text.substr(equals + 1), text};
 }
 

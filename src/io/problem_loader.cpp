@@ -4,7 +4,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <optional>
@@ -14,6 +13,7 @@
 
 #include "core/units.hpp"
 #include "io/design_loader.hpp"
+#include "io/format.hpp"
 #include "io/requirements_loader.hpp"
 #include "io/yaml_document.hpp"
 
@@ -120,10 +120,7 @@ Dimension metric_dimension(Metric m) {
 
 // "612.5 mm", "10 deg": a variable's SI value as messages show it.
 std::string variable_text(double si, bool angle) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.10g %s", si / (angle ? units::kDeg : units::kMm),
-                angle ? "deg" : "mm");
-  return text;
+  return significant(si / (angle ? units::kDeg : units::kMm), 10) + (angle ? " deg" : " mm");
 }
 
 // --- What the constraint families and the metrics need -------------------------------------
