@@ -1,9 +1,10 @@
 find_package(benchmark REQUIRED)
-file(GLOB HEXAPOD_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-foreach(source ${HEXAPOD_BENCH_SOURCES})
-  get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE hexapod_io benchmark::benchmark)
+# One program per file, each with its naive baseline beside it (docs/performance.md).
+foreach(name analysis_bench calibrate_bench check_bench elastic_bench fk_sweep_bench
+             kinematics_bench optimize_bench)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE hexapod::io benchmark::benchmark)
+  hexapod_target_options(${name})
 endforeach()
 # check_bench starts the hexapod executable.
 target_compile_definitions(check_bench PRIVATE HEXAPOD_EXE="$<TARGET_FILE:hexapod>")

@@ -1,6 +1,6 @@
-// Measures the nominal analysis of src/analysis on the note's configuration 2 (Table 2), and the
-// worst actuator force per unit weight over the note's orientation range (theta 0..90 deg, every
-// gamma), closed form against the note's sweep:
+// Measures the nominal analysis of src/hexapod/analysis on the note's configuration 2 (Table 2),
+// and the worst actuator force per unit weight over the note's orientation range (theta 0..90 deg,
+// every gamma), closed form against the note's sweep:
 //   analyze(g)                           both planes, resolution, closed-form forces, steps
 //   closed form, vectors given           max_abs_over_orientations for each u_i, all six legs
 //   closed form with J_cm factorisation  analyze_forces(g, range)
@@ -22,13 +22,13 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "analysis/analysis.hpp"
-#include "analysis/note_values.hpp"
-#include "core/kinematics.hpp"
-#include "core/ring_geometry.hpp"
-#include "core/rotation.hpp"
-#include "core/statics.hpp"
-#include "core/units.hpp"
+#include "hexapod/analysis/analysis.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/ring_geometry.hpp"
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/statics.hpp"
+#include "hexapod/core/units.hpp"
 
 namespace hexapod {
 namespace {

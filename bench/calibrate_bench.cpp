@@ -1,4 +1,4 @@
-// Measures `hexapod calibrate` (issue 6) on synthetic metrology of the note's configuration 2
+// Measures `hexapod calibrate`  on synthetic metrology of the note's configuration 2
 // (simulate_metrology: 200 poses, seed 1, the default errors: 0.5 mm per joint coordinate, 1 mm
 // offsets, 1 um reading noise, poses over +-20 mm, +-1 deg about the motion plate):
 //   calibrate 42       calibrate() with the defaults: six legs x (a_i, b_i, offset_i), one
@@ -30,10 +30,10 @@
 #include <cstdlib>
 #include <vector>
 
-#include "analysis/note_values.hpp"
-#include "analysis/simulated_metrology.hpp"
-#include "core/ring_geometry.hpp"
-#include "solvers/calibration.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/calibration/fit.hpp"
+#include "hexapod/calibration/simulated_metrology.hpp"
+#include "hexapod/core/ring_geometry.hpp"
 
 namespace hexapod {
 namespace {
@@ -131,7 +131,7 @@ NaiveResult naive(bool covariance) {
   problem.AddResidualBlock(
       new NaiveCost(new AllLegsResidual{&s.data}, ceres::TAKE_OWNERSHIP, kNaiveResiduals), nullptr,
       out.p.data());
-  ceres::Solver::Options o;  // as solvers/calibration.cpp
+  ceres::Solver::Options o;  // as calibration/fit.cpp
   o.minimizer_type = ceres::TRUST_REGION;
   o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   o.linear_solver_type = ceres::DENSE_QR;

@@ -1,4 +1,4 @@
-// Measures the range-of-motion analysis behind `hexapod check` (issue 4) on the note's
+// Measures the range-of-motion analysis behind `hexapod check`  on the note's
 // configuration 2 with the shipped DECam requirements (configs/requirements/decam-rfi.yaml: a
 // 5-axis box of +-5 mm, +-5 mm, +-10 mm, +-400 arcsec, +-400 arcsec about the focal plane; stroke,
 // joint cone, clearance, conditioning and load limits):
@@ -26,15 +26,15 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "analysis/note_values.hpp"
-#include "analysis/range_of_motion.hpp"
-#include "core/condition.hpp"
-#include "core/kinematics.hpp"
-#include "core/rotation.hpp"
-#include "core/statics.hpp"
-#include "core/units.hpp"
-#include "io/builtin_inputs.hpp"
-#include "io/requirements_loader.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/analysis/range_of_motion.hpp"
+#include "hexapod/core/condition.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/statics.hpp"
+#include "hexapod/core/units.hpp"
+#include "hexapod/io/builtin_inputs.hpp"
+#include "hexapod/io/requirements_loader.hpp"
 
 extern char** environ;
 

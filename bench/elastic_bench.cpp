@@ -1,4 +1,4 @@
-// Measures what the elastic analysis (issue 3: note Section 5 and Appendix C) adds to a design
+// Measures what the elastic analysis (note Section 5 and Appendix C) adds to a design
 // evaluation, on the note's configuration 2 with a 3000 kg camera, one-inch steel legs and a
 // solid-cylinder inertia:
 //   increment      given the nominal J_cm^-1 and J_fp^-1 a design evaluation has already: leg
@@ -27,13 +27,13 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "analysis/elastic.hpp"
-#include "analysis/note_values.hpp"
-#include "core/deflection.hpp"
-#include "core/kinematics.hpp"
-#include "core/modal.hpp"
-#include "core/statics.hpp"
-#include "core/units.hpp"
+#include "hexapod/analysis/elastic.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/core/deflection.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/modal.hpp"
+#include "hexapod/core/statics.hpp"
+#include "hexapod/core/units.hpp"
 
 namespace hexapod {
 namespace {

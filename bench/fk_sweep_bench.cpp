@@ -1,4 +1,4 @@
-// Forward kinematics over a million random poses (issue 7): for the note's configuration 2, poses
+// Forward kinematics over a million random poses: for the note's configuration 2, poses
 // uniform in a box about the focal plane, their leg lengths by IK, then forward_kinematics from
 // the nominal pose on those lengths. Reported per box (counters, not only time): the fraction
 // that converged, the worst position and rotation error of a converged pose against the true one,
@@ -22,12 +22,12 @@
 #include <random>
 #include <vector>
 
-#include "analysis/note_values.hpp"
-#include "core/forward_kinematics.hpp"
-#include "core/kinematics.hpp"
-#include "core/ring_geometry.hpp"
-#include "core/rotation.hpp"
-#include "core/units.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/core/forward_kinematics.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/ring_geometry.hpp"
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/units.hpp"
 #include "naive_kinematics.hpp"
 
 namespace hexapod {

@@ -1,5 +1,5 @@
-// Measures the kinematics of src/core on the note's configuration 2 (Table 2), each beside a naive
-// baseline:
+// Measures the kinematics of src/hexapod/core on the note's configuration 2 (Table 2), each beside
+// a naive baseline:
 //   inverse kinematics     leg_lengths(g, pose)                      (no simpler method exists)
 //   Jacobian at the focal  length_jacobian(g, pose, p_focal)         vs central differences of IK
 //   plane                                                            (12 leg_lengths calls)
@@ -19,12 +19,12 @@
 #include <cstdlib>
 #include <random>
 
-#include "analysis/note_values.hpp"
-#include "core/forward_kinematics.hpp"
-#include "core/kinematics.hpp"
-#include "core/ring_geometry.hpp"
-#include "core/rotation.hpp"
-#include "core/units.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/core/forward_kinematics.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/ring_geometry.hpp"
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/units.hpp"
 #include "naive_kinematics.hpp"
 
 namespace hexapod {

@@ -13,8 +13,8 @@
 #include <Eigen/LU>
 #include <array>
 
-#include "core/kinematics.hpp"
-#include "core/rotation.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/rotation.hpp"
 
 namespace hexapod::naive {
 

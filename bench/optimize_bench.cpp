@@ -1,4 +1,4 @@
-// Measures `hexapod optimize` (issue 5) on the shipped DECam problems:
+// Measures `hexapod optimize`  on the shipped DECam problems:
 //   evaluation        one DesignNlp evaluation of problems/decam-min-force.yaml (symmetric, five
 //                     free variables; resolution, load, stroke, joint angles, clearance,
 //                     conditioning and first mode at the nominal pose and the 32 corners: ~1500
@@ -20,9 +20,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "design/design_nlp.hpp"
-#include "design/optimization.hpp"
-#include "io/problem_loader.hpp"
+#include "hexapod/design/design_nlp.hpp"
+#include "hexapod/design/optimization.hpp"
+#include "hexapod/io/problem_loader.hpp"
 
 namespace hexapod {
 namespace {

@@ -1,16 +1,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program per layer; each test is registered with CTest on its own.
-function(hexapod_add_test_dir dir)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
-  if(NOT sources)
-    return()
-  endif()
-  set(target hexapod_${dir}_tests)
-  add_executable(${target} ${sources})
+# One test program per layer, hexapod_<layer>_tests, of the files given; each test is registered
+# with CTest on its own. Helpers shared between files are in support/ ("support/name.hpp").
+#   hexapod_add_tests(<layer> SOURCES files... LINK targets...)
+function(hexapod_add_tests layer)
+  cmake_parse_arguments(arg "" "" "SOURCES;LINK" ${ARGN})
+  set(target hexapod_${layer}_tests)
+  list(TRANSFORM arg_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/)
+  add_executable(${target} ${arg_SOURCES})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE ${arg_LINK} GTest::gtest_main)
+  hexapod_target_options(${target})
   # Test code needs no -O3 (the libraries it tests keep the build type's flags): build time.
   target_compile_options(${target} PRIVATE -O1)
   target_compile_definitions(
@@ -19,21 +20,102 @@ function(hexapod_add_test_dir dir)
   gtest_discover_tests(${target} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# ceres/jet.h only (header-only autodiff scalar): the core must compile and differentiate with it.
-# The core tests link hexapod_analysis only for the note's designs (analysis/note_values.cpp).
-add_library(hexapod_test_jet INTERFACE)
-target_include_directories(hexapod_test_jet INTERFACE ${CERES_INCLUDE_DIRS})
-target_link_libraries(hexapod_test_jet INTERFACE Ceres::ceres)
-
-hexapod_add_test_dir(core hexapod_analysis hexapod_test_jet)
-hexapod_add_test_dir(analysis hexapod_analysis)
-hexapod_add_test_dir(design hexapod_io hexapod_test_jet)
-hexapod_add_test_dir(solvers hexapod_solvers hexapod_design)
-hexapod_add_test_dir(io hexapod_io)
-hexapod_add_test_dir(cli hexapod_io)
-if(TARGET hexapod_cli_tests)
-  add_dependencies(hexapod_cli_tests hexapod)
-endif()
+# The core tests instantiate the core with ceres::Jet (header-only) and use the note's designs
+# (analysis/note_values).
+hexapod_add_tests(
+  core
+  SOURCES compliance_test.cpp
+          condition_test.cpp
+          deflection_test.cpp
+          forward_kinematics_test.cpp
+          geometry_test.cpp
+          joint_angles_test.cpp
+          kinematics_test.cpp
+          modal_test.cpp
+          pencil_eigenvalues_test.cpp
+          properties_test.cpp
+          resolution_test.cpp
+          rotation_test.cpp
+          scalar_value_test.cpp
+          segment_distance_test.cpp
+          sobol_test.cpp
+          statics_test.cpp
+  LINK hexapod::analysis Ceres::ceres)
+hexapod_add_tests(
+  analysis
+  SOURCES analysis_test.cpp
+          check_test.cpp
+          elastic_test.cpp
+          note_tables_test.cpp
+          range_of_motion_test.cpp
+  LINK hexapod::analysis)
+hexapod_add_tests(
+  solvers
+  SOURCES evaluation_cache_test.cpp ipopt_backend_test.cpp nlopt_backend_test.cpp solve_test.cpp
+  LINK hexapod::solvers)
+# The design tests read the shipped problem files (io).
+hexapod_add_tests(
+  design
+  SOURCES design_nlp_test.cpp
+          design_terms_jet_test.cpp
+          optimization_test.cpp
+          parametrization_test.cpp
+          problem_spec_test.cpp
+  LINK hexapod::io Ceres::ceres)
+hexapod_add_tests(
+  calibration
+  SOURCES candidate_poses_test.cpp
+          fit_test.cpp
+          measurement_test.cpp
+          plan_test.cpp
+          simulated_metrology_test.cpp
+  LINK hexapod::calibration)
+hexapod_add_tests(
+  io
+  SOURCES analysis_report_test.cpp
+          builtin_inputs_test.cpp
+          check_figures_test.cpp
+          check_report_test.cpp
+          design_elastic_loader_test.cpp
+          design_loader_test.cpp
+          design_writer_test.cpp
+          force_figures_test.cpp
+          format_test.cpp
+          html_browser_test.cpp
+          html_report_test.cpp
+          metrology_csv_test.cpp
+          optimize_report_test.cpp
+          plot_test.cpp
+          problem_loader_test.cpp
+          quantity_test.cpp
+          reproduction_doc_test.cpp
+          requirements_loader_test.cpp
+          variations_test.cpp
+          yaml_document_test.cpp
+  LINK hexapod::io)
+hexapod_add_tests(
+  cli
+  SOURCES analyze_cli_test.cpp
+          bad_input_cli_test.cpp
+          bad_inputs_corpus_test.cpp
+          calibrate_cli_test.cpp
+          calibration_options_cli_test.cpp
+          check_cli_test.cpp
+          commands_cli_test.cpp
+          design_options_cli_test.cpp
+          determinism_cli_test.cpp
+          docs_examples_test.cpp
+          elastic_cli_test.cpp
+          kinematics_cli_test.cpp
+          main_cli_test.cpp
+          optimize_cli_test.cpp
+          plan_calibration_cli_test.cpp
+          simulate_metrology_cli_test.cpp
+  LINK hexapod::io)
+add_dependencies(hexapod_cli_tests hexapod)
+# The layering itself: every #include under src/hexapod against the layer table of
+# docs/architecture.md.
+hexapod_add_tests(architecture SOURCES layers_test.cpp)
 
 # cmake --install into a scratch prefix, then build and run tests/consumer against it, with this
 # build's compiler (and, in the sanitized build, its sanitizers: the installed library needs
@@ -48,12 +130,12 @@ add_test(NAME InstallAndConsume
 
 # libFuzzer targets (HEXAPOD_BUILD_FUZZERS, clang): one per loader, run by .ci/fuzz.
 if(HEXAPOD_BUILD_FUZZERS)
-  file(GLOB fuzzers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*_fuzz.cpp)
-  foreach(source ${fuzzers})
-    get_filename_component(name ${source} NAME_WE)
-    add_executable(${name} ${source})
+  foreach(name design_loader_fuzz metrology_reader_fuzz problem_loader_fuzz
+               requirements_loader_fuzz)
+    add_executable(${name} fuzz/${name}.cpp)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
-    target_link_libraries(${name} PRIVATE hexapod_io)
+    target_link_libraries(${name} PRIVATE hexapod::io)
+    hexapod_target_options(${name})
     target_compile_definitions(${name} PRIVATE HEXAPOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   endforeach()

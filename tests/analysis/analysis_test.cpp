@@ -1,6 +1,6 @@
 // The analysis layer's own behaviour: force extremes and where they occur, steps per tolerance,
 // the series of Figures 3-7, the delta0 rotation, and the geometry checks.
-#include "analysis/analysis.hpp"
+#include "hexapod/analysis/analysis.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,12 +8,12 @@
 #include <cmath>
 #include <string>
 
-#include "analysis/errors.hpp"
-#include "analysis/geometry_checks.hpp"
-#include "analysis/note_values.hpp"
-#include "analysis/series.hpp"
-#include "core/kinematics.hpp"
-#include "core/units.hpp"
+#include "hexapod/analysis/errors.hpp"
+#include "hexapod/analysis/geometry_checks.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/analysis/series.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/units.hpp"
 
 namespace hexapod::analysis_test {
 namespace {

@@ -1,22 +1,22 @@
-// The check of a design against requirements (issue 4): every requirement type passes with a
+// The check of a design against requirements: every requirement type passes with a
 // limit beyond what the design achieves and fails with one just inside it, with the margin's sign
 // and size right; what a requirement needs from the design is asked for.
-#include "analysis/check.hpp"
+#include "hexapod/analysis/check.hpp"
 
 #include <gtest/gtest.h>
 
 #include <functional>
 
-#include "analysis/errors.hpp"
-#include "analysis/note_values.hpp"
-#include "analysis/requirement_fixtures.hpp"
-#include "core/units.hpp"
+#include "hexapod/analysis/errors.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/core/units.hpp"
+#include "support/requirement_fixtures.hpp"
 
 namespace hexapod::check_test {
 namespace {
 
-using testing::assumed;
-using testing::decam_box;
+using support::assumed;
+using support::decam_box;
 
 constexpr double kMm = units::kMm;
 constexpr double kUm = units::kUm;

@@ -1,15 +1,15 @@
-// The elastic analysis as `hexapod analyze` runs it (issue 3): what each part needs, the zenith
+// The elastic analysis as `hexapod analyze` runs it: what each part needs, the zenith
 // deflection, the series behind Figures 8 and 9, and the modes with an estimated inertia.
-#include "analysis/elastic.hpp"
+#include "hexapod/analysis/elastic.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "analysis/errors.hpp"
-#include "analysis/note_values.hpp"
-#include "analysis/series.hpp"
-#include "core/units.hpp"
+#include "hexapod/analysis/errors.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/analysis/series.hpp"
+#include "hexapod/core/units.hpp"
 
 namespace hexapod::elastic_test {
 namespace {

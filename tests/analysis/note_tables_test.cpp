@@ -1,4 +1,4 @@
-// The note's printed tables against our analysis (issue 2, "Must show"):
+// The note's printed tables against our analysis:
 //   Eqs. 8, 9, 12, 13, 16, 17 within 0.002 of every legible entry, except the documented entries
 //   where the note's one-sided finite motions move the printed value further; those must be
 //   reproduced by re-running the note's method (note_method.hpp) to 0.001;
@@ -10,11 +10,11 @@
 #include <cmath>
 #include <string>
 
-#include "analysis/analysis.hpp"
-#include "analysis/note_method.hpp"
-#include "analysis/note_values.hpp"
-#include "core/compliance.hpp"
-#include "core/units.hpp"
+#include "hexapod/analysis/analysis.hpp"
+#include "hexapod/analysis/note_method.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/core/compliance.hpp"
+#include "hexapod/core/units.hpp"
 
 namespace hexapod::note_tables_test {
 namespace {

@@ -2,7 +2,7 @@
 // quantity MotionEvaluator::evaluate reports against an independent computation, the limits
 // motion_limits resolves, largest_scale against independent bisections along single rays, and
 // analyze_range_of_motion, in particular a box whose every axis fits alone while the box does not.
-#include "analysis/range_of_motion.hpp"
+#include "hexapod/analysis/range_of_motion.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,25 +17,25 @@
 #include <utility>
 #include <vector>
 
-#include "analysis/errors.hpp"
-#include "analysis/note_values.hpp"
-#include "analysis/requirement_fixtures.hpp"
-#include "analysis/requirements.hpp"
-#include "core/kinematics.hpp"
-#include "core/note_designs.hpp"
-#include "core/rotation.hpp"
-#include "core/statics.hpp"
-#include "core/test_report.hpp"
-#include "core/units.hpp"
+#include "hexapod/analysis/errors.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/analysis/requirements.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/statics.hpp"
+#include "hexapod/core/units.hpp"
+#include "support/note_designs.hpp"
+#include "support/requirement_fixtures.hpp"
+#include "support/test_report.hpp"
 
 namespace hexapod::range_of_motion_test {
 namespace {
 
-using testing::assumed;
-using testing::decam_box;
+using support::assumed;
+using support::decam_box;
 
-using testing::kAllReferencePoints;
-using testing::note_geometry;
+using support::kAllReferencePoints;
+using support::note_geometry;
 
 constexpr double kMm = units::kMm;
 constexpr double kArcsec = units::kArcsec;
@@ -567,14 +567,14 @@ TEST(RangeOfMotion, EvaluateAgreesWithIndependentComputations) {
     EXPECT_GT(positive[c], 0) << motion_constraint_name(static_cast<MotionConstraint>(c));
     EXPECT_GT(negative[c], 0) << motion_constraint_name(static_cast<MotionConstraint>(c));
   }
-  testing::report_measurement("worst_length_error", worst_length, "m");
-  testing::report_measurement("worst_condition_relative_error", worst_condition, "");
-  testing::report_measurement("worst_h_per_S_L_relative_error", worst_h, "");
-  testing::report_measurement("worst_sweep_shortfall_relative", worst_sweep_gap, "");
-  testing::report_measurement("worst_sweep_excess_relative", worst_sweep_excess, "");
-  testing::report_measurement("worst_closed_form_relative_error", worst_closed, "");
-  testing::report_measurement("worst_gap_error", worst_gap, "m");
-  testing::report_measurement("worst_joint_angle_error", worst_angle, "rad");
+  support::report_measurement("worst_length_error", worst_length, "m");
+  support::report_measurement("worst_condition_relative_error", worst_condition, "");
+  support::report_measurement("worst_h_per_S_L_relative_error", worst_h, "");
+  support::report_measurement("worst_sweep_shortfall_relative", worst_sweep_gap, "");
+  support::report_measurement("worst_sweep_excess_relative", worst_sweep_excess, "");
+  support::report_measurement("worst_closed_form_relative_error", worst_closed, "");
+  support::report_measurement("worst_gap_error", worst_gap, "m");
+  support::report_measurement("worst_joint_angle_error", worst_angle, "rad");
 }
 
 TEST(RangeOfMotion, MarginsAreOnlyThoseOfTheLimitsGiven) {
@@ -700,7 +700,7 @@ TEST(RangeOfMotion, StrokeScaleAlongOneRayIsTheBisectionOfTheLegLengths) {
   }
   EXPECT_EQ(single, 2);  // y, theta_x
   EXPECT_EQ(tied, 4);
-  testing::report_measurement("worst_stroke_scale_error", worst, "");
+  support::report_measurement("worst_stroke_scale_error", worst, "");
 }
 
 TEST(RangeOfMotion, ScaleIsZeroWhenTheNominalPoseViolatesALimit) {
@@ -850,10 +850,10 @@ TEST(RangeOfMotion, EveryAxisFitsAloneButTheBoxDoesNot) {
   EXPECT_LE(least_beyond, 0);
   double least_axis = kInfinity;
   for (int k = 0; k < 5; ++k) least_axis = std::min(least_axis, a.axis_scale[k]->scale);
-  testing::report_measurement("least_axis_scale", least_axis, "");
-  testing::report_measurement("box_scale", a.box_scale.scale, "");
-  testing::report_measurement("first_order_box_scale", 1 / linear_use, "");
-  testing::report_measurement("worst_stroke_margin_at_scale_1", worst.value, "m");
+  support::report_measurement("least_axis_scale", least_axis, "");
+  support::report_measurement("box_scale", a.box_scale.scale, "");
+  support::report_measurement("first_order_box_scale", 1 / linear_use, "");
+  support::report_measurement("worst_stroke_margin_at_scale_1", worst.value, "m");
 }
 
 TEST(RangeOfMotion, AnalysisExtremesAreThoseOfThePosesEvaluated) {

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "cli/run_command.hpp"
+#include "support/run_command.hpp"
 
-namespace hexapod::testing::analyze_cli_test {
+namespace hexapod::support::analyze_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -118,4 +118,4 @@ TEST(AnalyzeCli, RequirementsGiveTolerancesAndOrientations) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing::analyze_cli_test
+}  // namespace hexapod::support::analyze_cli_test

@@ -1,4 +1,4 @@
-// Bad input through the command line (issue 2): each case exits with status 2, names the file and
+// Bad input through the command line: each case exits with status 2, names the file and
 // the place (line:column and key, or the --set option), and prints nothing on standard output.
 #include <gtest/gtest.h>
 
@@ -7,9 +7,9 @@
 #include <regex>
 #include <string>
 
-#include "cli/run_command.hpp"
+#include "support/run_command.hpp"
 
-namespace hexapod::testing::bad_input_cli_test {
+namespace hexapod::support::bad_input_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -139,4 +139,4 @@ TEST(BadDesignFile, UnknownSubcommandOrOptionExitsTwo) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing::bad_input_cli_test
+}  // namespace hexapod::support::bad_input_cli_test

@@ -1,4 +1,4 @@
-// The bad-input corpus (issue 7, tests/bad_inputs/): every malformed design, requirement set,
+// The bad-input corpus (tests/bad_inputs/): every malformed design, requirement set,
 // problem file and metrology CSV listed in tests/bad_inputs/cases.tsv, run through the command a
 // user would run it with, exits with status 2, prints nothing on standard output, names the file
 // and (except for an empty file, which has no lines) the line, contains the case's message
@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/run_command.hpp"
+#include "support/run_command.hpp"
 
-namespace hexapod::testing::bad_inputs_corpus_test {
+namespace hexapod::support::bad_inputs_corpus_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -113,4 +113,4 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadInputsCorpusCase, ::testing::ValuesIn(corpus
                          });
 
 }  // namespace
-}  // namespace hexapod::testing::bad_inputs_corpus_test
+}  // namespace hexapod::support::bad_inputs_corpus_test

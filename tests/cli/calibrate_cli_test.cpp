@@ -1,4 +1,4 @@
-// `hexapod calibrate` end to end (issue 6), on data from `hexapod simulate-metrology`: data of an
+// `hexapod calibrate` end to end, on data from `hexapod simulate-metrology`: data of an
 // as-built configuration 2 over a generous range calibrates to the truth within its reported
 // uncertainty, with the residual RMS at the injected noise, and on fresh poses the calibrated
 // model's pose error is at noise level while the nominal model's is not; --json carries the keys
@@ -11,9 +11,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "cli/run_command.hpp"
+#include "support/run_command.hpp"
 
-namespace hexapod::testing::calibrate_cli_test {
+namespace hexapod::support::calibrate_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -110,4 +110,4 @@ TEST(CalibrateCli, BadDataAndOptionsExitTwo) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing::calibrate_cli_test
+}  // namespace hexapod::support::calibrate_cli_test

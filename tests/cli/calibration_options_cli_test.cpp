@@ -5,9 +5,9 @@
 
 #include <filesystem>
 
-#include "cli/run_command.hpp"
+#include "support/run_command.hpp"
 
-namespace hexapod::testing::calibration_options_cli_test {
+namespace hexapod::support::calibration_options_cli_test {
 namespace {
 
 const std::string kDesign = std::string(HEXAPOD_SOURCE_DIR) + "/configs/decam-configuration-2.yaml";
@@ -37,4 +37,4 @@ TEST(CalibrationOptionsCli, BadOptionsNameThemselvesInBothCommands) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing::calibration_options_cli_test
+}  // namespace hexapod::support::calibration_options_cli_test

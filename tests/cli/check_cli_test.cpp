@@ -1,4 +1,4 @@
-// `hexapod check` end to end (issue 4): the default (configuration 2 against the DECam RFI), the
+// `hexapod check` end to end: the default (configuration 2 against the DECam RFI), the
 // exit statuses, the JSON, bad requirement files, and --out with report.md and a report.html that a
 // real browser renders with its verdict and every figure.
 #include <gtest/gtest.h>
@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "cli/run_command.hpp"
 #include "support/browser.hpp"
+#include "support/run_command.hpp"
 
-namespace hexapod::testing::check_cli_test {
+namespace hexapod::support::check_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -141,4 +141,4 @@ TEST(CheckCli, OutWritesTheReportAndABrowserRendersIt) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing::check_cli_test
+}  // namespace hexapod::support::check_cli_test

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/run_command.hpp"
+#include "support/run_command.hpp"
 
-namespace hexapod::testing::commands_cli_test {
+namespace hexapod::support::commands_cli_test {
 namespace {
 
 // The subcommands `hexapod --help` lists (the lines of its Subcommands section that start with
@@ -52,4 +52,4 @@ TEST(CommandsCli, ExitStatuses) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing::commands_cli_test
+}  // namespace hexapod::support::commands_cli_test

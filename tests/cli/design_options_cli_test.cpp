@@ -5,9 +5,9 @@
 
 #include <filesystem>
 
-#include "cli/run_command.hpp"
+#include "support/run_command.hpp"
 
-namespace hexapod::testing::design_options_cli_test {
+namespace hexapod::support::design_options_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -50,4 +50,4 @@ TEST(DesignOptionsCli, OutRefusesAnExistingDirectoryUnlessForced) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing::design_options_cli_test
+}  // namespace hexapod::support::design_options_cli_test

@@ -1,4 +1,4 @@
-// Same inputs, same outputs (issue 7): every file that analyze, check, optimize,
+// Same inputs, same outputs: every file that analyze, check, optimize,
 // plan-calibration, simulate-metrology and calibrate write with --out, and what they print, is
 // byte for byte the same on a second run; and a results directory that exists is not replaced
 // without --force.
@@ -9,9 +9,9 @@
 #include <map>
 #include <string>
 
-#include "cli/run_command.hpp"
+#include "support/run_command.hpp"
 
-namespace hexapod::testing::determinism_cli_test {
+namespace hexapod::support::determinism_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -101,4 +101,4 @@ TEST(DeterminismCli, AnExistingResultsDirectoryIsKeptWithoutForce) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing::determinism_cli_test
+}  // namespace hexapod::support::determinism_cli_test

@@ -7,9 +7,9 @@
 #include <string>
 #include <utility>
 
-#include "cli/run_command.hpp"
+#include "support/run_command.hpp"
 
-namespace hexapod::testing::docs_examples_test {
+namespace hexapod::support::docs_examples_test {
 namespace {
 
 const std::string kSource = HEXAPOD_SOURCE_DIR;
@@ -108,4 +108,4 @@ TEST(DocsExamples, CalibrateOnSimulatedMetrology) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing::docs_examples_test
+}  // namespace hexapod::support::docs_examples_test

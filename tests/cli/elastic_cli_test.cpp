@@ -1,13 +1,13 @@
-// `hexapod analyze` with the elastic sections (issue 3): the JSON keys later tools read, the
+// `hexapod analyze` with the elastic sections: the JSON keys later tools read, the
 // figures in --out, and a clear message and the CSVs when gnuplot is missing.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "cli/run_command.hpp"
+#include "support/run_command.hpp"
 
-namespace hexapod::testing::elastic_cli_test {
+namespace hexapod::support::elastic_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -65,4 +65,4 @@ TEST(ElasticCli, WithoutGnuplotTheCsvsAndAClearMessage) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing::elastic_cli_test
+}  // namespace hexapod::support::elastic_cli_test

@@ -3,9 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/run_command.hpp"
+#include "support/run_command.hpp"
 
-namespace hexapod::testing::kinematics_cli_test {
+namespace hexapod::support::kinematics_cli_test {
 namespace {
 
 TEST(KinematicsCli, IkThenFkRoundTrip) {
@@ -56,4 +56,4 @@ TEST(KinematicsCli, OptionWithoutUnitIsRejected) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing::kinematics_cli_test
+}  // namespace hexapod::support::kinematics_cli_test

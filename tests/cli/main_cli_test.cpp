@@ -1,10 +1,10 @@
-// The executable's entry point (src/cli/main.cpp): the top-level help lists every subcommand and
-// --version names the release.
+// The executable's entry point (src/hexapod/cli/main.cpp): the top-level help lists every
+// subcommand and --version names the release.
 #include <gtest/gtest.h>
 
-#include "cli/run_command.hpp"
+#include "support/run_command.hpp"
 
-namespace hexapod::testing::main_cli_test {
+namespace hexapod::support::main_cli_test {
 namespace {
 
 TEST(MainCli, HelpListsEverySubcommand) {
@@ -22,4 +22,4 @@ TEST(MainCli, VersionNamesTheRelease) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing::main_cli_test
+}  // namespace hexapod::support::main_cli_test

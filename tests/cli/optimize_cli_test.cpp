@@ -1,4 +1,4 @@
-// `hexapod optimize` end to end (issue 5): a shipped problem converges, prints start against
+// `hexapod optimize` end to end: a shipped problem converges, prints start against
 // optimum with units and the check, and writes results whose design.yaml `check` accepts
 // unchanged; a run that cannot converge exits 1 and says so; bad problems and an infeasible start
 // for a local solver exit 2 with nothing written; an existing output directory is kept.
@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cli/run_command.hpp"
+#include "support/run_command.hpp"
 
-namespace hexapod::testing::optimize_cli_test {
+namespace hexapod::support::optimize_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -120,4 +120,4 @@ TEST(OptimizeCli, ParetoWritesTheFrontAndADesignPerPoint) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing::optimize_cli_test
+}  // namespace hexapod::support::optimize_cli_test

@@ -1,4 +1,4 @@
-// `hexapod plan-calibration` end to end (issue 6): it plans the poses, predicts sigmas that beat
+// `hexapod plan-calibration` end to end: it plans the poses, predicts sigmas that beat
 // the random baseline and that calibrate then reports on data simulated at those poses
 // (simulate-metrology --at), writes poses.csv that the metrology reader accepts, says when even
 // the plan cannot determine the offsets, and rejects bad input with status 2 and nothing written.
@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "cli/run_command.hpp"
+#include "support/run_command.hpp"
 
-namespace hexapod::testing::plan_calibration_cli_test {
+namespace hexapod::support::plan_calibration_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -84,4 +84,4 @@ TEST(PlanCalibrationCli, BadInputIsStatus2AndWritesNothing) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing::plan_calibration_cli_test
+}  // namespace hexapod::support::plan_calibration_cli_test

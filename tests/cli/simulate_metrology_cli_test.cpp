@@ -1,13 +1,13 @@
-// `hexapod simulate-metrology` end to end (issue 6): it writes the metrology CSV that calibrate
+// `hexapod simulate-metrology` end to end: it writes the metrology CSV that calibrate
 // reads and the as-built truth as a design that analyze accepts; the same seed writes the same
 // files; a negative error size is bad input.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
-#include "cli/run_command.hpp"
+#include "support/run_command.hpp"
 
-namespace hexapod::testing::simulate_metrology_cli_test {
+namespace hexapod::support::simulate_metrology_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -48,4 +48,4 @@ TEST(SimulateMetrologyCli, NegativeSizesAreBadInput) {
 }
 
 }  // namespace
-}  // namespace hexapod::testing::simulate_metrology_cli_test
+}  // namespace hexapod::support::simulate_metrology_cli_test

@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <exception>
 
-#include "analysis/geometry_checks.hpp"
-#include "core/kinematics.hpp"
-#include "io/design_loader.hpp"
-#include "io/input_error.hpp"
+#include "hexapod/analysis/geometry_checks.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/io/design_loader.hpp"
+#include "hexapod/io/input_error.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

@@ -1,7 +1,7 @@
 // Verifies core/compliance.hpp: a bare leg is the bar of the note's Eq. 20, joint and actuator
 // compliances add in series, a given body stiffness replaces L / (E A), each leg uses its own
 // length and specification, and the templates instantiate with ceres::Jet.
-#include "core/compliance.hpp"
+#include "hexapod/core/compliance.hpp"
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 #include <array>
 #include <cmath>
 
-#include "core/units.hpp"
+#include "hexapod/core/units.hpp"
 
 namespace hexapod::compliance_test {
 namespace {

@@ -3,7 +3,7 @@
 // bound (Cauchy interlacing, then two Cholesky proofs) on random matrices and on the Jacobians of
 // the note's designs at poses about the nominal one: never below kappa_2, within its slack of it
 // when a bound is proved, and +infinity (never a wrong value) when the basis is poor or J singular.
-#include "core/condition.hpp"
+#include "hexapod/core/condition.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,19 +16,19 @@
 #include <random>
 #include <vector>
 
-#include "core/kinematics.hpp"
-#include "core/note_designs.hpp"
-#include "core/random_poses.hpp"
-#include "core/test_report.hpp"
-#include "core/units.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/units.hpp"
+#include "support/note_designs.hpp"
+#include "support/random_poses.hpp"
+#include "support/test_report.hpp"
 
 namespace hexapod::condition_test {
 namespace {
 
-using testing::kAllReferencePoints;
-using testing::note_geometry;
-using testing::random_pose_about;
-using testing::report_measurement;
+using support::kAllReferencePoints;
+using support::note_geometry;
+using support::random_pose_about;
+using support::report_measurement;
 
 // condition_number against the SVD for kappa_2 <= ~30: the Gram matrix squares kappa_2, so its
 // smallest eigenvalue carries a relative error of ~eps kappa_2^2 ~ 2e-13 (the square root halves

@@ -4,7 +4,7 @@
 // closed-form extremes per axis equal a fine (theta, gamma) sweep over the full cap and restricted
 // ranges; the extremes relative to the zenith; the focus move of Figure 9 for both configurations;
 // how far the note's recipe for it is from the full recomputation; and Jet instantiation.
-#include "core/deflection.hpp"
+#include "hexapod/core/deflection.hpp"
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
@@ -18,23 +18,23 @@
 #include <string>
 #include <vector>
 
-#include "core/forward_kinematics.hpp"
-#include "core/kinematics.hpp"
-#include "core/note_designs.hpp"
-#include "core/orientation_sweep.hpp"
-#include "core/ring_geometry.hpp"
-#include "core/rotation.hpp"
-#include "core/statics.hpp"
-#include "core/test_report.hpp"
-#include "core/units.hpp"
+#include "hexapod/core/forward_kinematics.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/ring_geometry.hpp"
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/statics.hpp"
+#include "hexapod/core/units.hpp"
+#include "support/note_designs.hpp"
+#include "support/orientation_sweep.hpp"
+#include "support/test_report.hpp"
 
 namespace hexapod::deflection_test {
 namespace {
 
-using testing::note_geometry;
+using support::note_geometry;
 
-using testing::make_range;
-using testing::Sweep;
+using support::make_range;
+using support::Sweep;
 
 using units::kArcsec;
 using units::kDeg;
@@ -119,7 +119,7 @@ void expect_extremes_match_sweep(const DeflectionMatrix<double>& v, const Orient
 
 void report_extremes(const std::string& prefix, const std::array<AxisExtremes<double>, 6>& e) {
   for (int k = 0; k < 6; ++k) {
-    testing::report_measurement(prefix + "_range_" + kAxisNames[k], to_field_units(k, e[k].range),
+    support::report_measurement(prefix + "_range_" + kAxisNames[k], to_field_units(k, e[k].range),
                                 field_unit(k));
   }
 }
@@ -194,8 +194,8 @@ TEST(DeflectionTest, Configuration2ZenithFocusIsTheMeanShorteningTimesTheZRowSum
   const double dz = (nominal_deflection(2) * Vec3<double>(0, 0, -1))[2];
   EXPECT_NEAR(dz, expected, kZenithFormulaRelative * std::abs(expected));
   EXPECT_LT(dz, 0.0);  // the camera sinks towards the fixed ring
-  testing::report_measurement("configuration2_zenith_dz", dz / kUm, "um");
-  testing::report_measurement("configuration2_zenith_leg_shortening", mean_shortening / kUm, "um");
+  support::report_measurement("configuration2_zenith_dz", dz / kUm, "um");
+  support::report_measurement("configuration2_zenith_leg_shortening", mean_shortening / kUm, "um");
 }
 
 TEST(DeflectionTest, Configuration2ExtremesMatchSweepOverTheFullCap) {
@@ -262,7 +262,7 @@ TEST(DeflectionTest, Configuration2DeflectionExceedsTheRfiTolerances) {
       deflection_extremes_relative(nominal_deflection(2), OrientationRange{});
   for (int k = 0; k < 5; ++k) {
     const double ratio = extremes[k].max_abs / kRfiTolerance[k];
-    testing::report_measurement(
+    support::report_measurement(
         std::string("configuration2_deflection_over_tolerance_") + kAxisNames[k], ratio, "");
     EXPECT_GT(ratio, k < 2 ? 9.0 : 10.0) << kAxisNames[k];
   }
@@ -287,7 +287,7 @@ TEST(DeflectionTest, FocusMoveIsWellWithinTheRfiTolerances) {
                                                          ReferencePoint::kFocalPlane, kWeight),
                             OrientationRange{});
     for (int k = 0; k < 6; ++k) {
-      testing::report_measurement(
+      support::report_measurement(
           "configuration" + std::to_string(which) + "_focus_move_max_abs_" + kAxisNames[k],
           to_field_units(k, extremes[k].max_abs), field_unit(k));
       if (k < 5) {
@@ -349,7 +349,7 @@ TEST(DeflectionTest, NoteRecipeForTheFocusMoveMissesAFirstOrderTerm) {
                           OrientationRange{});
   for (int k = 0; k < 5; ++k) {
     EXPECT_NEAR(full[k].max_abs / half[k].max_abs, 2.0, kFirstOrderRatioTolerance) << kAxisNames[k];
-    testing::report_measurement(
+    support::report_measurement(
         std::string("configuration2_note_recipe_error_over_range_") + kAxisNames[k],
         full[k].max_abs / focus_move[k].range, "");
   }
@@ -363,23 +363,10 @@ Eigen::Matrix<double, R, C> values(const Eigen::Matrix<Jet3, R, C>& m) {
   return out;
 }
 
-Geometry<Jet3> to_jet(const Geometry<double>& g) {
-  Geometry<Jet3> out;
-  for (int i = 0; i < kLegs; ++i) {
-    out.a_base[i] = g.a_base[i].cast<Jet3>();
-    out.b_platform[i] = g.b_platform[i].cast<Jet3>();
-  }
-  out.base_T_platform_nominal.rotation = g.base_T_platform_nominal.rotation.cast<Jet3>();
-  out.base_T_platform_nominal.translation = g.base_T_platform_nominal.translation.cast<Jet3>();
-  for (int p = 0; p < kReferencePoints; ++p)
-    out.reference_platform[p] = g.reference_platform[p].cast<Jet3>();
-  return out;
-}
-
 TEST(DeflectionTest, InstantiatesWithJetAndDifferentiatesTheWeight) {
   // V is linear in w: dV/dw = V / w, carried in the first derivative.
   const Geometry<double> g = note_geometry(2);
-  const Geometry<Jet3> gj = to_jet(g);
+  const Geometry<Jet3> gj = g.cast<Jet3>();
   const std::array<LegCompliance<double>, kLegs> legs_double = note_legs();
   std::array<LegCompliance<Jet3>, kLegs> legs;
   for (int i = 0; i < kLegs; ++i) {

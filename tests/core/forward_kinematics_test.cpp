@@ -2,7 +2,7 @@
 // designs, convergence from the nominal seed for large poses, a failure status (never a pose) for
 // lengths that no pose can have, kInvalidLengths for non-positive or non-finite lengths, the
 // mirror-image assembly mode, a singular seed, and the status messages.
-#include "core/forward_kinematics.hpp"
+#include "hexapod/core/forward_kinematics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,19 +13,19 @@
 #include <set>
 #include <string>
 
-#include "core/kinematics.hpp"
-#include "core/note_designs.hpp"
-#include "core/pose_checks.hpp"
-#include "core/random_poses.hpp"
-#include "core/ring_geometry.hpp"
-#include "core/rotation.hpp"
-#include "core/test_report.hpp"
-#include "core/units.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/ring_geometry.hpp"
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/units.hpp"
+#include "support/note_designs.hpp"
+#include "support/pose_checks.hpp"
+#include "support/random_poses.hpp"
+#include "support/test_report.hpp"
 
 namespace hexapod::forward_kinematics_test {
 namespace {
 
-using testing::note_geometry;
+using support::note_geometry;
 
 using units::kDeg;
 using units::kMm;
@@ -81,18 +81,18 @@ TEST(ForwardKinematicsTest, RecoversSmallPosesToPicometres) {
   for (const int which : {1, 2}) {
     const Geometry<double> g = note_geometry(which);
     for (int k = 0; k < kSmallPoseCount; ++k) {
-      const Pose<double> pose = testing::random_pose_about(
+      const Pose<double> pose = support::random_pose_about(
           g, g.reference(ReferencePoint::kMotionPlate), 5 * kMm, 0.5 * kDeg, rng);
       const FkResult<double> result =
           forward_kinematics(g, leg_lengths(g, pose), g.base_T_platform_nominal);
       ASSERT_EQ(result.status, FkStatus::kConverged) << fk_status_message(result.status);
       worst_translation =
-          std::max(worst_translation, testing::translation_error(result.pose, pose));
-      worst_rotation = std::max(worst_rotation, testing::rotation_error(result.pose, pose));
+          std::max(worst_translation, support::translation_error(result.pose, pose));
+      worst_rotation = std::max(worst_rotation, support::rotation_error(result.pose, pose));
     }
   }
-  testing::report_measurement("worst_fk_translation_error", worst_translation, "m");
-  testing::report_measurement("worst_fk_rotation_error", worst_rotation, "rad");
+  support::report_measurement("worst_fk_translation_error", worst_translation, "m");
+  support::report_measurement("worst_fk_rotation_error", worst_rotation, "rad");
   EXPECT_LT(worst_translation, kTranslationTolerance);
   EXPECT_LT(worst_rotation, kRotationTolerance);
 }
@@ -102,13 +102,13 @@ TEST(ForwardKinematicsTest, ConvergesFromTheNominalSeedForLargePoses) {
   for (const int which : {1, 2}) {
     const Geometry<double> g = note_geometry(which);
     for (int k = 0; k < kLargePoseCount; ++k) {
-      const Pose<double> pose = testing::random_pose_about(
+      const Pose<double> pose = support::random_pose_about(
           g, g.reference(ReferencePoint::kMotionPlate), 50 * kMm, 5 * kDeg, rng);
       const FkResult<double> result =
           forward_kinematics(g, leg_lengths(g, pose), g.base_T_platform_nominal);
       ASSERT_EQ(result.status, FkStatus::kConverged) << fk_status_message(result.status);
-      EXPECT_LT(testing::translation_error(result.pose, pose), kTranslationTolerance);
-      EXPECT_LT(testing::rotation_error(result.pose, pose), kRotationTolerance);
+      EXPECT_LT(support::translation_error(result.pose, pose), kTranslationTolerance);
+      EXPECT_LT(support::rotation_error(result.pose, pose), kRotationTolerance);
     }
   }
 }

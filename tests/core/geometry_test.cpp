@@ -1,14 +1,14 @@
-// The joint geometry (src/core/geometry.hpp): the mean joint distance of a ring design is its
-// closed form, and turning the design about the base z axis keeps every leg length.
-#include "core/geometry.hpp"
+// The joint geometry (src/hexapod/core/geometry.hpp): the mean joint distance of a ring design is
+// its closed form, and turning the design about the base z axis keeps every leg length.
+#include "hexapod/core/geometry.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "analysis/note_values.hpp"
-#include "core/kinematics.hpp"
-#include "core/ring_geometry.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/ring_geometry.hpp"
 
 namespace hexapod::geometry_test {
 namespace {

@@ -3,7 +3,7 @@
 // swings the base and platform joints of a leg by the same angle, a hand-made leg with a known
 // answer, the accuracy of angle_between near 0 and pi, and the ceres::Jet instantiation against
 // central differences.
-#include "core/joint_angles.hpp"
+#include "hexapod/core/joint_angles.hpp"
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
@@ -13,18 +13,18 @@
 #include <random>
 #include <vector>
 
-#include "core/geometry.hpp"
-#include "core/kinematics.hpp"
-#include "core/note_designs.hpp"
-#include "core/random_poses.hpp"
-#include "core/rotation.hpp"
-#include "core/test_report.hpp"
-#include "core/units.hpp"
+#include "hexapod/core/geometry.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/units.hpp"
+#include "support/note_designs.hpp"
+#include "support/random_poses.hpp"
+#include "support/test_report.hpp"
 
 namespace hexapod::joint_angles_test {
 namespace {
 
-using testing::note_geometry;
+using support::note_geometry;
 using units::kDeg;
 using units::kMm;
 using Jet6 = ceres::Jet<double, 6>;
@@ -97,7 +97,7 @@ TEST(JointAngles, NominalLegAnglesAreZeroAtTheNominalPose) {
       worst = std::max({worst, a.base[i], a.platform[i]});
     }
   }
-  testing::report_measurement("worst_nominal_angle", worst, "rad");
+  support::report_measurement("worst_nominal_angle", worst, "rad");
 }
 
 TEST(JointAngles, PlateNormalAnglesAreAcosOfTheZComponents) {
@@ -107,7 +107,7 @@ TEST(JointAngles, PlateNormalAnglesAreAcosOfTheZComponents) {
     const JointAxisSet<double> axes = joint_axes(g, JointAxes::kPlateNormal);
     std::vector<Pose<double>> poses = {g.base_T_platform_nominal};
     for (int k = 0; k < 10; ++k)
-      poses.push_back(testing::random_pose_about(g, g.reference(ReferencePoint::kFocalPlane),
+      poses.push_back(support::random_pose_about(g, g.reference(ReferencePoint::kFocalPlane),
                                                  20 * kMm, 2 * kDeg, rng));
     for (const Pose<double>& pose : poses) {
       const JointAngles<double> a = joint_angles(g, axes, pose);
@@ -121,7 +121,7 @@ TEST(JointAngles, PlateNormalAnglesAreAcosOfTheZComponents) {
       }
     }
   }
-  testing::report_measurement("worst_plate_normal_error", worst, "rad");
+  support::report_measurement("worst_plate_normal_error", worst, "rad");
 }
 
 TEST(JointAngles, PureTranslationSwingsBothJointsOfALegEqually) {
@@ -155,7 +155,7 @@ TEST(JointAngles, PureTranslationSwingsBothJointsOfALegEqually) {
   }
   // Not a triviality: 20 mm on ~0.7 m legs swings the joints by up to ~2 deg.
   EXPECT_GT(largest, 0.5 * kDeg);
-  testing::report_measurement("worst_translation_asymmetry", worst, "rad");
+  support::report_measurement("worst_translation_asymmetry", worst, "rad");
 }
 
 TEST(JointAngles, SidewaysMoveOfAVerticalLegGivesAtanOfDOverL) {
@@ -177,7 +177,7 @@ TEST(JointAngles, SidewaysMoveOfAVerticalLegGivesAtanOfDOverL) {
       }
     }
   }
-  testing::report_measurement("worst_atan_d_over_L_error", worst, "rad");
+  support::report_measurement("worst_atan_d_over_L_error", worst, "rad");
 }
 
 TEST(JointAngles, TurningThePlatformAboutItsJointSwingsOnlyThePlatformJoint) {
@@ -221,22 +221,9 @@ TEST(JointAngles, AngleBetweenIsAccurateNearZeroAndNearPi) {
   // Orthogonal and parallel vectors of different lengths.
   EXPECT_NEAR(angle_between<double>(u, (5 * w).eval()), units::kPi / 2, kNearPiTolerance);
   EXPECT_EQ(angle_between<double>(u, (7 * u).eval()), 0.0);
-  testing::report_measurement("angle_between_error_near_0", std::abs(small - std::atan(h)), "rad");
-  testing::report_measurement("angle_between_error_near_pi",
+  support::report_measurement("angle_between_error_near_0", std::abs(small - std::atan(h)), "rad");
+  support::report_measurement("angle_between_error_near_pi",
                               std::abs(large - (units::kPi - std::atan(h))), "rad");
-}
-
-Geometry<Jet6> to_jet(const Geometry<double>& g) {
-  Geometry<Jet6> out;
-  for (int i = 0; i < kLegs; ++i) {
-    out.a_base[i] = g.a_base[i].cast<Jet6>();
-    out.b_platform[i] = g.b_platform[i].cast<Jet6>();
-  }
-  out.base_T_platform_nominal.rotation = g.base_T_platform_nominal.rotation.cast<Jet6>();
-  out.base_T_platform_nominal.translation = g.base_T_platform_nominal.translation.cast<Jet6>();
-  for (int p = 0; p < kReferencePoints; ++p)
-    out.reference_platform[p] = g.reference_platform[p].cast<Jet6>();
-  return out;
 }
 
 // The joint angles after the displacement d (dx, dy, dz, tip, tilt, twist) about the focal plane.
@@ -252,7 +239,7 @@ TEST(JointAngles, JetDerivativesMatchCentralDifferences) {
   const Vec6<double> d0(10 * kMm, -6 * kMm, 4 * kMm, 0.01, -0.008, 0.012);
   double worst_derivative = 0, worst_value = 0;
   for (const Geometry<double>& g : test_geometries()) {
-    const Geometry<Jet6> gj = to_jet(g);
+    const Geometry<Jet6> gj = g.cast<Jet6>();
     for (const JointAxes convention : {JointAxes::kNominalLeg, JointAxes::kPlateNormal}) {
       const JointAxisSet<double> axes = joint_axes(g, convention);
       const JointAxisSet<Jet6> axes_jet = joint_axes(gj, convention);
@@ -288,9 +275,9 @@ TEST(JointAngles, JetDerivativesMatchCentralDifferences) {
       }
     }
   }
-  testing::report_measurement("worst_jet_vs_central_difference", worst_derivative,
+  support::report_measurement("worst_jet_vs_central_difference", worst_derivative,
                               "rad/(m or rad)");
-  testing::report_measurement("worst_jet_value_error", worst_value, "rad");
+  support::report_measurement("worst_jet_value_error", worst_value, "rad");
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 // (Eq. 3), the analytic Jacobian against central differences of leg_lengths and against automatic
 // differentiation with ceres::Jet, and that the core templates instantiate with Jet and give the
 // double results in their value parts.
-#include "core/kinematics.hpp"
+#include "hexapod/core/kinematics.hpp"
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
@@ -13,23 +13,23 @@
 #include <random>
 #include <vector>
 
-#include "core/compliance.hpp"
-#include "core/geometry.hpp"
-#include "core/note_designs.hpp"
-#include "core/pose_checks.hpp"
-#include "core/random_poses.hpp"
-#include "core/resolution.hpp"
-#include "core/ring_geometry.hpp"
-#include "core/rotation.hpp"
-#include "core/statics.hpp"
-#include "core/test_report.hpp"
-#include "core/units.hpp"
+#include "hexapod/core/compliance.hpp"
+#include "hexapod/core/geometry.hpp"
+#include "hexapod/core/resolution.hpp"
+#include "hexapod/core/ring_geometry.hpp"
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/statics.hpp"
+#include "hexapod/core/units.hpp"
+#include "support/note_designs.hpp"
+#include "support/pose_checks.hpp"
+#include "support/random_poses.hpp"
+#include "support/test_report.hpp"
 
 namespace hexapod::kinematics_test {
 namespace {
 
-using testing::kAllReferencePoints;
-using testing::note_geometry;
+using support::kAllReferencePoints;
+using support::note_geometry;
 
 using units::kDeg;
 using units::kMm;
@@ -49,47 +49,6 @@ constexpr double kFiniteDifferenceTolerance = 1e-9;
 // Forward-mode derivatives are exact up to the rounding of the same expressions as the analytic
 // Jacobian: entries are O(1), so 1e-12 leaves three orders of margin over a few ulps.
 constexpr double kJetTolerance = 1e-12;
-
-template <typename T>
-Vec3<T> cast3(const Vec3<double>& v) {
-  return v.cast<T>();
-}
-
-Geometry<Jet6> to_jet(const Geometry<double>& g) {
-  Geometry<Jet6> out;
-  for (int i = 0; i < kLegs; ++i) {
-    out.a_base[i] = cast3<Jet6>(g.a_base[i]);
-    out.b_platform[i] = cast3<Jet6>(g.b_platform[i]);
-  }
-  out.base_T_platform_nominal.rotation = g.base_T_platform_nominal.rotation.cast<Jet6>();
-  out.base_T_platform_nominal.translation = cast3<Jet6>(g.base_T_platform_nominal.translation);
-  for (int p = 0; p < kReferencePoints; ++p)
-    out.reference_platform[p] = cast3<Jet6>(g.reference_platform[p]);
-  return out;
-}
-
-Pose<Jet6> to_jet(const Pose<double>& pose) {
-  Pose<Jet6> out;
-  out.rotation = pose.rotation.cast<Jet6>();
-  out.translation = cast3<Jet6>(pose.translation);
-  return out;
-}
-
-RingParameters<Jet6> to_jet(const RingParameters<double>& p) {
-  RingParameters<Jet6> out;
-  out.motion_radius = Jet6(p.motion_radius);
-  out.fixed_radius = Jet6(p.fixed_radius);
-  out.plate_separation = Jet6(p.plate_separation);
-  out.joint_separation = Jet6(p.joint_separation);
-  for (int i = 0; i < kLegs; ++i) {
-    out.alpha[i] = Jet6(p.alpha[i]);
-    out.beta[i] = Jet6(p.beta[i]);
-  }
-  out.delta0 = Jet6(p.delta0);
-  out.cm_above_plate = Jet6(p.cm_above_plate);
-  out.focal_above_cm = Jet6(p.focal_above_cm);
-  return out;
-}
 
 template <int R, int C>
 Eigen::Matrix<double, R, C> values(const Eigen::Matrix<Jet6, R, C>& m) {
@@ -138,7 +97,7 @@ TEST(KinematicsTest, PoseAboutInvertsDisplacementAbout) {
   const Geometry<double> g = note_geometry(2);
   for (const ReferencePoint p : kAllReferencePoints) {
     for (int k = 0; k < 20; ++k) {
-      const Pose<double> pose = testing::random_pose_about(
+      const Pose<double> pose = support::random_pose_about(
           g, g.reference(ReferencePoint::kMotionPlate), 50 * kMm, 5 * kDeg, rng);
       Vec3<double> dt;
       Mat3<double> rot;
@@ -180,13 +139,13 @@ TEST(KinematicsTest, AnalyticJacobianMatchesCentralDifferences) {
     const Geometry<double> g = note_geometry(which);
     std::vector<Pose<double>> poses = {g.base_T_platform_nominal};
     for (int k = 0; k < 4; ++k)
-      poses.push_back(testing::random_pose_about(g, g.reference(ReferencePoint::kMotionPlate),
+      poses.push_back(support::random_pose_about(g, g.reference(ReferencePoint::kMotionPlate),
                                                  5 * kMm, 0.5 * kDeg, rng));
     for (const Pose<double>& pose : poses) {
       for (const ReferencePoint p : kAllReferencePoints) {
         const Mat6<double> analytic = length_jacobian(g, pose, g.reference(p));
         const Mat6<double> numeric =
-            testing::central_difference_jacobian(g, pose, g.reference(p), kFiniteDifferenceStep);
+            support::central_difference_jacobian(g, pose, g.reference(p), kFiniteDifferenceStep);
         const double error = (analytic - numeric).cwiseAbs().maxCoeff();
         worst = std::max(worst, error);
         EXPECT_LT(error, kFiniteDifferenceTolerance)
@@ -194,7 +153,7 @@ TEST(KinematicsTest, AnalyticJacobianMatchesCentralDifferences) {
       }
     }
   }
-  testing::report_measurement("worst_finite_difference_error", worst, "(m/m or m/rad)");
+  support::report_measurement("worst_finite_difference_error", worst, "(m/m or m/rad)");
 }
 
 TEST(KinematicsTest, JacobianIsNotTheSameAtEveryReferencePoint) {
@@ -214,10 +173,10 @@ TEST(KinematicsTest, JetDerivativesOfLegLengthsEqualTheAnalyticJacobian) {
     const Geometry<double> g = note_geometry(which);
     std::vector<Pose<double>> poses = {g.base_T_platform_nominal};
     for (int k = 0; k < 3; ++k)
-      poses.push_back(testing::random_pose_about(g, g.reference(ReferencePoint::kMotionPlate),
+      poses.push_back(support::random_pose_about(g, g.reference(ReferencePoint::kMotionPlate),
                                                  5 * kMm, 0.5 * kDeg, rng));
     for (const Pose<double>& pose : poses) {
-      const Geometry<Jet6> gj = to_jet(testing::with_nominal(g, pose));
+      const Geometry<Jet6> gj = (support::with_nominal(g, pose)).cast<Jet6>();
       for (const ReferencePoint p : kAllReferencePoints) {
         // Displacement variables about the reference point, seeded with the six infinitesimals.
         const Vec3<Jet6> dt(Jet6(0.0, 0), Jet6(0.0, 1), Jet6(0.0, 2));
@@ -243,16 +202,16 @@ TEST(KinematicsTest, JetDerivativesOfOneLegLengthWithRespectToItsJointsAreTheLeg
   // with the pose as Jets (no derivatives) and as plain doubles (how calibration calls it) alike.
   std::mt19937 rng(11);
   const Geometry<double> g = note_geometry(2);
-  const Pose<double> pose = testing::random_pose_about(g, g.reference(ReferencePoint::kMotionPlate),
+  const Pose<double> pose = support::random_pose_about(g, g.reference(ReferencePoint::kMotionPlate),
                                                        5 * kMm, 0.5 * kDeg, rng);
   const Vec6<double> expected_lengths = leg_lengths(g, pose);
   for (int i = 0; i < kLegs; ++i) {
-    Vec3<Jet6> a = cast3<Jet6>(g.a_base[i]), b = cast3<Jet6>(g.b_platform[i]);
+    Vec3<Jet6> a = g.a_base[i].cast<Jet6>(), b = g.b_platform[i].cast<Jet6>();
     for (int c = 0; c < 3; ++c) {
       a[c].v[c] = 1;
       b[c].v[3 + c] = 1;
     }
-    const Jet6 length = leg_length(to_jet(pose), a, b);
+    const Jet6 length = leg_length(pose.cast<Jet6>(), a, b);
     const Jet6 mixed = leg_length(pose, a, b);
     EXPECT_NEAR(mixed.a, length.a, kPositionRoundoff);
     EXPECT_LT((mixed.v - length.v).cwiseAbs().maxCoeff(), kJetTolerance) << "leg " << i;
@@ -268,11 +227,11 @@ TEST(KinematicsTest, JetDerivativesOfOneLegLengthWithRespectToItsJointsAreTheLeg
 TEST(KinematicsTest, LengthJacobianInstantiatesWithJet) {
   std::mt19937 rng(10);
   const Geometry<double> g = note_geometry(2);
-  const Pose<double> pose = testing::random_pose_about(g, g.reference(ReferencePoint::kMotionPlate),
+  const Pose<double> pose = support::random_pose_about(g, g.reference(ReferencePoint::kMotionPlate),
                                                        5 * kMm, 0.5 * kDeg, rng);
-  const Geometry<Jet6> gj = to_jet(g);
+  const Geometry<Jet6> gj = g.cast<Jet6>();
   for (const ReferencePoint p : kAllReferencePoints) {
-    const Mat6<Jet6> jet = length_jacobian(gj, to_jet(pose), gj.reference(p));
+    const Mat6<Jet6> jet = length_jacobian(gj, pose.cast<Jet6>(), gj.reference(p));
     EXPECT_LT((values(jet) - length_jacobian(g, pose, g.reference(p))).cwiseAbs().maxCoeff(),
               kJetTolerance);
   }
@@ -280,9 +239,9 @@ TEST(KinematicsTest, LengthJacobianInstantiatesWithJet) {
 
 TEST(KinematicsTest, RingGeometryInstantiatesWithJet) {
   for (const int which : {1, 2}) {
-    const RingParameters<double> params = testing::note_configuration(which);
+    const RingParameters<double> params = support::note_configuration(which);
     const Geometry<double> g = ring_geometry(params);
-    const Geometry<Jet6> gj = ring_geometry(to_jet(params));
+    const Geometry<Jet6> gj = ring_geometry(params.cast<Jet6>());
     for (int i = 0; i < kLegs; ++i) {
       EXPECT_LT((values(gj.a_base[i]) - g.a_base[i]).norm(), kPositionRoundoff);
       EXPECT_LT((values(gj.b_platform[i]) - g.b_platform[i]).norm(), kPositionRoundoff);
@@ -299,8 +258,8 @@ TEST(KinematicsTest, RingGeometryInstantiatesWithJet) {
 
 TEST(KinematicsTest, JetDerivativeOfLengthsWithRespectToRingParametersMatchesCentralDifferences) {
   // d L / d(r, R, A, A') through ring_geometry<Jet>: what a design optimizer would use.
-  const RingParameters<double> params = testing::note_configuration(2);
-  RingParameters<Jet6> pj = to_jet(params);
+  const RingParameters<double> params = support::note_configuration(2);
+  RingParameters<Jet6> pj = params.cast<Jet6>();
   pj.motion_radius.v[0] = 1;
   pj.fixed_radius.v[1] = 1;
   pj.plate_separation.v[2] = 1;
@@ -376,7 +335,7 @@ TEST(KinematicsTest, OtherCoreTemplatesInstantiateWithJet) {
 
   const Geometry<double> g = note_geometry(1);
   const Mat6<double> jacobian = nominal_jacobian(g, ReferencePoint::kCentreOfMass);
-  const Mat6<Jet6> jacobian_jet = nominal_jacobian(to_jet(g), ReferencePoint::kCentreOfMass);
+  const Mat6<Jet6> jacobian_jet = nominal_jacobian(g.cast<Jet6>(), ReferencePoint::kCentreOfMass);
   const Eigen::Matrix<Jet6, 3, 6> u_jet = force_per_weight_vectors<Jet6>(jacobian_jet.inverse());
   const Eigen::Matrix<double, 3, 6> u = force_per_weight_vectors<double>(jacobian.inverse());
   EXPECT_LT((values(u_jet) - u).cwiseAbs().maxCoeff(), kJetTolerance);

@@ -5,7 +5,7 @@
 // note's Eq. 51 (with the moment sign Delta_i x f_i; the note's f_i x Delta_i gives negative
 // eigenvalues); the mass matrix obeys the parallel-axis theorem; the cylinder estimate; mode
 // naming; singular designs and masses give a status; and the builders instantiate with Jet.
-#include "core/modal.hpp"
+#include "hexapod/core/modal.hpp"
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
@@ -20,18 +20,18 @@
 #include <string>
 #include <vector>
 
-#include "core/compliance.hpp"
-#include "core/kinematics.hpp"
-#include "core/note_designs.hpp"
-#include "core/ring_geometry.hpp"
-#include "core/test_report.hpp"
-#include "core/units.hpp"
+#include "hexapod/core/compliance.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/ring_geometry.hpp"
+#include "hexapod/core/units.hpp"
+#include "support/note_designs.hpp"
+#include "support/test_report.hpp"
 
 namespace hexapod::modal_test {
 namespace {
 
-using testing::kAllReferencePoints;
-using testing::note_geometry;
+using support::kAllReferencePoints;
+using support::note_geometry;
 
 using Jet6 = ceres::Jet<double, 6>;
 
@@ -329,7 +329,7 @@ TEST(ModalTest, Configuration2ModesWithTheCylinderEstimate) {
     EXPECT_LT(std::abs(modes.shapes_p(1, first)), kZeroComponentTolerance);
   }
   for (int j = 0; j < kLegs; ++j) {
-    testing::report_measurement("configuration2_mode" + std::to_string(j + 1) + "_hz",
+    support::report_measurement("configuration2_mode" + std::to_string(j + 1) + "_hz",
                                 modes.frequencies_hz[j], "Hz (" + names[j] + ")");
   }
 }

@@ -1,7 +1,8 @@
-// Eigenvalues of a symmetric-definite pencil with derivatives (src/core/pencil_eigenvalues.hpp):
-// the values equal Eigen's generalized solver, the Jet derivatives of simple eigenvalues equal
-// central differences, a degenerate pair gets its mean derivative, and an indefinite B is refused.
-#include "core/pencil_eigenvalues.hpp"
+// Eigenvalues of a symmetric-definite pencil with derivatives
+// (src/hexapod/core/pencil_eigenvalues.hpp): the values equal Eigen's generalized solver, the Jet
+// derivatives of simple eigenvalues equal central differences, a degenerate pair gets its mean
+// derivative, and an indefinite B is refused.
+#include "hexapod/core/pencil_eigenvalues.hpp"
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>

@@ -21,23 +21,23 @@
 #include <string>
 #include <vector>
 
-#include "analysis/errors.hpp"
-#include "analysis/geometry_checks.hpp"
-#include "analysis/note_values.hpp"
-#include "core/compliance.hpp"
-#include "core/forward_kinematics.hpp"
-#include "core/geometry.hpp"
-#include "core/kinematics.hpp"
-#include "core/modal.hpp"
-#include "core/orientation_sweep.hpp"
-#include "core/pose_checks.hpp"
-#include "core/random_poses.hpp"
-#include "core/resolution.hpp"
-#include "core/ring_geometry.hpp"
-#include "core/rotation.hpp"
-#include "core/statics.hpp"
-#include "core/test_report.hpp"
-#include "core/units.hpp"
+#include "hexapod/analysis/errors.hpp"
+#include "hexapod/analysis/geometry_checks.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/core/compliance.hpp"
+#include "hexapod/core/forward_kinematics.hpp"
+#include "hexapod/core/geometry.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/modal.hpp"
+#include "hexapod/core/resolution.hpp"
+#include "hexapod/core/ring_geometry.hpp"
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/statics.hpp"
+#include "hexapod/core/units.hpp"
+#include "support/orientation_sweep.hpp"
+#include "support/pose_checks.hpp"
+#include "support/random_poses.hpp"
+#include "support/test_report.hpp"
 
 namespace hexapod::properties_test {
 namespace {
@@ -141,12 +141,12 @@ std::vector<RandomDesign> random_designs(int count, unsigned seed, int* skipped)
 std::vector<RandomDesign> designs_for(const char* test, int count, unsigned seed) {
   int skipped = 0;
   std::vector<RandomDesign> designs = random_designs(count, seed, &skipped);
-  testing::report_measurement(std::string(test) + "_degenerate_designs_skipped", skipped,
+  support::report_measurement(std::string(test) + "_degenerate_designs_skipped", skipped,
                               "designs");
   double worst_rcond = 1;
   for (const RandomDesign& d : designs)
     worst_rcond = std::min(worst_rcond, jacobian_rcond(d.geometry));
-  testing::report_measurement(std::string(test) + "_worst_jacobian_rcond", worst_rcond, "");
+  support::report_measurement(std::string(test) + "_worst_jacobian_rcond", worst_rcond, "");
   return designs;
 }
 
@@ -194,7 +194,7 @@ TEST(Properties, ForwardKinematicsInvertsInverseKinematics) {
   for (const RandomDesign& d : designs) {
     const Geometry<double>& g = d.geometry;
     for (int k = 0; k < kPosesPerDesign; ++k) {
-      const Pose<double> pose = testing::random_pose_about(
+      const Pose<double> pose = support::random_pose_about(
           g, g.reference(ReferencePoint::kMotionPlate), 5 * kMm, 0.5 * kDeg, rng);
       const FkResult<double> result =
           forward_kinematics(g, leg_lengths(g, pose), g.base_T_platform_nominal);
@@ -204,16 +204,16 @@ TEST(Properties, ForwardKinematicsInvertsInverseKinematics) {
         continue;
       }
       // Converged means right: the pose is the one the lengths came from.
-      const double dt = testing::translation_error(result.pose, pose);
-      const double dr = testing::rotation_error(result.pose, pose);
+      const double dt = support::translation_error(result.pose, pose);
+      const double dr = support::rotation_error(result.pose, pose);
       EXPECT_LT(dt, kFkTranslationTolerance);
       EXPECT_LT(dr, kFkRotationTolerance);
       worst_translation = std::max(worst_translation, dt);
       worst_rotation = std::max(worst_rotation, dr);
     }
   }
-  testing::report_measurement("worst_fk_translation_error", worst_translation, "m");
-  testing::report_measurement("worst_fk_rotation_error", worst_rotation, "rad");
+  support::report_measurement("worst_fk_translation_error", worst_translation, "m");
+  support::report_measurement("worst_fk_rotation_error", worst_rotation, "rad");
   EXPECT_EQ(not_converged, 0);
 }
 
@@ -223,20 +223,20 @@ TEST(Properties, AnalyticJacobianMatchesCentralDifferences) {
   double worst = 0;
   for (const RandomDesign& d : designs) {
     const Geometry<double>& g = d.geometry;
-    const Pose<double> pose = testing::random_pose_about(
+    const Pose<double> pose = support::random_pose_about(
         g, g.reference(ReferencePoint::kMotionPlate), 5 * kMm, 0.5 * kDeg, rng);
     for (int p = 0; p < kReferencePoints; ++p) {
       const Vec3<double>& point = g.reference_platform[p];
       const Mat6<double> analytic = length_jacobian(g, pose, point);
       const Mat6<double> numeric =
-          testing::central_difference_jacobian(g, pose, point, kFiniteDifferenceStep);
+          support::central_difference_jacobian(g, pose, point, kFiniteDifferenceStep);
       const double error =
           (analytic - numeric).cwiseAbs().maxCoeff() / analytic.cwiseAbs().maxCoeff();
       EXPECT_LT(error, kFiniteDifferenceRelative) << "reference point " << p;
       worst = std::max(worst, error);
     }
   }
-  testing::report_measurement("worst_jacobian_relative_error", worst, "");
+  support::report_measurement("worst_jacobian_relative_error", worst, "");
 }
 
 TEST(Properties, LegForcesBalanceTheUnitWeight) {
@@ -266,8 +266,8 @@ TEST(Properties, LegForcesBalanceTheUnitWeight) {
     worst_force = std::max(worst_force, net_force.norm());
     worst_moment = std::max(worst_moment, net_moment.norm());
   }
-  testing::report_measurement("worst_net_force_per_weight", worst_force, "");
-  testing::report_measurement("worst_net_moment_per_weight", worst_moment, "m");
+  support::report_measurement("worst_net_force_per_weight", worst_force, "");
+  support::report_measurement("worst_net_moment_per_weight", worst_moment, "m");
 }
 
 TEST(Properties, ClosedFormExtremeIsNeverBelowASweep) {
@@ -276,7 +276,7 @@ TEST(Properties, ClosedFormExtremeIsNeverBelowASweep) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const OrientationRange full;  // zenith to horizon, every rotation
   const ZenithCap cap(full);
-  const testing::Sweep full_sweep(full, kSweepStep);
+  const support::Sweep full_sweep(full, kSweepStep);
   double worst_shortfall = 0;  // sweep - closed form, relative (positive would be a defect)
   double worst_gap = 0;        // |closed form - sweep|, relative
   for (const RandomDesign& d : designs) {
@@ -288,7 +288,7 @@ TEST(Properties, ClosedFormExtremeIsNeverBelowASweep) {
         restricted.theta_min + 10 * kDeg + (80 * kDeg - restricted.theta_min) * unit(rng);
     restricted.gamma_min = 2 * kPi * unit(rng);
     restricted.gamma_max = restricted.gamma_min + (10 + 340 * unit(rng)) * kDeg;
-    const testing::Sweep restricted_sweep(restricted, kSweepStep);
+    const support::Sweep restricted_sweep(restricted, kSweepStep);
     const Eigen::Matrix<double, 3, 6> u = force_vectors(d.geometry);
     for (int i = 0; i < kLegs; ++i) {
       const Vec3<double> ui = u.col(i);
@@ -310,8 +310,8 @@ TEST(Properties, ClosedFormExtremeIsNeverBelowASweep) {
       }
     }
   }
-  testing::report_measurement("worst_sweep_above_closed_form", worst_shortfall, "of |u|");
-  testing::report_measurement("worst_closed_form_sweep_gap", worst_gap, "of |u|");
+  support::report_measurement("worst_sweep_above_closed_form", worst_shortfall, "of |u|");
+  support::report_measurement("worst_closed_form_sweep_gap", worst_gap, "of |u|");
 }
 
 TEST(Properties, ModesSolveTheEigenEquation) {
@@ -330,7 +330,7 @@ TEST(Properties, ModesSolveTheEigenEquation) {
       worst = std::max(worst, residual);
     }
   }
-  testing::report_measurement("worst_eigen_equation_residual", worst, "");
+  support::report_measurement("worst_eigen_equation_residual", worst, "");
 }
 
 TEST(Properties, TurningTheDesignAboutZChangesNothing) {
@@ -387,9 +387,9 @@ TEST(Properties, TurningTheDesignAboutZChangesNothing) {
       worst_sigma = std::max(worst_sigma, e);
     }
   }
-  testing::report_measurement("worst_turned_frequency_change", worst_frequency, "relative");
-  testing::report_measurement("worst_turned_force_change", worst_force, "relative");
-  testing::report_measurement("worst_turned_sigma_xy_change", worst_sigma, "relative");
+  support::report_measurement("worst_turned_frequency_change", worst_frequency, "relative");
+  support::report_measurement("worst_turned_force_change", worst_force, "relative");
+  support::report_measurement("worst_turned_sigma_xy_change", worst_sigma, "relative");
 }
 
 }  // namespace

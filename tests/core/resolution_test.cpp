@@ -1,14 +1,14 @@
 // Verifies core/resolution.hpp and core/compliance.hpp: Eqs. 10-11 (row root-sum-squares and
 // absolute row sums of the inverse Jacobian), the conversion of the Jacobian to the note's um and
 // arcsec units, and the bar compliance of the note's Eq. 20.
-#include "core/resolution.hpp"
+#include "hexapod/core/resolution.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/compliance.hpp"
-#include "core/units.hpp"
+#include "hexapod/core/compliance.hpp"
+#include "hexapod/core/units.hpp"
 
 namespace hexapod::resolution_test {
 namespace {

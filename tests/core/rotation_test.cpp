@@ -2,7 +2,7 @@
 // (Eqs. 25-26), the Euler product of Eq. 27 (and that Eq. 28's printed element (1,3) is a
 // misprint), the identities of Eqs. 29-30, the small-angle error of Eqs. 35-36, the inverse of tip,
 // tilt and twist, and Rodrigues' formula across its small-angle branch.
-#include "core/rotation.hpp"
+#include "hexapod/core/rotation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <cmath>
 #include <random>
 
-#include "core/units.hpp"
+#include "hexapod/core/units.hpp"
 
 namespace hexapod::rotation_test {
 namespace {

@@ -1,5 +1,6 @@
-// The value part of a scalar (src/core/scalar_value.hpp): a double is itself, a Jet its value.
-#include "core/scalar_value.hpp"
+// The value part of a scalar (src/hexapod/core/scalar_value.hpp): a double is itself, a Jet its
+// value.
+#include "hexapod/core/scalar_value.hpp"
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>

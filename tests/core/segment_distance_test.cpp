@@ -3,7 +3,7 @@
 // the closed cases (parallel, collinear overlapping and disjoint, perpendicular skew, crossing,
 // point-point, point-segment), continuity from nearly parallel to exactly parallel, symmetry,
 // invariance under rigid motions, that the returned s, t reproduce the distance, and ceres::Jet.
-#include "core/segment_distance.hpp"
+#include "hexapod/core/segment_distance.hpp"
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
@@ -14,9 +14,9 @@
 #include <utility>
 #include <vector>
 
-#include "core/rotation.hpp"
-#include "core/test_report.hpp"
-#include "core/types.hpp"
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/types.hpp"
+#include "support/test_report.hpp"
 
 namespace hexapod::segment_distance_test {
 namespace {
@@ -179,7 +179,7 @@ TEST(SegmentDistance, MatchesNestedGoldenSectionSearch) {
     EXPECT_NEAR(c.distance, reference, kGoldenTolerance);
     worst = std::max(worst, std::abs(c.distance - reference));
   }
-  testing::report_measurement("segment_distance_vs_golden_worst", worst, "m");
+  support::report_measurement("segment_distance_vs_golden_worst", worst, "m");
 }
 
 TEST(SegmentDistance, CrossingFamilyIsZero) {
@@ -318,7 +318,7 @@ TEST(SegmentDistance, NearParallelCrossingStaysZeroInGeneralPosition) {
     EXPECT_LE(c.distance, 4.0 * kZeroDistance) << theta;
     worst = std::max(worst, c.distance);
   }
-  testing::report_measurement("near_parallel_crossing_worst", worst, "m");
+  support::report_measurement("near_parallel_crossing_worst", worst, "m");
 }
 
 TEST(SegmentDistance, SymmetricInTheSegmentsAndTheirOrientation) {

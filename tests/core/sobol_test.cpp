@@ -8,7 +8,7 @@
 // Also compared once, outside the suite, with SciPy 1.10.1's unscrambled qmc.Sobol(d=21), which
 // uses the same table and Gray-code order and includes the origin: its points 1..4095 are
 // identical to the first 4095 returned here.
-#include "core/sobol.hpp"
+#include "hexapod/core/sobol.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Verifies core/statics.hpp (note Section 3 and Appendix B): the gravity direction in the hexapod
 // frame, static equilibrium of the leg forces, the note's zenith forces, and the closed-form
 // extremes of F/w over orientation ranges (full, restricted and wrapping) against a fine sweep.
-#include "core/statics.hpp"
+#include "hexapod/core/statics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,21 +12,21 @@
 #include <random>
 #include <vector>
 
-#include "core/kinematics.hpp"
-#include "core/note_designs.hpp"
-#include "core/orientation_sweep.hpp"
-#include "core/ring_geometry.hpp"
-#include "core/rotation.hpp"
-#include "core/test_report.hpp"
-#include "core/units.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/ring_geometry.hpp"
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/units.hpp"
+#include "support/note_designs.hpp"
+#include "support/orientation_sweep.hpp"
+#include "support/test_report.hpp"
 
 namespace hexapod::statics_test {
 namespace {
 
-using testing::note_geometry;
+using support::note_geometry;
 
-using testing::make_range;
-using testing::Sweep;
+using support::make_range;
+using support::Sweep;
 
 using units::kDeg;
 using units::kPi;
@@ -311,7 +311,7 @@ TEST(StaticsTest, ZenithCapMatchesClosedFormForRandomVectors) {
   for (const OrientationRange& range : zenith_cap_ranges())
     for (const Vec3<double>& u : us)
       worst = std::max(worst, expect_cap_matches_closed_form(u, range));
-  testing::report_measurement("zenith_cap_vs_closed_form_worst_relative", worst, "");
+  support::report_measurement("zenith_cap_vs_closed_form_worst_relative", worst, "");
 }
 
 TEST(StaticsTest, ZenithCapMatchesClosedFormForTheLegsOfBothDesigns) {
@@ -335,7 +335,7 @@ TEST(StaticsTest, ZenithCapMatchesClosedFormAlongTheAxisAndHorizontally) {
   for (const OrientationRange& range : zenith_cap_ranges())
     for (const Vec3<double>& u : us)
       worst = std::max(worst, expect_cap_matches_closed_form(u, range));
-  testing::report_measurement("zenith_cap_edges_worst_relative", worst, "");
+  support::report_measurement("zenith_cap_edges_worst_relative", worst, "");
   // Along the axis with theta_min = 0: |u| at the zenith; horizontal with theta_max >= 90 deg: |u|.
   const ZenithCap note_cap{OrientationRange{}};
   EXPECT_NEAR(max_abs_over_full_rotation<double>(Vec3<double>(0, 0, -2), note_cap), 2, kRoundoff);

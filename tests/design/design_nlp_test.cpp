@@ -1,16 +1,16 @@
-// A design problem as an Nlp (src/design/design_nlp.hpp): the scaled variables map back to the
-// design, the epigraph variables start tight, configuration 2 is a feasible start for the DECam
+// A design problem as an Nlp (src/hexapod/design/design_nlp.hpp): the scaled variables map back to
+// the design, the epigraph variables start tight, configuration 2 is a feasible start for the DECam
 // requirements, and the objective gradient and constraint Jacobian equal central differences.
-#include "design/design_nlp.hpp"
+#include "hexapod/design/design_nlp.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
-#include "analysis/errors.hpp"
-#include "io/design_loader.hpp"
-#include "io/requirements_loader.hpp"
+#include "hexapod/analysis/errors.hpp"
+#include "hexapod/io/design_loader.hpp"
+#include "hexapod/io/requirements_loader.hpp"
 
 namespace hexapod::design_nlp_test {
 namespace {

@@ -1,8 +1,8 @@
-// The optimizer's terms (src/design/design_terms.hpp, design_terms_jet.hpp): every group's value
-// equals the analysis's own computation of the same quantity, and every group's Jet gradient
+// The optimizer's terms (src/hexapod/design/design_terms.hpp, design_terms_jet.hpp): every group's
+// value equals the analysis's own computation of the same quantity, and every group's Jet gradient
 // equals central differences, for both parametrisations; the isotropy defect vanishes at the
 // closed-form orthogonal-leg geometry.
-#include "design/design_terms_jet.hpp"
+#include "hexapod/design/design_terms_jet.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,14 +10,14 @@
 #include <random>
 #include <string>
 
-#include "analysis/analysis.hpp"
-#include "analysis/elastic.hpp"
-#include "analysis/range_of_motion.hpp"
-#include "core/condition.hpp"
-#include "design/design_nlp.hpp"
-#include "design/design_terms.hpp"
-#include "io/design_loader.hpp"
-#include "io/requirements_loader.hpp"
+#include "hexapod/analysis/analysis.hpp"
+#include "hexapod/analysis/elastic.hpp"
+#include "hexapod/analysis/range_of_motion.hpp"
+#include "hexapod/core/condition.hpp"
+#include "hexapod/design/design_nlp.hpp"
+#include "hexapod/design/design_terms.hpp"
+#include "hexapod/io/design_loader.hpp"
+#include "hexapod/io/requirements_loader.hpp"
 
 namespace hexapod::design_terms_jet_test {
 namespace {

@@ -1,16 +1,16 @@
-// Design optimization end to end (src/design/optimization.hpp): a problem with a closed-form
-// optimum is solved to tolerance by Ipopt and by NLopt; on the shipped DECam problems Ipopt and
-// NLopt agree from the same start, and the optimized designs pass the check and beat
+// Design optimization end to end (src/hexapod/design/optimization.hpp): a problem with a
+// closed-form optimum is solved to tolerance by Ipopt and by NLopt; on the shipped DECam problems
+// Ipopt and NLopt agree from the same start, and the optimized designs pass the check and beat
 // configuration 2 on their objective; an infeasible start for a local solver is refused; a run
 // cut short says it did not converge.
-#include "design/optimization.hpp"
+#include "hexapod/design/optimization.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
-#include "io/problem_loader.hpp"
+#include "hexapod/io/problem_loader.hpp"
 
 namespace hexapod::optimization_test {
 namespace {

@@ -1,7 +1,7 @@
-// The design vector (src/design/parametrization.hpp): the note's configurations round-trip through
-// both parametrisations, the symmetric pattern is enforced, and ceres::Jet carries exact
+// The design vector (src/hexapod/design/parametrization.hpp): the note's configurations round-trip
+// through both parametrisations, the symmetric pattern is enforced, and ceres::Jet carries exact
 // derivatives from the design variables to the geometry.
-#include "design/parametrization.hpp"
+#include "hexapod/design/parametrization.hpp"
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
@@ -9,8 +9,8 @@
 #include <cmath>
 #include <set>
 
-#include "analysis/note_values.hpp"
-#include "core/kinematics.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/core/kinematics.hpp"
 
 namespace hexapod::parametrization_test {
 namespace {

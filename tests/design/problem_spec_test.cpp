@@ -1,6 +1,6 @@
-// The problem statement's tables (src/design/problem_spec.hpp): every metric and constraint
+// The problem statement's tables (src/hexapod/design/problem_spec.hpp): every metric and constraint
 // family has one name that reads back, and each metric's aggregate says how it may be optimized.
-#include "design/problem_spec.hpp"
+#include "hexapod/design/problem_spec.hpp"
 
 #include <gtest/gtest.h>
 

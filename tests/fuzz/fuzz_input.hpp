@@ -1,4 +1,4 @@
-// What the libFuzzer targets share (issue 7): an input the loaders reject must be rejected the
+// What the libFuzzer targets share: an input the loaders reject must be rejected the
 // documented way, by io::InputError or DesignError (exit status 2 in the CLI); anything else
 // escaping (another exception, a crash, a sanitizer report) is a defect the fuzzer reports.
 #pragma once
@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <string>
 
-#include "analysis/errors.hpp"
-#include "io/input_error.hpp"
+#include "hexapod/analysis/errors.hpp"
+#include "hexapod/io/input_error.hpp"
 
 namespace hexapod::fuzz {
 

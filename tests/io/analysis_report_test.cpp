@@ -1,13 +1,13 @@
 // The analysis report (io/analysis_report.hpp): the text and JSON of `hexapod analyze` for the
 // note's configuration 2, and for a tolerance set with no axis, where no step is required and
 // nothing prints as infinity.
-#include "io/analysis_report.hpp"
+#include "hexapod/io/analysis_report.hpp"
 
 #include <gtest/gtest.h>
 
-#include "analysis/analysis.hpp"
-#include "analysis/note_values.hpp"
-#include "core/units.hpp"
+#include "hexapod/analysis/analysis.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/core/units.hpp"
 
 namespace hexapod::io::analysis_report_test {
 namespace {

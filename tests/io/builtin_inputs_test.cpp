@@ -1,6 +1,6 @@
 // Tests of io/builtin_inputs.hpp: the built-in default design and requirement set are the shipped
 // files byte for byte, named by their paths, and both load.
-#include "io/builtin_inputs.hpp"
+#include "hexapod/io/builtin_inputs.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <iterator>
 #include <string>
 
-#include "io/design_loader.hpp"
-#include "io/requirements_loader.hpp"
+#include "hexapod/io/design_loader.hpp"
+#include "hexapod/io/requirements_loader.hpp"
 
 namespace hexapod::io::builtin_inputs_test {
 namespace {

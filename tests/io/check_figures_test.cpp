@@ -1,7 +1,7 @@
 // Tests of io/check_figures.hpp on the note's configuration 2 over a small box: the legs figure
 // shows each leg's range of length change and the stroke limits, the scales figure each axis's
 // largest scale, the box's and the required 1; gnuplot scripts of both hold only finite numbers.
-#include "io/check_figures.hpp"
+#include "hexapod/io/check_figures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "analysis/note_values.hpp"
-#include "analysis/range_of_motion.hpp"
-#include "core/units.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/analysis/range_of_motion.hpp"
+#include "hexapod/core/units.hpp"
 
 namespace hexapod::io::check_figures_test {
 namespace {

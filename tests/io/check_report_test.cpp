@@ -2,7 +2,7 @@
 // display unit) and the Markdown report (escaped cells, the provenance table, the figures) of a
 // check of the note's configuration 2 against small requirement sets that pass and that fail,
 // and of a hand-built result whose texts contain '|'.
-#include "io/check_report.hpp"
+#include "hexapod/io/check_report.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "analysis/check.hpp"
-#include "analysis/note_values.hpp"
-#include "core/units.hpp"
+#include "hexapod/analysis/check.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/core/units.hpp"
 
 namespace hexapod::io::check_report_test {
 namespace {

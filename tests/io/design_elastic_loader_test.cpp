@@ -1,13 +1,13 @@
-// Tests of the design loader's payload, legs and readings sections (issues 3 and 6): values in SI,
+// Tests of the design loader's payload, legs and readings sections: values in SI,
 // per-leg lists, the stiffness alternatives, the reading offsets and gains, and every bad input
 // reported at its file, line, column and key.
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "core/units.hpp"
-#include "io/design_loader.hpp"
-#include "io/input_error.hpp"
+#include "hexapod/core/units.hpp"
+#include "hexapod/io/design_loader.hpp"
+#include "hexapod/io/input_error.hpp"
 
 namespace hexapod::io::design_elastic_loader_test {
 namespace {

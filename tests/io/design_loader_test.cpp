@@ -1,7 +1,7 @@
 // Tests of io/design_loader.hpp: the shipped configs give the note's Tables 1 and 2, explicit
 // joints give the same geometry as rings, overrides change exactly their value, and every bad input
 // is reported at its file, line, column and key path (or at its --set option).
-#include "io/design_loader.hpp"
+#include "hexapod/io/design_loader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "core/note_designs.hpp"
-#include "core/rotation.hpp"
-#include "core/units.hpp"
-#include "io/builtin_inputs.hpp"
-#include "io/input_error.hpp"
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/units.hpp"
+#include "hexapod/io/builtin_inputs.hpp"
+#include "hexapod/io/input_error.hpp"
+#include "support/note_designs.hpp"
 
 namespace hexapod::io::design_loader_test {
 namespace {
@@ -128,7 +128,7 @@ TEST(DesignLoaderTest, Configuration2IsTables1And2) {
     EXPECT_EQ(p.alpha[i], alpha_deg[i] * kDeg) << i;
     EXPECT_EQ(p.beta[i], beta_deg[i] * kDeg) << i;
   }
-  expect_same_geometry(design.geometry, ring_geometry(testing::note_configuration(2)));
+  expect_same_geometry(design.geometry, ring_geometry(support::note_configuration(2)));
 }
 
 TEST(DesignLoaderTest, Configuration1IsTables1And2) {
@@ -148,7 +148,7 @@ TEST(DesignLoaderTest, Configuration1IsTables1And2) {
     EXPECT_EQ(p.alpha[i], alpha_deg[i] * kDeg) << i;
     EXPECT_EQ(p.beta[i], beta_deg[i] * kDeg) << i;
   }
-  expect_same_geometry(design.geometry, ring_geometry(testing::note_configuration(1)));
+  expect_same_geometry(design.geometry, ring_geometry(support::note_configuration(1)));
 }
 
 TEST(DesignLoaderTest, BuiltInDefaultIsConfiguration2) {

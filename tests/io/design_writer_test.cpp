@@ -1,17 +1,17 @@
-// Writing derived designs (src/io/design_writer.hpp): an optimized ring design and a calibrated
-// design of explicit joints with reading offsets and gains each load back with the design loader
-// to the same values (to the written precision), keep the payload and legs, and say where they
-// came from.
-#include "io/design_writer.hpp"
+// Writing derived designs (src/hexapod/io/design_writer.hpp): an optimized ring design and a
+// calibrated design of explicit joints with reading offsets and gains each load back with the
+// design loader to the same values (to the written precision), keep the payload and legs, and say
+// where they came from.
+#include "hexapod/io/design_writer.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "core/rotation.hpp"
-#include "core/units.hpp"
-#include "io/design_loader.hpp"
-#include "io/yaml_document.hpp"
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/units.hpp"
+#include "hexapod/io/design_loader.hpp"
+#include "hexapod/io/yaml_document.hpp"
 
 namespace hexapod::io::design_writer_test {
 namespace {

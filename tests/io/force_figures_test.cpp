@@ -1,6 +1,6 @@
 // Tests of io/force_figures.hpp on configuration 1: the figures have the note's panels, curves,
 // colours and point counts, and their values are the analysis's.
-#include "io/force_figures.hpp"
+#include "hexapod/io/force_figures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "analysis/note_values.hpp"
-#include "core/ring_geometry.hpp"
-#include "core/statics.hpp"
-#include "core/units.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/core/ring_geometry.hpp"
+#include "hexapod/core/statics.hpp"
+#include "hexapod/core/units.hpp"
 
 namespace hexapod::io::force_figures_test {
 namespace {

@@ -1,7 +1,7 @@
 // Report number formatting (io/format.hpp): fixed decimals without "-0.000", scientific notation,
 // significant digits, "n/a" instead of NaN or infinity, padding, trimming, and the field's display
 // units for motions.
-#include "io/format.hpp"
+#include "hexapod/io/format.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <limits>
 #include <string>
 
-#include "core/units.hpp"
+#include "hexapod/core/units.hpp"
 
 namespace hexapod::io::format_test {
 namespace {

@@ -15,7 +15,7 @@
 #include <string_view>
 #include <utility>
 
-#include "io/html_report.hpp"
+#include "hexapod/io/html_report.hpp"
 #include "support/browser.hpp"
 
 namespace hexapod::io::html_browser_test {
@@ -128,16 +128,16 @@ class TempDir {
 };
 
 // Whether every image decoded: what a report check asserts.
-bool all_images_decoded(const testing::BrowserResult& page) {
-  for (const testing::BrowserImage& image : page.images)
+bool all_images_decoded(const support::BrowserResult& page) {
+  for (const support::BrowserImage& image : page.images)
     if (!image.complete || image.natural_width <= 0 || image.natural_height <= 0) return false;
   return !page.images.empty();
 }
 
-std::string describe(const testing::BrowserResult& page) {
+std::string describe(const support::BrowserResult& page) {
   std::string out = "loaded " + std::to_string(page.loaded) + ", error: " + page.error +
                     "\ncommand: " + page.command + "\nimages:";
-  for (const testing::BrowserImage& image : page.images)
+  for (const support::BrowserImage& image : page.images)
     out += " [" + image.alt + ": complete " + std::to_string(image.complete) + ", " +
            std::to_string(image.natural_width) + " x " + std::to_string(image.natural_height) + "]";
   return out + "\ntext:\n" + page.text;
@@ -173,7 +173,7 @@ TEST(BrowserPng, TheTestEncoderWritesAValidHeader) {
 TEST(BrowserReport, ShowsTheTextTablesAndFigures) {
   HEXAPOD_SKIP_OR_FAIL_WITHOUT_BROWSER();
   const TempDir dir;
-  const testing::BrowserResult page = testing::open_in_browser(write_report(dir));
+  const support::BrowserResult page = support::open_in_browser(write_report(dir));
   ASSERT_TRUE(page.loaded) << describe(page);
   EXPECT_EQ(page.title, "Hexapod report") << describe(page);
   EXPECT_TRUE(contains(page.text, "Hexapod report: configuration 2")) << describe(page);
@@ -216,7 +216,7 @@ TEST(BrowserReport, CatchesACorruptedFigure) {
   text.replace(payload, text.find('"', payload) - payload, "iVBORw0KGgo$$not*base64$$");
   std::ofstream(html, std::ios::binary) << text;
 
-  const testing::BrowserResult page = testing::open_in_browser(html);
+  const support::BrowserResult page = support::open_in_browser(html);
   ASSERT_TRUE(page.loaded) << describe(page);
   ASSERT_EQ(page.images.size(), 2u) << describe(page);
   EXPECT_FALSE(all_images_decoded(page)) << describe(page);
@@ -229,7 +229,7 @@ TEST(BrowserReport, CatchesACorruptedFigure) {
 
 TEST(BrowserReport, ReportsAMissingPage) {
   const TempDir dir;
-  const testing::BrowserResult page = testing::open_in_browser(dir.path() / "no-such-report.html");
+  const support::BrowserResult page = support::open_in_browser(dir.path() / "no-such-report.html");
   EXPECT_FALSE(page.loaded);
   EXPECT_TRUE(contains(page.error, "no-such-report.html")) << page.error;
   EXPECT_TRUE(page.images.empty());

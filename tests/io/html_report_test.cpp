@@ -2,7 +2,7 @@
 // always escaped (never taken as HTML), images are embedded as base64 data: URLs and a missing one
 // is an InputError naming it, base64 follows RFC 4648, and the shipped docs/reproduction.md
 // converts whole.
-#include "io/html_report.hpp"
+#include "hexapod/io/html_report.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -12,7 +12,7 @@
 #include <iterator>
 #include <string>
 
-#include "io/input_error.hpp"
+#include "hexapod/io/input_error.hpp"
 
 namespace hexapod::io::html_report_test {
 namespace {

@@ -1,7 +1,7 @@
 // Tests of io/metrology_csv.hpp: every accepted form (units, orientations, column orders,
 // comments, optional columns, quoting) reads to the expected SI values; the canonical writer's
 // output reads back to the same rows; every bad input is reported at its file, line and column.
-#include "io/metrology_csv.hpp"
+#include "hexapod/io/metrology_csv.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "core/rotation.hpp"
-#include "core/units.hpp"
-#include "io/input_error.hpp"
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/units.hpp"
+#include "hexapod/io/input_error.hpp"
 
 namespace hexapod::io::metrology_csv_test {
 namespace {

@@ -1,15 +1,15 @@
-// The report of `hexapod optimize` (src/io/optimize_report.hpp) for a real run of the shipped
-// min-force problem: every free variable and metric with its unit at the start and the optimum,
-// the check row by row, the verdict, the history CSV one row per iteration, the convergence
-// figure one curve per start, and the Pareto table and CSV.
-#include "io/optimize_report.hpp"
+// The report of `hexapod optimize` (src/hexapod/io/optimize_report.hpp) for a real run of the
+// shipped min-force problem: every free variable and metric with its unit at the start and the
+// optimum, the check row by row, the verdict, the history CSV one row per iteration, the
+// convergence figure one curve per start, and the Pareto table and CSV.
+#include "hexapod/io/optimize_report.hpp"
 
 #include <gtest/gtest.h>
 
 #include <sstream>
 #include <string>
 
-#include "io/problem_loader.hpp"
+#include "hexapod/io/problem_loader.hpp"
 
 namespace hexapod::io::optimize_report_test {
 namespace {

@@ -1,7 +1,7 @@
 // Tests of io/plot.hpp: the gnuplot script holds the data, the texts (quoted so gnuplot takes them
 // literally) and one plot per panel in a multiplot layout; bad data is refused before anything is
 // written; rendering (when gnuplot is installed) writes a script, an SVG and a PNG.
-#include "io/plot.hpp"
+#include "hexapod/io/plot.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -13,7 +13,7 @@
 #include <limits>
 #include <string>
 
-#include "io/input_error.hpp"
+#include "hexapod/io/input_error.hpp"
 
 namespace hexapod::io::plot_test {
 namespace {

@@ -1,7 +1,7 @@
 // Tests of io/problem_loader.hpp: the shipped problem files and every form of the format load to
 // exactly the ProblemSpec they state (SI), and every bad input is reported at its file, line,
 // column and key path, with the design or requirement set named where the data is missing.
-#include "io/problem_loader.hpp"
+#include "hexapod/io/problem_loader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "core/units.hpp"
-#include "io/input_error.hpp"
+#include "hexapod/core/units.hpp"
+#include "hexapod/io/input_error.hpp"
 
 namespace hexapod::io::problem_loader_test {
 namespace {

@@ -1,12 +1,12 @@
 // Tests of io/quantity.hpp: every unit family to SI, the spellings users write, each error kind.
-#include "io/quantity.hpp"
+#include "hexapod/io/quantity.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
-#include "core/units.hpp"
+#include "hexapod/core/units.hpp"
 
 namespace hexapod::io::quantity_test {
 namespace {

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/reproduction.hpp"
+#include "hexapod/io/reproduction.hpp"
 
 namespace hexapod::io::reproduction_doc_test {
 namespace {

@@ -1,7 +1,7 @@
 // Tests of io/requirements_loader.hpp: the shipped requirement sets load with their values in SI
 // and their provenance, every block's forms read as documented, and every bad input is reported
 // at its file, line, column and key path.
-#include "io/requirements_loader.hpp"
+#include "hexapod/io/requirements_loader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/units.hpp"
-#include "io/input_error.hpp"
+#include "hexapod/core/units.hpp"
+#include "hexapod/io/input_error.hpp"
 
 namespace hexapod::io::requirements_loader_test {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "analysis/note_values.hpp"
-#include "io/design_loader.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/io/design_loader.hpp"
 
 namespace hexapod::io::variations_test {
 namespace {

@@ -1,6 +1,6 @@
 // Tests of io/yaml_document.hpp, the YAML reading every input file shares: key paths, places,
 // did-you-mean, duplicate keys, the one-document check, sequence counts and file reading.
-#include "io/yaml_document.hpp"
+#include "hexapod/io/yaml_document.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "io/input_error.hpp"
+#include "hexapod/io/input_error.hpp"
 
 namespace hexapod::io::yaml_document_test {
 namespace {

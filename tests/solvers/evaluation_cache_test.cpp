@@ -1,20 +1,20 @@
-// The back ends' evaluation cache (src/solvers/evaluation_cache.hpp): the same point is evaluated
-// once, derivatives asked after values evaluate again, a new point evaluates again, and an
-// undefined point gives null.
-#include "solvers/evaluation_cache.hpp"
+// The back ends' evaluation cache (src/hexapod/solvers/evaluation_cache.hpp): the same point is
+// evaluated once, derivatives asked after values evaluate again, a new point evaluates again, and
+// an undefined point gives null.
+#include "hexapod/solvers/evaluation_cache.hpp"
 
 #include <gtest/gtest.h>
 
-#include "test_problems.hpp"
+#include "support/test_problems.hpp"
 
 namespace hexapod::evaluation_cache_test {
 namespace {
 
 TEST(EvaluationCache, EvaluatesOncePerPointAndDerivativeNeed) {
-  const testing::FunctionNlp nlp = testing::hs71();
+  const support::FunctionNlp nlp = support::hs71();
   int evaluations = 0;
   EvaluationCache cache(nlp, &evaluations);
-  const std::vector<double> x = testing::kHs71Start;
+  const std::vector<double> x = support::kHs71Start;
   const NlpEvaluation* e = cache.at(x.data(), false);
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->objective, 1 * 1 * (1 + 5 + 5) + 5);  // x1 x4 (x1 + x2 + x3) + x3
@@ -31,7 +31,7 @@ TEST(EvaluationCache, EvaluatesOncePerPointAndDerivativeNeed) {
 }
 
 TEST(EvaluationCache, UndefinedPointIsNull) {
-  const testing::FunctionNlp nlp = testing::partly_undefined();
+  const support::FunctionNlp nlp = support::partly_undefined();
   int evaluations = 0;
   EvaluationCache cache(nlp, &evaluations);
   const std::vector<double> undefined = {0.3, 0.5};  // x1 < 0.5

@@ -3,62 +3,62 @@
 // Rosenbrock function; equalities hold for every constrained algorithm; a run that meets an
 // undefined point stops and reports an evaluated point; an infeasible problem is not converged;
 // a progress row is reported per objective evaluation; exceptions are rethrown.
-#include "solvers/nlopt_backend.hpp"
+#include "hexapod/solvers/nlopt_backend.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 
-#include "solvers/test_problems.hpp"
+#include "support/test_problems.hpp"
 
 namespace hexapod::nlopt_backend_test {
 namespace {
 
-using testing::kCobylaTolerance;
-using testing::kDerivativeFreeObjectiveTolerance;
-using testing::kGradientObjectiveTolerance;
-using testing::kHs71Digits;
-using testing::kMmaTolerance;
-using testing::options_for;
+using support::kCobylaTolerance;
+using support::kDerivativeFreeObjectiveTolerance;
+using support::kGradientObjectiveTolerance;
+using support::kHs71Digits;
+using support::kMmaTolerance;
+using support::options_for;
 
 void expect_hs71_solved(const StartResult& result, double relative_tolerance) {
   EXPECT_TRUE(result.converged) << result.status;
   EXPECT_TRUE(result.evaluated);
-  EXPECT_NEAR(result.objective, testing::kHs71Objective,
-              (relative_tolerance + kHs71Digits) * testing::kHs71Objective)
+  EXPECT_NEAR(result.objective, support::kHs71Objective,
+              (relative_tolerance + kHs71Digits) * support::kHs71Objective)
       << result.status;
   EXPECT_LE(result.max_violation, SolverOptions().constraint_tolerance);
 }
 
 TEST(NloptBackendTest, GradientAlgorithmsSolveHs71) {
-  const testing::FunctionNlp nlp = testing::hs71();
+  const support::FunctionNlp nlp = support::hs71();
   for (Algorithm algorithm : {Algorithm::kSlsqp, Algorithm::kMma}) {
     SCOPED_TRACE(algorithm_name(algorithm));
     SolverOptions options = options_for(algorithm);
     if (algorithm == Algorithm::kMma) options.tolerance = kMmaTolerance;
     const StartResult result =
-        solve_with_nlopt(nlp, testing::kHs71Start, algorithm, options, 0, 1, {});
+        solve_with_nlopt(nlp, support::kHs71Start, algorithm, options, 0, 1, {});
     expect_hs71_solved(result, kGradientObjectiveTolerance);
     // At a minimum the objective error grows as the square of the error in x: an objective
     // within ~1e-8 relative (0.2e-6) allows x errors ~sqrt(0.2e-6) = 4e-4 (MMA shows 3e-4): 1e-3.
     constexpr double kGradientSolutionTolerance = 1e-3;
     for (int j = 0; j < 4; ++j)
-      EXPECT_NEAR(result.x[j], testing::kHs71Solution[j], kGradientSolutionTolerance) << j;
+      EXPECT_NEAR(result.x[j], support::kHs71Solution[j], kGradientSolutionTolerance) << j;
   }
 }
 
 TEST(NloptBackendTest, CobylaSolvesHs71) {
-  const testing::FunctionNlp nlp = testing::hs71();
+  const support::FunctionNlp nlp = support::hs71();
   SolverOptions options = options_for(Algorithm::kCobyla);
   options.tolerance = kCobylaTolerance;
   const StartResult result =
-      solve_with_nlopt(nlp, testing::kHs71Start, Algorithm::kCobyla, options, 0, 1, {});
+      solve_with_nlopt(nlp, support::kHs71Start, Algorithm::kCobyla, options, 0, 1, {});
   expect_hs71_solved(result, kDerivativeFreeObjectiveTolerance);
 }
 
 TEST(NloptBackendTest, BobyqaSolvesABoundedRosenbrock) {
-  const testing::FunctionNlp nlp = testing::rosenbrock();
+  const support::FunctionNlp nlp = support::rosenbrock();
   const StartResult result = solve_with_nlopt(nlp, {-1.2, 1}, Algorithm::kBobyqa,
                                               options_for(Algorithm::kBobyqa), 0, 1, {});
   EXPECT_TRUE(result.converged) << result.status;
@@ -70,7 +70,7 @@ TEST(NloptBackendTest, BobyqaSolvesABoundedRosenbrock) {
 }
 
 TEST(NloptBackendTest, EqualityConstraintHolds) {
-  const testing::FunctionNlp nlp = testing::nearest_point_on_line();
+  const support::FunctionNlp nlp = support::nearest_point_on_line();
   for (Algorithm algorithm : {Algorithm::kSlsqp, Algorithm::kMma, Algorithm::kCobyla}) {
     SCOPED_TRACE(algorithm_name(algorithm));
     const StartResult result =
@@ -80,12 +80,12 @@ TEST(NloptBackendTest, EqualityConstraintHolds) {
     // On the line the objective is within the constraint tolerance (1e-6) times the gradient
     // norm (~2) of the optimum, plus the ftol_rel stop: 1e-5.
     constexpr double kLineObjectiveTolerance = 1e-5;
-    EXPECT_NEAR(result.objective, testing::kLineObjective, kLineObjectiveTolerance);
+    EXPECT_NEAR(result.objective, support::kLineObjective, kLineObjectiveTolerance);
   }
 }
 
 TEST(NloptBackendTest, StopsAtAnUndefinedPoint) {
-  const testing::FunctionNlp nlp = testing::partly_undefined();
+  const support::FunctionNlp nlp = support::partly_undefined();
   for (Algorithm algorithm :
        {Algorithm::kSlsqp, Algorithm::kMma, Algorithm::kCobyla, Algorithm::kBobyqa}) {
     SCOPED_TRACE(algorithm_name(algorithm));
@@ -93,7 +93,7 @@ TEST(NloptBackendTest, StopsAtAnUndefinedPoint) {
         solve_with_nlopt(nlp, {0.9, 0.9}, algorithm, options_for(algorithm), 0, 1, {});
     ASSERT_TRUE(result.evaluated);
     EXPECT_TRUE(std::isfinite(result.objective));
-    EXPECT_GE(result.x[0], testing::kUndefinedBelow);
+    EXPECT_GE(result.x[0], support::kUndefinedBelow);
     if (!result.converged) {
       EXPECT_EQ(result.status, "stopped: the model is undefined at a trial point");
     }
@@ -101,21 +101,21 @@ TEST(NloptBackendTest, StopsAtAnUndefinedPoint) {
 }
 
 TEST(NloptBackendTest, InfeasibleProblemIsNotFeasible) {
-  const testing::FunctionNlp nlp = testing::infeasible();
+  const support::FunctionNlp nlp = support::infeasible();
   for (Algorithm algorithm : {Algorithm::kSlsqp, Algorithm::kMma, Algorithm::kCobyla}) {
     SCOPED_TRACE(algorithm_name(algorithm));
     const StartResult result =
         solve_with_nlopt(nlp, {0.5, 0.5}, algorithm, options_for(algorithm), 0, 1, {});
     EXPECT_TRUE(result.evaluated);
-    EXPECT_GT(result.max_violation, testing::kInfeasibleGap / 2) << result.status;
+    EXPECT_GT(result.max_violation, support::kInfeasibleGap / 2) << result.status;
   }
 }
 
 TEST(NloptBackendTest, OneProgressRowPerObjectiveEvaluation) {
-  const testing::FunctionNlp nlp = testing::hs71();
+  const support::FunctionNlp nlp = support::hs71();
   int rows = 0;
   const StartResult result =
-      solve_with_nlopt(nlp, testing::kHs71Start, Algorithm::kCobyla,
+      solve_with_nlopt(nlp, support::kHs71Start, Algorithm::kCobyla,
                        options_for(Algorithm::kCobyla), 2, 5, [&](const Progress& row) {
                          EXPECT_EQ(row.start, 2);
                          EXPECT_EQ(row.starts, 5);
@@ -128,18 +128,18 @@ TEST(NloptBackendTest, OneProgressRowPerObjectiveEvaluation) {
 }
 
 TEST(NloptBackendTest, MaxEvaluationsIsNotConverged) {
-  const testing::FunctionNlp nlp = testing::hs71();
+  const support::FunctionNlp nlp = support::hs71();
   SolverOptions options = options_for(Algorithm::kCobyla);
   options.max_evaluations = 10;
   const StartResult result =
-      solve_with_nlopt(nlp, testing::kHs71Start, Algorithm::kCobyla, options, 0, 1, {});
+      solve_with_nlopt(nlp, support::kHs71Start, Algorithm::kCobyla, options, 0, 1, {});
   EXPECT_FALSE(result.converged);
   EXPECT_EQ(result.status, "MAXEVAL_REACHED: stopped after 10 evaluations, not converged");
   EXPECT_EQ(result.evaluations, 10);
 }
 
 TEST(NloptBackendTest, IsresIsRepeatableForASeed) {
-  const testing::FunctionNlp nlp = testing::six_hump_camel();
+  const support::FunctionNlp nlp = support::six_hump_camel();
   SolverOptions options = options_for(Algorithm::kIsres);
   options.max_evaluations = 500;
   const StartResult first = solve_with_nlopt(nlp, {2, 1}, Algorithm::kIsres, options, 0, 1, {});
@@ -150,7 +150,7 @@ TEST(NloptBackendTest, IsresIsRepeatableForASeed) {
 }
 
 TEST(NloptBackendTest, RethrowsAnExceptionOfTheNlp) {
-  const testing::FunctionNlp nlp({0}, {1}, {}, {}, [](const double*, bool, NlpEvaluation*) -> bool {
+  const support::FunctionNlp nlp({0}, {1}, {}, {}, [](const double*, bool, NlpEvaluation*) -> bool {
     throw std::runtime_error("model bug");
   });
   EXPECT_THROW(

@@ -3,25 +3,25 @@
 // multistart finding the six-hump camel's global minimum where one start from a bad x0 does not,
 // results independent of the thread count, the choice of the best start, serialised progress,
 // and the invalid arguments.
-#include "solvers/solve.hpp"
+#include "hexapod/solvers/solve.hpp"
 
 #include <gtest/gtest.h>
 
 #include <mutex>
 #include <stdexcept>
 
-#include "core/sobol.hpp"
-#include "solvers/test_problems.hpp"
+#include "hexapod/core/sobol.hpp"
+#include "support/test_problems.hpp"
 
 namespace hexapod::solve_test {
 namespace {
 
-using testing::kCobylaTolerance;
-using testing::kDerivativeFreeObjectiveTolerance;
-using testing::kGradientObjectiveTolerance;
-using testing::kHs71Digits;
-using testing::kMmaTolerance;
-using testing::options_for;
+using support::kCobylaTolerance;
+using support::kDerivativeFreeObjectiveTolerance;
+using support::kGradientObjectiveTolerance;
+using support::kHs71Digits;
+using support::kMmaTolerance;
+using support::options_for;
 
 // The camel's minima are given to 10 (global) and 7 (second) digits; a converged local run is
 // within 1e-8 of them: 1e-6 absolute.
@@ -54,7 +54,7 @@ TEST(SolveTest, AlgorithmTraits) {
 }
 
 TEST(SolveTest, EveryConstrainedAlgorithmSolvesHs71) {
-  const testing::FunctionNlp nlp = testing::hs71();
+  const support::FunctionNlp nlp = support::hs71();
   struct Case {
     Algorithm algorithm;
     double stopping_tolerance;   // options.tolerance
@@ -72,41 +72,41 @@ TEST(SolveTest, EveryConstrainedAlgorithmSolvesHs71) {
     SCOPED_TRACE(algorithm_name(algorithm));
     SolverOptions options = options_for(algorithm);
     options.tolerance = stopping_tolerance;
-    const SolveResult result = solve(nlp, testing::kHs71Start, options);
+    const SolveResult result = solve(nlp, support::kHs71Start, options);
     ASSERT_EQ(result.best, 0);
     EXPECT_TRUE(result.feasible());
     EXPECT_EQ(result.algorithm, algorithm);
     const StartResult& best = result.best_start();
     EXPECT_TRUE(best.converged) << best.status;
-    EXPECT_NEAR(best.objective, testing::kHs71Objective,
-                (tolerance + kHs71Digits) * testing::kHs71Objective)
+    EXPECT_NEAR(best.objective, support::kHs71Objective,
+                (tolerance + kHs71Digits) * support::kHs71Objective)
         << best.status;
   }
 }
 
 TEST(SolveTest, IsresIsPolishedFromItsBestPoint) {
-  const testing::FunctionNlp nlp = testing::hs71();
+  const support::FunctionNlp nlp = support::hs71();
   SolverOptions options = options_for(Algorithm::kIsres);
   options.polish = Algorithm::kCobyla;
   options.tolerance = kCobylaTolerance;
   options.max_evaluations = 1000;
   int rows = 0;
-  const SolveResult result = solve(nlp, testing::kHs71Start, options, [&](const Progress& row) {
+  const SolveResult result = solve(nlp, support::kHs71Start, options, [&](const Progress& row) {
     EXPECT_EQ(row.iteration, ++rows);  // the polish numbers on after isres
   });
   const StartResult& best = result.best_start();
   EXPECT_TRUE(best.converged) << best.status;
-  EXPECT_EQ(best.x0, testing::kHs71Start);
+  EXPECT_EQ(best.x0, support::kHs71Start);
   EXPECT_EQ(best.status.rfind("isres 1000 evaluations (MAXEVAL_REACHED", 0), 0u) << best.status;
   EXPECT_NE(best.status.find("), then cobyla: "), std::string::npos) << best.status;
   EXPECT_GT(best.evaluations, options.max_evaluations);
   EXPECT_EQ(int(best.history.size()), rows);
-  EXPECT_NEAR(best.objective, testing::kHs71Objective,
-              (kDerivativeFreeObjectiveTolerance + kHs71Digits) * testing::kHs71Objective);
+  EXPECT_NEAR(best.objective, support::kHs71Objective,
+              (kDerivativeFreeObjectiveTolerance + kHs71Digits) * support::kHs71Objective);
 }
 
 TEST(SolveTest, BobyqaSolvesABoundedProblem) {
-  const testing::FunctionNlp nlp = testing::rosenbrock();
+  const support::FunctionNlp nlp = support::rosenbrock();
   const SolveResult result = solve(nlp, {-1.2, 1}, options_for(Algorithm::kBobyqa));
   EXPECT_TRUE(result.feasible());
   EXPECT_TRUE(result.best_start().converged) << result.best_start().status;
@@ -116,7 +116,7 @@ TEST(SolveTest, BobyqaSolvesABoundedProblem) {
 }
 
 TEST(SolveTest, StartsAreX0ThenSobolPointsInTheBox) {
-  const testing::FunctionNlp nlp = testing::six_hump_camel();
+  const support::FunctionNlp nlp = support::six_hump_camel();
   SolverOptions options = options_for(Algorithm::kSlsqp);
   options.starts = 5;
   options.seed = 3;
@@ -134,7 +134,7 @@ TEST(SolveTest, StartsAreX0ThenSobolPointsInTheBox) {
 }
 
 TEST(SolveTest, SeedOneStartsAtTheCentreOfTheBox) {
-  const testing::FunctionNlp nlp = testing::six_hump_camel();
+  const support::FunctionNlp nlp = support::six_hump_camel();
   SolverOptions options = options_for(Algorithm::kSlsqp);
   options.starts = 2;
   const SolveResult result = solve(nlp, {0.5, 0.5}, options);
@@ -142,19 +142,19 @@ TEST(SolveTest, SeedOneStartsAtTheCentreOfTheBox) {
 }
 
 TEST(SolveTest, MultistartFindsTheGlobalMinimum) {
-  const testing::FunctionNlp nlp = testing::six_hump_camel();
+  const support::FunctionNlp nlp = support::six_hump_camel();
   for (Algorithm algorithm : {Algorithm::kSlsqp, Algorithm::kIpopt}) {
     SCOPED_TRACE(algorithm_name(algorithm));
     SolverOptions options = options_for(algorithm);
-    const SolveResult single = solve(nlp, testing::kCamelBadStart, options);
-    EXPECT_NEAR(single.best_start().objective, testing::kCamelSecondMinimum, kCamelTolerance);
+    const SolveResult single = solve(nlp, support::kCamelBadStart, options);
+    EXPECT_NEAR(single.best_start().objective, support::kCamelSecondMinimum, kCamelTolerance);
 
     options.starts = 16;
-    const SolveResult multi = solve(nlp, testing::kCamelBadStart, options);
+    const SolveResult multi = solve(nlp, support::kCamelBadStart, options);
     ASSERT_GE(multi.best, 1);
     EXPECT_TRUE(multi.best_start().converged);
-    EXPECT_NEAR(multi.best_start().objective, testing::kCamelGlobalMinimum, kCamelTolerance);
-    EXPECT_NEAR(multi.starts[0].objective, testing::kCamelSecondMinimum, kCamelTolerance);
+    EXPECT_NEAR(multi.best_start().objective, support::kCamelGlobalMinimum, kCamelTolerance);
+    EXPECT_NEAR(multi.starts[0].objective, support::kCamelSecondMinimum, kCamelTolerance);
   }
 }
 
@@ -170,23 +170,23 @@ void expect_identical(const SolveResult& a, const SolveResult& b) {
 }
 
 TEST(SolveTest, ResultDoesNotDependOnTheThreadCount) {
-  const testing::FunctionNlp nlp = testing::hs71();
+  const support::FunctionNlp nlp = support::hs71();
   for (Algorithm algorithm : {Algorithm::kIpopt, Algorithm::kSlsqp, Algorithm::kCobyla}) {
     SCOPED_TRACE(algorithm_name(algorithm));
     SolverOptions options = options_for(algorithm);
     options.tolerance = kCobylaTolerance;  // that all three converge, for the best choice
     options.starts = 8;
     options.threads = 1;
-    const SolveResult serial = solve(nlp, testing::kHs71Start, options);
+    const SolveResult serial = solve(nlp, support::kHs71Start, options);
     for (int threads : {2, 5}) {
       options.threads = threads;
-      expect_identical(serial, solve(nlp, testing::kHs71Start, options));
+      expect_identical(serial, solve(nlp, support::kHs71Start, options));
     }
   }
 }
 
 TEST(SolveTest, ProgressIsSerialisedAndComplete) {
-  const testing::FunctionNlp nlp = testing::six_hump_camel();
+  const support::FunctionNlp nlp = support::six_hump_camel();
   SolverOptions options = options_for(Algorithm::kSlsqp);
   options.starts = 8;
   options.threads = 4;
@@ -209,7 +209,7 @@ TEST(SolveTest, ProgressIsSerialisedAndComplete) {
 }
 
 TEST(SolveTest, InfeasibleProblemIsNotFeasible) {
-  const testing::FunctionNlp nlp = testing::infeasible();
+  const support::FunctionNlp nlp = support::infeasible();
   for (Algorithm algorithm : {Algorithm::kIpopt, Algorithm::kSlsqp, Algorithm::kCobyla}) {
     SCOPED_TRACE(algorithm_name(algorithm));
     SolverOptions options = options_for(algorithm);
@@ -221,7 +221,7 @@ TEST(SolveTest, InfeasibleProblemIsNotFeasible) {
 }
 
 TEST(SolveTest, UndefinedRegionNeverGivesANaN) {
-  const testing::FunctionNlp nlp = testing::partly_undefined();
+  const support::FunctionNlp nlp = support::partly_undefined();
   for (Algorithm algorithm : {Algorithm::kIpopt, Algorithm::kSlsqp, Algorithm::kMma,
                               Algorithm::kCobyla, Algorithm::kBobyqa}) {
     SCOPED_TRACE(algorithm_name(algorithm));
@@ -232,7 +232,7 @@ TEST(SolveTest, UndefinedRegionNeverGivesANaN) {
     const SolveResult result = solve(nlp, {0.9, 0.9}, options);
     ASSERT_GE(result.best, 0);
     EXPECT_TRUE(std::isfinite(result.best_start().objective));
-    EXPECT_GE(result.best_start().x[0], testing::kUndefinedBelow);
+    EXPECT_GE(result.best_start().x[0], support::kUndefinedBelow);
     for (const StartResult& start : result.starts) {
       EXPECT_FALSE(std::isnan(start.objective)) << start.start;
       if (!start.evaluated) {
@@ -253,7 +253,7 @@ struct BestCase {
 TEST(SolveTest, BestIsConvergedAndFeasibleThenLowestThenFirst) {
   // A one-variable problem whose "solution" is whatever x0 the start got: 0 evaluations, and
   // the objective and violation are those of x; the rule is checked on crafted starts instead.
-  const testing::FunctionNlp nlp({0, 0}, {1, 1}, {0}, {0.5},
+  const support::FunctionNlp nlp({0, 0}, {1, 1}, {0}, {0.5},
                                  [](const double* x, bool derivatives, NlpEvaluation* out) {
                                    out->objective = x[0];
                                    out->constraints[0] = x[1];
@@ -281,7 +281,7 @@ TEST(SolveTest, BestIsConvergedAndFeasibleThenLowestThenFirst) {
 }
 
 TEST(SolveTest, InvalidArguments) {
-  const testing::FunctionNlp hs71 = testing::hs71();
+  const support::FunctionNlp hs71 = support::hs71();
   const SolverOptions ipopt = options_for(Algorithm::kIpopt);
   try {
     solve(hs71, {1, 5, 5.5, 1}, ipopt);
@@ -290,26 +290,26 @@ TEST(SolveTest, InvalidArguments) {
     EXPECT_NE(std::string(e.what()).find("variable x3"), std::string::npos) << e.what();
   }
   EXPECT_THROW(solve(hs71, {1, 5, 5}, ipopt), std::invalid_argument);
-  EXPECT_THROW(solve(hs71, testing::kHs71Start, options_for(Algorithm::kBobyqa)),
+  EXPECT_THROW(solve(hs71, support::kHs71Start, options_for(Algorithm::kBobyqa)),
                std::invalid_argument);
   SolverOptions isres = options_for(Algorithm::kIsres);
   isres.polish = Algorithm::kBobyqa;  // the polish must take the constraints too
-  EXPECT_THROW(solve(hs71, testing::kHs71Start, isres), std::invalid_argument);
+  EXPECT_THROW(solve(hs71, support::kHs71Start, isres), std::invalid_argument);
   isres.polish = Algorithm::kIsres;
-  EXPECT_THROW(solve(hs71, testing::kHs71Start, isres), std::invalid_argument);
+  EXPECT_THROW(solve(hs71, support::kHs71Start, isres), std::invalid_argument);
   isres.polish = Algorithm::kSlsqp;
   isres.starts = 2;
-  EXPECT_THROW(solve(hs71, testing::kHs71Start, isres), std::invalid_argument);
+  EXPECT_THROW(solve(hs71, support::kHs71Start, isres), std::invalid_argument);
   SolverOptions no_starts = ipopt;
   no_starts.starts = 0;
-  EXPECT_THROW(solve(hs71, testing::kHs71Start, no_starts), std::invalid_argument);
+  EXPECT_THROW(solve(hs71, support::kHs71Start, no_starts), std::invalid_argument);
   SolverOptions seed_zero = ipopt;
   seed_zero.starts = 2;
   seed_zero.seed = 0;
-  EXPECT_THROW(solve(hs71, testing::kHs71Start, seed_zero), std::invalid_argument);
+  EXPECT_THROW(solve(hs71, support::kHs71Start, seed_zero), std::invalid_argument);
 
   // Infinite bounds: a single local start is fine, sampling starts and isres are not.
-  const testing::FunctionNlp unbounded({-testing::kInfinity}, {testing::kInfinity}, {}, {},
+  const support::FunctionNlp unbounded({-support::kInfinity}, {support::kInfinity}, {}, {},
                                        [](const double* x, bool derivatives, NlpEvaluation* out) {
                                          out->objective = (x[0] - 3) * (x[0] - 3);
                                          if (derivatives) out->gradient = {2 * (x[0] - 3)};
@@ -324,7 +324,7 @@ TEST(SolveTest, InvalidArguments) {
 
   // More than 21 variables cannot be sampled.
   const int n = SobolSequence::kMaxDimension + 1;
-  const testing::FunctionNlp wide(std::vector<double>(n, 0), std::vector<double>(n, 1), {}, {},
+  const support::FunctionNlp wide(std::vector<double>(n, 0), std::vector<double>(n, 1), {}, {},
                                   [](const double*, bool, NlpEvaluation* out) {
                                     out->objective = 0;
                                     return true;
@@ -335,7 +335,7 @@ TEST(SolveTest, InvalidArguments) {
 }
 
 TEST(SolveTest, RethrowsAnExceptionFromAnyThread) {
-  const testing::FunctionNlp nlp = testing::six_hump_camel();
+  const support::FunctionNlp nlp = support::six_hump_camel();
   SolverOptions options = options_for(Algorithm::kSlsqp);
   options.starts = 8;
   options.threads = 3;

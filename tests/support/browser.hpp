@@ -27,7 +27,7 @@
 #include <system_error>
 #include <vector>
 
-namespace hexapod::testing {
+namespace hexapod::support {
 
 struct BrowserImage {
   std::string alt;
@@ -218,16 +218,16 @@ inline bool browser_required() {
   return required && std::string(required) == "1";
 }
 
-}  // namespace hexapod::testing
+}  // namespace hexapod::support
 
 // In a test body: skip without a browser, or fail when one is required.
 #define HEXAPOD_SKIP_OR_FAIL_WITHOUT_BROWSER()                                              \
   do {                                                                                      \
-    if (!hexapod::testing::browser_available()) {                                           \
-      if (hexapod::testing::browser_required())                                             \
-        FAIL() << "HEXAPOD_REQUIRE_BROWSER=1 but " << hexapod::testing::chromium_path()     \
+    if (!hexapod::support::browser_available()) {                                           \
+      if (hexapod::support::browser_required())                                             \
+        FAIL() << "HEXAPOD_REQUIRE_BROWSER=1 but " << hexapod::support::chromium_path()     \
                << " is missing or does not run (Debian: apt-get install chromium)";         \
-      GTEST_SKIP() << "no browser: " << hexapod::testing::chromium_path()                   \
+      GTEST_SKIP() << "no browser: " << hexapod::support::chromium_path()                   \
                    << " is missing or does not run (Debian: apt-get install chromium; set " \
                       "HEXAPOD_REQUIRE_BROWSER=1 to make this a failure)";                  \
     }                                                                                       \

@@ -1,8 +1,0 @@
-#include "design/design_terms.hpp"
-
-namespace hexapod {
-
-template bool evaluate_terms<double>(const TermSetup&, const std::vector<double>&,
-                                     TermPieces<double>*);
-
-}  // namespace hexapod

@@ -1,0 +1,13 @@
+# analysis: the named metrics with units, the requirement set and the check against it.
+hexapod_layer(
+  analysis
+  SOURCES analysis.cpp
+          check.cpp
+          elastic.cpp
+          geometry_checks.cpp
+          note_method.cpp
+          note_values.cpp
+          range_of_motion.cpp
+          requirements.cpp
+          series.cpp
+  PUBLIC hexapod::core)

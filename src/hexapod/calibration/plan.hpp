@@ -1,0 +1,77 @@
+// Planning a calibration (`hexapod plan-calibration`): which N of a set of candidate
+// poses to measure so that calibrate (calibration/fit.hpp) determines the parameters best.
+//
+// At the nominal parameters, leg i's residual at pose k (R_k, t_k) in units of reading_sigma has
+// the row (analytic, with n = (t_k + R_k b_i - a_i) / L_ik and the nominal reading
+// r_ik = (L_ik - o_i) / g_i)
+//
+//   j_ik = [ -n^T, (R_k^T n)^T, -1, -r_ik ] / reading_sigma          (free columns only)
+//
+// and a chosen set S gives leg i the information matrix M_i = sum_{k in S} j_ik j_ik^T + P_i, P_i
+// the priors' diag(1 / sigma_prior^2) (in the same units). The predicted a priori covariance is
+// M_i^-1 (through leg_uncertainty on the stacked rows, exactly as calibrate reports it when the
+// fit lands near nominal).
+//
+// Criterion, D-optimal: maximise sum_i log det M_i, the volume of the six legs' confidence
+// ellipsoids shrunk together; invariant to the parameters' units, so metres, offsets and gains
+// weigh fairly. Search:
+//   greedy     from none, add the candidate with the largest gain sum_i log(1 + j^T M_i^-1 j)
+//              (a tiny ridge delta_i I, 1e-9 of a candidate's mean information, keeps M_i
+//              invertible before there are enough poses; the exchange drops it once every leg
+//              has more poses than free parameters, or a prior on each);
+//   exchange   Fedorov: swap the chosen s and unchosen c with the largest sum_i log det of the
+//              swapped information, evaluated as log det M_i,-s + log(1 + j_c^T M_i,-s^-1 j_c)
+//              with M_i,-s the information without s, formed and factorised afresh (the update
+//              formula (1 + d(c)) (1 - d(s)) + d(s, c)^2 on M_i alone cancels catastrophically
+//              when a pose's leverage d(s) is near 1), while it gains more than kPlanImprovement.
+// A pose is chosen at most once. Deterministic: ties go to the lowest index.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "hexapod/calibration/fit.hpp"
+
+namespace hexapod {
+
+// A swap is taken only if it raises sum_i log det M_i by more than this (a relative change of the
+// determinant's product of 1e-9: below that the plan does not measurably change a sigma).
+inline constexpr double kPlanImprovement = 1e-9;
+
+struct CalibrationPlan {
+  std::vector<int> chosen;  // indices into the candidates, ascending
+  std::array<LegUncertainty, kLegs> predicted;
+  double log_det = 0;      // sum_i log det M_i of the chosen poses (no ridge), SI units
+  int exchanges = 0;       // swaps made after the greedy start
+  bool converged = false;  // no swap improves (false: stopped at max_exchanges)
+};
+
+// What a hexapod at the nominal parameters reads at `poses` (weight 1, no noise): reading_i =
+// (L_i - offset_i) / gain_i.
+std::vector<Measurement> nominal_measurements(const Geometry<double>& nominal,
+                                              const std::array<double, kLegs>& nominal_offsets,
+                                              const std::array<double, kLegs>& nominal_gains,
+                                              const std::vector<Pose<double>>& poses);
+
+// The predicted uncertainty (a priori: the noise is options.reading_sigma) of calibrate with
+// `options` from measurements at `poses` (weight 1) of a hexapod at the nominal parameters.
+// Throws std::invalid_argument as calibrate does (fewer poses than a leg's free parameters, bad
+// options) and when a leg is unreachable at a pose.
+std::array<LegUncertainty, kLegs> predict_calibration(
+    const Geometry<double>& nominal, const std::array<double, kLegs>& nominal_offsets,
+    const std::array<double, kLegs>& nominal_gains, const std::vector<Pose<double>>& poses,
+    const CalibrationOptions& options);
+
+// Chooses `count` of `candidates`. Throws std::invalid_argument when count exceeds the candidates
+// or is below a leg's free parameters, and as predict_calibration. max_exchanges < 0: no limit.
+CalibrationPlan plan_calibration(const Geometry<double>& nominal,
+                                 const std::array<double, kLegs>& nominal_offsets,
+                                 const std::array<double, kLegs>& nominal_gains,
+                                 const std::vector<Pose<double>>& candidates, int count,
+                                 const CalibrationOptions& options, int max_exchanges = -1);
+
+// sum_i sum_j log s_ij^2 over the legs' singular values: log det M_i summed (-infinity when a
+// leg's information is singular).
+double log_det_information(const std::array<LegUncertainty, kLegs>& predicted);
+
+}  // namespace hexapod

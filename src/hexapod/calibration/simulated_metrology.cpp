@@ -1,0 +1,79 @@
+#include "hexapod/calibration/simulated_metrology.hpp"
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "hexapod/analysis/errors.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/units.hpp"
+
+namespace hexapod {
+namespace {
+
+// Uniform on [0, 1) from 53 random bits, and standard normal by Box-Muller (the cosine branch
+// only, so each normal draw uses exactly two uniforms): the same numbers on every platform.
+class Draws {
+ public:
+  explicit Draws(std::uint64_t seed) : engine_(seed) {}
+  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  double symmetric(double half_range) { return (2 * uniform() - 1) * half_range; }
+  double normal(double sigma) {
+    const double u1 = 1 - uniform();  // (0, 1]: the logarithm stays finite
+    const double u2 = uniform();
+    return sigma * std::sqrt(-2 * std::log(u1)) * std::cos(2 * units::kPi * u2);
+  }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+}  // namespace
+
+SimulatedMetrology simulate_metrology(const Design& design, const SimulationOptions& o) {
+  Draws draw(o.seed);
+  Draws pose_draw(o.pose_seed.value_or(o.seed) ^ 0x9e3779b97f4a7c15ULL);  // another stream
+  SimulatedMetrology s;
+  s.truth = design.geometry;
+  for (int i = 0; i < kLegs; ++i) {
+    for (int k = 0; k < 3; ++k) s.truth.a_base[i][k] += draw.normal(o.joint_error);
+    for (int k = 0; k < 3; ++k) s.truth.b_platform[i][k] += draw.normal(o.joint_error);
+    s.truth_readings.offset[i] = design.readings.offset[i] + draw.normal(o.offset_error);
+    s.truth_readings.gain[i] = design.readings.gain[i] * (1 + draw.normal(o.gain_error));
+  }
+  const Vec3<double> about = design.geometry.reference(o.about);
+  const int count = o.at.empty() ? o.poses : static_cast<int>(o.at.size());
+  for (int n = 0; n < count; ++n) {
+    Pose<double> pose;
+    if (o.at.empty()) {
+      Vec3<double> dt;
+      for (int k = 0; k < 3; ++k) dt[k] = pose_draw.symmetric(o.translation_range);
+      const double rx = pose_draw.symmetric(o.rotation_range),
+                   ry = pose_draw.symmetric(o.rotation_range),
+                   rz = pose_draw.symmetric(o.rotation_range);
+      // The pose is defined on the nominal geometry's frames, which the truth shares.
+      pose = pose_about(design.geometry, about, dt, tip_tilt_twist(rx, ry, rz));
+    } else {
+      pose = o.at[n];
+    }
+    const Vec6<double> lengths = leg_lengths(s.truth, pose);
+    Measurement m;
+    for (int i = 0; i < kLegs; ++i) {
+      if (!(lengths[i] > 0)) throw DesignError("a simulated pose gives a leg of zero length");
+      m.readings[i] = (lengths[i] - s.truth_readings.offset[i]) / s.truth_readings.gain[i] +
+                      pose_draw.normal(o.reading_noise);
+    }
+    m.base_T_platform = pose;
+    for (int k = 0; k < 3; ++k)
+      m.base_T_platform.translation[k] += pose_draw.normal(o.position_noise);
+    const double ex = pose_draw.normal(o.angle_noise), ey = pose_draw.normal(o.angle_noise),
+                 ez = pose_draw.normal(o.angle_noise);
+    m.base_T_platform.rotation = tip_tilt_twist(ex, ey, ez) * pose.rotation;
+    s.true_poses.push_back(pose);
+    s.measurements.push_back(m);
+  }
+  return s;
+}
+
+}  // namespace hexapod

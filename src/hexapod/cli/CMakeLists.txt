@@ -1,0 +1,23 @@
+# cli: the hexapod executable, one file per subcommand.
+add_executable(
+  hexapod
+  analyze.cpp
+  calibrate.cpp
+  calibration_options.cpp
+  check.cpp
+  design_options.cpp
+  fk.cpp
+  ik.cpp
+  main.cpp
+  optimize.cpp
+  plan_calibration.cpp
+  reproduce.cpp
+  simulate_metrology.cpp)
+set(root ${PROJECT_BINARY_DIR}/include/cli)
+file(MAKE_DIRECTORY ${root}/hexapod)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${root}/hexapod/cli SYMBOLIC)
+target_include_directories(hexapod PRIVATE ${root})
+target_link_libraries(hexapod PRIVATE hexapod::io CLI11::CLI11)
+hexapod_target_options(hexapod)
+# ./build/hexapod, where the README says it is.
+set_target_properties(hexapod PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

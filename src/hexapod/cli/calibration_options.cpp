@@ -1,0 +1,90 @@
+#include "hexapod/cli/calibration_options.hpp"
+
+#include <algorithm>
+#include <utility>
+
+#include "hexapod/cli/design_options.hpp"
+#include "hexapod/io/input_error.hpp"
+#include "hexapod/io/quantity.hpp"
+
+namespace hexapod::cli {
+namespace {
+
+// "3.offset" or "1.a_z": leg 1-6 and a parameter name.
+void hold_parameter(const std::string& text, CalibrationOptions* options) {
+  const std::size_t dot = text.find('.');
+  const std::string leg = text.substr(0, dot);
+  if (dot != std::string::npos && leg.size() == 1 && leg[0] >= '1' && leg[0] <= '6') {
+    const std::string name = text.substr(dot + 1);
+    for (int p = 0; p < kLegParameters; ++p) {
+      if (name == leg_parameter_name(p)) {
+        options->held[leg[0] - '1'][p] = true;
+        return;
+      }
+    }
+  }
+  throw io::InputError("--hold " + text +
+                       ": expected LEG.PARAMETER, LEG 1-6 and PARAMETER one of a_x, a_y, a_z, "
+                       "b_x, b_y, b_z, offset, gain (e.g. --hold 3.offset)");
+}
+
+}  // namespace
+
+void add_calibration_model_options(CLI::App& command, CalibrationModelOptions& options) {
+  command.add_flag("--fit-gains", options.fit_gains, "fit each leg's reading gain too");
+  command
+      .add_option("--noise", options.noise,
+                  "1 sigma of a leg-length residual (metrology and encoder)")
+      ->capture_default_str();
+  command
+      .add_option("--joint-prior", options.joint_prior,
+                  "1 sigma of each joint coordinate about nominal (0: no prior)")
+      ->capture_default_str();
+  command
+      .add_option("--offset-prior", options.offset_prior,
+                  "1 sigma of each offset about nominal (0: no prior)")
+      ->capture_default_str();
+  command.add_option("--gain-prior", options.gain_prior, "1 sigma of each gain about nominal")
+      ->capture_default_str();
+  command.add_option("--hold", options.hold, "hold LEG.PARAMETER at nominal, e.g. 3.offset");
+}
+
+CalibrationOptions calibration_options(const CalibrationModelOptions& o) {
+  constexpr int kLength = static_cast<int>(io::Dimension::kLength);
+  constexpr int kNumber = static_cast<int>(io::Dimension::kDimensionless);
+  CalibrationOptions options;
+  options.fit_gains = o.fit_gains;
+  options.reading_sigma = option_quantity("--noise", o.noise, kLength);
+  options.joint_prior_sigma = option_quantity("--joint-prior", o.joint_prior, kLength);
+  options.offset_prior_sigma = option_quantity("--offset-prior", o.offset_prior, kLength);
+  options.gain_prior_sigma = option_quantity("--gain-prior", o.gain_prior, kNumber);
+  for (const std::string& h : o.hold) hold_parameter(h, &options);
+  return options;
+}
+
+std::string calibration_model_text(const CalibrationModelOptions& o) {
+  return std::string("free: joints, offsets") + (o.fit_gains ? ", gains" : "") + "; noise " +
+         o.noise + "; priors: joints " + o.joint_prior + ", offsets " + o.offset_prior +
+         (o.fit_gains ? ", gains " + o.gain_prior : "") +
+         (o.hold.empty() ? "" : "; held: " + std::to_string(o.hold.size()) + " parameters");
+}
+
+std::vector<std::string> undetermined_directions(int leg, const LegUncertainty& uncertainty,
+                                                 const Geometry<double>& nominal) {
+  std::vector<std::pair<std::string, int>> described;
+  for (int k = 0; k < uncertainty.null_directions.cols(); ++k) {
+    const std::string d = describe_null_direction(leg, uncertainty.null_directions.col(k), nominal);
+    const auto same = std::find_if(described.begin(), described.end(),
+                                   [&](const auto& e) { return e.first == d; });
+    if (same == described.end())
+      described.emplace_back(d, 1);
+    else
+      ++same->second;
+  }
+  std::vector<std::string> lines;
+  for (const auto& [d, count] : described)
+    lines.push_back(count == 1 ? d : d + " (" + std::to_string(count) + " directions)");
+  return lines;
+}
+
+}  // namespace hexapod::cli

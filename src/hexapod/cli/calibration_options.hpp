@@ -1,0 +1,36 @@
+// The calibration-model options that `calibrate` and `plan-calibration` share: --fit-gains,
+// --noise (1 sigma of a leg-length residual), --joint-prior, --offset-prior, --gain-prior and
+// --hold LEG.PARAMETER, turned into calibration/fit.hpp's CalibrationOptions; and the
+// undetermined directions of a leg in words, one line per distinct description.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "hexapod/calibration/fit.hpp"
+#include "hexapod/core/geometry.hpp"
+
+namespace hexapod::cli {
+
+struct CalibrationModelOptions {
+  bool fit_gains = false;
+  std::string noise = "1 um";
+  std::string joint_prior = "0 mm", offset_prior = "0 mm", gain_prior = "0";
+  std::vector<std::string> hold;
+};
+
+void add_calibration_model_options(CLI::App& command, CalibrationModelOptions& options);
+
+// Throws io::InputError naming the option (a bad quantity or unit, an unknown --hold).
+CalibrationOptions calibration_options(const CalibrationModelOptions& options);
+
+// "free: joints, offsets[, gains]; noise 1 um; priors: joints 0 mm, offsets 0 mm[, gains 0]".
+std::string calibration_model_text(const CalibrationModelOptions& options);
+
+// describe_null_direction of each of the leg's near-null directions (leg 0-based), the same
+// description once with "(N directions)" when it stands for several.
+std::vector<std::string> undetermined_directions(int leg, const LegUncertainty& uncertainty,
+                                                 const Geometry<double>& nominal);
+
+}  // namespace hexapod::cli

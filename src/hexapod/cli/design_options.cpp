@@ -1,0 +1,65 @@
+#include "hexapod/cli/design_options.hpp"
+
+#include "hexapod/io/builtin_inputs.hpp"
+#include "hexapod/io/design_loader.hpp"
+#include "hexapod/io/input_error.hpp"
+#include "hexapod/io/quantity.hpp"
+#include "hexapod/io/requirements_loader.hpp"
+
+namespace hexapod::cli {
+
+void add_design_options(CLI::App& command, DesignOptions& options) {
+  command.add_option("CONFIG", options.config,
+                     "design file (YAML); default: the built-in DECam configuration 2 of the note "
+                     "(configs/decam-configuration-2.yaml)");
+  command.add_option("--set", options.overrides,
+                     "override a design value, e.g. --set geometry.plate_separation=460mm "
+                     "(repeatable; [i] picks a list entry, 1-based)");
+}
+
+LoadedDesign load_design(const DesignOptions& options) {
+  std::vector<io::Override> overrides;
+  for (const std::string& text : options.overrides) overrides.push_back(io::parse_override(text));
+  if (options.config.empty()) {
+    return {io::load_design_text(io::kDefaultDesignText, io::kDefaultDesignName, overrides),
+            std::string("built-in default (") + io::kDefaultDesignName + ")"};
+  }
+  return {io::load_design_file(options.config, overrides), options.config};
+}
+
+void add_output_options(CLI::App& command, OutputOptions& options, const std::string& what) {
+  command.add_option("--out", options.dir, "also write " + what + " to this new directory");
+  command.add_flag("--force", options.force, "replace the --out directory if it exists");
+}
+
+LoadedRequirements load_requirements(const std::string& path) {
+  if (path.empty())
+    return {io::load_requirements_text(io::kDefaultRequirementsText, io::kDefaultRequirementsName),
+            std::string("built-in default (") + io::kDefaultRequirementsName + ")"};
+  return {io::load_requirements_file(path), path};
+}
+
+void add_reference_option(CLI::App& command, std::string& reference_name) {
+  command
+      .add_option("--reference", reference_name,
+                  "the point the pose is about: motion_plate, centre_of_mass or focal_plane")
+      ->check(CLI::IsMember({"motion_plate", "centre_of_mass", "focal_plane"}))
+      ->capture_default_str();
+}
+
+ReferencePoint reference_point(const std::string& name) {
+  for (const ReferencePoint p :
+       {ReferencePoint::kMotionPlate, ReferencePoint::kCentreOfMass, ReferencePoint::kFocalPlane})
+    if (reference_point_name(p) == name) return p;
+  throw io::InputError("--reference " + name + ": unknown reference point");
+}
+
+double option_quantity(const std::string& option, const std::string& text, int dimension) {
+  try {
+    return io::parse_quantity(text, static_cast<io::Dimension>(dimension));
+  } catch (const io::QuantityError& e) {
+    throw io::InputError(option + " " + text + ": " + e.what());
+  }
+}
+
+}  // namespace hexapod::cli

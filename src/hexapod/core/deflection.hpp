@@ -1,0 +1,141 @@
+// Elastic deflection of a reference plane under gravity (note Section 5, Eqs. 17 and 20, with the
+// forces of Appendix B, Eqs. 37-44, and Figures 8-9; docs/math.md, "Elastic deflection").
+//
+//   leg forces (statics.hpp)   F = w U^T g,   U = -(J_cm^-1)_{rows x, y, z},   F > 0 compression
+//   leg changes (Eq. 20)       dL_i = -c_i F_i                   (compression shortens the leg)
+//   plane motion (Eq. 17)      dx = D_p dL,   D_p = J_p^-1 at the reference point p
+//   so                         dx = V g,      V = -w D_p diag(c) U^T                      (6 x 3)
+//
+// with w = m g0 the payload weight and g the unit gravity direction in the hexapod frame
+// (statics.hpp). Every axis dx_k = V_k . g is linear in g, so its extremes over an orientation
+// range are exactly those of max_over_orientations / min_over_orientations for u = V_k (Figure 8
+// without a sweep). Relative to a reference orientation g_ref (the zenith by default, where the
+// camera is aligned) the motion is dx - V g_ref: the extremes shift by V_k . g_ref and the
+// peak-to-peak range is unchanged.
+//
+// Focus move (Figure 9): the camera translated by d along its own axis, the pose
+// pose_about(g, p, d R_nominal e_z, I). At that pose J_cm, J_p, the leg lengths (which change by
+// about d f_z) and with them the compliances, U and V are all recomputed, and the change of the
+// deflection is (V(moved) - V(nominal)) g, again linear in g with the same closed-form extremes.
+// The note instead recomputes the loads only and applies its nominal Eq. 17 with the constant
+// compliance of Eq. 20: -w D_p(nominal) diag(c) (U(moved) - U(nominal))^T. The two differ by
+// -w (D_p diag(c)(moved) - D_p diag(c)(nominal)) U(moved)^T, which is first order in d, like the
+// focus move itself, not second order: the note's recipe leaves out the change of the plane's
+// Jacobian and of the leg lengths. For configuration 2 and d = 10 mm it is 36 % of the lateral and
+// 77 % of the tip/tilt peak-to-peak change (tests/core/deflection_test.cpp), all of it well inside
+// the tolerances either way.
+//
+// Units: dx in m (translations) and rad (rotations about p), V in the same per unit of g, w in N,
+// c in m/N, d in m.
+#pragma once
+
+#include <Eigen/LU>
+#include <array>
+
+#include "hexapod/core/compliance.hpp"
+#include "hexapod/core/geometry.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/statics.hpp"
+#include "hexapod/core/types.hpp"
+#include "hexapod/core/units.hpp"
+
+namespace hexapod {
+
+// dx = V g: column j is the plane motion per unit of the gravity component g_j.
+template <typename T>
+using DeflectionMatrix = Eigen::Matrix<T, 6, 3>;
+
+// V = -w D_p diag(c) U^T.
+template <typename T>
+DeflectionMatrix<T> deflection_matrix(const Mat6<T>& inverse_jacobian_plane,
+                                      const Vec6<T>& compliances,
+                                      const Eigen::Matrix<T, 3, 6>& force_vectors,
+                                      const T& weight_newton) {
+  return -weight_newton * inverse_jacobian_plane * compliances.asDiagonal() *
+         force_vectors.transpose();
+}
+
+// V at a pose of the platform: Jacobians at the centre of mass and at the plane, leg lengths and
+// compliances all at that pose.
+template <typename T>
+DeflectionMatrix<T> deflection_matrix_at(const Geometry<T>& g, const Pose<T>& base_T_platform,
+                                         const std::array<LegCompliance<T>, kLegs>& legs,
+                                         ReferencePoint plane, const T& weight_newton) {
+  const Mat6<T> jacobian_cm =
+      length_jacobian(g, base_T_platform, g.reference(ReferencePoint::kCentreOfMass));
+  const Mat6<T> jacobian_plane = length_jacobian(g, base_T_platform, g.reference(plane));
+  const Vec6<T> compliances = leg_compliances(legs, leg_lengths(g, base_T_platform));
+  return deflection_matrix<T>(jacobian_plane.inverse(), compliances,
+                              force_per_weight_vectors<T>(jacobian_cm.inverse()), weight_newton);
+}
+
+// The focus-move matrix V(moved by d along the camera axis) - V(nominal).
+template <typename T>
+DeflectionMatrix<T> focus_move_deflection_matrix(const Geometry<T>& g,
+                                                 const std::array<LegCompliance<T>, kLegs>& legs,
+                                                 ReferencePoint plane, const T& weight_newton,
+                                                 const T& focus_move_m = T(10 * units::kMm)) {
+  const Pose<T>& nominal = g.base_T_platform_nominal;
+  const Vec3<T> camera_axis_base = nominal.rotation * Vec3<T>::UnitZ();
+  const Pose<T> moved = pose_about(g, g.reference(plane), (focus_move_m * camera_axis_base).eval(),
+                                   Mat3<T>::Identity().eval());
+  return deflection_matrix_at(g, moved, legs, plane, weight_newton) -
+         deflection_matrix_at(g, nominal, legs, plane, weight_newton);
+}
+
+// The extremes of one axis of dx over an orientation range.
+template <typename T>
+struct AxisExtremes {
+  OrientationExtremum<T> max;  // the largest value, m or rad, and where (theta, gamma)
+  OrientationExtremum<T> min;  // the smallest
+  T range;                     // max - min, peak to peak
+  T max_abs;                   // max(|max|, |min|)
+};
+
+namespace detail {
+template <typename T>
+AxisExtremes<T> axis_extremes(const Vec3<T>& row, const OrientationRange& range) {
+  AxisExtremes<T> e{max_over_orientations(row, range), min_over_orientations(row, range), T(0),
+                    T(0)};
+  e.range = e.max.value - e.min.value;
+  e.max_abs = e.max.value >= -e.min.value ? e.max.value : -e.min.value;
+  return e;
+}
+}  // namespace detail
+
+// Exact extremes of each axis of dx = V g over the range (Figure 8 for V, Figure 9 for the
+// focus-move matrix).
+template <typename T>
+std::array<AxisExtremes<T>, 6> deflection_extremes(const DeflectionMatrix<T>& v,
+                                                   const OrientationRange& range) {
+  std::array<AxisExtremes<T>, 6> extremes;
+  for (int k = 0; k < 6; ++k) extremes[k] = detail::axis_extremes<T>(v.row(k).transpose(), range);
+  return extremes;
+}
+
+// The extremes of dx - V g_ref, the motion from where the camera was aligned, from those of dx:
+// every value shifts by V_k . g_ref, the places and the ranges stay.
+template <typename T>
+std::array<AxisExtremes<T>, 6> shifted_extremes(const std::array<AxisExtremes<T>, 6>& absolute,
+                                                const DeflectionMatrix<T>& v,
+                                                const Vec3<T>& gravity_reference) {
+  std::array<AxisExtremes<T>, 6> extremes = absolute;
+  for (int k = 0; k < 6; ++k) {
+    const T offset = v.row(k).dot(gravity_reference);
+    AxisExtremes<T>& e = extremes[k];
+    e.max.value -= offset;
+    e.min.value -= offset;
+    e.max_abs = e.max.value >= -e.min.value ? e.max.value : -e.min.value;
+  }
+  return extremes;
+}
+
+// The same for dx - V g_ref directly (default: aligned at the zenith).
+template <typename T>
+std::array<AxisExtremes<T>, 6> deflection_extremes_relative(
+    const DeflectionMatrix<T>& v, const OrientationRange& range,
+    const Vec3<T>& gravity_reference = Vec3<T>(T(0), T(0), T(-1))) {
+  return shifted_extremes(deflection_extremes(v, range), v, gravity_reference);
+}
+
+}  // namespace hexapod

@@ -1,0 +1,75 @@
+// Joint angles: how far each leg swings in its two joints (docs/math.md, "Range of motion").
+//
+// A joint (universal, spherical or flexure) lets its leg swing inside a cone about the joint's
+// axis. The base joint of leg i has a fixed axis n_a_i in the base frame; the platform joint has
+// a fixed axis n_b_i in the platform frame, which turns with the platform. With the leg
+// direction f_i = (R b_i + t - a_i) / L_i (kinematics.hpp) the joint angles are
+//   base:      angle(f_i, n_a_i)
+//   platform:  angle(R^T f_i, n_b_i)
+// each computed as atan2(|u x v|, u . v), accurate near zero. Two conventions for the axes:
+//   nominal leg   the joints are mounted along the leg at the nominal pose (the usual practice):
+//                 n_a_i = f_i(nominal), n_b_i = R_0^T f_i(nominal); every angle is zero there;
+//   plate normal  the axes are the plate normals: n_a_i = z of the base frame and n_b_i = z of
+//                 the platform frame.
+// Angles in rad.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "hexapod/core/geometry.hpp"
+
+namespace hexapod {
+
+enum class JointAxes { kNominalLeg, kPlateNormal };
+
+template <typename T>
+struct JointAxisSet {
+  std::array<Vec3<T>, kLegs> base;      // n_a_i, unit, base frame
+  std::array<Vec3<T>, kLegs> platform;  // n_b_i, unit, platform frame
+};
+
+template <typename T>
+JointAxisSet<T> joint_axes(const Geometry<T>& g, JointAxes convention) {
+  JointAxisSet<T> axes;
+  const Pose<T>& nominal = g.base_T_platform_nominal;
+  for (int i = 0; i < kLegs; ++i) {
+    if (convention == JointAxes::kPlateNormal) {
+      axes.base[i] = Vec3<T>::UnitZ();
+      axes.platform[i] = Vec3<T>::UnitZ();
+    } else {
+      const Vec3<T> f = (nominal * g.b_platform[i] - g.a_base[i]).normalized();
+      axes.base[i] = f;
+      axes.platform[i] = nominal.rotation.transpose() * f;
+    }
+  }
+  return axes;
+}
+
+// The angle between two nonzero vectors, rad in [0, pi].
+template <typename T>
+T angle_between(const Vec3<T>& u, const Vec3<T>& v) {
+  using std::atan2;
+  return atan2(u.cross(v).norm(), u.dot(v));
+}
+
+template <typename T>
+struct JointAngles {
+  Vec6<T> base;      // rad, per leg
+  Vec6<T> platform;  // rad, per leg
+};
+
+template <typename T>
+JointAngles<T> joint_angles(const Geometry<T>& g, const JointAxisSet<T>& axes,
+                            const Pose<T>& base_T_platform) {
+  JointAngles<T> angles;
+  for (int i = 0; i < kLegs; ++i) {
+    const Vec3<T> leg = base_T_platform * g.b_platform[i] - g.a_base[i];
+    angles.base[i] = angle_between<T>(leg, axes.base[i]);
+    angles.platform[i] =
+        angle_between<T>(base_T_platform.rotation.transpose() * leg, axes.platform[i]);
+  }
+  return angles;
+}
+
+}  // namespace hexapod

@@ -1,0 +1,99 @@
+// A design problem (problem_spec.hpp) as the Nlp every back end solves (nlp.hpp), with the
+// nonsmooth worst cases in epigraph form:
+//
+//   variables    u_j in [0, 1] for each free design variable, value_j = lower_j + u_j (upper_j -
+//                lower_j); then t_c in [0, kEpigraphUpper] for each objective term c whose metric
+//                has more than one piece
+//   objective    sum_c w_c t_c, or sum_c w_c m_c / n_c for a one-piece metric (isotropy_defect);
+//                negated to maximize. n_c = |m_c| at the start, so each term starts near w_c
+//   constraints  every piece of every constraint family, inside its bounds (design_terms.hpp);
+//                every piece of a bounded metric, scaled by the bound;
+//                for each epigraph term, piece_k / n_c - t_c <= 0 (a max-type metric, minimized)
+//                or >= 0 (a min-type metric, maximized): at a solution t_c is the worst piece.
+//
+// Gradients are exact (design_terms_jet.hpp), chained through the scaling of u.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hexapod/analysis/requirements.hpp"
+#include "hexapod/core/design.hpp"
+#include "hexapod/design/design_terms.hpp"
+#include "hexapod/design/problem_spec.hpp"
+#include "hexapod/solvers/nlp.hpp"
+
+namespace hexapod {
+
+inline constexpr double kEpigraphUpper = 100;  // t_c: the worst piece over its starting value
+
+// The group a metric is the worst piece of; a constraint family's group.
+TermGroup metric_group(Metric m);
+TermGroup family_group(ConstraintFamily f);
+
+// The fixed data of a problem's terms. Throws DesignError when a term needs data the design or
+// the requirements do not give (payload mass, inertia, legs; a requirement block).
+TermSetup term_setup(const ProblemSpec& spec, const Design& design,
+                     const Requirements& requirements);
+
+// The worst piece of a metric's group (max or min, metric_info(m).aggregate).
+double worst_piece(Metric m, const std::vector<double>& pieces);
+
+class DesignNlp : public Nlp {
+ public:
+  // Throws DesignError when the start cannot be evaluated or a term needs missing data. Every
+  // finite bound of a constraint family or a metric bound is moved inwards by `backoff` times the
+  // larger of 1 and its magnitude, so that a point feasible to a solver's tolerance below the
+  // back-off meets the requirement itself.
+  DesignNlp(ProblemSpec spec, const Design& design, const Requirements& requirements,
+            double backoff = 0);
+
+  int variables() const override { return static_cast<int>(lower_.size()); }
+  int constraints() const override { return static_cast<int>(rows_.size()); }
+  const std::vector<double>& variable_lower() const override { return lower_; }
+  const std::vector<double>& variable_upper() const override { return upper_; }
+  const std::vector<double>& constraint_lower() const override { return g_lower_; }
+  const std::vector<double>& constraint_upper() const override { return g_upper_; }
+  std::string variable_name(int j) const override;
+  std::string constraint_name(int i) const override;
+  bool evaluate(const double* x, bool derivatives, NlpEvaluation* out) const override;
+  void complete_start(double* x) const override;
+
+  const ProblemSpec& spec() const { return spec_; }
+  const TermSetup& setup() const { return setup_; }
+  // x at the starting design (epigraph variables at their tightest).
+  const std::vector<double>& start() const { return start_; }
+  // The design values (design_variables order, SI) at x.
+  std::vector<double> design_values(const double* x) const;
+  // x for design values (the free ones read, epigraph variables tight).
+  std::vector<double> point_of(const std::vector<double>& design_values) const;
+
+ private:
+  struct Row {
+    enum Kind { kFamily, kBound, kEpigraph } kind;
+    TermGroup group;
+    int piece;     // index in the group's pieces
+    double scale;  // the piece is divided by this
+    int epigraph;  // the t variable (kEpigraph), else -1
+    int metric;    // index into spec_.metric_bounds (kBound) or objective terms (kEpigraph)
+  };
+  struct ObjectivePart {
+    TermGroup group;
+    Aggregate aggregate;
+    double weight;
+    double normalizer;  // |metric| at the start
+    int epigraph;       // the t variable, or -1 for a one-piece metric
+  };
+
+  void set_epigraph(const TermPieces<double>& pieces, double* x) const;
+
+  ProblemSpec spec_;
+  TermSetup setup_;
+  std::vector<double> base_values_;  // the starting design's values
+  std::vector<int> free_indices_;    // the free variables' indices into the values
+  std::vector<double> lower_, upper_, g_lower_, g_upper_, start_;
+  std::vector<Row> rows_;
+  std::vector<ObjectivePart> objective_;
+};
+
+}  // namespace hexapod

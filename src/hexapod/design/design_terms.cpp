@@ -1,0 +1,8 @@
+#include "hexapod/design/design_terms.hpp"
+
+namespace hexapod {
+
+template bool evaluate_terms<double>(const TermSetup&, const std::vector<double>&,
+                                     TermPieces<double>*);
+
+}  // namespace hexapod

@@ -1,0 +1,145 @@
+#include "hexapod/design/optimization.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "hexapod/core/ring_geometry.hpp"
+
+namespace hexapod {
+namespace {
+
+// "resolution[theta_x, corner 3] = 1.2 (bounds [-inf, 1])" for the worst violated constraints.
+std::string worst_violations(const Nlp& nlp, const std::vector<double>& g, int count) {
+  std::vector<std::pair<double, int>> violated;
+  for (int i = 0; i < nlp.constraints(); ++i) {
+    const double v = std::max(nlp.constraint_lower()[i] - g[i], g[i] - nlp.constraint_upper()[i]);
+    if (v > 0) violated.emplace_back(v, i);
+  }
+  std::sort(violated.begin(), violated.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second < b.second;
+  });
+  std::ostringstream text;
+  for (int k = 0; k < std::min<int>(count, static_cast<int>(violated.size())); ++k) {
+    const int i = violated[k].second;
+    char buffer[160];
+    std::snprintf(buffer, sizeof buffer, "%s%s = %.6g, allowed [%.6g, %.6g]", k ? "; " : "",
+                  nlp.constraint_name(i).c_str(), g[i], nlp.constraint_lower()[i],
+                  nlp.constraint_upper()[i]);
+    text << buffer;
+  }
+  if (static_cast<int>(violated.size()) > count)
+    text << " (and " << violated.size() - count << " more)";
+  return text.str();
+}
+
+OptimizationResult optimize_from(const OptimizationInput& input, bool require_feasible_start,
+                                 const ProgressCallback& progress) {
+  const DesignNlp nlp(input.spec, input.design, input.requirements,
+                      kBackoffPerTolerance * input.solver.constraint_tolerance);
+  const std::vector<double>& x0 = nlp.start();
+  if (require_feasible_start && !is_global(input.solver.algorithm) && input.solver.starts == 1) {
+    NlpEvaluation e;
+    if (!nlp.evaluate(x0.data(), false, &e))
+      throw DesignError("the starting design cannot be evaluated");
+    if (max_violation(nlp, e.constraints) > input.solver.constraint_tolerance)
+      throw InfeasibleStart(
+          std::string("the starting design violates the problem's constraints, and a local "
+                      "solver (") +
+          algorithm_name(input.solver.algorithm) +
+          ") from one start needs a feasible one: " + worst_violations(nlp, e.constraints, 3) +
+          ". Start from a design that meets them, or search with solver.starts > 1 or isres");
+  }
+  OptimizationResult r;
+  r.solve = solve(nlp, x0, input.solver, progress);
+  r.start = evaluate_design(input, nlp.design_values(x0.data()), input.design.name);
+  if (r.solve.best < 0) {
+    r.optimum = r.start;
+    r.verdict = "FAILED: no start could be evaluated by the solver";
+    return r;
+  }
+  const StartResult& best = r.solve.best_start();
+  r.converged = best.converged;
+  r.feasible = best.max_violation <= input.solver.constraint_tolerance;
+  r.optimum = evaluate_design(input, nlp.design_values(best.x.data()),
+                              input.design.name + " optimized for " + input.spec.name);
+  r.check_pass = r.optimum.check.pass;
+  if (r.success()) {
+    r.verdict = "OPTIMAL: the solver converged (" + best.status +
+                "), the point meets every constraint, and the optimized design passes every "
+                "requirement of the check";
+  } else {
+    std::vector<std::string> why;
+    if (!r.converged) why.push_back("the solver did not converge (" + best.status + ")");
+    if (!r.feasible) {
+      NlpEvaluation e;
+      nlp.evaluate(best.x.data(), false, &e);
+      why.push_back("the point violates the problem's constraints: " +
+                    worst_violations(nlp, e.constraints, 3));
+    }
+    if (!r.check_pass) why.push_back("the optimized design fails the check");
+    r.verdict = "NOT OPTIMAL: ";
+    for (std::size_t k = 0; k < why.size(); ++k) r.verdict += (k ? "; " : "") + why[k];
+  }
+  return r;
+}
+
+}  // namespace
+
+DesignEvaluation evaluate_design(const OptimizationInput& input, const std::vector<double>& values,
+                                 const std::string& name) {
+  DesignEvaluation e;
+  e.values = values;
+  e.design = input.design;
+  e.design.name = name;
+  e.design.rings = rings_from_values(input.spec.parametrization, values);
+  e.design.geometry = ring_geometry(*e.design.rings);
+  for (const MetricInfo& info : metric_infos()) {
+    ProblemSpec one;
+    one.parametrization = input.spec.parametrization;
+    one.objective.terms = {{info.metric, 1}};
+    std::optional<double> value;
+    try {
+      TermSetup setup = term_setup(one, e.design, input.requirements);
+      setup.exact = true;
+      TermPieces<double> pieces;
+      if (evaluate_terms<double>(setup, values, &pieces) &&
+          !pieces[metric_group(info.metric)].empty())
+        value = worst_piece(info.metric, pieces[metric_group(info.metric)]);
+    } catch (const DesignError&) {
+      // The design or the requirements lack this metric's data: not reported.
+    }
+    e.metrics.push_back(value);
+  }
+  e.check = run_check(e.design, input.requirements);
+  return e;
+}
+
+OptimizationResult optimize(const OptimizationInput& input, const ProgressCallback& progress) {
+  return optimize_from(input, true, progress);
+}
+
+std::vector<ParetoPoint> pareto_sweep(const OptimizationInput& input,
+                                      const ProgressCallback& progress) {
+  if (!input.spec.pareto) throw std::invalid_argument("pareto_sweep: the problem has no sweep");
+  const ParetoSweep& sweep = *input.spec.pareto;
+  const bool lower_bound = metric_info(sweep.metric).aggregate == Aggregate::kMin;
+  std::vector<ParetoPoint> points;
+  OptimizationInput step = input;
+  for (int k = 0; k < sweep.points; ++k) {
+    const double bound = sweep.from + (sweep.to - sweep.from) * k / (sweep.points - 1);
+    step.spec = input.spec;
+    step.spec.pareto.reset();
+    MetricBound b{sweep.metric, std::nullopt, std::nullopt};
+    (lower_bound ? b.min : b.max) = bound;
+    step.spec.metric_bounds.push_back(b);
+    // The first point starts from the problem's design, each next one from the last optimum.
+    OptimizationResult result = optimize_from(step, false, progress);
+    if (result.solve.best >= 0) step.design = result.optimum.design;
+    step.design.name = input.design.name;
+    points.push_back({bound, std::move(result)});
+  }
+  return points;
+}
+
+}  // namespace hexapod

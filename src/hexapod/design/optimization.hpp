@@ -1,0 +1,82 @@
+// A design optimization from start to verdict:
+//
+//   1. the problem as an Nlp (design_nlp.hpp); a local solver from one start needs that start
+//      to be feasible (InfeasibleStart otherwise: use several starts or a global algorithm);
+//   2. the solve (solvers/solve.hpp), from one start or many;
+//   3. the best point re-evaluated with the exact metrics (design_terms.hpp with |x| exact, the
+//      same poses) and the optimized design checked against every requirement of the set with the
+//      full range-of-motion sample (analysis/check.hpp), as the starting design is.
+//
+// A run succeeds only when the solver converged, the point is feasible for the Nlp and the
+// optimized design passes the check; otherwise the verdict says which failed. A Pareto sweep
+// repeats 2-3 with the sweep metric bounded at each value in turn, each solve starting from the
+// previous optimum (continuation).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hexapod/analysis/check.hpp"
+#include "hexapod/analysis/errors.hpp"
+#include "hexapod/analysis/requirements.hpp"
+#include "hexapod/core/design.hpp"
+#include "hexapod/design/design_nlp.hpp"
+#include "hexapod/design/problem_spec.hpp"
+#include "hexapod/solvers/solve.hpp"
+
+namespace hexapod {
+
+// The constraints are imposed this many constraint tolerances inside the requirements
+// (DesignNlp's back-off): a point the solver accepts within its tolerance then meets them.
+inline constexpr double kBackoffPerTolerance = 10;
+
+class InfeasibleStart : public DesignError {
+ public:
+  using DesignError::DesignError;
+};
+
+struct OptimizationInput {
+  ProblemSpec spec;
+  SolverOptions solver;
+  Design design;
+  Requirements requirements;
+};
+
+struct DesignEvaluation {
+  std::vector<double> values;  // design_variables order, SI
+  Design design;
+  // Per metric_infos() entry, exact (no smoothing); empty where the design lacks the data.
+  std::vector<std::optional<double>> metrics;
+  CheckResult check;
+};
+
+struct OptimizationResult {
+  SolveResult solve;
+  DesignEvaluation start, optimum;
+  bool converged = false;   // the best start's solver status
+  bool feasible = false;    // the best point within the Nlp's constraints
+  bool check_pass = false;  // the optimized design passes every requirement
+  bool success() const { return converged && feasible && check_pass; }
+  std::string verdict;  // one line, in words
+};
+
+// The exact metrics, the check and the design for design values. Throws DesignError when the
+// design is singular.
+DesignEvaluation evaluate_design(const OptimizationInput& input, const std::vector<double>& values,
+                                 const std::string& name);
+
+// Throws InfeasibleStart, DesignError (a term needs missing data; a singular start) or
+// std::invalid_argument (solver options the problem cannot take).
+OptimizationResult optimize(const OptimizationInput& input, const ProgressCallback& progress = {});
+
+struct ParetoPoint {
+  double bound;  // the sweep metric's bound, SI
+  OptimizationResult result;
+};
+
+// The epsilon-constraint sweep of input.spec.pareto (which must be set).
+std::vector<ParetoPoint> pareto_sweep(const OptimizationInput& input,
+                                      const ProgressCallback& progress = {});
+
+}  // namespace hexapod

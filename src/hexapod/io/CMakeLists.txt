@@ -1,0 +1,36 @@
+# io: the YAML and CSV readers, and every writer (text, JSON, Markdown, CSV, figures, HTML). The
+# built-in default design and requirement set are the shipped files, compiled in so that the
+# binary and configs/ cannot disagree.
+set(default_config ${PROJECT_SOURCE_DIR}/configs/decam-configuration-2.yaml)
+set(default_requirements ${PROJECT_SOURCE_DIR}/configs/requirements/decam-rfi.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${default_config}
+                                                             ${default_requirements})
+file(READ ${default_config} HEXAPOD_DEFAULT_CONFIG_TEXT)
+file(READ ${default_requirements} HEXAPOD_DEFAULT_REQUIREMENTS_TEXT)
+configure_file(builtin_inputs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.cpp @ONLY)
+hexapod_layer(
+  io
+  SOURCES analysis_report.cpp
+          check_figures.cpp
+          check_report.cpp
+          design_loader.cpp
+          design_writer.cpp
+          elastic_figures.cpp
+          elastic_report.cpp
+          figure_style.cpp
+          force_figures.cpp
+          format.cpp
+          html_report.cpp
+          metrology_csv.cpp
+          optimize_report.cpp
+          output_dir.cpp
+          plot.cpp
+          problem_loader.cpp
+          quantity.cpp
+          reproduction.cpp
+          requirements_loader.cpp
+          series_csv.cpp
+          yaml_document.cpp
+          ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.cpp
+  PUBLIC hexapod::design hexapod::calibration yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(hexapod_io PUBLIC HEXAPOD_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,97 @@
+#include "hexapod/io/check_figures.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "hexapod/analysis/analysis.hpp"
+#include "hexapod/core/units.hpp"
+#include "hexapod/io/format.hpp"
+
+namespace hexapod::io {
+namespace {
+
+constexpr const char* kLegColors[kLegs] = {kRed, kBlue, kGreen, kMagenta, kLightBlue, kBlack};
+constexpr const char* kGrey = "#808080";
+constexpr double kHeadroom = 1.25;  // the y range beyond the largest value shown
+
+}  // namespace
+
+Figure check_legs_figure(const RangeOfMotionAnalysis& range,
+                         const std::optional<StrokeRequirement>& stroke,
+                         const FigureDesign& design) {
+  Panel panel{"Each leg's length change from nominal over the range of motion (min to max)",
+              "leg",
+              "ΔL (mm)",
+              {},
+              std::array<double, 2>{0.5, kLegs + 0.5},
+              {1, 2, 3, 4, 5, 6},
+              {}};
+  double extent = 0;
+  for (int i = 0; i < kLegs; ++i) {
+    const double lo = range.length_change_min[i].value / units::kMm;
+    const double hi = range.length_change_max[i].value / units::kMm;
+    extent = std::max({extent, -lo, hi});
+    panel.curves.push_back(
+        {"leg " + std::to_string(i + 1) + ": " + fixed(lo, 2) + " to " + fixed(hi, 2) + " mm",
+         kLegColors[i],
+         {i + 1.0, i + 1.0},
+         {lo, hi},
+         true});
+  }
+  if (stroke) {
+    for (int side = 0; side < 2; ++side) {
+      // The tightest limit over the legs, as a change from each leg's nominal length.
+      double value = side == 0 ? 1e300 : -1e300;
+      for (int i = 0; i < kLegs; ++i) {
+        const double base = stroke->relative_to_nominal ? 0.0 : range.nominal_lengths[i];
+        const double change = ((side == 0 ? stroke->max[i] : stroke->min[i]) - base) / units::kMm;
+        value = side == 0 ? std::min(value, change) : std::max(value, change);
+      }
+      extent = std::max(extent, std::abs(value));
+      panel.curves.push_back({side == 0 ? "stroke, longest" : "stroke, shortest",
+                              kGrey,
+                              {0.5, kLegs + 0.5},
+                              {value, value}});
+    }
+  }
+  panel.y_range = std::array<double, 2>{-kHeadroom * extent, kHeadroom * extent};
+  const int poses = static_cast<int>(range.poses.size());
+  return Figure{"check-legs",
+                "Leg lengths over the required range of motion",
+                1,
+                {panel},
+                named(design) + "\n" + std::to_string(poses) +
+                    " poses: the corners, the axis ends and a Sobol sample of the box"};
+}
+
+Figure check_scales_figure(const RangeOfMotionAnalysis& range, const FigureDesign& design) {
+  Panel panel{"The largest scale of the required range that fits (1 = exactly the range)",
+              "1-6: x, y, z, θx, θy, θz alone;  7: all axes together",
+              "scale",
+              {},
+              std::array<double, 2>{0.5, 7.5},
+              {1, 2, 3, 4, 5, 6, 7},
+              {}};
+  double top = 1;
+  const auto stem = [&](double x, double scale, bool capped, const std::string& name,
+                        const char* color) {
+    top = std::max(top, scale);
+    panel.curves.push_back({name + ": " + fixed(scale, 3) + (capped ? " (search cap)" : ""),
+                            color,
+                            {x, x},
+                            {0, scale},
+                            true});
+  };
+  for (int k = 0; k < 6; ++k) {
+    if (range.axis_scale[k])
+      stem(k + 1, range.axis_scale[k]->scale, range.axis_scale[k]->capped,
+           std::string(kAxisNames[k]) + " alone", kBlue);
+  }
+  stem(7, range.box_scale.scale, range.box_scale.capped, "all axes", kRed);
+  panel.curves.push_back({"required", kBlack, {0.5, 7.5}, {1, 1}});
+  panel.y_range = std::array<double, 2>{0, top * 1.1};
+  return Figure{
+      "check-scales", "Range of motion: how far each range could grow", 1, {panel}, named(design)};
+}
+
+}  // namespace hexapod::io

@@ -1,0 +1,495 @@
+#include "hexapod/io/metrology_csv.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string_view>
+
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/units.hpp"
+#include "hexapod/io/format.hpp"
+#include "hexapod/io/input_error.hpp"
+#include "hexapod/io/yaml_document.hpp"
+
+namespace hexapod::io {
+namespace {
+
+// The largest magnitudes accepted. Lengths: a hexapod and its metrology volume are metres across,
+// so 100 m only stops values in the wrong unit (612.5 written to an x_m column). Angles: one turn;
+// a larger one is a unit slip. Weights are relative: 1e6 is more spread than any fit should see.
+constexpr double kMaxLength_m = 100.0;
+constexpr double kMaxAngle_rad = 2 * units::kPi;
+constexpr double kMaxWeight = 1e6;
+// Fifteen significant digits: a decimal of 15 digits survives the trip through a double
+// unchanged, so values read from a file are written back as they were.
+constexpr int kRoundTripDigits = 15;
+
+struct ColumnUnit {
+  std::string_view suffix;  // "mm": the column name ends in "_mm"
+  double si;                // SI units per unit
+};
+
+constexpr std::array<ColumnUnit, 3> kLengthUnits = {
+    {{"mm", units::kMm}, {"m", 1.0}, {"um", units::kUm}}};
+constexpr std::array<ColumnUnit, 3> kAngleUnits = {
+    {{"deg", units::kDeg}, {"rad", 1.0}, {"arcsec", units::kArcsec}}};
+
+// The column families; the values index group_specs().
+enum class Group { kPoseId = 0, kPosition, kAngles, kQuaternion, kReadings, kWeight };
+constexpr int kGroups = 6;
+
+// A family of columns: its members' names before the unit ("x", "y", "z"), the units they may
+// take (none: a member's name is the column's), how messages name it, and the largest magnitude
+// of a value in SI.
+struct GroupSpec {
+  Group group;
+  std::vector<std::string_view> members;
+  const std::array<ColumnUnit, 3>* units;
+  std::string_view what;
+  double max_si;
+};
+
+const std::array<GroupSpec, kGroups>& group_specs() {
+  static const std::array<GroupSpec, kGroups> specs = {{
+      {Group::kPoseId, {"pose_id"}, nullptr, "pose_id", 0},
+      {Group::kPosition, {"x", "y", "z"}, &kLengthUnits, "x, y and z", kMaxLength_m},
+      {Group::kAngles, {"rx", "ry", "rz"}, &kAngleUnits, "rx, ry and rz", kMaxAngle_rad},
+      // |q| is checked as a whole: a component needs no bound of its own.
+      {Group::kQuaternion, {"qw", "qx", "qy", "qz"}, nullptr, "qw, qx, qy and qz", HUGE_VAL},
+      {Group::kReadings,
+       {"L1", "L2", "L3", "L4", "L5", "L6"},
+       &kLengthUnits,
+       "L1 to L6",
+       kMaxLength_m},
+      {Group::kWeight, {"weight"}, nullptr, "weight", kMaxWeight},
+  }};
+  return specs;
+}
+
+const GroupSpec& spec_of(Group group) { return group_specs()[static_cast<int>(group)]; }
+
+// What a header cell names.
+struct ColumnKind {
+  Group group;
+  int member;              // index in the group's members
+  const ColumnUnit* unit;  // null for a column without a unit
+};
+
+std::string column_name(std::string_view member, const ColumnUnit* unit) {
+  std::string name(member);
+  if (unit != nullptr) name.append("_").append(unit->suffix);
+  return name;
+}
+
+std::optional<ColumnKind> column_kind(std::string_view name) {
+  for (const GroupSpec& spec : group_specs()) {
+    for (int m = 0; m < static_cast<int>(spec.members.size()); ++m) {
+      if (spec.units == nullptr) {
+        if (name == spec.members[m]) return ColumnKind{spec.group, m, nullptr};
+        continue;
+      }
+      for (const ColumnUnit& unit : *spec.units)
+        if (name == column_name(spec.members[m], &unit)) return ColumnKind{spec.group, m, &unit};
+    }
+  }
+  return std::nullopt;
+}
+
+// Every accepted column name, for the did-you-mean.
+const std::vector<std::string_view>& known_column_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all;
+    for (const GroupSpec& spec : group_specs()) {
+      for (const std::string_view member : spec.members) {
+        if (spec.units == nullptr) {
+          all.emplace_back(member);
+          continue;
+        }
+        for (const ColumnUnit& unit : *spec.units) all.push_back(column_name(member, &unit));
+      }
+    }
+    return all;
+  }();
+  static const std::vector<std::string_view> views(names.begin(), names.end());
+  return views;
+}
+
+constexpr std::string_view kKnownColumns =
+    "known columns: pose_id; x_mm, y_mm, z_mm (or _m, _um); rx_deg, ry_deg, rz_deg (or _rad, "
+    "_arcsec) or qw, qx, qy, qz; L1_mm to L6_mm (or _m, _um); weight";
+
+// A file's text, line by line, with the place of every message.
+class Reader {
+ public:
+  Reader(const std::string& text, const std::string& source) : text_(text), source_(source) {
+    // A UTF-8 byte-order mark, as spreadsheets write it.
+    if (text_.starts_with("\xEF\xBB\xBF")) next_ = 3;
+  }
+
+  // The next line that is not a comment, without its line end; false at the end of the text.
+  bool next_line(std::string_view* line) {
+    while (next_ < text_.size()) {
+      const std::size_t end = std::min(text_.find('\n', next_), text_.size());
+      std::string_view text = std::string_view(text_).substr(next_, end - next_);
+      next_ = end + 1;
+      ++line_;
+      if (text.ends_with('\r')) text.remove_suffix(1);
+      const std::string_view content = trim(text);
+      if (content.empty() || content.starts_with('#')) continue;
+      *line = text;
+      return true;
+    }
+    return false;
+  }
+
+  int line() const { return line_; }
+
+  [[noreturn]] void fail_file(const std::string& message) const {
+    throw InputError(source_ + ": " + message);
+  }
+  [[noreturn]] void fail_line(const std::string& message) const { fail_at(line_, message); }
+  [[noreturn]] void fail_at(int line, const std::string& message) const {
+    throw InputError(source_ + ":" + std::to_string(line) + ": " + message);
+  }
+  [[noreturn]] void fail_cell(int column, const std::string& name,
+                              const std::string& message) const {
+    fail_line("column " + name + " (column " + std::to_string(column + 1) + "): " + message);
+  }
+
+  // The cells of `line`, trimmed and unquoted.
+  std::vector<std::string> cells(std::string_view line) const {
+    std::vector<std::string> out;
+    std::size_t at = 0;
+    while (true) {
+      const int column = static_cast<int>(out.size()) + 1;
+      const std::size_t start = line.find_first_not_of(" \t", at);
+      if (start != std::string_view::npos && line[start] == '"') {
+        std::string cell;
+        std::size_t i = start + 1;
+        while (true) {
+          if (i >= line.size())
+            fail_line("column " + std::to_string(column) + ": unterminated quote");
+          if (line[i] == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+            cell += '"';
+            i += 2;
+          } else if (line[i] == '"') {
+            break;
+          } else {
+            cell += line[i++];
+          }
+        }
+        const std::size_t comma = std::min(line.find(',', i + 1), line.size());
+        if (!trim(line.substr(i + 1, comma - i - 1)).empty())
+          fail_line("column " + std::to_string(column) + ": text after the closing quote");
+        out.push_back(cell);
+        at = comma;
+      } else {
+        const std::size_t comma = std::min(line.find(',', at), line.size());
+        out.emplace_back(trim(line.substr(at, comma - at)));
+        at = comma;
+      }
+      if (at >= line.size()) return out;
+      ++at;  // past the comma
+    }
+  }
+
+ private:
+  const std::string& text_;
+  const std::string& source_;
+  std::size_t next_ = 0;
+  int line_ = 0;
+};
+
+// Which column holds what, from the header row.
+struct Layout {
+  std::vector<std::string> names;  // the header cells
+  std::vector<ColumnKind> kinds;   // one per column
+  Group orientation = Group::kAngles;
+  std::string orientation_columns;
+};
+
+// The columns of one group that the header gives.
+struct GroupColumns {
+  std::vector<std::optional<int>> columns;  // per member, 0-based
+  std::optional<int> first;                 // the group's first column: its unit is the group's
+
+  // The names of the members not given, in the group's unit (its first unit if none is given).
+  std::vector<std::string> missing(const GroupSpec& spec, const Layout& layout) const {
+    const ColumnUnit* unit = first ? layout.kinds[*first].unit
+                                   : (spec.units != nullptr ? &spec.units->front() : nullptr);
+    std::vector<std::string> names;
+    for (int m = 0; m < static_cast<int>(spec.members.size()); ++m)
+      if (!columns[m]) names.push_back(column_name(spec.members[m], unit));
+    return names;
+  }
+};
+
+// "a, b and c".
+std::string listed(const std::vector<std::string>& names) {
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return text;
+}
+
+// " (or _m, _um)": the other units of a group.
+std::string other_units(const GroupSpec& spec) {
+  std::string text;
+  for (std::size_t u = 1; u < spec.units->size(); ++u)
+    text += (u == 1 ? " (or _" : ", _") + std::string((*spec.units)[u].suffix);
+  return text + ")";
+}
+
+// The columns a required group lacks, as a header error.
+void require_complete(const Reader& reader, const GroupSpec& spec, const GroupColumns& group,
+                      const Layout& layout, const std::string& what) {
+  const std::vector<std::string> names = group.missing(spec, layout);
+  if (names.empty()) return;
+  std::string message =
+      (names.size() == 1 ? "missing column " : "missing columns ") + listed(names);
+  if (!group.first && spec.units != nullptr) message += other_units(spec);
+  reader.fail_line(message + " (" + what + ")");
+}
+
+Layout read_header(const Reader& reader, std::string_view line) {
+  Layout layout;
+  layout.names = reader.cells(line);
+  std::array<GroupColumns, kGroups> found;
+  for (const GroupSpec& spec : group_specs())
+    found[static_cast<int>(spec.group)].columns.resize(spec.members.size());
+
+  for (int k = 0; k < static_cast<int>(layout.names.size()); ++k) {
+    const std::string& name = layout.names[k];
+    if (name.empty()) reader.fail_line("column " + std::to_string(k + 1) + ": empty column name");
+    const std::optional<ColumnKind> kind = column_kind(name);
+    if (!kind) {
+      reader.fail_cell(k, name,
+                       "unknown column" + did_you_mean(name, known_column_names()) + " (" +
+                           std::string(kKnownColumns) + ")");
+    }
+    const GroupSpec& spec = spec_of(kind->group);
+    GroupColumns& group = found[static_cast<int>(kind->group)];
+    if (const std::optional<int> earlier = group.columns[kind->member]) {
+      reader.fail_cell(k, name,
+                       "duplicate column: column " + std::to_string(*earlier + 1) + " (" +
+                           layout.names[*earlier] + ") already gives " +
+                           std::string(spec.members[kind->member]));
+    }
+    if (group.first && layout.kinds[*group.first].unit != kind->unit) {
+      reader.fail_cell(k, name,
+                       "unit " + std::string(kind->unit->suffix) + " differs from column " +
+                           std::to_string(*group.first + 1) + " (" + layout.names[*group.first] +
+                           "); " + std::string(spec.what) + " take one unit");
+    }
+    if (!group.first) group.first = k;
+    group.columns[kind->member] = k;
+    layout.kinds.push_back(*kind);
+  }
+
+  const auto group = [&](Group g) -> const GroupColumns& { return found[static_cast<int>(g)]; };
+  require_complete(reader, spec_of(Group::kPosition), group(Group::kPosition), layout,
+                   "the position needs x, y and z");
+  const GroupColumns& angles = group(Group::kAngles);
+  const GroupColumns& quaternion = group(Group::kQuaternion);
+  if (angles.first && quaternion.first) {
+    reader.fail_line("two orientations: angles (column " + std::to_string(*angles.first + 1) +
+                     ", " + layout.names[*angles.first] + ") and a quaternion (column " +
+                     std::to_string(*quaternion.first + 1) + ", " +
+                     layout.names[*quaternion.first] + "); give one of them");
+  }
+  if (!angles.first && !quaternion.first) {
+    reader.fail_line(
+        "no orientation: give rx_deg, ry_deg, rz_deg (or _rad, _arcsec) or qw, qx, qy, qz");
+  }
+  layout.orientation = angles.first ? Group::kAngles : Group::kQuaternion;
+  const GroupSpec& orientation = spec_of(layout.orientation);
+  const GroupColumns& given = group(layout.orientation);
+  require_complete(
+      reader, orientation, given, layout,
+      angles.first ? "the angles are rx, ry and rz" : "the quaternion is qw, qx, qy, qz");
+  for (const std::optional<int>& column : given.columns) {
+    if (!layout.orientation_columns.empty()) layout.orientation_columns += ',';
+    layout.orientation_columns += layout.names[*column];
+  }
+  require_complete(reader, spec_of(Group::kReadings), group(Group::kReadings), layout,
+                   "the leg readings are L1 to L6");
+  return layout;
+}
+
+// The number a cell holds: the whole cell, decimal, finite.
+double cell_number(const Reader& reader, int column, const std::string& name,
+                   const std::string& cell) {
+  if (cell.empty()) reader.fail_cell(column, name, "empty cell");
+  std::string_view digits = cell;
+  // from_chars takes a leading '-' but not a '+'.
+  if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-') digits.remove_prefix(1);
+  double value = 0;
+  const char* const last = digits.data() + digits.size();
+  const auto [end, error] = std::from_chars(digits.data(), last, value);
+  if (error == std::errc::invalid_argument || end != last)
+    reader.fail_cell(column, name, "'" + cell + "' is not a number");
+  if (error == std::errc::result_out_of_range) {
+    // from_chars reports overflow and underflow alike; strtod tells them apart.
+    if (std::isinf(std::strtod(cell.c_str(), nullptr)))
+      reader.fail_cell(column, name, "'" + cell + "' is not finite (it overflows a double)");
+    reader.fail_cell(column, name, "'" + cell + "' underflows a double (write 0)");
+  }
+  if (!std::isfinite(value)) reader.fail_cell(column, name, "'" + cell + "' is not finite");
+  return value;
+}
+
+std::string general(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", v);
+  return buffer;
+}
+
+MetrologyRow read_row(const Reader& reader, const Layout& layout, std::string_view line,
+                      int data_row, std::map<std::string, int>* pose_id_lines) {
+  const std::vector<std::string> cells = reader.cells(line);
+  if (cells.size() != layout.names.size()) {
+    reader.fail_line("expected " + std::to_string(layout.names.size()) +
+                     " cells (one per header column), found " + std::to_string(cells.size()));
+  }
+  MetrologyRow row;
+  row.line = reader.line();
+  row.pose_id = std::to_string(data_row);
+  Eigen::Vector3d angles_rad = Eigen::Vector3d::Zero();
+  Eigen::Vector4d quaternion = Eigen::Vector4d::Zero();  // w, x, y, z
+  for (int k = 0; k < static_cast<int>(cells.size()); ++k) {
+    const ColumnKind& kind = layout.kinds[k];
+    const std::string& name = layout.names[k];
+    if (kind.group == Group::kPoseId) {
+      if (cells[k].empty()) reader.fail_cell(k, name, "empty cell");
+      const auto [earlier, added] = pose_id_lines->emplace(cells[k], row.line);
+      if (!added) {
+        reader.fail_cell(k, name,
+                         "pose_id '" + cells[k] + "' is already used on line " +
+                             std::to_string(earlier->second));
+      }
+      row.pose_id = cells[k];
+      continue;
+    }
+    const double value = cell_number(reader, k, name, cells[k]);
+    const double si = kind.unit != nullptr ? value * kind.unit->si : value;
+    if (kind.group == Group::kWeight && !(si > 0))
+      reader.fail_cell(k, name, "the weight must be > 0, got " + cells[k]);
+    const GroupSpec& spec = spec_of(kind.group);
+    if (std::abs(si) > spec.max_si) {
+      std::string limit = kind.unit != nullptr ? general(spec.max_si / kind.unit->si) + " " +
+                                                     std::string(kind.unit->suffix)
+                                               : general(spec.max_si);
+      if (kind.group == Group::kAngles) limit += " (one turn)";
+      if (kind.group == Group::kPosition || kind.group == Group::kReadings) {
+        if (kind.unit->si != 1.0) limit += " (" + general(spec.max_si) + " m)";
+      }
+      reader.fail_cell(k, name,
+                       "'" + cells[k] + "' is out of range: the magnitude may be at most " + limit);
+    }
+    switch (kind.group) {
+      case Group::kPosition:
+        row.base_T_platform.translation[kind.member] = si;
+        break;
+      case Group::kAngles:
+        angles_rad[kind.member] = si;
+        break;
+      case Group::kQuaternion:
+        quaternion[kind.member] = si;
+        break;
+      case Group::kReadings:
+        row.readings[kind.member] = si;
+        break;
+      case Group::kWeight:
+        row.weight = si;
+        break;
+      case Group::kPoseId:
+        break;
+    }
+  }
+  if (layout.orientation == Group::kAngles) {
+    row.base_T_platform.rotation = tip_tilt_twist(angles_rad[0], angles_rad[1], angles_rad[2]);
+    return row;
+  }
+  const double norm = quaternion.stableNorm();
+  if (!(std::abs(norm - 1) <= kUnitQuaternionTolerance)) {
+    char text[128];
+    std::snprintf(text, sizeof text, "the quaternion (qw, qx, qy, qz) has norm %.9g, not 1 (to %g)",
+                  norm, kUnitQuaternionTolerance);
+    reader.fail_line(text);
+  }
+  row.base_T_platform.rotation =
+      Eigen::Quaterniond(quaternion[0], quaternion[1], quaternion[2], quaternion[3])
+          .normalized()
+          .toRotationMatrix();
+  return row;
+}
+
+// A pose_id as a cell: quoted when it would otherwise read back differently.
+std::string pose_id_cell(const std::string& pose_id) {
+  const bool plain = pose_id.find_first_of(",\"") == std::string::npos &&
+                     trim(pose_id) == pose_id && !pose_id.starts_with('#');
+  if (plain) return pose_id;
+  std::string cell = "\"";
+  for (const char c : pose_id) cell += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return cell + '"';
+}
+
+}  // namespace
+
+MetrologyData read_metrology_text(const std::string& text, const std::string& display_name) {
+  Reader reader(text, display_name);
+  std::string_view line;
+  if (!reader.next_line(&line)) {
+    reader.fail_file("no header row (the file is empty or holds only blank and comment lines)");
+  }
+  const Layout layout = read_header(reader, line);
+  const int header_line = reader.line();
+  MetrologyData data;
+  data.source = display_name;
+  data.orientation_columns = layout.orientation_columns;
+  std::map<std::string, int> pose_id_lines;
+  while (reader.next_line(&line)) {
+    data.rows.push_back(
+        read_row(reader, layout, line, static_cast<int>(data.rows.size()) + 1, &pose_id_lines));
+  }
+  if (data.rows.empty()) reader.fail_at(header_line, "no data rows after the header");
+  return data;
+}
+
+MetrologyData read_metrology_file(const std::string& path) {
+  return read_metrology_text(read_file_text(path), path);
+}
+
+std::string metrology_csv(const MetrologyData& data,
+                          const std::vector<std::string>& header_comments) {
+  std::ostringstream out;
+  for (const std::string& comment : header_comments) {
+    std::istringstream lines(comment);
+    std::string line;
+    while (std::getline(lines, line)) out << (line.empty() ? "#" : "# " + line) << '\n';
+  }
+  out << "pose_id,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg";
+  for (int i = 1; i <= kLegs; ++i) out << ",L" << i << "_mm";
+  out << ",weight\n";
+  for (const MetrologyRow& row : data.rows) {
+    const Vec3<double> angles_rad = tip_tilt_twist_angles(row.base_T_platform.rotation);
+    out << pose_id_cell(row.pose_id);
+    for (int k = 0; k < 3; ++k)
+      out << ',' << significant(row.base_T_platform.translation[k] / units::kMm, kRoundTripDigits);
+    for (int k = 0; k < 3; ++k)
+      out << ',' << significant(angles_rad[k] / units::kDeg, kRoundTripDigits);
+    for (int i = 0; i < kLegs; ++i)
+      out << ',' << significant(row.readings[i] / units::kMm, kRoundTripDigits);
+    out << ',' << significant(row.weight, kRoundTripDigits) << '\n';
+  }
+  return out.str();
+}
+
+}  // namespace hexapod::io

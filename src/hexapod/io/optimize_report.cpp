@@ -1,0 +1,310 @@
+#include "hexapod/io/optimize_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "hexapod/core/units.hpp"
+#include "hexapod/io/format.hpp"
+
+namespace hexapod::io {
+namespace {
+
+const char* kStartColors[] = {kBlue, kGreen, kMagenta, kLightBlue, kBlack};
+
+std::string variable_text(const DesignVariable& v, double si) {
+  return v.angle ? fixed(si / units::kDeg, 4) + " deg" : fixed(si / units::kMm, 3) + " mm";
+}
+
+std::string metric_text(const MetricInfo& info, const std::optional<double>& si) {
+  if (!si) return "n/a";
+  const double shown = *si / info.unit_si;
+  const std::string number = std::string(info.unit).empty() ? fixed(shown, 4) : fixed(shown, 3);
+  return std::string(info.unit).empty() ? number : number + " " + info.unit;
+}
+
+std::string change_text(const std::optional<double>& start, const std::optional<double>& end) {
+  if (!start || !end || *start == 0) return "";
+  const double percent = 100 * (*end - *start) / std::abs(*start);
+  return std::string(percent >= 0 ? "+" : "").append(fixed(percent, 1)).append(" %");
+}
+
+bool in_objective(const OptimizationInput& input, Metric m) {
+  for (const ObjectiveTerm& t : input.spec.objective.terms)
+    if (t.metric == m) return true;
+  return false;
+}
+
+std::string objective_words(const OptimizationInput& input) {
+  std::string words = input.spec.objective.maximize ? "maximize " : "minimize ";
+  const auto& terms = input.spec.objective.terms;
+  for (std::size_t k = 0; k < terms.size(); ++k) {
+    if (k) words += " + ";
+    if (terms.size() > 1) words += fixed(terms[k].weight, 3) + " x ";
+    words += metric_info(terms[k].metric).name;
+    if (terms.size() > 1) words += " / start";
+  }
+  return words;
+}
+
+std::string solver_words(const OptimizationInput& input, const OptimizationResult& r) {
+  std::ostringstream out;
+  out << algorithm_name(r.solve.algorithm) << ", " << input.solver.starts
+      << (input.solver.starts == 1 ? " start" : " starts");
+  if (r.solve.best >= 0) {
+    const StartResult& best = r.solve.best_start();
+    out << "; best start " << best.start + 1 << ": " << best.status << " after " << best.iterations
+        << " iterations (" << best.evaluations << " evaluations)";
+  }
+  return out.str();
+}
+
+struct Table {
+  std::vector<std::vector<std::string>> rows;
+  std::string text() const {
+    std::vector<std::size_t> width;
+    for (const auto& row : rows)
+      for (std::size_t c = 0; c < row.size(); ++c) {
+        if (width.size() <= c) width.push_back(0);
+        width[c] = std::max(width[c], row[c].size());
+      }
+    std::ostringstream out;
+    for (const auto& row : rows) {
+      std::string line;
+      for (std::size_t c = 0; c < row.size(); ++c) {
+        const int w = static_cast<int>(width[c]);
+        line += (c == 0 ? pad_right(row[c], w) : pad_left(row[c], w)) + "  ";
+      }
+      while (!line.empty() && line.back() == ' ') line.pop_back();
+      out << line << "\n";
+    }
+    return out.str();
+  }
+  std::string markdown() const {
+    std::ostringstream out;
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      out << "|";
+      for (const std::string& cell : rows[r]) {
+        std::string escaped;
+        for (char ch : cell) escaped += ch == '|' ? std::string("\\|") : std::string(1, ch);
+        out << " " << escaped << " |";
+      }
+      out << "\n";
+      if (r == 0) {
+        out << "|";
+        for (std::size_t c = 0; c < rows[r].size(); ++c) out << (c == 0 ? " --- |" : " ---: |");
+        out << "\n";
+      }
+    }
+    return out.str();
+  }
+};
+
+Table variable_table(const OptimizationInput& input, const OptimizationResult& r) {
+  Table t{{{"variable", "start", "optimum", "lower bound", "upper bound", ""}}};
+  const auto& variables = design_variables(input.spec.parametrization);
+  for (const VariableBound& b : input.spec.variables) {
+    const DesignVariable& v = variables[b.index];
+    const double at = r.optimum.values[b.index];
+    const double span = b.upper - b.lower;
+    const bool at_bound = std::min(at - b.lower, b.upper - at) <= 1e-6 * span;
+    t.rows.push_back({v.name, variable_text(v, r.start.values[b.index]), variable_text(v, at),
+                      variable_text(v, b.lower), variable_text(v, b.upper),
+                      at_bound ? "at a bound" : ""});
+  }
+  return t;
+}
+
+Table metric_table(const OptimizationInput& input, const OptimizationResult& r) {
+  Table t{{{"metric", "start", "optimum", "change", ""}}};
+  for (std::size_t k = 0; k < metric_infos().size(); ++k) {
+    const MetricInfo& info = metric_infos()[k];
+    if (!r.start.metrics[k] && !r.optimum.metrics[k]) continue;
+    t.rows.push_back({info.name, metric_text(info, r.start.metrics[k]),
+                      metric_text(info, r.optimum.metrics[k]),
+                      change_text(r.start.metrics[k], r.optimum.metrics[k]),
+                      in_objective(input, info.metric) ? "objective" : ""});
+  }
+  return t;
+}
+
+Table check_table(const OptimizationResult& r) {
+  Table t{{{"requirement", "required", "start", "optimum", "margin", "result"}}};
+  for (std::size_t k = 0; k < r.optimum.check.rows.size(); ++k) {
+    const CheckRow& row = r.optimum.check.rows[k];
+    const CheckRow* before = nullptr;
+    for (const CheckRow& s : r.start.check.rows)
+      if (s.id == row.id) before = &s;
+    t.rows.push_back({row.id, check_required_text(row),
+                      before ? check_value_text(before->achieved, *before) : "",
+                      check_value_text(row.achieved, row), check_margin_text(row),
+                      row.pass ? "PASS" : "FAIL"});
+  }
+  return t;
+}
+
+const char* kNotes =
+    "Metrics are re-evaluated exactly at the optimum (no smoothing), at the nominal pose and the "
+    "corners of the range of motion; the check uses its full sample of the range.\n";
+
+}  // namespace
+
+std::string optimize_text(const OptimizationInput& input, const OptimizationResult& r,
+                          const OptimizeContext& context) {
+  std::ostringstream out;
+  out << "hexapod optimize: " << context.problem_name << " (" << context.problem_origin << ")\n"
+      << "start: " << input.design.name << " (" << context.design_origin << ")\n"
+      << "requirements: " << input.requirements.name << " (" << context.requirements_origin << ")\n"
+      << "objective: " << objective_words(input) << "\n"
+      << "solver: " << solver_words(input, r) << "\n\n"
+      << variable_table(input, r).text() << "\n"
+      << metric_table(input, r).text() << "\n"
+      << check_table(r).text() << "\n"
+      << kNotes << "check of the optimum: " << check_verdict(r.optimum.check) << "\n\n"
+      << r.verdict << "\n";
+  return out.str();
+}
+
+std::string history_csv(const SolveResult& solve) {
+  std::ostringstream out;
+  out << "start,iteration,objective,max_violation\n";
+  out.precision(12);
+  for (const StartResult& s : solve.starts)
+    for (const Progress& p : s.history)
+      out << p.start + 1 << "," << p.iteration << "," << p.objective << "," << p.max_violation
+          << "\n";
+  return out.str();
+}
+
+Figure convergence_figure(const SolveResult& solve, const FigureDesign& design) {
+  Panel objective{
+      "Objective (relative to its value at the start)", "iteration", "objective", {}, {}, {}, {}};
+  Panel violation{
+      "Largest constraint violation (scaled)", "iteration", "violation", {}, {}, {}, {}};
+  for (std::size_t k = 0; k < solve.starts.size(); ++k) {
+    const StartResult& s = solve.starts[k];
+    if (s.history.empty()) continue;
+    const bool best = static_cast<int>(k) == solve.best;
+    // Many starts: the best in red, the others in turn through a few colours.
+    const char* color = best ? kRed : kStartColors[k % 5];
+    Curve o{"start " + std::to_string(k + 1) + (best ? " (best)" : ""), color, {}, {}};
+    Curve v = o;
+    for (const Progress& p : s.history) {
+      if (!std::isfinite(p.objective) || !std::isfinite(p.max_violation)) continue;
+      o.x.push_back(p.iteration);
+      o.y.push_back(p.objective);
+      v.x.push_back(p.iteration);
+      v.y.push_back(p.max_violation);
+    }
+    if (o.x.empty()) continue;
+    objective.curves.push_back(o);
+    violation.curves.push_back(v);
+  }
+  return Figure{"convergence", "Convergence", 2, {objective, violation}, named(design)};
+}
+
+std::string optimize_markdown(const OptimizationInput& input, const OptimizationResult& r,
+                              const OptimizeContext& context,
+                              const std::vector<ReportFigure>& figures) {
+  std::ostringstream out;
+  out << "# " << context.problem_name << "\n\n"
+      << "- problem: `" << context.problem_origin << "`\n"
+      << "- start: " << input.design.name << " (`" << context.design_origin << "`)\n"
+      << "- requirements: " << input.requirements.name << " (`" << context.requirements_origin
+      << "`)\n"
+      << "- objective: " << objective_words(input) << "\n"
+      << "- solver: " << solver_words(input, r) << "\n\n"
+      << "**" << r.verdict << "**\n\n"
+      << "## Variables\n\n"
+      << variable_table(input, r).markdown() << "\n## Metrics\n\n"
+      << metric_table(input, r).markdown() << "\n"
+      << kNotes << "\n## Check\n\n"
+      << check_table(r).markdown() << "\n"
+      << check_verdict(r.optimum.check) << "\n\n"
+      << "The optimized design is `design.yaml` beside this report; `hexapod check design.yaml "
+         "--requirements ...` reproduces the table above.\n";
+  for (const ReportFigure& f : figures)
+    out << "\n![" << f.caption << "](" << f.file << ")\n\n*" << f.caption << "*\n";
+  return out.str();
+}
+
+std::string pareto_text(const OptimizationInput& input, const std::vector<ParetoPoint>& points,
+                        const OptimizeContext& context) {
+  const ParetoSweep& sweep = *input.spec.pareto;
+  const MetricInfo& swept = metric_info(sweep.metric);
+  const MetricInfo& objective = metric_info(input.spec.objective.terms.front().metric);
+  std::ostringstream out;
+  out << "hexapod optimize: " << context.problem_name << " (" << context.problem_origin << ")\n"
+      << "Pareto sweep: " << objective_words(input) << " with " << swept.name
+      << (swept.aggregate == Aggregate::kMin ? " >= " : " <= ") << "each bound\n\n";
+  Table t{{{"bound", objective.name, swept.name, "converged", "feasible", "check"}}};
+  for (const ParetoPoint& p : points) {
+    t.rows.push_back(
+        {metric_text(swept, p.bound),
+         metric_text(objective, p.result.optimum.metrics[metric_index(objective.metric)]),
+         metric_text(swept, p.result.optimum.metrics[metric_index(swept.metric)]),
+         p.result.converged ? "yes" : "no", p.result.feasible ? "yes" : "no",
+         p.result.check_pass ? "PASS" : "FAIL"});
+  }
+  out << t.text();
+  return out.str();
+}
+
+std::string pareto_csv(const OptimizationInput& input, const std::vector<ParetoPoint>& points) {
+  const MetricInfo& swept = metric_info(input.spec.pareto->metric);
+  const MetricInfo& objective = metric_info(input.spec.objective.terms.front().metric);
+  const auto column = [](const MetricInfo& info) {
+    return std::string(info.name) + (std::string(info.unit).empty() ? "" : "_") + info.unit;
+  };
+  std::ostringstream out;
+  out.precision(12);
+  out << "bound_" << column(swept) << "," << column(objective) << "," << column(swept)
+      << ",converged,feasible,check\n";
+  for (const ParetoPoint& p : points) {
+    const std::optional<double>& o = p.result.optimum.metrics[metric_index(objective.metric)];
+    const std::optional<double>& s = p.result.optimum.metrics[metric_index(swept.metric)];
+    out << p.bound / swept.unit_si << "," << (o ? *o / objective.unit_si : 0) << ","
+        << (s ? *s / swept.unit_si : 0) << "," << (p.result.converged ? "yes" : "no") << ","
+        << (p.result.feasible ? "yes" : "no") << "," << (p.result.check_pass ? "pass" : "fail")
+        << "\n";
+  }
+  return out.str();
+}
+
+Figure pareto_figure(const OptimizationInput& input, const std::vector<ParetoPoint>& points,
+                     const FigureDesign& design) {
+  const MetricInfo& swept = metric_info(input.spec.pareto->metric);
+  const MetricInfo& objective = metric_info(input.spec.objective.terms.front().metric);
+  const auto label = [](const MetricInfo& info) {
+    return std::string(info.name) + (std::string(info.unit).empty() ? "" : " (") + info.unit +
+           (std::string(info.unit).empty() ? "" : ")");
+  };
+  Panel panel{"Pareto front (epsilon constraint)", label(swept), label(objective), {}, {}, {}, {}};
+  Curve good{"optimal and passing the check", kBlue, {}, {}, true};
+  Curve bad{"not optimal or failing the check", kRed, {}, {}, true};
+  for (const ParetoPoint& p : points) {
+    const std::optional<double>& o = p.result.optimum.metrics[metric_index(objective.metric)];
+    const std::optional<double>& s = p.result.optimum.metrics[metric_index(swept.metric)];
+    if (!o || !s) continue;
+    Curve& c = p.result.success() ? good : bad;
+    c.x.push_back(*s / swept.unit_si);
+    c.y.push_back(*o / objective.unit_si);
+  }
+  if (!good.x.empty()) panel.curves.push_back(good);
+  if (!bad.x.empty()) panel.curves.push_back(bad);
+  // The starting design, for comparison (the same for every point: the first one's start).
+  if (!points.empty()) {
+    const DesignEvaluation& start = points.front().result.start;
+    const std::optional<double>& o = start.metrics[metric_index(objective.metric)];
+    const std::optional<double>& s = start.metrics[metric_index(swept.metric)];
+    if (o && s)
+      panel.curves.push_back({"start: " + start.design.name,
+                              kBlack,
+                              {*s / swept.unit_si},
+                              {*o / objective.unit_si},
+                              true});
+  }
+  return Figure{"pareto", "Pareto front", 1, {panel}, named(design)};
+}
+
+}  // namespace hexapod::io

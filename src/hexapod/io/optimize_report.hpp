@@ -1,0 +1,42 @@
+// The report of `hexapod optimize` (design/optimization.hpp): every free variable and every metric
+// at the start and at the optimum, the check of both designs row by row (achieved value and
+// margin), the solver's status and the verdict; as text, as Markdown (report.md, with the
+// convergence figure), and the iteration history as CSV:
+//   start,iteration,objective,max_violation     (the Nlp's scaled objective and violation)
+// A Pareto sweep adds pareto.csv (bound, both metrics in display units, converged, feasible,
+// check) and its figure.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hexapod/design/optimization.hpp"
+#include "hexapod/io/check_report.hpp"
+#include "hexapod/io/figure_style.hpp"
+#include "hexapod/io/plot.hpp"
+
+namespace hexapod::io {
+
+struct OptimizeContext {
+  std::string problem_name;
+  std::string problem_origin;       // the problem file as given
+  std::string design_origin;        // the starting design's file
+  std::string requirements_origin;  // the requirement set's file
+};
+
+std::string optimize_text(const OptimizationInput& input, const OptimizationResult& result,
+                          const OptimizeContext& context);
+std::string history_csv(const SolveResult& solve);
+// The objective and the largest violation against the iteration, one curve per start.
+Figure convergence_figure(const SolveResult& solve, const FigureDesign& design);
+std::string optimize_markdown(const OptimizationInput& input, const OptimizationResult& result,
+                              const OptimizeContext& context,
+                              const std::vector<ReportFigure>& figures);
+
+std::string pareto_text(const OptimizationInput& input, const std::vector<ParetoPoint>& points,
+                        const OptimizeContext& context);
+std::string pareto_csv(const OptimizationInput& input, const std::vector<ParetoPoint>& points);
+Figure pareto_figure(const OptimizationInput& input, const std::vector<ParetoPoint>& points,
+                     const FigureDesign& design);
+
+}  // namespace hexapod::io

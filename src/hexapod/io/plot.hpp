@@ -1,0 +1,60 @@
+// Figures as data, rendered with gnuplot (docs/formats.md).
+//
+// A Figure is a page of Panels in a grid (`set multiplot layout rows,columns title ...`), each
+// Panel a set of labelled, coloured Curves y(x) with a title, axis labels (which carry the units),
+// a key and a grid. gnuplot_script turns a Figure into a self-contained gnuplot script: the data
+// inline as $panel<p>_curve<c> datablocks, every text in single quotes (where gnuplot substitutes
+// neither `command` nor @macro; ' is written '') and rendered literally (noenhanced: '_' and '^'
+// stay as they are). Only finite numbers are ever written.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hexapod::io {
+
+struct Curve {
+  std::string label;  // the key entry
+  std::string color;  // "#rrggbb"
+  std::vector<double> x, y;
+  bool points = false;  // mark each point (for discrete data such as modes), joined by lines
+};
+
+struct Panel {
+  std::string title, x_label, y_label;  // labels with units, e.g. "γ (deg)"
+  std::vector<Curve> curves;
+  std::optional<std::array<double, 2>> x_range;  // empty: gnuplot's autoscale
+  std::vector<double> x_tics;                    // tic positions; empty: automatic
+  std::optional<std::array<double, 2>> y_range;  // empty: gnuplot's autoscale
+};
+
+struct Figure {
+  std::string file_stem;  // "figure-3": figure-3.gp, figure-3.svg, figure-3.png
+  std::string title;
+  int columns = 1;  // panels fill the grid row by row
+  std::vector<Panel> panels;
+  std::string footnote;  // printed small at the bottom, e.g. the design and its file; '\n' breaks
+};
+
+// Whether `gnuplot --version` runs and succeeds (its output is discarded).
+bool gnuplot_available();
+
+// A gnuplot script drawing `figure` on the terminal set by `terminal_line` (a whole command, e.g.
+// "set terminal pngcairo size 1600,1000") into `output_file`. Throws InputError when the figure
+// cannot be drawn: no panels, columns < 1, a panel without curves, an empty curve, x and y of
+// different lengths, a color not "#rrggbb", or a number that is not finite (named by figure, panel,
+// curve and point).
+std::string gnuplot_script(const Figure& figure, const std::string& terminal_line,
+                           const std::string& output_file);
+
+// Writes <stem>.gp into `dir`, a script as above (the data written once) that draws <stem>.svg and
+// <stem>.png (pngcairo; 1600 x 1000 px for several panels, 1200 x 800 px for one), and renders
+// both by running gnuplot on it in `dir`, so `gnuplot <stem>.gp` there re-renders them by hand.
+// Throws InputError as gnuplot_script does, when a file cannot be written, or with gnuplot's
+// stderr when gnuplot fails or leaves an output missing or empty.
+void render_figure(const Figure& figure, const std::filesystem::path& dir);
+
+}  // namespace hexapod::io

@@ -1,0 +1,533 @@
+#include "hexapod/io/problem_loader.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string_view>
+#include <vector>
+
+#include "hexapod/core/units.hpp"
+#include "hexapod/io/design_loader.hpp"
+#include "hexapod/io/format.hpp"
+#include "hexapod/io/requirements_loader.hpp"
+#include "hexapod/io/yaml_document.hpp"
+
+namespace hexapod::io {
+namespace {
+
+constexpr std::string_view kProblemKeys[] = {
+    "name",      "description", "design",      "requirements", "parametrization",
+    "variables", "objective",   "constraints", "pareto",       "solver"};
+constexpr std::string_view kParametrizations[] = {"symmetric", "free"};  // Parametrization
+constexpr std::string_view kObjectiveKeys[] = {"minimize", "maximize"};
+constexpr std::string_view kTermKeys[] = {"metric", "weight"};
+constexpr std::string_view kBoundKeys[] = {"metric", "min", "max"};
+constexpr std::string_view kParetoKeys[] = {"metric", "from", "to", "points"};
+constexpr std::string_view kSolverKeys[] = {
+    "algorithm",       "polish", "starts", "seed", "tolerance", "constraint_tolerance",
+    "max_evaluations", "threads"};
+// The variables the design file requires to be positive (io/design_loader.cpp).
+constexpr std::string_view kPositiveVariables[] = {"motion_ring_radius", "fixed_ring_radius",
+                                                   "plate_separation", "joint_plane_separation"};
+
+constexpr ConstraintFamily kLastFamily = ConstraintFamily::kFirstMode;
+constexpr Algorithm kLastAlgorithm = Algorithm::kIsres;
+
+std::vector<std::string_view> metric_names() {
+  std::vector<std::string_view> names;
+  for (const MetricInfo& info : metric_infos()) names.push_back(info.name);
+  return names;
+}
+
+std::vector<std::string_view> family_names() {
+  std::vector<std::string_view> names;
+  for (int f = 0; f <= static_cast<int>(kLastFamily); ++f)
+    names.push_back(constraint_family_name(static_cast<ConstraintFamily>(f)));
+  return names;
+}
+
+std::vector<std::string_view> algorithm_names() {
+  std::vector<std::string_view> names;
+  for (int a = 0; a <= static_cast<int>(kLastAlgorithm); ++a)
+    names.push_back(algorithm_name(static_cast<Algorithm>(a)));
+  return names;
+}
+
+std::vector<std::string_view> variable_names(Parametrization p) {
+  std::vector<std::string_view> names;
+  for (const DesignVariable& v : design_variables(p)) names.push_back(v.name);
+  return names;
+}
+
+std::string parametrization_name(Parametrization p) {
+  return std::string(kParametrizations[static_cast<int>(p)]);
+}
+
+// One of `names`, as its index; else "unknown WHAT 'x', did you mean 'y'? (LIST: ...)".
+std::size_t read_name(const Document& doc, const Value& value, Keys names, std::string_view what,
+                      std::string_view list) {
+  const std::string text = read_text(doc, value);
+  const auto found = std::find(names.begin(), names.end(), text);
+  if (found != names.end()) return static_cast<std::size_t>(found - names.begin());
+  doc.fail(value.place, "unknown " + std::string(what) + " '" + text + "'" +
+                            did_you_mean(text, names) + " (" + std::string(list) + ": " +
+                            join(names) + ")");
+}
+
+Metric read_metric(const Document& doc, const Value& value) {
+  return metric_infos()[read_name(doc, value, metric_names(), "metric", "metrics")].metric;
+}
+
+Algorithm read_algorithm(const Document& doc, const Value& value) {
+  return static_cast<Algorithm>(
+      read_name(doc, value, algorithm_names(), "algorithm", "algorithms"));
+}
+
+// An integer in [min, max] (starts, seed, points, ...).
+std::int64_t read_integer(const Document& doc, const Value& value, std::int64_t min,
+                          std::int64_t max) {
+  const std::string text = read_text(doc, value);
+  std::int64_t n = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), n);
+  if (error == std::errc::invalid_argument || end != text.data() + text.size())
+    doc.fail(value.place, "expected an integer, got " + describe(value.node));
+  if (error == std::errc::result_out_of_range || n > max)
+    doc.fail(value.place,
+             "must be at most " + std::to_string(max) + ", got " + describe(value.node));
+  if (n < min)
+    doc.fail(value.place,
+             "must be at least " + std::to_string(min) + ", got " + describe(value.node));
+  return n;
+}
+
+int read_int(const Document& doc, const Value& value, int min) {
+  return static_cast<int>(read_integer(doc, value, min, std::numeric_limits<int>::max()));
+}
+
+// The dimension of a metric's values in files, from its display unit.
+Dimension metric_dimension(Metric m) {
+  const std::string_view unit = metric_info(m).unit;
+  if (unit.empty()) return Dimension::kDimensionless;
+  if (unit == "um") return Dimension::kLength;
+  if (unit == "Hz") return Dimension::kFrequency;
+  throw std::logic_error("metric_dimension: no dimension for the unit '" + std::string(unit) + "'");
+}
+
+// "612.5 mm", "10 deg": a variable's SI value as messages show it.
+std::string variable_text(double si, bool angle) {
+  return significant(si / (angle ? units::kDeg : units::kMm), 10) + (angle ? " deg" : " mm");
+}
+
+// --- What the constraint families and the metrics need -------------------------------------
+
+// A value a constraint family or a metric needs: a block (or key) of the requirement set, or a
+// value of the design.
+struct Datum {
+  const char* name;  // as the file writes it: "actuator.step", "payload.mass"
+  bool in_design;
+  bool given;
+};
+
+// Every datum of the table in the header, given or not.
+struct Data {
+  Datum tolerances, step, load_rating, range_of_motion, stroke, joint_cone, clearance, conditioning,
+      first_mode, mass, inertia, legs;
+};
+
+Data data_of(const Requirements& r, const Design& d) {
+  const auto req = [](const char* name, bool given) { return Datum{name, false, given}; };
+  const auto des = [](const char* name, bool given) { return Datum{name, true, given}; };
+  return {req("tolerances", r.tolerances.has_value()),
+          req("actuator.step", r.actuator && r.actuator->step),
+          req("actuator.load_rating", r.actuator && r.actuator->load_rating),
+          req("range_of_motion", r.range_of_motion.has_value()),
+          req("stroke", r.stroke.has_value()),
+          req("joint_cone", r.joint_cone.has_value()),
+          req("clearance", r.clearance.has_value()),
+          req("conditioning", r.conditioning.has_value()),
+          req("first_mode", r.first_mode.has_value()),
+          des("payload.mass", d.payload.mass.has_value()),
+          des("payload.inertia (or payload.cylinder)",
+              d.payload.inertia_cm.has_value() || d.payload.cylinder.has_value()),
+          des("legs", d.legs.has_value())};
+}
+
+std::vector<Datum> needs(ConstraintFamily f, const Data& x) {
+  switch (f) {
+    case ConstraintFamily::kResolution:
+      return {x.tolerances, x.step};
+    case ConstraintFamily::kLoad:
+      return {x.load_rating, x.mass};
+    case ConstraintFamily::kStroke:
+      return {x.stroke, x.range_of_motion};
+    case ConstraintFamily::kJointAngle:
+      return {x.joint_cone, x.range_of_motion};
+    case ConstraintFamily::kClearance:
+      return {x.clearance, x.range_of_motion};
+    case ConstraintFamily::kConditioning:
+      return {x.conditioning};
+    case ConstraintFamily::kFirstMode:
+      return {x.first_mode, x.mass, x.inertia, x.legs};
+  }
+  throw std::logic_error("needs: unknown constraint family");
+}
+
+std::vector<Datum> needs(Metric m, const Data& x) {
+  switch (m) {
+    case Metric::kMaxForcePerWeight:
+    case Metric::kIsotropyDefect:
+      return {};
+    case Metric::kAllowedStep:
+      return {x.tolerances};
+    case Metric::kFirstMode:
+      return {x.mass, x.inertia, x.legs};
+    case Metric::kStrokeUse:
+      return {x.stroke, x.range_of_motion};
+  }
+  throw std::logic_error("needs: unknown metric");
+}
+
+// Fails at `place` when `user` ("the load constraint") lacks a datum, naming the file to add it
+// to.
+void check_needs(const Document& doc, const Place& place, const LoadedProblem& problem,
+                 const std::string& user, const std::vector<Datum>& data) {
+  for (const Datum& datum : data) {
+    if (datum.given) continue;
+    doc.fail(place, user + " needs " + datum.name +
+                        (datum.in_design ? " in the design " + problem.design_path
+                                         : " in the requirement set " + problem.requirements_path));
+  }
+}
+
+void check_metric_needs(const Document& doc, const Place& place, const LoadedProblem& problem,
+                        const Data& data, Metric m) {
+  check_needs(doc, place, problem, std::string("the metric ") + metric_info(m).name,
+              needs(m, data));
+}
+
+// --- The blocks ------------------------------------------------------------------------------
+
+// A file named at `value`, relative to `base_dir`, loaded by `load`; an error in it is reported
+// at the key that names it.
+template <typename Loaded, typename Load>
+Loaded load_named_file(const Document& doc, const Value& value, const std::string& base_dir,
+                       std::string_view what, Load load, std::string* resolved) {
+  const std::string file = read_text(doc, value);
+  if (file.empty()) doc.fail(value.place, "must not be empty");
+  *resolved = (std::filesystem::path(base_dir) / file).lexically_normal().string();
+  try {
+    return load(*resolved);
+  } catch (const InputError& e) {
+    doc.fail(value.place, "cannot load the " + std::string(what) + ": " + e.what());
+  }
+}
+
+std::vector<VariableBound> read_variables(const Document& doc, const Value& value,
+                                          Parametrization p, std::vector<double>* start) {
+  const Mapping map(doc, value);
+  const std::vector<DesignVariable>& variables = design_variables(p);
+  const std::vector<std::string_view> names = variable_names(p);
+  if (map.entries().empty())
+    doc.fail(value.place, "give at least one variable to free (" + join(names) + ")");
+  std::vector<VariableBound> bounds;
+  for (const Mapping::Entry& entry : map.entries()) {
+    const Place key_place = {entry.value.place.path, entry.key_mark};
+    const auto found = std::find(names.begin(), names.end(), entry.key);
+    if (found == names.end()) {
+      const Parametrization other =
+          p == Parametrization::kSymmetric ? Parametrization::kFree : Parametrization::kSymmetric;
+      const std::vector<std::string_view> other_names = variable_names(other);
+      if (std::find(other_names.begin(), other_names.end(), entry.key) != other_names.end())
+        doc.fail(key_place, entry.key + " is a variable of the " + parametrization_name(other) +
+                                " parametrization (this problem's is " + parametrization_name(p) +
+                                ")");
+      doc.fail(key_place, "unknown variable '" + entry.key + "'" + did_you_mean(entry.key, names) +
+                              " (variables of the " + parametrization_name(p) +
+                              " parametrization: " + join(names) + ")");
+    }
+    const int index = static_cast<int>(found - names.begin());
+    const bool angle = variables[index].angle;
+    const Dimension dimension = angle ? Dimension::kAngle : Dimension::kLength;
+    const std::vector<Value> items = read_items(doc, entry.value, 2, "bounds [lower, upper]");
+    const VariableBound bound = {index, read_quantity(doc, items[0], dimension),
+                                 read_quantity(doc, items[1], dimension)};
+    const std::string lower = items[0].node.Scalar(), upper = items[1].node.Scalar();
+    if (bound.lower > bound.upper)
+      doc.fail(entry.value.place, "lower bound " + lower + " is above the upper bound " + upper);
+    if (bound.lower == bound.upper)
+      doc.fail(entry.value.place, "lower and upper bound are both " + lower +
+                                      ": a fixed variable: leave it out of variables");
+    if (std::find(std::begin(kPositiveVariables), std::end(kPositiveVariables), entry.key) !=
+            std::end(kPositiveVariables) &&
+        !(bound.lower > 0))
+      doc.fail(items[0].place, entry.key + " must stay positive: the lower bound must be above 0");
+    double& x = (*start)[index];
+    const double slack =
+        kBoundRounding * std::max({1.0, std::abs(bound.lower), std::abs(bound.upper)});
+    if (x < bound.lower - slack || x > bound.upper + slack)
+      doc.fail(entry.value.place, entry.key + " starts at " + variable_text(x, angle) +
+                                      " (the design's value), outside the bounds [" + lower + ", " +
+                                      upper + "]");
+    x = std::clamp(x, bound.lower, bound.upper);
+    bounds.push_back(bound);
+  }
+  return bounds;
+}
+
+// "first_mode is a lowest value: it can only be maximized" when `maximize` goes against the
+// metric's aggregate.
+void check_direction(const Document& doc, const Value& value, Metric m, bool maximize) {
+  const MetricInfo& info = metric_info(m);
+  if (info.aggregate == Aggregate::kMin && !maximize)
+    doc.fail(value.place, std::string(info.name) + " is a lowest value: it can only be maximized");
+  if (info.aggregate == Aggregate::kMax && maximize)
+    doc.fail(value.place, std::string(info.name) + " is a largest value: it can only be minimized");
+}
+
+Objective read_objective(const Document& doc, const Value& value, const LoadedProblem& problem,
+                         const Data& data) {
+  const Mapping map(doc, value);
+  map.check_known(kObjectiveKeys);
+  const std::optional<Value> minimize = map.optional("minimize");
+  const std::optional<Value> maximize = map.optional("maximize");
+  if (minimize && maximize) doc.fail(maximize->place, "give either minimize or maximize, not both");
+  if (!minimize && !maximize)
+    doc.fail(value.place, "missing required key 'minimize' (or maximize)");
+  Objective objective;
+  objective.maximize = maximize.has_value();
+  const Value& goal = objective.maximize ? *maximize : *minimize;
+  const auto add_term = [&](const Value& metric_value, double weight) {
+    const Metric m = read_metric(doc, metric_value);
+    check_direction(doc, metric_value, m, objective.maximize);
+    for (const ObjectiveTerm& term : objective.terms) {
+      if (term.metric == m)
+        doc.fail(metric_value.place,
+                 std::string(metric_info(m).name) + " is in the sum twice: give it one weight");
+    }
+    check_metric_needs(doc, metric_value.place, problem, data, m);
+    objective.terms.push_back({m, weight});
+  };
+  if (!goal.node.IsSequence()) {
+    add_term(goal, 1);
+    return objective;
+  }
+  const std::vector<Value> items = read_sequence(doc, goal, "{metric, weight} terms");
+  if (items.empty()) doc.fail(goal.place, "give a metric or at least one {metric, weight} term");
+  for (const Value& item : items) {
+    const Mapping term(doc, item);
+    term.check_known(kTermKeys);
+    double weight = 1;
+    if (const std::optional<Value> w = term.optional("weight")) {
+      weight = read_quantity(doc, *w, Dimension::kDimensionless);
+      if (!(weight > 0)) doc.fail(w->place, "a weight must be positive, got " + describe(w->node));
+    }
+    add_term(term.required("metric"), weight);
+  }
+  return objective;
+}
+
+MetricBound read_metric_bound(const Document& doc, const Value& value, const LoadedProblem& problem,
+                              const Data& data) {
+  const Mapping map(doc, value);
+  map.check_known(kBoundKeys);
+  const Value metric_value = map.required("metric");
+  MetricBound bound{read_metric(doc, metric_value), std::nullopt, std::nullopt};
+  check_metric_needs(doc, metric_value.place, problem, data, bound.metric);
+  const Dimension dimension = metric_dimension(bound.metric);
+  const std::optional<Value> min = map.optional("min");
+  const std::optional<Value> max = map.optional("max");
+  if (!min && !max) doc.fail(value.place, "missing required key 'min' (or max, or both)");
+  if (min) bound.min = read_quantity(doc, *min, dimension);
+  if (max) bound.max = read_quantity(doc, *max, dimension);
+  if (min && max && *bound.min > *bound.max)
+    doc.fail(max->place, "min " + min->node.Scalar() + " is above max " + max->node.Scalar());
+  return bound;
+}
+
+void read_constraints(const Document& doc, const Value& value, const LoadedProblem& problem,
+                      const Data& data, ProblemSpec* spec) {
+  const std::vector<std::string_view> families = family_names();
+  const std::vector<std::string_view> metrics = metric_names();
+  std::vector<YAML::Mark> family_marks, bound_marks;  // where each entry of spec was given
+  for (const Value& item : read_sequence(doc, value, "constraints")) {
+    if (item.node.IsMap()) {
+      const MetricBound bound = read_metric_bound(doc, item, problem, data);
+      for (std::size_t k = 0; k < spec->metric_bounds.size(); ++k) {
+        if (spec->metric_bounds[k].metric == bound.metric)
+          doc.fail(item.place, std::string(metric_info(bound.metric).name) +
+                                   " is bounded twice (first at line " +
+                                   std::to_string(bound_marks[k].line + 1) +
+                                   "): give min and max in one entry");
+      }
+      spec->metric_bounds.push_back(bound);
+      bound_marks.push_back(item.place.mark);
+      continue;
+    }
+    const std::string name = read_text(doc, item);
+    ConstraintFamily family;
+    if (!constraint_family_from_name(name, &family)) {
+      if (std::find(metrics.begin(), metrics.end(), name) != metrics.end())
+        doc.fail(item.place, name + " is a metric, not a constraint family: bound it as {metric: " +
+                                 name + ", min: ..., max: ...}");
+      doc.fail(item.place, "unknown constraint family '" + name + "'" +
+                               did_you_mean(name, families) + " (families: " + join(families) +
+                               "; or a metric bound {metric: NAME, min: ..., max: ...})");
+    }
+    for (std::size_t k = 0; k < spec->constraints.size(); ++k) {
+      if (spec->constraints[k] == family)
+        doc.fail(item.place, name + " is listed twice (first at line " +
+                                 std::to_string(family_marks[k].line + 1) + ")");
+    }
+    check_needs(doc, item.place, problem, "the " + name + " constraint", needs(family, data));
+    spec->constraints.push_back(family);
+    family_marks.push_back(item.place.mark);
+  }
+}
+
+ParetoSweep read_pareto(const Document& doc, const Value& value, const LoadedProblem& problem,
+                        const Data& data) {
+  const Mapping map(doc, value);
+  map.check_known(kParetoKeys);
+  const Value metric_value = map.required("metric");
+  ParetoSweep sweep{read_metric(doc, metric_value), 0, 0, 0};
+  const std::string name = metric_info(sweep.metric).name;
+  for (const ObjectiveTerm& term : problem.spec.objective.terms) {
+    if (term.metric == sweep.metric)
+      doc.fail(metric_value.place, name + " is in the objective: sweep another metric");
+  }
+  for (const MetricBound& bound : problem.spec.metric_bounds) {
+    if (bound.metric == sweep.metric)
+      doc.fail(metric_value.place,
+               name + " is bounded in constraints: the sweep sets its bound, leave that out");
+  }
+  check_metric_needs(doc, metric_value.place, problem, data, sweep.metric);
+  const Dimension dimension = metric_dimension(sweep.metric);
+  sweep.from = read_quantity(doc, map.required("from"), dimension);
+  const Value to = map.required("to");
+  sweep.to = read_quantity(doc, to, dimension);
+  if (sweep.from == sweep.to) doc.fail(to.place, "from and to are equal: a sweep needs a range");
+  sweep.points = read_int(doc, map.required("points"), 2);
+  return sweep;
+}
+
+// "bobyqa takes bounds only; this problem has constraints" when `algorithm` cannot take them.
+void check_constraints_allowed(const Document& doc, const Value& value, Algorithm algorithm,
+                               bool constrained) {
+  if (constrained && !handles_constraints(algorithm))
+    doc.fail(value.place, std::string(algorithm_name(algorithm)) +
+                              " takes bounds only; this problem has constraints (families, "
+                              "metric bounds or a pareto sweep)");
+}
+
+SolverOptions read_solver(const Document& doc, const Value& value, bool constrained) {
+  const Mapping map(doc, value);
+  map.check_known(kSolverKeys);
+  SolverOptions s;
+  if (const std::optional<Value> algorithm = map.optional("algorithm")) {
+    s.algorithm = read_algorithm(doc, *algorithm);
+    check_constraints_allowed(doc, *algorithm, s.algorithm, constrained);
+  }
+  if (const std::optional<Value> polish = map.optional("polish")) {
+    if (!is_global(s.algorithm))
+      doc.fail(polish->place, std::string("only a global algorithm (isres) is polished; ") +
+                                  algorithm_name(s.algorithm) + " is local");
+    s.polish = read_algorithm(doc, *polish);
+    if (is_global(s.polish))
+      doc.fail(polish->place, std::string("the polish must be a local algorithm, not ") +
+                                  algorithm_name(s.polish));
+    check_constraints_allowed(doc, *polish, s.polish, constrained);
+  }
+  if (const std::optional<Value> starts = map.optional("starts")) {
+    s.starts = read_int(doc, *starts, 1);
+    if (is_global(s.algorithm) && s.starts > 1)
+      doc.fail(starts->place, std::string(algorithm_name(s.algorithm)) +
+                                  " is global and runs once: give starts: 1 (or a local "
+                                  "algorithm for a multistart)");
+  }
+  if (const std::optional<Value> seed = map.optional("seed"))
+    s.seed = static_cast<std::uint64_t>(
+        read_integer(doc, *seed, 0, std::numeric_limits<std::int64_t>::max()));
+  if (const std::optional<Value> tolerance = map.optional("tolerance"))
+    s.tolerance = read_positive(doc, *tolerance, Dimension::kDimensionless);
+  if (const std::optional<Value> tolerance = map.optional("constraint_tolerance"))
+    s.constraint_tolerance = read_positive(doc, *tolerance, Dimension::kDimensionless);
+  if (const std::optional<Value> evaluations = map.optional("max_evaluations"))
+    s.max_evaluations = read_int(doc, *evaluations, 1);
+  if (const std::optional<Value> threads = map.optional("threads"))
+    s.threads = read_int(doc, *threads, 0);
+  return s;
+}
+
+LoadedProblem read_problem(const Document& doc, const YAML::Node& root, const std::string& path,
+                           const std::string& base_dir) {
+  const Mapping top(doc, {root, {"", root.Mark()}});
+  top.check_known(kProblemKeys);
+  LoadedProblem problem;
+  problem.path = path;
+  ProblemSpec& spec = problem.spec;
+  const Value name = top.required("name");
+  spec.name = read_text(doc, name);
+  if (spec.name.empty()) doc.fail(name.place, "must not be empty");
+  if (const std::optional<Value> description = top.optional("description"))
+    spec.description = read_text(doc, *description);
+
+  const Value design = top.required("design");
+  problem.design = load_named_file<Design>(
+      doc, design, base_dir, "design",
+      [](const std::string& file) { return load_design_file(file); }, &problem.design_path);
+  problem.requirements =
+      load_named_file<Requirements>(doc, top.required("requirements"), base_dir, "requirement set",
+                                    load_requirements_file, &problem.requirements_path);
+  const std::optional<Value> parametrization = top.optional("parametrization");
+  if (parametrization)
+    spec.parametrization = static_cast<Parametrization>(
+        read_name(doc, *parametrization, kParametrizations, "parametrization", "parametrizations"));
+  if (!problem.design.rings)
+    doc.fail(design.place, "optimization needs a ring design (geometry.type: rings); " +
+                               problem.design_path + " gives explicit joints");
+  try {
+    problem.start_values = values_from_rings(spec.parametrization, *problem.design.rings);
+  } catch (const std::invalid_argument& e) {
+    if (parametrization)
+      doc.fail(parametrization->place, std::string("the design does not fit: ") + e.what() +
+                                           " (parametrization: free frees every ring angle)");
+    doc.fail(design.place, std::string("the design does not fit the default symmetric "
+                                       "parametrization: ") +
+                               e.what() + " (give parametrization: free)");
+  }
+  spec.variables =
+      read_variables(doc, top.required("variables"), spec.parametrization, &problem.start_values);
+
+  const Data data = data_of(problem.requirements, problem.design);
+  spec.objective = read_objective(doc, top.required("objective"), problem, data);
+  if (const std::optional<Value> constraints = top.optional("constraints"))
+    read_constraints(doc, *constraints, problem, data, &spec);
+  if (const std::optional<Value> pareto = top.optional("pareto"))
+    spec.pareto = read_pareto(doc, *pareto, problem, data);
+  if (const std::optional<Value> solver = top.optional("solver")) {
+    const bool constrained =
+        !spec.constraints.empty() || !spec.metric_bounds.empty() || spec.pareto.has_value();
+    problem.solver = read_solver(doc, *solver, constrained);
+  }
+  return problem;
+}
+
+}  // namespace
+
+LoadedProblem load_problem_text(const std::string& yaml_text, const std::string& display_name,
+                                const std::string& base_dir) {
+  const YAML::Node root = load_mapping_document(yaml_text, display_name, "problem", kProblemKeys);
+  return read_problem(Document(display_name, kNoOverrides), root, display_name, base_dir);
+}
+
+LoadedProblem load_problem_file(const std::string& path) {
+  return load_problem_text(read_file_text(path), path,
+                           std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace hexapod::io

@@ -1,0 +1,46 @@
+// Quantities with units, as design files write them ("612.5 mm", "10 deg", "200 GPa"), parsed into
+// the internal SI units: m, rad, kg, N, Pa, m^2, Hz. Every dimensional number
+// carries its unit; only a dimensionless quantity is a bare number.
+//
+//   length     m, cm, mm, um (µm), nm, in          angle      rad, mrad, urad (µrad), deg, arcmin,
+//   mass       kg, g, t                                       arcsec
+//   force      N, kN, kgf, lbf                     pressure   Pa, kPa, MPa, GPa, psi
+//   area       m^2, cm^2, mm^2 (m2, cm2, mm2)      frequency  Hz, kHz
+//   stiffness  N/m, N/mm, N/um, kN/mm, MN/m         inertia    kg m^2 (kg*m^2, kg m2), kg mm^2
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace hexapod::io {
+
+enum class Dimension {
+  kLength,
+  kAngle,
+  kMass,
+  kForce,
+  kPressure,
+  kArea,
+  kFrequency,
+  kStiffness,
+  kInertia,
+  kDimensionless
+};
+
+// "a length", "an angle", ...: the dimension as messages name it.
+std::string_view dimension_name(Dimension dimension);
+
+// A malformed quantity. The message says what is wrong but not where: the caller adds the place.
+class QuantityError : public std::runtime_error {
+ public:
+  explicit QuantityError(const std::string& message) : std::runtime_error(message) {}
+};
+
+// The SI value of `text`: a number followed by a unit of `dimension`, with optional spaces around
+// and between them ("612.5 mm", "612.5mm", " -3e-2 m "). The whole text must be used. Throws
+// QuantityError for a missing or wrong unit, a text that is not a number, or a value that is not
+// finite.
+double parse_quantity(std::string_view text, Dimension dimension);
+
+}  // namespace hexapod::io

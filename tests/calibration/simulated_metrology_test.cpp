@@ -1,0 +1,118 @@
+// The synthetic as-built hexapod (src/hexapod/calibration/simulated_metrology.hpp): a seed gives
+// the same data every time; without noise the readings satisfy the model exactly; the drawn errors
+// have the requested sizes; every pose lies in the requested box; given poses are measured as
+// given.
+#include "hexapod/calibration/simulated_metrology.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/ring_geometry.hpp"
+#include "hexapod/core/rotation.hpp"
+
+namespace hexapod::simulated_metrology_test {
+namespace {
+
+Design configuration_2() {
+  Design d;
+  d.name = "configuration 2";
+  d.rings = note::configuration(2);
+  d.geometry = ring_geometry(*d.rings);
+  return d;
+}
+
+// Lengths of ~0.8 m recomputed in another order: a few ulps.
+constexpr double kModelExact = 1e-14;  // m
+
+TEST(SimulatedMetrology, SameSeedSameDataOtherSeedOther) {
+  SimulationOptions o;
+  o.poses = 20;
+  const SimulatedMetrology a = simulate_metrology(configuration_2(), o);
+  const SimulatedMetrology b = simulate_metrology(configuration_2(), o);
+  o.seed = 2;
+  const SimulatedMetrology c = simulate_metrology(configuration_2(), o);
+  for (int n = 0; n < o.poses; ++n) {
+    EXPECT_EQ(a.measurements[n].readings, b.measurements[n].readings);
+    EXPECT_NE(a.measurements[n].readings, c.measurements[n].readings);
+  }
+  EXPECT_EQ(a.truth.a_base[3], b.truth.a_base[3]);
+}
+
+TEST(SimulatedMetrology, WithoutNoiseTheReadingsSatisfyTheModel) {
+  SimulationOptions o;
+  o.poses = 50;
+  o.reading_noise = 0;
+  o.gain_error = 1e-4;
+  const SimulatedMetrology s = simulate_metrology(configuration_2(), o);
+  for (const Measurement& m : s.measurements) {
+    const Vec6<double> lengths = leg_lengths(s.truth, m.base_T_platform);
+    for (int i = 0; i < kLegs; ++i)
+      EXPECT_NEAR(s.truth_readings.offset[i] + s.truth_readings.gain[i] * m.readings[i], lengths[i],
+                  kModelExact);
+  }
+  // Without any error the readings are the nominal lengths.
+  SimulationOptions none = o;
+  none.joint_error = none.offset_error = none.gain_error = 0;
+  const Design d = configuration_2();
+  const SimulatedMetrology exact = simulate_metrology(d, none);
+  for (const Measurement& m : exact.measurements)
+    for (int i = 0; i < kLegs; ++i)
+      EXPECT_EQ(m.readings[i], leg_lengths(d.geometry, m.base_T_platform)[i]);
+}
+
+TEST(SimulatedMetrology, ErrorsHaveTheirSizesAndPosesStayInTheBox) {
+  // 200 seeds x 36 joint coordinates: the sample standard deviation of 7200 normal draws is
+  // within 3 % of sigma with probability > 0.99 (its relative error is ~ 1 / sqrt(2 n) = 0.8 %).
+  SimulationOptions o;
+  o.poses = 5;
+  o.joint_error = 0.3e-3;
+  o.reading_noise = 2e-6;
+  const Design d = configuration_2();
+  double joint_sum2 = 0, noise_sum2 = 0;
+  int joints = 0, readings = 0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    o.seed = seed;
+    const SimulatedMetrology s = simulate_metrology(d, o);
+    for (int i = 0; i < kLegs; ++i) {
+      joint_sum2 += (s.truth.a_base[i] - d.geometry.a_base[i]).squaredNorm() +
+                    (s.truth.b_platform[i] - d.geometry.b_platform[i]).squaredNorm();
+      joints += 6;
+    }
+    for (const Measurement& m : s.measurements) {
+      const Vec6<double> lengths = leg_lengths(s.truth, m.base_T_platform);
+      for (int i = 0; i < kLegs; ++i) {
+        const double model = (lengths[i] - s.truth_readings.offset[i]) / s.truth_readings.gain[i];
+        noise_sum2 += std::pow(m.readings[i] - model, 2);
+        ++readings;
+      }
+      Vec3<double> dt;
+      Mat3<double> rot;
+      displacement_about(d.geometry, d.geometry.reference(o.about), m.base_T_platform, &dt, &rot);
+      EXPECT_LE(dt.cwiseAbs().maxCoeff(), o.translation_range);
+      EXPECT_LE(tip_tilt_twist_angles(rot).cwiseAbs().maxCoeff(), o.rotation_range * (1 + 1e-12));
+    }
+  }
+  EXPECT_NEAR(std::sqrt(joint_sum2 / joints), o.joint_error, 0.03 * o.joint_error);
+  EXPECT_NEAR(std::sqrt(noise_sum2 / readings), o.reading_noise, 0.05 * o.reading_noise);
+}
+
+TEST(SimulatedMetrology, GivenPosesAreMeasuredAsTheyAreWithTheSameHexapod) {
+  SimulationOptions o;
+  o.poses = 5;
+  o.reading_noise = 0;
+  const SimulatedMetrology drawn = simulate_metrology(configuration_2(), o);
+  o.at = {drawn.true_poses[3], drawn.true_poses[1]};
+  const SimulatedMetrology given = simulate_metrology(configuration_2(), o);
+  ASSERT_EQ(given.measurements.size(), 2u);
+  EXPECT_EQ(given.truth.a_base[2], drawn.truth.a_base[2]);  // the as-built errors: same seed
+  EXPECT_EQ(given.true_poses[0].translation, drawn.true_poses[3].translation);
+  EXPECT_EQ(given.true_poses[1].rotation, drawn.true_poses[1].rotation);
+  for (int i = 0; i < kLegs; ++i)
+    EXPECT_NEAR(given.measurements[0].readings[i], drawn.measurements[3].readings[i], kModelExact);
+}
+
+}  // namespace
+}  // namespace hexapod::simulated_metrology_test
