@@ -119,10 +119,11 @@ hexapod_add_tests(architecture SOURCES layers_test.cpp)
 
 # cmake --install into a scratch prefix, then build and run tests/consumer against it, with this
 # build's compiler (and, in the sanitized build, its sanitizers: the installed library needs
-# their runtimes).
+# their runtimes); and configure tests/subproject, hexapod added with add_subdirectory.
 add_test(NAME InstallAndConsume
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DHEXAPOD_SOURCE=${PROJECT_SOURCE_DIR}
                  -DDESIGN=${PROJECT_SOURCE_DIR}/configs/decam-configuration-2.yaml
                  -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/install_and_consume
                  -DCONSUMER_CXX=${CMAKE_CXX_COMPILER} -DSANITIZE=${HEXAPOD_SANITIZE}

@@ -1,6 +1,7 @@
 # Run by the InstallAndConsume test: installs BUILD_DIR into SCRATCH/prefix, configures and builds
 # the consumer project against it with find_package(hexapod), runs it on DESIGN, and checks what
-# it prints.
+# it prints; then configures tests/subproject, which adds the hexapod sources (HEXAPOD_SOURCE) with
+# add_subdirectory and checks the hexapod:: targets and that tests and benchmarks stay off.
 file(REMOVE_RECURSE ${SCRATCH})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${SCRATCH}/prefix
                 RESULT_VARIABLE status OUTPUT_QUIET)
@@ -40,5 +41,11 @@ execute_process(COMMAND ${SCRATCH}/prefix/bin/hexapod --version OUTPUT_VARIABLE 
 if(NOT version MATCHES "^hexapod [0-9]+\\.[0-9]+\\.[0-9]+")
   message(FATAL_ERROR "the installed hexapod --version printed: ${version}")
 endif()
-message(STATUS "installed, found and used: ${out}")
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${HEXAPOD_SOURCE}/tests/subproject -B ${SCRATCH}/sub
+                        -DHEXAPOD_SOURCE=${HEXAPOD_SOURCE} -DCMAKE_CXX_COMPILER=${CONSUMER_CXX}
+                RESULT_VARIABLE status OUTPUT_VARIABLE sub_out ERROR_VARIABLE err)
+if(NOT status EQUAL 0 OR NOT sub_out MATCHES "hexapod as a subproject")
+  message(FATAL_ERROR "configuring hexapod as a subproject failed:\n${sub_out}\n${err}")
+endif()
+message(STATUS "installed, found and used: ${out}; configured as a subproject")
 file(REMOVE_RECURSE ${SCRATCH})
