@@ -1,12 +1,13 @@
 // Axial compliance of a leg (note Section 5, Eq. 20; docs/math.md, "Elastic deflection").
 //
-//   bar (Eq. 20):   dL = [L / (A E)] F
-//   whole leg:      c = c_body + c_joints + c_actuator,   c_body = 1 / k_body if a body stiffness
-//                   is given, else L / (E A)
+// clang-format off
+//   bar (Eq. 20)   dL = [L / (A E)] F
+//   whole leg      c = c_body + c_joints + c_actuator
+//   body           c_body = 1 / k_body if a body stiffness is given, else L / (E A)
+// clang-format on
 //
-// The parts are in series, so their compliances add; positive F (compression) shortens the leg by
-// c F. The note's Appendix C lumps all of this into one constant dominated by the weakest part.
-// Lengths in m, area in m^2, modulus in Pa, stiffness in N/m; compliance in m/N.
+// The parts are in series; positive F (compression) shortens the leg by c F. Lengths in m, area
+// in m^2, modulus in Pa, stiffness in N/m; compliance in m/N.
 #pragma once
 
 #include <array>

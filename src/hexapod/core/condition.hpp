@@ -1,19 +1,10 @@
 // The 2-norm condition number of a 6x6 matrix J, kappa_2 = sigma_max / sigma_min =
-// sqrt(lambda_max / lambda_min) of A = J^T J, exactly or as a cheap certified upper bound for the
-// many poses of a range of motion where the exact value cannot matter.
-//
-// Bound: V is an orthonormal basis of the eigenvectors of A at a nearby pose (ascending, as the
-// eigensolver returns them). By Cauchy's interlacing theorem the smallest eigenvalue mu_lo of the
-// 2x2 block V_{0,1}^T A V_{0,1} is >= lambda_min and the largest mu_hi of V_{4,5}^T A V_{4,5} is
-// <= lambda_max; both are Rayleigh-Ritz values, so second-order accurate in the basis' error, and
-// the blocks take in a degenerate pair. The candidates U = mu_hi (1 + slack) and
-// L = mu_lo (1 - slack) are then proved: a Cholesky factorisation of U I - A exists only if
-// lambda_max < U, one of A - L I only if lambda_min > L. So kappa_2 <= sqrt(U / L), within a
-// relative ~slack of kappa_2; when either factorisation fails, +infinity (no bound).
-// Exact: the eigenvalues of V^T A V (nearly diagonal, so the eigensolver deflates at once).
-// A smallest eigenvalue that is not positive in working precision (kappa_2 above ~1e7, since A
-// squares it) counts as singular: +infinity. double only: this certifies a number, it is not
-// differentiated.
+// sqrt(lambda_max / lambda_min) of A = J^T J (docs/math.md, "Condition number bound"): exactly, or
+// as the certified upper bound sqrt(U / L), U >= lambda_max and L <= lambda_min from Cauchy
+// interlacing on the extreme 2x2 blocks of A in the eigenbasis V of a nearby pose, each proved by
+// a Cholesky factorisation. The bound is within ~slack of kappa_2 and +infinity when a proof
+// fails. A smallest eigenvalue not positive in working precision (kSingularGramRatio) counts as
+// singular: +infinity. double only (a certified number, not differentiated).
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -43,7 +34,8 @@ inline void symmetric_2x2_eigenvalues(double a, double b, double c, double* lo, 
 
 }  // namespace detail
 
-// kappa_2 >= the value returned (see above); +infinity when no bound is proved.
+// An upper bound of kappa_2 (the value returned is >= kappa_2, see above); +infinity when no bound
+// is proved.
 inline double condition_upper_bound(const Mat6<double>& j, const Mat6<double>& basis,
                                     double slack = kConditionBoundSlack) {
   constexpr double kInfinity = std::numeric_limits<double>::infinity();

@@ -1,32 +1,17 @@
 // Elastic deflection of a reference plane under gravity (note Section 5, Eqs. 17 and 20, with the
 // forces of Appendix B, Eqs. 37-44, and Figures 8-9; docs/math.md, "Elastic deflection").
 //
+// clang-format off
 //   leg forces (statics.hpp)   F = w U^T g,   U = -(J_cm^-1)_{rows x, y, z},   F > 0 compression
 //   leg changes (Eq. 20)       dL_i = -c_i F_i                   (compression shortens the leg)
 //   plane motion (Eq. 17)      dx = D_p dL,   D_p = J_p^-1 at the reference point p
 //   so                         dx = V g,      V = -w D_p diag(c) U^T                      (6 x 3)
+//   focus move (Figure 9)      (V(moved by d along the camera axis) - V(nominal)) g
+// clang-format on
 //
-// with w = m g0 the payload weight and g the unit gravity direction in the hexapod frame
-// (statics.hpp). Every axis dx_k = V_k . g is linear in g, so its extremes over an orientation
-// range are exactly those of max_over_orientations / min_over_orientations for u = V_k (Figure 8
-// without a sweep). Relative to a reference orientation g_ref (the zenith by default, where the
-// camera is aligned) the motion is dx - V g_ref: the extremes shift by V_k . g_ref and the
-// peak-to-peak range is unchanged.
-//
-// Focus move (Figure 9): the camera translated by d along its own axis, the pose
-// pose_about(g, p, d R_nominal e_z, I). At that pose J_cm, J_p, the leg lengths (which change by
-// about d f_z) and with them the compliances, U and V are all recomputed, and the change of the
-// deflection is (V(moved) - V(nominal)) g, again linear in g with the same closed-form extremes.
-// The note instead recomputes the loads only and applies its nominal Eq. 17 with the constant
-// compliance of Eq. 20: -w D_p(nominal) diag(c) (U(moved) - U(nominal))^T. The two differ by
-// -w (D_p diag(c)(moved) - D_p diag(c)(nominal)) U(moved)^T, which is first order in d, like the
-// focus move itself, not second order: the note's recipe leaves out the change of the plane's
-// Jacobian and of the leg lengths. For configuration 2 and d = 10 mm it is 36 % of the lateral and
-// 77 % of the tip/tilt peak-to-peak change (tests/core/deflection_test.cpp), all of it well inside
-// the tolerances either way.
-//
-// Units: dx in m (translations) and rad (rotations about p), V in the same per unit of g, w in N,
-// c in m/N, d in m.
+// w = m g0 the payload weight, g the unit gravity direction in the hexapod frame (statics.hpp).
+// Each axis is linear in g, so its extremes over an orientation range are exact (the closed form
+// of statics.hpp). Units: dx in m and rad, V the same per unit of g, w in N, c in m/N, d in m.
 #pragma once
 
 #include <Eigen/LU>

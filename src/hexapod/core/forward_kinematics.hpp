@@ -1,7 +1,10 @@
-// Forward kinematics: the pose that gives six measured leg lengths (the note leaves it out).
+// Forward kinematics: the pose that gives six measured leg lengths (the note leaves it out;
+// docs/math.md, "Forward kinematics").
 //
-// Newton's method on the six pose parameters with the analytic Jacobian of kinematics.hpp:
-//   J(pose) [dt; dtheta] = L_target - L(pose),   t <- t + dt,   R <- exp(dtheta) R
+// clang-format off
+//   Newton   J(pose) [dt; dtheta] = L_target - L(pose),   t <- t + dt,   R <- exp(dtheta) R
+// clang-format on
+//
 // about the platform origin, from the nominal pose or a given seed, with a backtracking line
 // search on the residual. It stops with a failure status, never a pose, when the lengths are not
 // positive and finite, the Jacobian is singular, the residual stops falling, the iteration cap is

@@ -1,9 +1,10 @@
-// The joint geometry of a hexapod, the form every computation takes (docs/math.md, "Frames").
+// The joint geometry of a hexapod, the form every computation takes (docs/math.md, "Frames and
+// geometry").
 //
 // clang-format off
-//   a_base[i]        fixed-ring joint of leg i, base frame                     (note R0_i, Eq. 2)
+//   a_base[i]        fixed-ring joint of leg i, base frame                   (note R0_i, Eq. 2)
 //   b_platform[i]    motion-ring joint of leg i, platform frame
-//   base_T_platform  the platform pose: x_base = R x_platform + t              (nominal: r0_i, Eq. 1)
+//   base_T_platform  the platform pose: x_base = R x_platform + t            (nominal: r0_i, Eq. 1)
 //   reference points motion plate, centre of mass, focal plane; platform frame
 // clang-format on
 //

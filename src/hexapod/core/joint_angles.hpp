@@ -1,17 +1,15 @@
-// Joint angles: how far each leg swings in its two joints (docs/math.md, "Range of motion").
+// Joint angles: how far each leg swings in its two joints (docs/math.md, "Range of motion and
+// requirements").
 //
-// A joint (universal, spherical or flexure) lets its leg swing inside a cone about the joint's
-// axis. The base joint of leg i has a fixed axis n_a_i in the base frame; the platform joint has
-// a fixed axis n_b_i in the platform frame, which turns with the platform. With the leg
-// direction f_i = (R b_i + t - a_i) / L_i (kinematics.hpp) the joint angles are
-//   base:      angle(f_i, n_a_i)
-//   platform:  angle(R^T f_i, n_b_i)
-// each computed as atan2(|u x v|, u . v), accurate near zero. Two conventions for the axes:
-//   nominal leg   the joints are mounted along the leg at the nominal pose (the usual practice):
-//                 n_a_i = f_i(nominal), n_b_i = R_0^T f_i(nominal); every angle is zero there;
-//   plate normal  the axes are the plate normals: n_a_i = z of the base frame and n_b_i = z of
-//                 the platform frame.
-// Angles in rad.
+// clang-format off
+//   base       angle(f_i, n_a_i)         n_a_i fixed in the base frame
+//   platform   angle(R^T f_i, n_b_i)     n_b_i fixed in the platform frame
+//   axes       nominal leg:   n_a_i = f_i(nominal), n_b_i = R_0^T f_i(nominal) (zero at nominal)
+//              plate normal:  n_a_i = z of the base frame, n_b_i = z of the platform frame
+// clang-format on
+//
+// with f_i the leg direction (kinematics.hpp); each angle is atan2(|u x v|, u . v), accurate near
+// zero. Angles in rad.
 #pragma once
 
 #include <array>

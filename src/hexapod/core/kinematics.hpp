@@ -1,12 +1,14 @@
-// Inverse kinematics and the leg-length Jacobian (note Eqs. 3-6, 8, 12, 16).
+// Inverse kinematics and the leg-length Jacobian (note Eqs. 3-6, 8, 12, 16; docs/math.md,
+// "Leg lengths and the Jacobian").
 //
-//   pose about a reference point p (Eq. 3):  r_i = Rot (r0_i - p0) + p0 + dt
-//   leg vector and length (Eqs. 5-6):        L_i = R b_i + t - a_i,  L_i = |L_i|,  f_i = L_i / L_i
-//   Jacobian at p:                            dL = J [dt; dtheta],  row i = [f_i^T, ((r_i - p) x
-//   f_i)^T]
+// clang-format off
+//   pose about a point p (Eq. 3)   r_i = Rot (r0_i - p0) + p0 + dt,   p0 the nominal position of p
+//   leg (Eqs. 5-6)                 l_i = R b_i + t - a_i,   L_i = |l_i|,   f_i = l_i / L_i
+//   Jacobian at p                  dL = J [dt; dtheta],   row i = [f_i^T, ((r_i - p) x f_i)^T]
+// clang-format on
 //
-// dtheta is a small rotation about p in the base frame (tip, tilt, twist, Eq. 36). The note builds
-// J by finite motions (its matrix M); here it is analytic. Lengths in m, angles in rad.
+// dtheta is a small rotation about p in the base frame (tip, tilt, twist, Eq. 36); J is analytic
+// (the note builds it by finite motions). Lengths in m, angles in rad.
 #pragma once
 
 #include <Eigen/Geometry>

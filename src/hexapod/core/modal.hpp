@@ -1,45 +1,19 @@
 // Stiffness, mass and vibration modes of the payload on its six legs (note Appendix C, Eqs. 45-51;
-// docs/math.md, "Vibration").
+// docs/math.md, "Stiffness and vibration").
 //
-//   coordinates about a point p     q_p = [dt (m); dtheta (rad)], base frame (kinematics.hpp)
-//   stiffness (Eqs. 45-48)          F_i = -k_i dL_i, dL = J_p q_p:   K_p = J_p^T diag(k) J_p,
-//                                   k_i = 1 / c_i (compliance.hpp); blocks N/m, N/rad, N m/rad
-//   mass about the centre of mass   M_cm = diag(m, m, m) (+) I_cm,   I_cm in the base frame
-//   about p                         q_cm = T q_p,  T = [[I, -skew(r_cm - r_p)], [0, I]]
-//                                   (a rotation dtheta about p moves the CM by
-//                                   dtheta x (r_cm - r_p)),   M_p = T^T M_cm T
-//   modes                           K_p v = omega^2 M_p v,  f = omega / (2 pi) Hz,  v^T M_p v = 1
+// clang-format off
+//   coordinates about p   q_p = [dt (m); dtheta (rad)], base frame (kinematics.hpp)
+//   stiffness             K_p = J_p^T diag(k) J_p,   k_i = 1 / c_i (compliance.hpp)
+//   mass                  M_cm = diag(m, m, m) (+) I_cm (base frame),   M_p = T^T M_cm T,
+//                         q_cm = T q_p,   T = [[I, -skew(r_cm - r_p)], [0, I]]
+//   modes                 K_p v = omega^2 M_p v,   f = omega / (2 pi) Hz,   v^T M_p v = 1
+//   cylinder estimate     I_xx = I_yy = m (3 r^2 + h^2) / 12,   I_zz = m r^2 / 2 (platform z axis)
+// clang-format on
 //
-// J_p = J_cm T, so K_p = T^T K_cm T too: the frequencies do not depend on p and the shapes map by
-// T. This is the note's Eq. 51 in symmetric form. With equal legs (k_i = k), Eqs. 47-50 read
-// (m / k) diag(I_vec) D dL'' + J_cm^T dL = 0 with D = J_cm^-1 and I_vec = (1, 1, 1, I_x/m, I_y/m,
-// I_z/m), so lambda = omega^2 m / k are the eigenvalues of (diag(I_vec) D)^-1 J_cm^T. The columns
-// of the matrix of Eq. 47 must be [f_i; Delta_i x f_i], the moment of the leg force about the CM
-// that Eq. 46 needs (the rows of J_cm). The note defines n_i = f_i x Delta_i (Eq. 41); that sign is
-// harmless in statics (Eq. 39 is = 0) but turns the rotational stiffness negative in dynamics.
-//
-// Solid-cylinder inertia estimate (axis along the platform z, radius r, height h):
-//   I_xx = I_yy = m (3 r^2 + h^2) / 12,  I_zz = m r^2 / 2,  I_base = R I_platform R^T.
-//
-// Naming a mode: the shape in CM coordinates v_cm = T v_p splits the kinetic energy v^T M_cm v
-// into shares m v_k^2 (translations) and theta_k (I_cm theta)_k (rotations), summing to 1; the
-// components with a share of at least 5 % are listed, largest first, as in
-// "lateral x (71%) with tilt theta_y (29%)". With an inertia tensor that is not diagonal in the
-// base axes a rotation share can be slightly negative (the cross terms are split between them).
-//
-// Degenerate pairs: a design with three-fold symmetry has pairs of equal frequencies (lateral with
-// tilt, at 90 degrees to each other) whose basis the solver picks arbitrarily. Within a pair whose
-// eigenvalues agree to ModalOptions::degenerate_relative the basis is turned (an M-orthonormal
-// rotation, which keeps both vectors modes) so that the first vector has no y translation at p;
-// for a design that is also mirror-symmetric about the x-z plane (both of the note's) the pair is
-// then (lateral x, tilt theta_y) and (lateral y, tip theta_x). Shape signs are arbitrary.
-//
-// Neglected (the note's assumptions, Appendix C): the mass of the legs and their transverse
-// vibration, the flexibility of the plates, and the geometric stiffness of the preload (the
-// gravity loads turning with the legs): each leg is a massless axial spring.
-//
-// Units: m, rad, kg, kg m^2, N/m; frequencies in Hz. K and M are built for any scalar T (Jet for
-// gradients); the eigen solver is double only.
+// The frequencies do not depend on p. A mode is named by its kinetic-energy shares at the CM;
+// a degenerate pair is turned so its first vector has no y translation at p; shape signs are
+// arbitrary. Units: m, rad, kg, kg m^2, N/m; Hz. K and M for any scalar T (Jet for gradients);
+// the eigensolver is double only.
 #pragma once
 
 #include <Eigen/Cholesky>

@@ -1,19 +1,13 @@
 // The eigenvalues of a symmetric-definite pencil (A, B), A v = lambda B v, for any scalar type,
-// with exact first derivatives (for the eigenfrequencies K v = omega^2 M v of core/modal.hpp and
-// the condition number of J^T J, with B = I):
+// with exact first derivatives (the eigenfrequencies K v = omega^2 M v of core/modal.hpp, and the
+// condition number of J^T J with B = I; docs/optimization.md, "Nonsmooth worst cases"):
 //
-//   the eigenvectors v_k are computed from the values (Eigen's generalized solver, double), and
-//   lambda_k = (v_k^T A v_k) / (v_k^T B v_k) is evaluated in T.
+//   v_k from the values (Eigen's generalized solver, double),
+//   lambda_k = (v_k^T A v_k) / (v_k^T B v_k), evaluated in T.
 //
-// At an eigenvector the Rayleigh quotient equals the eigenvalue and is stationary in v, so its
-// first derivative with respect to the entries of A and B is the eigenvalue's (Hellmann-Feynman:
-// d lambda = v^T (dA - lambda dB) v for B-normalized v) whenever the eigenvalue is simple; the
-// eigenvector's own derivative is not needed. A cluster of eigenvalues within `cluster` (relative
-// to the largest |lambda|) has no derivative of its members, only of their mean: each member then
-// gets the mean of the cluster's quotients. That is the members' common derivative when the
-// cluster stays degenerate (the symmetry pairs of a three-fold symmetric design, perturbed
-// symmetrically) and otherwise a generalized gradient; the value moves by at most the cluster
-// width (kEigenvalueCluster: far below any modelling error, far above rounding, ~1e-15).
+// A simple eigenvalue gets its exact derivative (Hellmann-Feynman); each member of a cluster of
+// eigenvalues within `cluster` of each other (relative to the largest |lambda|) gets the mean of
+// the cluster's quotients.
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -25,6 +19,8 @@
 
 namespace hexapod {
 
+// The relative width of a cluster: far below any modelling error, far above rounding (~1e-15);
+// a clustered eigenvalue's value moves by at most this much.
 inline constexpr double kEigenvalueCluster = 1e-9;
 
 // Ascending eigenvalues into *lambda; false when B is not positive definite or the solver fails.

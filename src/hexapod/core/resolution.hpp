@@ -1,10 +1,12 @@
-// Positioning resolution from finite actuator steps (note Section 4, Eqs. 9-11, 13-15, 17-19).
+// Positioning resolution from finite actuator steps (note Section 4, Eqs. 9-11, 13-15, 17-19;
+// docs/math.md, "Resolution").
 //
 // With the inverse Jacobian D = J^-1 in the note's units (um and arcsec per um of leg length):
+// clang-format off
 //   rms error        sigma_i = sqrt(sum_j D_ij^2) sigma_L,   sigma_L = S_L / sqrt(12)   (Eq. 10)
 //   error interval   h_i     = (sum_j |D_ij|) S_L                                       (Eq. 11)
-// and the largest actuator step that keeps every error inside a full tolerance width W_i is
-//   S_L <= W_i / (h_i / S_L).
+//   largest step     S_L <= W_i / (h_i / S_L)      (every error inside a full tolerance width W_i)
+// clang-format on
 // Jacobians here are converted from SI (m/m, m/rad) to the note's units (um/um, um/arcsec).
 #pragma once
 

@@ -1,4 +1,5 @@
-// The ring parametrisation of the note (Eqs. 1-2, Tables 1-2, Figure 2).
+// The ring parametrisation of the note (Eqs. 1-2, Tables 1-2, Figure 2; docs/math.md, "Frames and
+// geometry").
 //
 // clang-format off
 //   r0_i = (r cos(alpha_i + delta0), r sin(alpha_i + delta0), (A + A') / 2)    motion-ring joints

@@ -1,9 +1,11 @@
-// Active rotations (note Appendix A).
+// Active, right-handed rotations (note Appendix A; docs/math.md, "Poses and rotations").
 //
-//   Rx, Ry, Rz                      Eqs. 25-26 (right-handed, active: the object turns)
-//   R(phi, theta, gamma) = Rz(phi) Ry(theta) Rz(gamma)        Eq. 27 (Euler angles of the
-//   telescope) R_xyz(tx, ty, tz) = Rx(tx) Ry(ty) Rz(tz)                   Eq. 33 (exact tip, tilt,
-//   twist) R_xyz ~ I + Mx tx + My ty + Mz tz                          Eq. 36 (small-angle form)
+// clang-format off
+//   Rx, Ry, Rz                                           Eqs. 25-26 (active: the object turns)
+//   R(phi, theta, gamma) = Rz(phi) Ry(theta) Rz(gamma)   Eq. 27 (Euler angles of the telescope)
+//   R_xyz(tx, ty, tz) = Rx(tx) Ry(ty) Rz(tz)             Eq. 33 (exact tip, tilt, twist)
+//   R_xyz ~ I + Mx tx + My ty + Mz tz                    Eq. 36 (small-angle form)
+// clang-format on
 //
 // Eq. 28 is not used: its element (1,3) is misprinted (s_phi s_theta for c_phi s_theta); the
 // product of Eq. 27 is computed instead. Angles in rad.

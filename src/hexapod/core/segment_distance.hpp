@@ -1,33 +1,16 @@
-// The minimum distance between two 3D line segments (leg-to-leg and leg-to-strut clearance).
+// The minimum distance between two 3D line segments (leg-to-leg and leg-to-strut clearance;
+// docs/math.md, "Segment distance").
 //
+// clang-format off
 //   P(s) = p0 + s d1,  d1 = p1 - p0;   Q(t) = q0 + t d2,  d2 = q1 - q0;   s, t in [0, 1]
-//   D(s, t) = |P(s) - Q(t)|, convex on the unit square; distance = min D, attained at (s, t)
+//   distance = min |P(s) - Q(t)| over the unit square (a convex function), attained at (s, t)
+// clang-format on
 //
-// The method is that of Ericson, "Real-Time Collision Detection", section 5.1.9:
-//   1. s = clamp(s_line), where s_line is the parameter of P's point nearest the infinite line Q,
-//      s_line = ((q0 - p0) x d2) . n / |n|^2 with n = d1 x d2;
-//   2. t = (P(s) - q0) . d2 / |d2|^2, the projection of P(s) onto the line Q;
-//   3. if t falls outside [0, 1], clamp it and put s = clamp((Q(t) - p0) . d1 / |d1|^2).
-// Since D is convex this gives the global minimum: the minimum over the strip s in [0, 1] (all t)
-// is at s = clamp(s_line); if its t is outside [0, 1], the segment joining it to any minimizer in
-// the square crosses the edge t = 0 or 1, so a minimizer lies on that edge, and step 3 finds it.
-//
-// Robustness:
-//   - s_line uses cross products, not the dot-product form (b f - c e) / (a e - b^2) with
-//     a = |d1|^2, b = d1.d2, e = |d2|^2, c = d1.(p0 - q0), f = d2.(p0 - q0): there numerator and
-//     denominator both cancel (a e - b^2 = |n|^2 loses ~eps a e), so the s error grows as
-//     eps / sin^2(angle) and, for segments crossing at a small angle, the distance error as
-//     eps / sin(angle). With n from a cross product the distance error stays a few ulps of the
-//     coordinates down to the parallel cut-off below.
-//   - Parallel: |n|^2 <= kSegmentParallel |d1|^2 |d2|^2, i.e. sin(angle) <= 4 eps. Every s is
-//     then optimal for the infinite lines, so s = 0 is taken and steps 2-3 give the segment
-//     minimum (treating such a pair as parallel errs by <= sin(angle) times the lengths).
-//   - A segment with |d|^2 <= kSegmentPoint (|d1|^2 + |d2|^2) (length below eps times the
-//     other's) is a point: its parameter is 0 and the other's is the clamped projection of it.
-//   - At distance 0 (touching or crossing segments) sqrt is not differentiable; the distance is
-//     then T(0) with a zero derivative part, a valid subgradient, rather than sqrt(0)'s inf/NaN.
-//
-// T is double or ceres::Jet; the branches compare values only. Lengths in m; s, t dimensionless.
+// Ericson's method ("Real-Time Collision Detection", 5.1.9) with the parameter of the nearest
+// point on the infinite line from cross products, so that segments crossing at a small angle keep
+// a distance accurate to a few ulps. At distance 0 the result is T(0) with a zero derivative part
+// (a subgradient), never sqrt(0)'s inf or NaN. T is double or ceres::Jet; the branches compare
+// values only. Lengths in m; s, t dimensionless.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -55,7 +38,11 @@ T clamp_unit(const T& x) {
   return x;
 }
 
-// Squared-length ratios below which a segment is a point and a pair is parallel (see above).
+// Squared-length ratios below which a segment is a point and a pair is parallel: a segment with
+// |d|^2 <= kSegmentPoint (|d1|^2 + |d2|^2) (length below eps times the other's) is a point, its
+// parameter 0; a pair with |n|^2 <= kSegmentParallel |d1|^2 |d2|^2 (sin(angle) <= 4 eps) is
+// parallel, s = 0 (every s is optimal for the lines; the error is <= sin(angle) times the
+// lengths).
 inline constexpr double kSegmentEpsilon = std::numeric_limits<double>::epsilon();
 inline constexpr double kSegmentPoint = kSegmentEpsilon * kSegmentEpsilon;
 inline constexpr double kSegmentParallel = 16.0 * kSegmentEpsilon * kSegmentEpsilon;

@@ -1,30 +1,16 @@
-// A Sobol' low-discrepancy sequence in [0, 1)^d, d = 1..21, with the Joe-Kuo direction numbers.
+// A Sobol' low-discrepancy sequence in [0, 1)^d, d = 1..21, with the Joe-Kuo direction numbers
+// (new-joe-kuo-6.21201; docs/math.md, "Sobol sequence").
 //
-//   dimension j >= 2: a primitive polynomial x^s + a_1 x^(s-1) + ... + a_(s-1) x + 1 over GF(2),
-//     coded as a = (a_1 ... a_(s-1)) in binary (a_1 the most significant bit), and odd initial
-//     m_1..m_s with m_k < 2^k; for k > s
-//       m_k = 2 a_1 m_(k-1) ^ 2^2 a_2 m_(k-2) ^ ... ^ 2^(s-1) a_(s-1) m_(k-s+1) ^ 2^s m_(k-s)
-//             ^ m_(k-s)                                               (^ is bitwise XOR)
-//   dimension 1: m_k = 1 for all k (the van der Corput sequence in base 2)
-//   direction numbers v_k = m_k / 2^k; point n = sum_k n_k 2^k has x_n = XOR of v_(k+1), n_k = 1
+// clang-format off
+//   dimension 1        m_k = 1 (van der Corput, base 2)
+//   dimension j >= 2   m_k = 2 a_1 m_(k-1) ^ 2^2 a_2 m_(k-2) ^ ... ^ 2^s m_(k-s) ^ m_(k-s), k > s
+//                      (^ is XOR; a_i, s and m_1..m_s from the Joe-Kuo row of dimension j)
+//   point n            x_n = x_(n-1) ^ v_c,  v_k = m_k / 2^k,  c = 1 + trailing zeros of n (Gray)
+// clang-format on
 //
-// Points are generated in Gray-code order (Antonov-Saleev): point n is the above for the index
-// gray(n) = n ^ (n >> 1), so that x_n = x_(n-1) ^ v_c with c = 1 + (number of trailing zeros of
-// n), one XOR per dimension and point. Gray coding maps each block of 2^m indices starting at a
-// multiple of 2^m onto such a block (the first onto itself), so the point sets of these blocks,
-// and their net properties, are those of the natural order. Direction numbers are kept as 52-bit
-// integers V_k = v_k 2^52, so the coordinates X 2^-52 are exact doubles; the sequence has 2^52
-// points.
-//
-// Point 0, the origin, is skipped: the first point returned is x_1 = (1/2, ..., 1/2), then x_2,
-// x_3, ... The origin is a corner of the cube (a degenerate design sample, and on the boundary
-// where transforms to unbounded ranges blow up). Note that the first 2^m points x_0..x_(2^m - 1)
-// form the (t, m, d)-net, so with the skip the net is the first 2^m - 1 points returned plus the
-// origin.
-//
-// The direction numbers are the first 21 dimensions of new-joe-kuo-6.21201 from S. Joe and
-// F. Y. Kuo, "Constructing Sobol sequences with better two-dimensional projections", SIAM J. Sci.
-// Comput. 30 (2008) 2635-2654 (rows d = 2..21: s, a, m_1..m_s).
+// Coordinates are exact multiples of 2^-52; the sequence has 2^52 points. Point 0, the origin, is
+// skipped: the first point returned is x_1 = (1/2, ..., 1/2), so the (t, m, d)-net of the first
+// 2^m points is the first 2^m - 1 returned plus the origin.
 #pragma once
 
 #include <array>

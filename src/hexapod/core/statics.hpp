@@ -1,21 +1,18 @@
-// Actuator forces under gravity (note Section 3 and Appendix B, Eqs. 37-44).
+// Actuator forces under gravity (note Section 3 and Appendix B, Eqs. 37-44; docs/math.md,
+// "Forces").
 //
-// Equilibrium about the centre of mass is J_cm^T F = -w [g; 0] (Eqs. 38-41, with J_cm the
-// Jacobian of kinematics.hpp at the centre of mass), so
-//   F / w = -J_cm^-T [g; 0] = U^T g,      U = -(J_cm^-1)_{rows x, y, z}      (3 x 6),
-// positive F = compression. Turning cage and camera together by R(0, theta, gamma) (Eq. 27)
-// leaves the geometry fixed in the hexapod frame and turns gravity to
-//   g = R^T (0, 0, -1) = (sin(theta) cos(gamma), -sin(theta) sin(gamma), -cos(theta)).
-// At the zenith F_i / w = (J_cm^-1)_{z, i}  (Eq. 44).
+// clang-format off
+//   equilibrium (Eqs. 38-41)   J_cm^T F = -w [g; 0]    (J_cm: kinematics.hpp at the centre of mass)
+//   forces                     F / w = -J_cm^-T [g; 0] = U^T g,   U = -(J_cm^-1)_{rows x, y, z}
+//   gravity                    g = R^T (0, 0, -1)
+//                                = (sin(theta) cos(gamma), -sin(theta) sin(gamma), -cos(theta))
+//   zenith (Eq. 44)            F_i / w = (J_cm^-1)_{z, i}
+// clang-format on
 //
-// Worst case over orientations in closed form: for u = U_i, f(theta, gamma) = u . g equals
-//   p cos(theta) + sin(theta) s(gamma),   p = -u_z,   s(gamma) = u_x cos(gamma) - u_y sin(gamma).
-// On theta in [0, pi], sin(theta) >= 0, so the maximum over gamma is taken at the gamma that
-// maximizes s whatever theta is: S = |u_xy| at gamma* = atan2(-u_y, u_x) when gamma* lies in the
-// rotation range, else the better end of the range. Then p cos(theta) + S sin(theta) =
-// rho cos(theta - beta) with beta = atan2(S, p), whose maximum on [theta_min, theta_max] is rho
-// when beta lies in the range and otherwise at an end of it. The minimum is minus the maximum for
-// -u. Angles in rad.
+// Positive F = compression; R = R(0, theta, gamma) (Eq. 27) turns cage and camera together. The
+// extremes of u . g over an orientation range are exact, in closed form: u . g =
+// p cos(theta) + sin(theta) s(gamma) with p = -u_z, s(gamma) = u_x cos(gamma) - u_y sin(gamma),
+// maximized over gamma first (sin(theta) >= 0), then over theta. Angles in rad.
 #pragma once
 
 #include <algorithm>
