@@ -1,42 +1,19 @@
-// Calibration of a built hexapod from metrology data.
+// Calibration of a built hexapod from metrology data (docs/calibration.md, "The model").
 //
-// Model, leg i at measured pose k (calibration/measurement.hpp: base_T_platform_k = (R_k, t_k),
-// from a laser tracker, and the readings):
+// clang-format off
+//   model (leg i, pose k)  |t_k + R_k b_i - a_i| = o_i + g_i reading_ik                 (Eq. 6)
+//   fit, leg by leg        minimise sum_k rho(e_ik^2) + sum_j ((p_ij - nominal_ij) / sigma_j)^2
+//                          e_ik = sqrt(weight_k) (|t_k + R_k b_i - a_i| - o_i - g_i reading_ik) / s
+//   uncertainty            J = U S V^T (the weighted residual Jacobian at the fit, free columns)
+//                          covariance = V S^-2 V^T,   variance_factor = 2 cost / (rows - free)
+// clang-format on
 //
-//   |t_k + R_k b_i - a_i| = o_i + g_i * reading_ik                    (core leg_length, Eq. 6)
-//
-// with a_i the base joint (base frame), b_i the platform joint (platform frame), o_i the reading
-// offset and g_i the gain (held at nominal unless fit_gains). Leg i's eight parameters
-// p_i = (a_x, a_y, a_z, b_x, b_y, b_z, offset, gain) enter only its own residuals, so the fit is
-// six independent least-squares problems (one ceres::Problem each, its poses in one residual block
-// unless a robust loss needs one block per pose; Levenberg-Marquardt, dense QR):
-//
-//   minimise  sum_k rho(e_ik^2)  +  sum_j ((p_ij - nominal_ij) / sigma_j)^2        (free j only)
-//   e_ik = sqrt(weight_k) * (|t_k + R_k b_i - a_i| - o_i - g_i reading_ik) / reading_sigma
-//
-// rho is the identity, Huber or Cauchy with its bend at e = loss_scale / reading_sigma. Dividing
-// by reading_sigma (the 1-sigma noise of one leg-length residual at weight 1: tracker and
-// encoder) puts data and priors in the same units, so the priors weigh as they should. With a
-// robust loss the fit first solves without it and then restarts from there with the loss (a
-// redescending loss such as Cauchy needs a start near the answer).
-//
-// Uncertainty, from J, the Jacobian of the weighted residuals (data, its rows scaled by sqrt(rho')
-// where the loss bends, as ceres evaluates it, and priors) with respect to the free parameters at
-// the solution, by SVD J = U S V^T (computed here, not by ceres::Covariance, so that the singular
-// values, the near-null directions and the covariance come from one factorisation):
-//
-//   covariance = V S^-2 V^T                      a priori: right when the noise is reading_sigma
-//   variance_factor = 2 cost / (rows - free)     a posteriori estimate of (noise / reading_sigma)^2
-//   sigma_scaled = sigma sqrt(variance_factor)   for when reading_sigma is only a guess
-//
-// rows: the poses plus the prior rows; cost: ceres's final cost (with a loss, the robust one).
-//
-// A near-null direction is a right singular vector whose singular value is below
-// kIdentifiableRatio times the largest: a combination of parameters the poses barely see (classic
-// case: a small range of motion cannot tell the offset from the joints' position along the leg).
-// The ratio depends on the parameters' units: SI throughout (m; the gain is unitless, and its
-// column, minus the readings, is about as large as the offset's). Legs are 0..5 here, 1..6 in
-// messages.
+// p_i = (a_x, a_y, a_z, b_x, b_y, b_z, offset, gain), j over the free parameters, s the
+// reading_sigma (the gain held at nominal unless fit_gains); one ceres::Problem per leg
+// (Levenberg-Marquardt, dense QR), rho the identity, Huber or Cauchy bending at
+// e = loss_scale / s, a robust fit started from the plain one. A near-null direction is a right
+// singular vector below kIdentifiableRatio of the largest. SI units (m; the gain unitless). Legs
+// are 0..5 here, 1..6 in messages.
 #pragma once
 
 #include <Eigen/Core>

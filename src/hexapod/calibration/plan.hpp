@@ -1,30 +1,17 @@
-// Planning a calibration (`hexapod plan-calibration`): which N of a set of candidate
-// poses to measure so that calibrate (calibration/fit.hpp) determines the parameters best.
+// Planning a calibration (`hexapod plan-calibration`): which N of a set of candidate poses to
+// measure so that calibrate (calibration/fit.hpp) determines the parameters best
+// (docs/calibration.md, "Planning the poses").
 //
-// At the nominal parameters, leg i's residual at pose k (R_k, t_k) in units of reading_sigma has
-// the row (analytic, with n = (t_k + R_k b_i - a_i) / L_ik and the nominal reading
-// r_ik = (L_ik - o_i) / g_i)
+// clang-format off
+//   row of leg i at pose k   j_ik = [-n^T, (R_k^T n)^T, -1, -r_ik] / reading_sigma   (free columns)
+//                            n = (t_k + R_k b_i - a_i) / L_ik,   r_ik = (L_ik - o_i) / g_i nominal
+//   information              M_i = sum_{k in S} j_ik j_ik^T + P_i,   P_i = diag(1 / sigma_prior^2)
+//   criterion (D-optimal)    maximise sum_i log det M_i;   predicted covariance M_i^-1
+// clang-format on
 //
-//   j_ik = [ -n^T, (R_k^T n)^T, -1, -r_ik ] / reading_sigma          (free columns only)
-//
-// and a chosen set S gives leg i the information matrix M_i = sum_{k in S} j_ik j_ik^T + P_i, P_i
-// the priors' diag(1 / sigma_prior^2) (in the same units). The predicted a priori covariance is
-// M_i^-1 (through leg_uncertainty on the stacked rows, exactly as calibrate reports it when the
-// fit lands near nominal).
-//
-// Criterion, D-optimal: maximise sum_i log det M_i, the volume of the six legs' confidence
-// ellipsoids shrunk together; invariant to the parameters' units, so metres, offsets and gains
-// weigh fairly. Search:
-//   greedy     from none, add the candidate with the largest gain sum_i log(1 + j^T M_i^-1 j)
-//              (a tiny ridge delta_i I, 1e-9 of a candidate's mean information, keeps M_i
-//              invertible before there are enough poses; the exchange drops it once every leg
-//              has more poses than free parameters, or a prior on each);
-//   exchange   Fedorov: swap the chosen s and unchosen c with the largest sum_i log det of the
-//              swapped information, evaluated as log det M_i,-s + log(1 + j_c^T M_i,-s^-1 j_c)
-//              with M_i,-s the information without s, formed and factorised afresh (the update
-//              formula (1 + d(c)) (1 - d(s)) + d(s, c)^2 on M_i alone cancels catastrophically
-//              when a pose's leverage d(s) is near 1), while it gains more than kPlanImprovement.
-// A pose is chosen at most once. Deterministic: ties go to the lowest index.
+// The search is greedy (with a ridge of 1e-9 of a candidate's mean information until every leg is
+// determined), then Fedorov exchange while a swap gains more than kPlanImprovement. A pose is
+// chosen at most once; ties go to the lowest index, so a plan is deterministic.
 #pragma once
 
 #include <array>

@@ -1,20 +1,18 @@
-// A synthetic as-built hexapod and its metrology (`hexapod simulate-metrology`), for
-// planning a calibration: how many poses, over what range, with what instrument accuracy.
+// A synthetic as-built hexapod and its metrology (`hexapod simulate-metrology`), for planning a
+// calibration (docs/calibration.md, "Simulated metrology").
 //
-//   truth      a_i + da_i, b_i + db_i with every coordinate of da, db ~ N(0, joint_error^2);
-//              offset_i ~ o_i + N(0, offset_error^2); gain_i ~ g_i (1 + N(0, gain_error^2))
-//   poses      uniform in the box +-translation_range on x, y, z and +-rotation_range on the
-//              three angles (R = Rx Ry Rz) about the reference point, around the nominal pose;
-//              or the given ones (`at`)
-//   readings   (|R b_i + t - a_i| - offset_i) / gain_i + N(0, reading_noise^2) with the truth
-//   measured   the pose as the instrument reports it: t + N(0, position_noise^2) per axis, R
-//              turned by N(0, angle_noise^2) per axis
+// clang-format off
+//   truth      a_i + da_i, b_i + db_i, each coordinate ~ N(0, joint_error^2);
+//              offset_i ~ o_i + N(0, offset_error^2);   gain_i ~ g_i (1 + N(0, gain_error^2))
+//   poses      uniform in +-translation_range, +-rotation_range (R = Rx Ry Rz) about the
+//              reference point, around the nominal pose; or the given ones (`at`)
+//   readings   (|R b_i + t - a_i| - offset_i) / gain_i + N(0, reading_noise^2)
+//   measured   t + N(0, position_noise^2) per axis, R turned by N(0, angle_noise^2) per axis
+// clang-format on
 //
-// The truth comes from a std::mt19937_64 seeded with `seed`, the poses and the noise from one
-// seeded with `pose_seed` (default: `seed`), so that fresh poses of the same as-built hexapod
-// (for validation) are another pose_seed with the same seed. Draws are in a fixed order through a
-// Box-Muller transform written out here (std::normal_distribution is not specified bit for bit
-// across standard libraries), so seeds give the same data everywhere. SI units.
+// Deterministic: the truth from `seed`, the poses and the noise from `pose_seed` (default `seed`),
+// each a std::mt19937_64, normal draws by a Box-Muller transform written out (the same data with
+// every standard library). SI units.
 #pragma once
 
 #include <cstdint>
