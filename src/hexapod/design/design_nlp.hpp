@@ -1,15 +1,14 @@
 // A design problem (problem_spec.hpp) as the Nlp every back end solves (nlp.hpp), with the
-// nonsmooth worst cases in epigraph form:
+// nonsmooth worst cases in epigraph form (docs/optimization.md, "Nonsmooth worst cases"):
 //
-//   variables    u_j in [0, 1] for each free design variable, value_j = lower_j + u_j (upper_j -
-//                lower_j); then t_c in [0, kEpigraphUpper] for each objective term c whose metric
-//                has more than one piece
-//   objective    sum_c w_c t_c, or sum_c w_c m_c / n_c for a one-piece metric (isotropy_defect);
-//                negated to maximize. n_c = |m_c| at the start, so each term starts near w_c
-//   constraints  every piece of every constraint family, inside its bounds (design_terms.hpp);
-//                every piece of a bounded metric, scaled by the bound;
-//                for each epigraph term, piece_k / n_c - t_c <= 0 (a max-type metric, minimized)
-//                or >= 0 (a min-type metric, maximized): at a solution t_c is the worst piece.
+// clang-format off
+//   variables     u_j in [0, 1] per free design value, value_j = lower_j + u_j (upper_j - lower_j);
+//                 t_c in [0, kEpigraphUpper] per objective term c of a metric with several pieces
+//   objective     sum_c w_c t_c, or w_c m_c / n_c for a one-piece metric; negated to maximize;
+//                 n_c = |m_c| at the start
+//   constraints   every piece of every constraint family and every bounded metric, scaled;
+//                 piece_k / n_c - t_c <= 0 (max-type metric) or >= 0 (min-type) per epigraph term
+// clang-format on
 //
 // Gradients are exact (design_terms_jet.hpp), chained through the scaling of u.
 #pragma once

@@ -1,4 +1,4 @@
-// A design optimization from start to verdict:
+// A design optimization from start to verdict (docs/optimization.md):
 //
 //   1. the problem as an Nlp (design_nlp.hpp); a local solver from one start needs that start
 //      to be feasible (InfeasibleStart otherwise: use several starts or a global algorithm);

@@ -1,13 +1,16 @@
-// The design vector of a ring hexapod: the variables an
-// optimizer may free, and the ring parameters (core/ring_geometry.hpp, note Eqs. 1-2) they give,
-// templated on the scalar so that ceres::Jet carries exact derivatives through every metric.
+// The design vector of a ring hexapod: the variables an optimizer may free, and the ring
+// parameters (core/ring_geometry.hpp, note Eqs. 1-2) they give, templated on the scalar so that
+// ceres::Jet carries exact derivatives through every metric (docs/optimization.md, "The problem as
+// a nonlinear program").
 //
+// clang-format off
 //   free (19 values)       r, R, A, A', alpha_1..6, beta_1..6, delta0, B, C: every ring value
 //   symmetric (10 values)  r, R, A, A', h_m, h_f, o, delta0, B, C with three-fold symmetry:
 //                          motion pairs centred at c_k = 120 k deg, fixed pairs at o + 120 k deg,
 //                          alpha = (c0 + h_m, c1 - h_m, c1 + h_m, c2 - h_m, c2 + h_m, c0 - h_m)
 //                          beta  = (d0 - h_f, d0 + h_f, d1 - h_f, d1 + h_f, d2 - h_f, d2 + h_f)
 //                          (the note's configurations: h_m = h_f = 0 (1) or 10 deg (2), o = 60 deg)
+// clang-format on
 // Values are SI (m, rad); names are the design file's keys where one exists.
 #pragma once
 

@@ -1,30 +1,21 @@
-// Solving an Nlp (solvers/nlp.hpp) with Ipopt or NLopt, from one start or many:
+// Solving an Nlp (solvers/nlp.hpp) with Ipopt or NLopt, from one start or many
+// (docs/optimization.md, "Solvers"):
 //
-//   local, exact gradients    ipopt (limited-memory Hessian), slsqp, mma (NLopt LD_SLSQP, LD_MMA)
-//   local, derivative-free    cobyla (LN_COBYLA), bobyqa (LN_BOBYQA: bounds only, so only for an
-//                             Nlp without constraints)
-//   global                    isres (GN_ISRES), then a local polish from its best point;
-//                             (isres runs as a single start, since NLopt's random generator is
-//                             process state: nlopt_srand(seed) before the run makes it repeatable)
-//   multistart                start 0 is the given x0; start k >= 1 is the point x_(seed + k - 1)
-//                             of the unscrambled Sobol sequence (core/sobol.hpp's numbering: x_1,
-//                             the first, is the centre of the box) mapped into the variable box,
-//                             x_lower + u (x_upper - x_lower), its auxiliary variables then set
-//                             by Nlp::complete_start; every start is solved by the local
-//                             algorithm. Sampling needs finite bounds and at most 21 variables.
+// clang-format off
+//   local, exact gradients   ipopt (limited-memory Hessian), slsqp, mma (NLopt LD_SLSQP, LD_MMA)
+//   local, derivative-free   cobyla (LN_COBYLA), bobyqa (LN_BOBYQA: an Nlp without constraints)
+//   global                   isres (GN_ISRES, a single start), then a local polish from its best
+//   multistart               start 0 is x0; start k >= 1 the Sobol point x_(seed + k - 1)
+//                            (core/sobol.hpp) mapped into the variable box, then
+//                            Nlp::complete_start; each solved by the local algorithm
+// clang-format on
 //
-// Starts run in parallel on `threads` threads (0: all cores). Every start is independent and
-// deterministic, and the best start is chosen by (converged and feasible first, then the lowest
-// objective, then the lowest start index), so the result is identical for a given seed whatever
-// the thread count. A start is feasible when max_violation <= constraint_tolerance. Ipopt solves
-// run one at a time process-wide (its MUMPS linear solver is not thread-safe), so an Ipopt
-// multistart gains nothing from threads; the NLopt algorithms run in parallel.
-//
-// No exception crosses a solver callback: an Nlp that cannot be evaluated (evaluate() false) is
-// reported to Ipopt as a failed evaluation (Ipopt cuts the step back) and stops an NLopt run
-// (nlopt_force_stop), and an exception thrown by the Nlp or the progress callback stops the run
-// and is rethrown by solve() once every thread has finished. The reported objective and
-// max_violation of a start are always recomputed by evaluating the Nlp at its final x.
+// Starts run in parallel on `threads` threads (0: all cores), Ipopt solves one at a time
+// process-wide (its MUMPS is not thread-safe); the result is the same for a given seed whatever
+// the thread count. No exception crosses a solver callback: an undefined evaluation is a failed
+// step, and an exception from the Nlp or the progress callback stops the run and is rethrown by
+// solve() once every thread has finished. A start's objective and max_violation are recomputed
+// at its final x.
 #pragma once
 
 #include <cstdint>
