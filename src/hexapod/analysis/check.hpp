@@ -1,20 +1,10 @@
-// Feasibility of a design against a requirement set: one row per
-// requirement with what is required, what the design achieves, the margin (positive = met, in the
-// requirement's unit) and what drives it:
-//   resolution.<axis>   h_i = (sum_j |(J^-1)_ij|) S_L <= 2 half_width_i       (note Eq. 11)
-//                       the worst over the range of motion (or at the nominal pose)
-//   load                w max |F_i / w| over orientations and the range <= rating  (Appendix B)
-//   range.<axis>        the largest scale of that axis's range that fits >= 1 (range_of_motion)
-//   range.box           the same for the combined box
-//   stroke              every leg length inside its limits over the box
-//   joint_angle         every joint angle <= the cone half-angle over the box
-//   clearance           the least gap between leg surfaces >= the minimum over the box
-//   conditioning        the largest condition number over the box (or nominal) <= the maximum
-//   deflection.<axis>   max |dx - dx(aligned)| over orientations <= limit        (Figure 8)
-//   correction.<axis>   the same against the correction range, when an active loop corrects it
-//   focus_move.<axis>   max |change of dx| for the focus move <= limit           (Figure 9)
-//   first_mode          the lowest eigenfrequency >= the minimum                 (Appendix C)
-// Values are SI; each row names its display unit.
+// Feasibility of a design against a requirement set (`hexapod check`; docs/check.md, "What each
+// row computes"): one row per requirement with what is required, what the design achieves, the
+// margin (positive = met, in the requirement's unit) and what drives it. The rows:
+// resolution.<axis> (h_i = (sum_j |(J^-1)_ij|) S_L <= 2 half_width_i, note Eq. 11), load,
+// range.<axis>, range.box, stroke, joint_angle, clearance, conditioning (over the range of
+// motion), deflection.<axis>, correction.<axis> (Figure 8), focus_move.<axis> (Figure 9) and
+// first_mode (Appendix C). Values are SI; each row names its display unit.
 #pragma once
 
 #include <optional>

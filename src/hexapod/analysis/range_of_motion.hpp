@@ -1,20 +1,19 @@
-// The range of motion: a required box of displacements about a reference point
-// p, (dx, dy, dz, theta_x, theta_y, theta_z) with the pose r = R (r0 - p) + p + dt and
-// R = Rx Ry Rz (note Eqs. 3, 33), checked pose by pose on
-//   its 2^k corners, the two ends of each of its k axes, and a Sobol sample inside,
-// against the limits a requirement set gives:
-//   stroke        L_min_i <= L_i <= L_max_i                             (kinematics.hpp)
-//   joint angles  every base and platform joint angle <= the cone half-angle  (joint_angles.hpp)
-//   clearance     segment distance(leg i, leg j) - (d_i + d_j) / 2 >= gap     (segment_distance)
-//   conditioning  kappa_2(J_p diag(I, I / l)) <= max: the ratio of the extreme singular values of
-//                 the Jacobian at p with rotations scaled by the length l
-//   load          w max over orientations |F_i / w| <= rating           (statics.hpp, closed form)
-// and with the resolution h_i / S_L = sum_j |(J_p^-1)_ij| (Eq. 11) recorded at every pose.
+// The range of motion (docs/check.md, "The range of motion"): a required box of displacements
+// (dx, dy, dz, theta_x, theta_y, theta_z) about a reference point p, each the pose
+// r = R (r0 - p) + p + dt with R = Rx Ry Rz (note Eqs. 3, 33), evaluated on its 2^k corners, the
+// two ends of each of its k axes and a Sobol sample inside, against a requirement set's limits:
 //
-// The largest box that fits: along the ray t u through each evaluated displacement u, the first
-// t where any limit is violated (a scan in steps of 1/16 up to the cap, then bisection); the
-// box's scale is the smallest over its rays, so s * box keeps every evaluated pose feasible for
-// every s' <= s. Each axis alone is the same on the two rays along that axis.
+// clang-format off
+//   stroke        L_min_i <= L_i <= L_max_i                                   (kinematics.hpp)
+//   joint angles  every base and platform joint angle <= the cone half-angle  (joint_angles.hpp)
+//   clearance     distance(segment i, segment j) - (d_i + d_j) / 2 >= gap     (segment_distance)
+//   conditioning  kappa_2(J_p diag(I, I / l)) <= max                          (condition.hpp)
+//   load          w max over orientations |F_i / w| <= rating                 (statics.hpp)
+// clang-format on
+//
+// with h_i / S_L = sum_j |(J_p^-1)_ij| (Eq. 11) recorded at every pose. The largest box that
+// fits: along the ray t u through each evaluated displacement u, the first t where a limit fails
+// (steps of 1/16 up to the cap, then bisection); the box's scale is the least over its rays.
 #pragma once
 
 #include <array>

@@ -1,21 +1,7 @@
-// A requirement set (an RFI or a specification) as `hexapod check` holds it.
-// Each block is optional (a requirement not given is not checked) and says where its values come
-// from: the RFI (or a published specification), the note, or an assumption, with a line of basis.
-// SI units (m, rad, N, Hz).
-//
-//   tolerances       +-half width per axis at the plane; with the actuator step they give the
-//                    resolution requirement h_i <= 2 half_width_i (note Eqs. 10-11, Section 4)
-//   actuator         step S_L and load rating (the largest |F| over orientations and motion)
-//   orientations     the telescope's zenith-angle and rotation range (note Section 3)
-//   range_of_motion  [min, max] per axis about the plane's reference point, as a combined box
-//   stroke           leg length limits, about the nominal length of each leg or absolute
-//   joint_cone       the joints' half-angle and the axis convention (core/joint_angles.hpp)
-//   clearance        the legs' diameter and the least gap between any two legs
-//   conditioning     the largest condition number of the Jacobian, rotations scaled by a length
-//   deflection       the largest gravity deflection from the alignment orientation, or, when an
-//                    active loop corrects it, the correction range it must fit in
-//   focus_move       the largest change of that deflection for a focus move (note Figure 9)
-//   first_mode       the lowest eigenfrequency (Appendix C)
+// A requirement set (an RFI or a specification) as `hexapod check` holds it; its file format, block
+// by block: docs/formats.md, "Requirement files (YAML)". Each block is optional (a requirement not
+// given is not checked) and says where its values come from: the RFI (or a published
+// specification), the note, or an assumption, with a line of basis. SI units (m, rad, N, Hz).
 #pragma once
 
 #include <array>
