@@ -1,9 +1,7 @@
 // The report of `hexapod check` (analysis/check.hpp): a table of requirement, source, required,
-// achieved, margin, PASS/FAIL and what drives it, then a one-line verdict; as text, as JSON
-//   {verdict: "pass" | "fail", design, requirements, plane,
-//    requirements: [{id, requirement, source, basis, sense, required, achieved, unit, margin,
-//                    pass, driver}], range_of_motion: {...}}
-// (values in the row's display unit), and as Markdown for report.md, with figures by file name.
+// achieved, margin, PASS/FAIL and what drives it, then a one-line verdict; as text, as JSON (its
+// keys: docs/formats.md, "hexapod check --json"; values in the row's display unit), and as
+// Markdown for report.md, with figures by file name.
 #pragma once
 
 #include <nlohmann/json.hpp>

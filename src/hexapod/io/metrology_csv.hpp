@@ -1,36 +1,10 @@
-// Metrology data (CSV): the measured poses and leg readings that `hexapod
-// calibrate` fits the joint geometry and the reading offsets and gains to.
+// Metrology data (CSV): the measured poses and leg readings that `hexapod calibrate` fits the joint
+// geometry and the reading offsets and gains to. The format, column by column, with its comment,
+// quoting and number rules and its limits: docs/formats.md, "Metrology data (CSV)".
 //
-// One row per measured pose, comma-separated, after one header row that names the columns (in
-// any order; names are case-sensitive):
-//
-//   pose_id               optional: any non-empty text, unique in the file; default the 1-based
-//                         number of the data row ("1", "2", ...)
-//   x_mm, y_mm, z_mm      required: t, the platform frame's origin in the base frame; also x_m ...
-//                         or x_um ..., one unit for all three
-//   rx_deg, ry_deg, rz_deg  the orientation R = Rx(rx) Ry(ry) Rz(rz) (exact tip, tilt and twist,
-//                         core tip_tilt_twist); also _rad or _arcsec, one unit for all three;
-//                         |angle| <= one turn
-//   qw, qx, qy, qz        or the orientation as a unit quaternion (Hamilton, active: the same R
-//                         as Eigen::Quaterniond); |q| within kUnitQuaternionTolerance of 1, then
-//                         normalised. Exactly one of the two orientation forms.
-//   L1_mm ... L6_mm       required: the leg readings the instrument reports, with
-//                         |t + R b_i - a_i| = offset_i + gain_i * L_i; also _m or _um, one unit for
-//                         all six. Any finite value is accepted (a reading may be relative to an
-//                         offset, so zero and negative readings are legitimate).
-//   weight                optional: the row's weight in the fit, > 0, default 1
-//
-// x_base = R x_platform + t. Lines that are blank or whose first non-blank character is '#' are
-// comments; they are skipped but counted, so that line numbers are those of the file. A cell is
-// trimmed of spaces and tabs; it may be double-quoted ("a,b" with "" for a quote), which the writer
-// uses for a pose_id that holds a comma, a quote, a leading '#' or outer spaces. A number is a
-// whole decimal cell (std::from_chars: "612.5", "-1e-3", "+2"), finite, and its magnitude at most
-// 100 m for lengths, one turn for angles, 1e6 for weights (a larger value is a slip, such as mm in
-// an _m column). A CRLF line end and a UTF-8 byte-order mark are accepted.
-//
-// Every error is an InputError naming its place: "FILE:LINE: column NAME (column K): message" for a
-// cell, "FILE:LINE: message" for a row or the header, "FILE: message" for the whole file (lines and
-// columns 1-based).
+// The readers return the rows in file order, in SI (m, rad). @throws io::InputError naming the
+// place, lines and columns 1-based: "FILE:LINE: column NAME (column K): message" for a cell,
+// "FILE:LINE: message" for a row or the header, "FILE: message" for the whole file.
 #pragma once
 
 #include <string>

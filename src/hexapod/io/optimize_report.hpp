@@ -1,10 +1,8 @@
 // The report of `hexapod optimize` (design/optimization.hpp): every free variable and every metric
 // at the start and at the optimum, the check of both designs row by row (achieved value and
 // margin), the solver's status and the verdict; as text, as Markdown (report.md, with the
-// convergence figure), and the iteration history as CSV:
-//   start,iteration,objective,max_violation     (the Nlp's scaled objective and violation)
-// A Pareto sweep adds pareto.csv (bound, both metrics in display units, converged, feasible,
-// check) and its figure.
+// convergence figure), and the iteration history as CSV (history.csv); a Pareto sweep adds
+// pareto.csv and its figure. The CSV columns: docs/formats.md, "Problem files (YAML)".
 #pragma once
 
 #include <string>

@@ -133,7 +133,7 @@ struct Datum {
   bool given;
 };
 
-// Every datum of the table in the header, given or not.
+// Every datum of the table in docs/formats.md ("Problem files (YAML)"), given or not.
 struct Data {
   Datum tolerances, step, load_rating, range_of_motion, stroke, joint_cone, clearance, conditioning,
       first_mode, mass, inertia, legs;

@@ -1,12 +1,6 @@
 // Quantities with units, as design files write them ("612.5 mm", "10 deg", "200 GPa"), parsed into
-// the internal SI units: m, rad, kg, N, Pa, m^2, Hz. Every dimensional number
-// carries its unit; only a dimensionless quantity is a bare number.
-//
-//   length     m, cm, mm, um (µm), nm, in          angle      rad, mrad, urad (µrad), deg, arcmin,
-//   mass       kg, g, t                                       arcsec
-//   force      N, kN, kgf, lbf                     pressure   Pa, kPa, MPa, GPa, psi
-//   area       m^2, cm^2, mm^2 (m2, cm2, mm2)      frequency  Hz, kHz
-//   stiffness  N/m, N/mm, N/um, kN/mm, MN/m         inertia    kg m^2 (kg*m^2, kg m2), kg mm^2
+// the internal SI units: m, rad, kg, N, Pa, m^2, Hz. Every dimensional number carries its unit;
+// only a dimensionless quantity is a bare number. The units accepted: docs/formats.md, "Units".
 #pragma once
 
 #include <stdexcept>
