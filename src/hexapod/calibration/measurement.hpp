@@ -1,7 +1,7 @@
-// One metrology measurement of a built hexapod: the platform pose as
-// the instrument measured it (x_base = R x_platform + t, m) and the six leg readings as the
-// actuators reported them (m), with a weight for the fit. The model that ties them together is
-// |R b_i + t - a_i| = offset_i + gain_i * reading_i.
+// One metrology measurement of a built hexapod: the platform pose as the instrument measured it
+// (x_base = R x_platform + t, m) and the six leg readings as the actuators reported them (m), with
+// a weight for the fit. The model that ties them together is
+// |R b_i + t - a_i| = offset_i + gain_i * reading_i (docs/calibration.md, "The model").
 #pragma once
 
 #include "hexapod/core/geometry.hpp"
