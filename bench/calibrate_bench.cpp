@@ -1,17 +1,17 @@
-// Measures `hexapod calibrate`  on synthetic metrology of the note's configuration 2
+// Measures `hexapod calibrate` on synthetic metrology of the note's configuration 2
 // (simulate_metrology: 200 poses, seed 1, the default errors: 0.5 mm per joint coordinate, 1 mm
 // offsets, 1 um reading noise, poses over +-20 mm, +-1 deg about the motion plate):
 //   calibrate 42       calibrate() with the defaults: six legs x (a_i, b_i, offset_i), one
 //                      8-parameter ceres::Problem per leg (gains held) with all its poses in one
 //                      residual block, autodiff, LM with dense QR, then the SVD of each leg's
 //                      Jacobian (singular values, near-null directions, covariance), which
-//                      calibrate always does: the issue's "< 5 ms fit, < 20 ms with covariance"
-//                      is one figure here
+//                      calibrate always does: the target of "< 5 ms fit, < 20 ms with
+//                      covariance" is one figure here
 //   calibrate 48 gains the same with fit_gains (six legs x 8 parameters)
 //   calibrate Huber    the same as calibrate 42 with a Huber loss bending at 3 um: two solves
 //                      per leg (least squares, then the robust restart, whose loss needs one
 //                      residual block per pose)
-//   naive baseline     the issue's naive way: one ceres::Problem with one 42-parameter block (all
+//   naive baseline     the naive way: one ceres::Problem with one 42-parameter block (all
 //                      six legs together, the structure ignored) and one cost function of all
 //                      1200 residuals (200 poses x 6 legs) by central differences
 //                      (NumericDiffCostFunction, 85 evaluations per Jacobian), LM with dense QR

@@ -1,4 +1,4 @@
-// Measures the range-of-motion analysis behind `hexapod check`  on the note's
+// Measures the range-of-motion analysis behind `hexapod check` on the note's
 // configuration 2 with the shipped DECam requirements (configs/requirements/decam-rfi.yaml: a
 // 5-axis box of +-5 mm, +-5 mm, +-10 mm, +-400 arcsec, +-400 arcsec about the focal plane; stroke,
 // joint cone, clearance, conditioning and load limits):

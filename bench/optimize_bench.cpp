@@ -1,4 +1,4 @@
-// Measures `hexapod optimize`  on the shipped DECam problems:
+// Measures `hexapod optimize` on the shipped DECam problems:
 //   evaluation        one DesignNlp evaluation of problems/decam-min-force.yaml (symmetric, five
 //                     free variables; resolution, load, stroke, joint angles, clearance,
 //                     conditioning and first mode at the nominal pose and the 32 corners: ~1500
