@@ -33,6 +33,7 @@ hexapod_add_tests(
           kinematics_test.cpp
           modal_test.cpp
           pencil_eigenvalues_test.cpp
+          pose_kinematics_test.cpp
           properties_test.cpp
           resolution_test.cpp
           rotation_test.cpp

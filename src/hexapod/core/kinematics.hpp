@@ -1,18 +1,23 @@
 // Inverse kinematics and the leg-length Jacobian (note Eqs. 3-6, 8, 12, 16).
 //
+// clang-format off
 //   pose about a reference point p (Eq. 3):  r_i = Rot (r0_i - p0) + p0 + dt
 //   leg vector and length (Eqs. 5-6):        L_i = R b_i + t - a_i,  L_i = |L_i|,  f_i = L_i / L_i
-//   Jacobian at p:                            dL = J [dt; dtheta],  row i = [f_i^T, ((r_i - p) x
-//   f_i)^T]
+//   Jacobian at p:                           dL = J [dt; dtheta],  row i = [f_i^T, ((r_i - p) x f_i)^T]
+// clang-format on
 //
 // dtheta is a small rotation about p in the base frame (tip, tilt, twist, Eq. 36). The note builds
-// J by finite motions (its matrix M); here it is analytic. Lengths in m, angles in rad.
+// J by finite motions (its matrix M); here it is analytic, from the per-pose kernel
+// (pose_kinematics.hpp), which also gives J_cm^-1, J_p^-1 and the forces. Lengths in m, angles in
+// rad.
 #pragma once
 
 #include <Eigen/Geometry>
 #include <cmath>
 
 #include "hexapod/core/geometry.hpp"
+#include "hexapod/core/pose_kinematics.hpp"
+#include "hexapod/core/rotation.hpp"
 
 namespace hexapod {
 
@@ -27,6 +32,13 @@ Pose<T> pose_about(const Geometry<T>& g, const Vec3<T>& p_platform, const Vec3<T
   pose.rotation = rot * nominal.rotation;
   pose.translation = rot * (nominal.translation - p0) + p0 + dt;
   return pose;
+}
+
+// pose_about for a displacement d = [dt; theta_x, theta_y, theta_z] of the reference point, the
+// rotation Rot = tip_tilt_twist (rotation.hpp): the poses of a range of motion.
+template <typename T>
+Pose<T> displaced_pose(const Geometry<T>& g, const Vec3<T>& p_platform, const Vec6<T>& d) {
+  return pose_about(g, p_platform, Vec3<T>(d.template head<3>()), tip_tilt_twist(d[3], d[4], d[5]));
 }
 
 // The inverse of pose_about: the translation of the reference point and the rotation about it.
@@ -65,19 +77,12 @@ Vec6<T> leg_lengths(const Geometry<T>& g, const Pose<T>& base_T_platform) {
   return lengths;
 }
 
-// The analytic Jacobian dL = J [dt; dtheta] at the reference point p_platform for the given pose.
+// The analytic Jacobian dL = J [dt; dtheta] at the reference point p_platform for the given pose
+// (its rows are pose_kinematics.hpp's jacobian_at).
 template <typename T>
 Mat6<T> length_jacobian(const Geometry<T>& g, const Pose<T>& base_T_platform,
                         const Vec3<T>& p_platform) {
-  const Vec3<T> p_base = base_T_platform * p_platform;
-  Mat6<T> jacobian;
-  for (int i = 0; i < kLegs; ++i) {
-    const Vec3<T> r_base = base_T_platform * g.b_platform[i];
-    const Vec3<T> f = (r_base - g.a_base[i]).normalized();
-    jacobian.template block<1, 3>(i, 0) = f.transpose();
-    jacobian.template block<1, 3>(i, 3) = (r_base - p_base).cross(f).transpose();
-  }
-  return jacobian;
+  return jacobian_at(pose_legs(g, base_T_platform), Vec3<T>(base_T_platform * p_platform));
 }
 
 // The Jacobian at the nominal pose, the one the note tabulates.
