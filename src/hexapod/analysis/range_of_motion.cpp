@@ -1,7 +1,6 @@
 #include "hexapod/analysis/range_of_motion.hpp"
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,6 +9,7 @@
 #include "hexapod/analysis/geometry_checks.hpp"
 #include "hexapod/core/condition.hpp"
 #include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/pose_kinematics.hpp"
 #include "hexapod/core/rotation.hpp"
 #include "hexapod/core/segment_distance.hpp"
 #include "hexapod/core/sobol.hpp"
@@ -134,24 +134,11 @@ PoseEvaluation MotionEvaluator::evaluate(const Vec6<double>& displacement,
   const Geometry<double>& g = geometry_;
   PoseEvaluation e;
   e.displacement = displacement;
-  const Pose<double> pose =
-      pose_about(g, p_platform_, Vec3<double>(displacement.head<3>()),
-                 tip_tilt_twist(displacement[3], displacement[4], displacement[5]));
-  const Vec3<double> p = pose * p_platform_;
-  const Vec3<double> c = pose * cm_platform_;
-  std::array<Vec3<double>, kLegs> r;
-  Mat6<double> j_p, j_cm;
-  for (int i = 0; i < kLegs; ++i) {
-    r[i] = pose * g.b_platform[i];
-    const Vec3<double> leg = r[i] - g.a_base[i];
-    e.leg_lengths[i] = leg.norm();
-    const Vec3<double> f = leg / e.leg_lengths[i];
-    j_p.block<1, 3>(i, 0) = f.transpose();
-    j_cm.block<1, 3>(i, 0) = f.transpose();
-    j_p.block<1, 3>(i, 3) = (r[i] - p).cross(f).transpose();
-    j_cm.block<1, 3>(i, 3) = (r[i] - c).cross(f).transpose();
-  }
-  const JointAngles<double> angles = joint_angles(g, limits_.axes, pose);
+  PoseKinematics<double> k =
+      pose_kinematics(g, displaced_pose(g, p_platform_, displacement), p_platform_);
+  const std::array<Vec3<double>, kLegs>& r = k.legs.joint_base;
+  e.leg_lengths = k.legs.lengths;
+  const JointAngles<double> angles = joint_angles(limits_.axes, k.legs, k.base_T_platform.rotation);
   e.base_joint_angles = angles.base;
   e.platform_joint_angles = angles.platform;
 
@@ -159,13 +146,13 @@ PoseEvaluation MotionEvaluator::evaluate(const Vec6<double>& displacement,
   e.min_gap = kInfinity;
   e.gap_legs = {0, 1};
   for (int i = 0; i < kLegs; ++i) {
-    for (int k = i + 1; k < kLegs; ++k) {
-      double gap = segment_distance<double>(g.a_base[i], r[i], g.a_base[k], r[k]);
+    for (int m = i + 1; m < kLegs; ++m) {
+      double gap = segment_distance<double>(g.a_base[i], r[i], g.a_base[m], r[m]);
       if (limits_.leg_diameter)
-        gap -= ((*limits_.leg_diameter)[i] + (*limits_.leg_diameter)[k]) / 2;
+        gap -= ((*limits_.leg_diameter)[i] + (*limits_.leg_diameter)[m]) / 2;
       if (gap < e.min_gap) {
         e.min_gap = gap;
-        e.gap_legs = {i, k};
+        e.gap_legs = {i, m};
       }
     }
   }
@@ -176,14 +163,10 @@ PoseEvaluation MotionEvaluator::evaluate(const Vec6<double>& displacement,
   e.force_leg = 0;
   e.h_per_S_L.setZero();
   e.condition = kInfinity;
-  const Mat6<double> inverse_cm = j_cm.partialPivLu().inverse();
-  e.reachable = inverse_cm.allFinite();
+  e.reachable = invert_jacobians(&k);
   if (e.reachable) {
-    // J_p^-1 = T^-1 J_cm^-1 with T^-1 = [I, skew(c - p); 0, I] (a twist moved from c to p).
-    Mat6<double> inverse_p = inverse_cm;
-    inverse_p.topRows<3>() += skew(Vec3<double>(c - p)) * inverse_cm.bottomRows<3>();
-    e.h_per_S_L = inverse_p.cwiseAbs().rowwise().sum();
-    Mat6<double> j_h = j_p;
+    e.h_per_S_L = k.inverse_p.cwiseAbs().rowwise().sum();
+    Mat6<double> j_h = k.jacobian_p;
     j_h.rightCols<3>() /= limits_.length_scale;
     e.condition = condition_upper_bound(j_h, basis_);
     e.condition_exact = false;
@@ -194,7 +177,7 @@ PoseEvaluation MotionEvaluator::evaluate(const Vec6<double>& displacement,
     e.reachable = e.condition * kSingularRcond < 1;
   }
   if (e.reachable) {
-    const Eigen::Matrix<double, 3, 6> u = force_per_weight_vectors(inverse_cm);
+    const Eigen::Matrix<double, 3, 6> u = k.force_vectors();
     for (int i = 0; i < kLegs; ++i) {
       const Vec3<double> u_i = u.col(i);
       const double f =

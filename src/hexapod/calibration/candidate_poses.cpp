@@ -38,8 +38,7 @@ CalibrationCandidates calibration_candidates(const Geometry<double>& geometry, R
       }
     }
     out.displacements.push_back(d);
-    out.poses.push_back(pose_about(geometry, p_platform, Vec3<double>(d.head<3>()),
-                                   tip_tilt_twist(d[3], d[4], d[5])));
+    out.poses.push_back(displaced_pose(geometry, p_platform, d));
   }
   if (out.poses.empty())
     throw DesignError("no pose of the box is inside the limits: make the box smaller");

@@ -18,6 +18,7 @@
 #include <cmath>
 
 #include "hexapod/core/geometry.hpp"
+#include "hexapod/core/pose_kinematics.hpp"
 
 namespace hexapod {
 
@@ -33,15 +34,15 @@ template <typename T>
 JointAxisSet<T> joint_axes(const Geometry<T>& g, JointAxes convention) {
   JointAxisSet<T> axes;
   const Pose<T>& nominal = g.base_T_platform_nominal;
+  if (convention == JointAxes::kPlateNormal) {
+    axes.base.fill(Vec3<T>::UnitZ());
+    axes.platform.fill(Vec3<T>::UnitZ());
+    return axes;
+  }
+  const PoseLegs<T> legs = pose_legs(g, nominal);
   for (int i = 0; i < kLegs; ++i) {
-    if (convention == JointAxes::kPlateNormal) {
-      axes.base[i] = Vec3<T>::UnitZ();
-      axes.platform[i] = Vec3<T>::UnitZ();
-    } else {
-      const Vec3<T> f = (nominal * g.b_platform[i] - g.a_base[i]).normalized();
-      axes.base[i] = f;
-      axes.platform[i] = nominal.rotation.transpose() * f;
-    }
+    axes.base[i] = legs.unit_base[i];
+    axes.platform[i] = nominal.rotation.transpose() * legs.unit_base[i];
   }
   return axes;
 }
@@ -59,17 +60,24 @@ struct JointAngles {
   Vec6<T> platform;  // rad, per leg
 };
 
+// The angles for the legs at a pose (pose_kinematics.hpp) whose platform is turned by
+// base_R_platform.
+template <typename T>
+JointAngles<T> joint_angles(const JointAxisSet<T>& axes, const PoseLegs<T>& legs,
+                            const Mat3<T>& base_R_platform) {
+  JointAngles<T> angles;
+  for (int i = 0; i < kLegs; ++i) {
+    const Vec3<T>& leg = legs.leg_base[i];
+    angles.base[i] = angle_between<T>(leg, axes.base[i]);
+    angles.platform[i] = angle_between<T>(base_R_platform.transpose() * leg, axes.platform[i]);
+  }
+  return angles;
+}
+
 template <typename T>
 JointAngles<T> joint_angles(const Geometry<T>& g, const JointAxisSet<T>& axes,
                             const Pose<T>& base_T_platform) {
-  JointAngles<T> angles;
-  for (int i = 0; i < kLegs; ++i) {
-    const Vec3<T> leg = base_T_platform * g.b_platform[i] - g.a_base[i];
-    angles.base[i] = angle_between<T>(leg, axes.base[i]);
-    angles.platform[i] =
-        angle_between<T>(base_T_platform.rotation.transpose() * leg, axes.platform[i]);
-  }
-  return angles;
+  return joint_angles(axes, pose_legs(g, base_T_platform), base_T_platform.rotation);
 }
 
 }  // namespace hexapod
