@@ -43,6 +43,7 @@
 #include "hexapod/core/joint_angles.hpp"
 #include "hexapod/core/kinematics.hpp"
 #include "hexapod/core/pencil_eigenvalues.hpp"
+#include "hexapod/core/pose_kinematics.hpp"
 #include "hexapod/core/ring_geometry.hpp"
 #include "hexapod/core/rotation.hpp"
 #include "hexapod/core/scalar_value.hpp"
@@ -140,7 +141,6 @@ bool evaluate_terms(const TermSetup& s, const std::vector<T>& values, TermPieces
 
   const Geometry<T> g = ring_geometry(rings_from_values(s.parametrization, values));
   const Vec3<T> p_platform = g.reference(s.plane);
-  const Vec3<T> cm_platform = g.reference(ReferencePoint::kCentreOfMass);
   const Vec6<T> nominal_lengths = leg_lengths(g, g.base_T_platform_nominal);
   for (int i = 0; i < kLegs; ++i)
     if (!(value_of(nominal_lengths[i]) > 0)) return false;
@@ -154,33 +154,19 @@ bool evaluate_terms(const TermSetup& s, const std::vector<T>& values, TermPieces
   for (std::size_t k = 0; k < s.displacements.size(); ++k) {
     const Vec6<double>& d = s.displacements[k];
     const bool nominal = k == 0;
-    const Pose<T> pose = pose_about(g, p_platform, Vec3<T>(T(d[0]), T(d[1]), T(d[2])),
-                                    tip_tilt_twist(T(d[3]), T(d[4]), T(d[5])));
-    const Vec3<T> p = pose * p_platform;
-    const Vec3<T> c = pose * cm_platform;
-    std::array<Vec3<T>, kLegs> r, f;
-    Vec6<T> lengths;
-    Mat6<T> j_p, j_cm;
-    for (int i = 0; i < kLegs; ++i) {
-      r[i] = pose * g.b_platform[i];
-      const Vec3<T> leg = r[i] - g.a_base[i];
-      lengths[i] = leg.norm();
-      if (!(value_of(lengths[i]) > 0)) return false;
-      f[i] = leg / lengths[i];
-      j_p.template block<1, 3>(i, 0) = f[i].transpose();
-      j_cm.template block<1, 3>(i, 0) = f[i].transpose();
-      j_p.template block<1, 3>(i, 3) = (r[i] - p).cross(f[i]).transpose();
-      j_cm.template block<1, 3>(i, 3) = (r[i] - c).cross(f[i]).transpose();
-    }
+    PoseKinematics<T> kin =
+        pose_kinematics(g, displaced_pose(g, p_platform, Vec6<T>(d.cast<T>())), p_platform);
+    if (!kin.reachable()) return false;
+    const Pose<T>& pose = kin.base_T_platform;
+    const std::array<Vec3<T>, kLegs>& r = kin.legs.joint_base;
+    const std::array<Vec3<T>, kLegs>& f = kin.legs.unit_base;
+    const Vec6<T>& lengths = kin.legs.lengths;
+    const Mat6<T>& j_p = kin.jacobian_p;
+    const Mat6<T>& j_cm = kin.jacobian_cm;
 
     if (need_inverse) {
-      const Mat6<T> inverse_cm = j_cm.partialPivLu().inverse();
-      for (int a = 0; a < 6; ++a)
-        for (int b = 0; b < 6; ++b)
-          if (!std::isfinite(value_of(inverse_cm(a, b)))) return false;
-      // J_p^-1 = T^-1 J_cm^-1, T^-1 = [I, skew(c - p); 0, I] (a twist moved from c to p).
-      Mat6<T> inverse_p = inverse_cm;
-      inverse_p.template topRows<3>() += skew(Vec3<T>(c - p)) * inverse_cm.template bottomRows<3>();
+      if (!invert_jacobians(&kin)) return false;
+      const Mat6<T>& inverse_p = kin.inverse_p;
       for (int a = 0; a < 6; ++a) {
         if (!s.half_width[a]) continue;
         T h = T(0);
@@ -193,7 +179,7 @@ bool evaluate_terms(const TermSetup& s, const std::vector<T>& values, TermPieces
           (*out)[TermGroup::kResolution].push_back(T(s.step) * h / T(width));
       }
       if (wanted(TermGroup::kLoad) || (nominal && wanted(TermGroup::kForcePerWeight))) {
-        const Eigen::Matrix<T, 3, 6> u = force_per_weight_vectors(inverse_cm);
+        const Eigen::Matrix<T, 3, 6> u = kin.force_vectors();
         for (int i = 0; i < kLegs; ++i) {
           const Vec3<T> u_i = u.col(i);
           const T worst =
