@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 
 #include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/pose_kinematics.hpp"
 #include "hexapod/core/rotation.hpp"
 #include "hexapod/core/statics.hpp"
 #include "hexapod/core/units.hpp"
@@ -38,8 +39,9 @@ DeflectionMatrix<double> note_focus_move_matrix(
       g, g.reference(plane), (focus_move_m * (nominal.rotation * Vec3<double>::UnitZ())).eval(),
       Mat3<double>::Identity().eval());
   const auto forces_at = [&](const Pose<double>& pose) {
-    return force_per_weight_vectors<double>(
-        length_jacobian(g, pose, g.reference(ReferencePoint::kCentreOfMass)).inverse());
+    PoseKinematics<double> k = pose_kinematics(g, pose, g.reference(plane));
+    invert_jacobians(&k);  // U is NaN where J_cm is singular
+    return k.force_vectors();
   };
   const Mat6<double> inverse_plane = nominal_jacobian(g, plane).inverse();
   const Vec6<double> compliances = leg_compliances(legs, leg_lengths(g, nominal));

@@ -35,6 +35,7 @@
 #include "hexapod/core/compliance.hpp"
 #include "hexapod/core/geometry.hpp"
 #include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/pose_kinematics.hpp"
 #include "hexapod/core/statics.hpp"
 #include "hexapod/core/types.hpp"
 #include "hexapod/core/units.hpp"
@@ -61,12 +62,12 @@ template <typename T>
 DeflectionMatrix<T> deflection_matrix_at(const Geometry<T>& g, const Pose<T>& base_T_platform,
                                          const std::array<LegCompliance<T>, kLegs>& legs,
                                          ReferencePoint plane, const T& weight_newton) {
-  const Mat6<T> jacobian_cm =
-      length_jacobian(g, base_T_platform, g.reference(ReferencePoint::kCentreOfMass));
-  const Mat6<T> jacobian_plane = length_jacobian(g, base_T_platform, g.reference(plane));
-  const Vec6<T> compliances = leg_compliances(legs, leg_lengths(g, base_T_platform));
-  return deflection_matrix<T>(jacobian_plane.inverse(), compliances,
-                              force_per_weight_vectors<T>(jacobian_cm.inverse()), weight_newton);
+  PoseKinematics<T> k = pose_kinematics(g, base_T_platform, g.reference(plane));
+  invert_jacobians(&k);  // NaN where the pose is unreachable: the callers check V is finite
+  // D_p from J_p's own LU: the shift of J_cm^-1 (k.inverse_p) agrees to rounding only, and V is
+  // reported to the last digit.
+  return deflection_matrix<T>(k.jacobian_p.inverse(), leg_compliances(legs, k.legs.lengths),
+                              k.force_vectors(), weight_newton);
 }
 
 // The focus-move matrix V(moved by d along the camera axis) - V(nominal).
