@@ -62,6 +62,7 @@ hexapod_add_tests(
           optimization_test.cpp
           parametrization_test.cpp
           problem_spec_test.cpp
+          term_families_test.cpp
   LINK hexapod::io Ceres::ceres)
 hexapod_add_tests(
   calibration

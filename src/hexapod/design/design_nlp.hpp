@@ -21,20 +21,13 @@
 #include "hexapod/core/design.hpp"
 #include "hexapod/design/design_terms.hpp"
 #include "hexapod/design/problem_spec.hpp"
+#include "hexapod/design/term_family.hpp"
+#include "hexapod/design/term_setup.hpp"
 #include "hexapod/solvers/nlp.hpp"
 
 namespace hexapod {
 
 inline constexpr double kEpigraphUpper = 100;  // t_c: the worst piece over its starting value
-
-// The group a metric is the worst piece of; a constraint family's group.
-TermGroup metric_group(Metric m);
-TermGroup family_group(ConstraintFamily f);
-
-// The fixed data of a problem's terms. Throws DesignError when a term needs data the design or
-// the requirements do not give (payload mass, inertia, legs; a requirement block).
-TermSetup term_setup(const ProblemSpec& spec, const Design& design,
-                     const Requirements& requirements);
 
 // The worst piece of a metric's group (max or min, metric_info(m).aggregate).
 double worst_piece(Metric m, const std::vector<double>& pieces);

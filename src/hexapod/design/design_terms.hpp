@@ -6,7 +6,8 @@
 //
 // Poses: the nominal pose and the corners of the required box about the plane's point p,
 // pose = Rot (r0 - p) + p + dt, Rot = Rx Ry Rz (range_of_motion.hpp). At each pose, with the leg
-// directions f_i and J_p, J_cm the Jacobians at p and the centre of mass (kinematics.hpp):
+// directions f_i and J_p, J_cm the Jacobians at p and the centre of mass (the per-pose kernel,
+// core/pose_kinematics.hpp):
 //
 //   force per weight  |F_i / w| = max over orientations |u_i . g|, U = -(J_cm^-1) rows x, y, z
 //                     (statics.hpp, closed form; nominal pose)
@@ -30,243 +31,35 @@
 // orientations is piecewise smooth (it switches branch where the worst orientation moves from
 // the interior of the range to an end) and is differentiated piece by piece. The final design is
 // always re-evaluated with the exact metrics (analysis/check.hpp).
+//
+// Each group is described by one entry of term_families.hpp (its needs, setup, bounds, labels
+// and evaluation, term_pieces.hpp); evaluate_terms runs the wanted entries at every pose.
 #pragma once
 
-#include <array>
-#include <cmath>
-#include <optional>
 #include <vector>
 
-#include "hexapod/analysis/requirements.hpp"
-#include "hexapod/core/compliance.hpp"
-#include "hexapod/core/geometry.hpp"
-#include "hexapod/core/joint_angles.hpp"
-#include "hexapod/core/kinematics.hpp"
-#include "hexapod/core/pencil_eigenvalues.hpp"
-#include "hexapod/core/pose_kinematics.hpp"
-#include "hexapod/core/ring_geometry.hpp"
-#include "hexapod/core/rotation.hpp"
-#include "hexapod/core/scalar_value.hpp"
-#include "hexapod/core/segment_distance.hpp"
-#include "hexapod/core/statics.hpp"
-#include "hexapod/core/units.hpp"
-#include "hexapod/design/parametrization.hpp"
+#include "hexapod/design/pose_terms.hpp"
+#include "hexapod/design/term_families.hpp"
+#include "hexapod/design/term_family.hpp"
+#include "hexapod/design/term_setup.hpp"
 
 namespace hexapod {
-
-// m/m or rad/m: the entries of J^-1 are of order 1 to 10, so the smoothing changes h by < 1e-4 of
-// itself at most, while keeping its gradient continuous.
-inline constexpr double kAbsSmoothing = 1e-5;
-
-// The groups of pieces, in the order of TermPieces::groups.
-enum class TermGroup {
-  kForcePerWeight,  // metric max_force_per_weight, 6
-  kAllowedStep,     // metric allowed_step, m, toleranced axes x poses
-  kFrequency,       // metric first_mode, Hz, 6
-  kStrokeUse,       // metric stroke_use, 12 per non-nominal pose
-  kIsotropyDefect,  // metric isotropy_defect, 1
-  kResolution,      // constraint, toleranced axes x poses
-  kLoad,            // constraint, 6 per pose
-  kStroke,          // constraint, 6 per pose
-  kJointAngle,      // constraint, 12 per pose
-  kClearance,       // constraint, 15 per pose
-  kConditioning,    // constraint, 1 per pose
-  kFirstMode,       // constraint, 6
-};
-inline constexpr int kTermGroups = 12;
-
-// What stays fixed while the design values change: the parametrisation and the requirements'
-// numbers (SI). A group is computed only when `wanted`.
-struct TermSetup {
-  Parametrization parametrization = Parametrization::kSymmetric;
-  ReferencePoint plane = ReferencePoint::kFocalPlane;
-  OrientationRange orientations;
-  std::vector<Vec6<double>> displacements;  // the nominal pose (zero) first, then the corners
-  std::array<bool, kTermGroups> wanted{};
-  AxisValues half_width;                    // tolerances (allowed step, resolution)
-  double step = 0;                          // S_L, m (resolution)
-  double weight = 0;                        // payload weight, N (load)
-  double load_rating = 0;                   // N
-  std::optional<StrokeRequirement> stroke;  // stroke, stroke use
-  double cone_half_angle = 0;               // rad
-  JointAxes joint_axes = JointAxes::kNominalLeg;
-  std::array<double, kLegs> leg_diameter{};  // m (clearance)
-  double min_gap = 0;                        // m
-  double max_condition = 0;
-  std::optional<double> condition_length;          // m; unset: the mean joint distance
-  double mass = 0;                                 // kg (frequencies)
-  Mat3<double> inertia_cm = Mat3<double>::Zero();  // kg m^2, base frame
-  std::array<LegCompliance<double>, kLegs> legs{};
-  double min_frequency = 0;  // Hz
-  bool exact = false;        // |x| exactly (re-evaluation), not smoothed (optimization)
-};
-
-template <typename T>
-struct TermPieces {
-  std::array<std::vector<T>, kTermGroups> groups;
-  std::vector<T>& operator[](TermGroup g) { return groups[static_cast<int>(g)]; }
-  const std::vector<T>& operator[](TermGroup g) const { return groups[static_cast<int>(g)]; }
-};
-
-namespace detail {
-
-template <typename T>
-T smooth_abs(const T& x) {
-  using std::sqrt;
-  return sqrt(x * x + T(kAbsSmoothing * kAbsSmoothing));
-}
-
-template <typename T>
-T abs_value(const T& x) {
-  return x < T(0) ? T(-x) : x;
-}
-
-template <typename T>
-LegCompliance<T> cast_leg(const LegCompliance<double>& leg) {
-  return {T(leg.modulus), T(leg.area), T(leg.axial_stiffness), T(leg.joint_compliance),
-          T(leg.actuator_compliance)};
-}
-
-}  // namespace detail
 
 // The pieces of every wanted group for the design values (design_variables order, SI). False, with
 // *out unspecified, where the model is undefined: a singular Jacobian, a zero-length leg, a mass
 // or stiffness matrix that is not positive definite.
 template <typename T>
 bool evaluate_terms(const TermSetup& s, const std::vector<T>& values, TermPieces<T>* out) {
-  using std::cos;
-  using std::sqrt;
-  const auto wanted = [&](TermGroup g) { return s.wanted[static_cast<int>(g)]; };
   for (std::vector<T>& group : out->groups) group.clear();
-
-  const Geometry<T> g = ring_geometry(rings_from_values(s.parametrization, values));
-  const Vec3<T> p_platform = g.reference(s.plane);
-  const Vec6<T> nominal_lengths = leg_lengths(g, g.base_T_platform_nominal);
-  for (int i = 0; i < kLegs; ++i)
-    if (!(value_of(nominal_lengths[i]) > 0)) return false;
-  const JointAxisSet<T> axes = joint_axes(g, s.joint_axes);
-  const T condition_length =
-      s.condition_length ? T(*s.condition_length) : mean_joint_distance(g, p_platform);
-  const ZenithCap cap(s.orientations);
-  const bool need_inverse = wanted(TermGroup::kForcePerWeight) || wanted(TermGroup::kAllowedStep) ||
-                            wanted(TermGroup::kResolution) || wanted(TermGroup::kLoad);
-
+  const TermDesign<T> design(s, values);
+  if (!design.nominal.all_legs_have_length) return false;
   for (std::size_t k = 0; k < s.displacements.size(); ++k) {
-    const Vec6<double>& d = s.displacements[k];
-    const bool nominal = k == 0;
-    PoseKinematics<T> kin =
-        pose_kinematics(g, displaced_pose(g, p_platform, Vec6<T>(d.cast<T>())), p_platform);
-    if (!kin.reachable()) return false;
-    const Pose<T>& pose = kin.base_T_platform;
-    const std::array<Vec3<T>, kLegs>& r = kin.legs.joint_base;
-    const std::array<Vec3<T>, kLegs>& f = kin.legs.unit_base;
-    const Vec6<T>& lengths = kin.legs.lengths;
-    const Mat6<T>& j_p = kin.jacobian_p;
-    const Mat6<T>& j_cm = kin.jacobian_cm;
-
-    if (need_inverse) {
-      if (!invert_jacobians(&kin)) return false;
-      const Mat6<T>& inverse_p = kin.inverse_p;
-      for (int a = 0; a < 6; ++a) {
-        if (!s.half_width[a]) continue;
-        T h = T(0);
-        for (int j = 0; j < 6; ++j)
-          h += s.exact ? detail::abs_value(inverse_p(a, j)) : detail::smooth_abs(inverse_p(a, j));
-        const double width = 2 * *s.half_width[a];
-        if (wanted(TermGroup::kAllowedStep))
-          (*out)[TermGroup::kAllowedStep].push_back(T(width) / h);
-        if (wanted(TermGroup::kResolution))
-          (*out)[TermGroup::kResolution].push_back(T(s.step) * h / T(width));
-      }
-      if (wanted(TermGroup::kLoad) || (nominal && wanted(TermGroup::kForcePerWeight))) {
-        const Eigen::Matrix<T, 3, 6> u = kin.force_vectors();
-        for (int i = 0; i < kLegs; ++i) {
-          const Vec3<T> u_i = u.col(i);
-          const T worst =
-              s.orientations.full_rotation()
-                  ? max_abs_over_full_rotation<T>(u_i, cap)
-                  : detail::abs_value(max_abs_over_orientations<T>(u_i, s.orientations).value);
-          if (nominal && wanted(TermGroup::kForcePerWeight))
-            (*out)[TermGroup::kForcePerWeight].push_back(worst);
-          if (wanted(TermGroup::kLoad))
-            (*out)[TermGroup::kLoad].push_back(T(s.weight) * worst / T(s.load_rating));
-        }
-      }
-    }
-
-    if (s.stroke && (wanted(TermGroup::kStroke) || wanted(TermGroup::kStrokeUse))) {
-      for (int i = 0; i < kLegs; ++i) {
-        const double lo = s.stroke->min[i], hi = s.stroke->max[i];
-        const T change = lengths[i] - nominal_lengths[i];
-        if (wanted(TermGroup::kStroke))
-          (*out)[TermGroup::kStroke].push_back(
-              (s.stroke->relative_to_nominal ? change : lengths[i]) / T(hi - lo));
-        if (wanted(TermGroup::kStrokeUse) && !nominal) {
-          // Relative limits are the changes themselves; absolute ones less the nominal length.
-          const T up = s.stroke->relative_to_nominal ? T(hi) : T(hi) - nominal_lengths[i];
-          const T down = s.stroke->relative_to_nominal ? T(lo) : T(lo) - nominal_lengths[i];
-          (*out)[TermGroup::kStrokeUse].push_back(change / up);
-          (*out)[TermGroup::kStrokeUse].push_back(change / down);
-        }
-      }
-    }
-
-    if (wanted(TermGroup::kJointAngle)) {
-      const T one_minus_cone = T(1 - std::cos(s.cone_half_angle));
-      for (int i = 0; i < kLegs; ++i) {
-        const T cos_base = f[i].dot(axes.base[i]);
-        const T cos_platform = (pose.rotation.transpose() * f[i]).dot(axes.platform[i]);
-        (*out)[TermGroup::kJointAngle].push_back((T(1) - cos_base) / one_minus_cone);
-        (*out)[TermGroup::kJointAngle].push_back((T(1) - cos_platform) / one_minus_cone);
-      }
-    }
-
-    if (wanted(TermGroup::kClearance)) {
-      double mean_diameter = 0;
-      for (double dia : s.leg_diameter) mean_diameter += dia / kLegs;
-      for (int i = 0; i < kLegs; ++i) {
-        for (int m = i + 1; m < kLegs; ++m) {
-          const T gap = segment_distance<T>(g.a_base[i], r[i], g.a_base[m], r[m]) -
-                        T((s.leg_diameter[i] + s.leg_diameter[m]) / 2);
-          (*out)[TermGroup::kClearance].push_back(gap / T(mean_diameter));
-        }
-      }
-    }
-
-    if (wanted(TermGroup::kConditioning)) {
-      Mat6<T> j_h = j_p;
-      j_h.template rightCols<3>() /= condition_length;
-      Vec6<T> lambda;
-      if (!pencil_eigenvalues<T>(Mat6<T>(j_h.transpose() * j_h), Mat6<T>::Identity(), &lambda))
-        return false;
-      if (!(value_of(lambda[0]) > 0)) return false;
-      (*out)[TermGroup::kConditioning].push_back(sqrt(lambda[5] / lambda[0]) / T(s.max_condition));
-    }
-
-    if (!nominal) continue;
-    if (wanted(TermGroup::kFrequency) || wanted(TermGroup::kFirstMode)) {
-      Vec6<T> stiffness;
-      for (int i = 0; i < kLegs; ++i)
-        stiffness[i] = T(1) / leg_compliance(detail::cast_leg<T>(s.legs[i]), lengths[i]);
-      const Mat6<T> k_cm = j_cm.transpose() * stiffness.asDiagonal() * j_cm;
-      Mat6<T> m_cm = Mat6<T>::Zero();
-      m_cm.template topLeftCorner<3, 3>() = Mat3<T>::Identity() * T(s.mass);
-      m_cm.template bottomRightCorner<3, 3>() = s.inertia_cm.template cast<T>();
-      Vec6<T> lambda;
-      if (!pencil_eigenvalues<T>(k_cm, m_cm, &lambda)) return false;
-      for (int m = 0; m < 6; ++m) {
-        if (!(value_of(lambda[m]) > 0)) return false;
-        const T frequency = sqrt(lambda[m]) / T(2 * units::kPi);
-        if (wanted(TermGroup::kFrequency)) (*out)[TermGroup::kFrequency].push_back(frequency);
-        if (wanted(TermGroup::kFirstMode))
-          (*out)[TermGroup::kFirstMode].push_back(frequency / T(s.min_frequency));
-      }
-    }
-    if (wanted(TermGroup::kIsotropyDefect)) {
-      Mat3<T> gram = Mat3<T>::Zero();
-      for (int i = 0; i < kLegs; ++i) gram += f[i] * f[i].transpose();
-      const Mat3<T> defect = gram * T(0.5) - Mat3<T>::Identity();
-      (*out)[TermGroup::kIsotropyDefect].push_back(defect.squaredNorm());
+    PoseTerms<T> pose(s, design, k);
+    if (!pose.kinematics.reachable()) return false;
+    for (const TermFamily<T>& family : term_families<T>()) {
+      if (!s.wanted[static_cast<int>(family.group)] || !has_pieces_at(family.poses, pose.nominal))
+        continue;
+      if (!family.evaluate(pose, &(*out)[family.group])) return false;
     }
   }
   return true;

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "hexapod/core/units.hpp"
+#include "hexapod/design/term_family.hpp"
 
 namespace hexapod {
 
@@ -31,17 +32,13 @@ std::size_t metric_index(Metric m) {
 
 const MetricInfo& metric_info(Metric m) { return metric_infos()[metric_index(m)]; }
 
-namespace {
-constexpr const char* kFamilyNames[] = {"resolution", "load",         "stroke",    "joint_angle",
-                                        "clearance",  "conditioning", "first_mode"};
-}
-
-const char* constraint_family_name(ConstraintFamily f) { return kFamilyNames[static_cast<int>(f)]; }
+// The names are the entries' (term_families.hpp).
+const char* constraint_family_name(ConstraintFamily f) { return term_family(f).name; }
 
 bool constraint_family_from_name(const std::string& name, ConstraintFamily* f) {
-  for (int i = 0; i < 7; ++i) {
-    if (name == kFamilyNames[i]) {
-      *f = static_cast<ConstraintFamily>(i);
+  for (const TermFamily<double>& family : term_families<double>()) {
+    if (family.constraint && name == family.name) {
+      *f = *family.constraint;
       return true;
     }
   }

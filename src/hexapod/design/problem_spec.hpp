@@ -42,7 +42,8 @@ const MetricInfo& metric_info(Metric m);
 std::size_t metric_index(Metric m);
 
 // The constraint families, named as the check rows they keep (analysis/check.hpp); each needs a
-// requirement block (and design data) that the loader checks for.
+// requirement block (and design data) that the loader checks for. Each is one entry of
+// term_families.hpp (its name, needs, bounds and pieces):
 //   resolution   h_i(pose) <= 2 W_i at the actuator step           tolerances, actuator.step
 //   load         w |F_i / w|(pose) <= rating                       actuator.load_rating, mass
 //   stroke       leg lengths inside the stroke at every range pose  stroke, range_of_motion

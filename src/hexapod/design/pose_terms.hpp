@@ -1,0 +1,163 @@
+// What the term families evaluate on (term_pieces.hpp): the design at its values, and at each pose
+// the per-pose kernel (core/pose_kinematics.hpp) with the quantities that two groups share,
+// computed once on first use:
+//   h_a        sum_j |(J_p^-1)_aj| per toleranced axis a, m/m or rad/m (allowed step, resolution)
+//   |F_i / w|  the worst over the orientations per leg (force per weight, load)
+//   f_k        the eigenfrequencies, Hz (frequency, first mode)
+// |x| inside h_a is smoothed as sqrt(x^2 + eps^2), eps = kAbsSmoothing, unless the setup is exact.
+#pragma once
+
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include "hexapod/core/compliance.hpp"
+#include "hexapod/core/geometry.hpp"
+#include "hexapod/core/joint_angles.hpp"
+#include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/modal.hpp"
+#include "hexapod/core/pencil_eigenvalues.hpp"
+#include "hexapod/core/pose_kinematics.hpp"
+#include "hexapod/core/ring_geometry.hpp"
+#include "hexapod/core/scalar_value.hpp"
+#include "hexapod/core/statics.hpp"
+#include "hexapod/core/units.hpp"
+#include "hexapod/design/parametrization.hpp"
+#include "hexapod/design/term_setup.hpp"
+
+namespace hexapod {
+
+// m/m or rad/m: the entries of J^-1 are of order 1 to 10, so the smoothing changes h by < 1e-4 of
+// itself at most, while keeping its gradient continuous.
+inline constexpr double kAbsSmoothing = 1e-5;
+
+namespace detail {
+
+template <typename T>
+T smooth_abs(const T& x) {
+  using std::sqrt;
+  return sqrt(x * x + T(kAbsSmoothing * kAbsSmoothing));
+}
+
+template <typename T>
+T abs_value(const T& x) {
+  return x < T(0) ? T(-x) : x;
+}
+
+template <typename T>
+LegCompliance<T> cast_leg(const LegCompliance<double>& leg) {
+  return {T(leg.modulus), T(leg.area), T(leg.axial_stiffness), T(leg.joint_compliance),
+          T(leg.actuator_compliance)};
+}
+
+}  // namespace detail
+
+// The design at its values: what every pose shares.
+template <typename T>
+struct TermDesign {
+  TermDesign(const TermSetup& s, const std::vector<T>& values)
+      : geometry(ring_geometry(rings_from_values(s.parametrization, values))),
+        p_platform(geometry.reference(s.plane)),
+        nominal(pose_legs(geometry, geometry.base_T_platform_nominal)),
+        axes(joint_axes(geometry, s.joint_axes)),
+        condition_length(s.condition_length ? T(*s.condition_length)
+                                            : mean_joint_distance(geometry, p_platform)),
+        cap(s.orientations) {}
+
+  Geometry<T> geometry;
+  Vec3<T> p_platform;  // the plane's point, platform frame
+  PoseLegs<T> nominal;
+  JointAxisSet<T> axes;
+  T condition_length;  // m: the rotation columns of J_p are divided by it (conditioning)
+  ZenithCap cap;
+};
+
+// One pose of the setup (index 0: the nominal pose).
+template <typename T>
+class PoseTerms {
+ public:
+  PoseTerms(const TermSetup& s, const TermDesign<T>& d, std::size_t index)
+      : setup(s),
+        design(d),
+        nominal(index == 0),
+        kinematics(pose_kinematics(
+            d.geometry,
+            displaced_pose(d.geometry, d.p_platform, Vec6<T>(s.displacements[index].cast<T>())),
+            d.p_platform)) {}
+
+  const TermSetup& setup;
+  const TermDesign<T>& design;
+  const bool nominal;
+  PoseKinematics<T> kinematics;
+
+  // h_a for the toleranced axes (the others zero); null where J_cm is singular.
+  const Vec6<T>* sensitivities() {
+    if (!sensitivities_ && inverted()) {
+      Vec6<T> h = Vec6<T>::Zero();
+      const Mat6<T>& inverse_p = kinematics.inverse_p;
+      for (int a = 0; a < 6; ++a) {
+        if (!setup.half_width[a]) continue;
+        for (int j = 0; j < 6; ++j)
+          h[a] += setup.exact ? detail::abs_value(inverse_p(a, j))
+                              : detail::smooth_abs(inverse_p(a, j));
+      }
+      sensitivities_ = h;
+    }
+    return sensitivities_ ? &*sensitivities_ : nullptr;
+  }
+
+  // The worst |F_i / w| over the orientations per leg; null where J_cm is singular.
+  const Vec6<T>* worst_forces() {
+    if (!worst_forces_ && inverted()) {
+      const Eigen::Matrix<T, 3, 6> u = kinematics.force_vectors();
+      const OrientationRange& range = setup.orientations;
+      Vec6<T> worst;
+      for (int i = 0; i < kLegs; ++i) {
+        const Vec3<T> u_i = u.col(i);
+        worst[i] = range.full_rotation()
+                       ? max_abs_over_full_rotation<T>(u_i, design.cap)
+                       : detail::abs_value(max_abs_over_orientations<T>(u_i, range).value);
+      }
+      worst_forces_ = worst;
+    }
+    return worst_forces_ ? &*worst_forces_ : nullptr;
+  }
+
+  // f_k = sqrt(lambda_k) / (2 pi), K_cm v = lambda M_cm v, k_i = 1 / c_i(L_i), ascending; null
+  // where K_cm or M_cm is not positive definite.
+  const Vec6<T>* frequencies() {
+    if (!frequencies_tried_) {
+      frequencies_tried_ = true;
+      Vec6<T> stiffness;
+      for (int i = 0; i < kLegs; ++i)
+        stiffness[i] =
+            T(1) / leg_compliance(detail::cast_leg<T>(setup.legs[i]), kinematics.legs.lengths[i]);
+      const Mat6<T> k_cm = stiffness_matrix<T>(kinematics.jacobian_cm, stiffness);
+      Mat6<T> m_cm = Mat6<T>::Zero();
+      m_cm.template topLeftCorner<3, 3>() = Mat3<T>::Identity() * T(setup.mass);
+      m_cm.template bottomRightCorner<3, 3>() = setup.inertia_cm.template cast<T>();
+      Vec6<T> lambda;
+      if (!pencil_eigenvalues<T>(k_cm, m_cm, &lambda)) return nullptr;
+      Vec6<T> f;
+      for (int m = 0; m < 6; ++m) {
+        using std::sqrt;
+        if (!(value_of(lambda[m]) > 0)) return nullptr;
+        f[m] = sqrt(lambda[m]) / T(2 * units::kPi);
+      }
+      frequencies_ = f;
+    }
+    return frequencies_ ? &*frequencies_ : nullptr;
+  }
+
+ private:
+  bool inverted() {
+    if (!inverted_) inverted_ = invert_jacobians(&kinematics);
+    return *inverted_;
+  }
+
+  std::optional<bool> inverted_;
+  std::optional<Vec6<T>> sensitivities_, worst_forces_, frequencies_;
+  bool frequencies_tried_ = false;
+};
+
+}  // namespace hexapod

@@ -1,0 +1,60 @@
+#include "hexapod/design/term_labels.hpp"
+
+#include <vector>
+
+#include "hexapod/analysis/analysis.hpp"
+
+namespace hexapod {
+namespace {
+
+std::string leg(int i) { return "leg " + std::to_string(i + 1); }
+
+std::vector<int> toleranced_axes(const TermSetup& s) {
+  std::vector<int> axes;
+  for (int a = 0; a < 6; ++a)
+    if (s.half_width[a]) axes.push_back(a);
+  return axes;
+}
+
+}  // namespace
+
+std::string pose_label(int pose) {
+  return pose == 0 ? std::string("nominal pose") : "corner " + std::to_string(pose);
+}
+
+std::string leg_label(const TermSetup&, int q) { return leg(q); }
+
+std::string mode_label(const TermSetup&, int q) { return "mode " + std::to_string(q + 1); }
+
+std::string nominal_label(const TermSetup&, int) { return "nominal pose"; }
+
+std::string pose_only_label(const TermSetup&, int q) { return pose_label(q); }
+
+std::string axis_pose_label(const TermSetup& s, int q) {
+  const std::vector<int> axes = toleranced_axes(s);
+  const int n = static_cast<int>(axes.size());
+  return std::string(kAxisNames[axes[q % n]]) + ", " + pose_label(q / n);
+}
+
+std::string leg_pose_label(const TermSetup&, int q) {
+  return leg(q % 6) + ", " + pose_label(q / 6);
+}
+
+std::string joint_pose_label(const TermSetup&, int q) {
+  return leg((q % 12) / 2) + (q % 2 == 0 ? " base joint, " : " platform joint, ") +
+         pose_label(q / 12);
+}
+
+std::string leg_pair_pose_label(const TermSetup&, int q) {
+  int pair = q % 15, i = 0;
+  while (pair >= kLegs - 1 - i) pair -= kLegs - 1 - i++;
+  return "legs " + std::to_string(i + 1) + "-" + std::to_string(i + 2 + pair) + ", " +
+         pose_label(q / 15);
+}
+
+std::string stroke_use_label(const TermSetup&, int q) {
+  return leg((q % 12) / 2) + (q % 2 == 0 ? " extending, " : " retracting, ") +
+         pose_label(q / 12 + 1);
+}
+
+}  // namespace hexapod

@@ -1,0 +1,78 @@
+// What the optimizer's terms (design_terms.hpp) are made of: the groups of pieces, the fixed data
+// of a problem (the setup) and the pieces themselves. Each group is one metric's or one constraint
+// family's, described by one entry of term_families.hpp.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "hexapod/analysis/requirements.hpp"
+#include "hexapod/core/compliance.hpp"
+#include "hexapod/core/design.hpp"
+#include "hexapod/core/geometry.hpp"
+#include "hexapod/core/joint_angles.hpp"
+#include "hexapod/core/statics.hpp"
+#include "hexapod/design/parametrization.hpp"
+#include "hexapod/design/problem_spec.hpp"
+
+namespace hexapod {
+
+// The groups of pieces, in the order of TermPieces::groups and of term_families().
+enum class TermGroup {
+  kForcePerWeight,  // metric max_force_per_weight, 6
+  kAllowedStep,     // metric allowed_step, m, toleranced axes x poses
+  kFrequency,       // metric first_mode, Hz, 6
+  kStrokeUse,       // metric stroke_use, 12 per non-nominal pose
+  kIsotropyDefect,  // metric isotropy_defect, 1
+  kResolution,      // constraint, toleranced axes x poses
+  kLoad,            // constraint, 6 per pose
+  kStroke,          // constraint, 6 per pose
+  kJointAngle,      // constraint, 12 per pose
+  kClearance,       // constraint, 15 per pose
+  kConditioning,    // constraint, 1 per pose
+  kFirstMode,       // constraint, 6
+};
+inline constexpr int kTermGroups = 12;
+
+// What stays fixed while the design values change: the parametrisation and the requirements'
+// numbers (SI). A group is computed only when `wanted`; each group's entry fills its part.
+struct TermSetup {
+  Parametrization parametrization = Parametrization::kSymmetric;
+  ReferencePoint plane = ReferencePoint::kFocalPlane;
+  OrientationRange orientations;
+  std::vector<Vec6<double>> displacements;  // the nominal pose (zero) first, then the corners
+  std::array<bool, kTermGroups> wanted{};
+  AxisValues half_width;                    // tolerances (allowed step, resolution)
+  double step = 0;                          // S_L, m (resolution)
+  double weight = 0;                        // payload weight, N (load)
+  double load_rating = 0;                   // N
+  std::optional<StrokeRequirement> stroke;  // stroke, stroke use
+  double cone_half_angle = 0;               // rad
+  JointAxes joint_axes = JointAxes::kNominalLeg;
+  std::array<double, kLegs> leg_diameter{};  // m (clearance)
+  double min_gap = 0;                        // m
+  double max_condition = 0;
+  std::optional<double> condition_length;          // m; unset: the mean joint distance
+  double mass = 0;                                 // kg (frequencies)
+  Mat3<double> inertia_cm = Mat3<double>::Zero();  // kg m^2, base frame
+  std::array<LegCompliance<double>, kLegs> legs{};
+  double min_frequency = 0;  // Hz
+  bool exact = false;        // |x| exactly (re-evaluation), not smoothed (optimization)
+};
+
+template <typename T>
+struct TermPieces {
+  std::array<std::vector<T>, kTermGroups> groups;
+  std::vector<T>& operator[](TermGroup g) { return groups[static_cast<int>(g)]; }
+  const std::vector<T>& operator[](TermGroup g) const { return groups[static_cast<int>(g)]; }
+};
+
+// The fixed data of a problem's terms: the poses (the nominal one, then the corners of the range
+// of motion) and what each wanted group's entry takes from the design and the requirements.
+// Throws DesignError when a group needs data they do not give ("the load constraint needs
+// payload.mass").
+TermSetup term_setup(const ProblemSpec& spec, const Design& design,
+                     const Requirements& requirements);
+
+}  // namespace hexapod
