@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "hexapod/core/units.hpp"
+#include "hexapod/design/term_family.hpp"
 #include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/format.hpp"
 #include "hexapod/io/requirements_loader.hpp"
@@ -125,89 +126,18 @@ std::string variable_text(double si, bool angle) {
 
 // --- What the constraint families and the metrics need -------------------------------------
 
-// A value a constraint family or a metric needs: a block (or key) of the requirement set, or a
-// value of the design.
-struct Datum {
-  const char* name;  // as the file writes it: "actuator.step", "payload.mass"
-  bool in_design;
-  bool given;
-};
-
-// Every datum of the table in the header, given or not.
-struct Data {
-  Datum tolerances, step, load_rating, range_of_motion, stroke, joint_cone, clearance, conditioning,
-      first_mode, mass, inertia, legs;
-};
-
-Data data_of(const Requirements& r, const Design& d) {
-  const auto req = [](const char* name, bool given) { return Datum{name, false, given}; };
-  const auto des = [](const char* name, bool given) { return Datum{name, true, given}; };
-  return {req("tolerances", r.tolerances.has_value()),
-          req("actuator.step", r.actuator && r.actuator->step),
-          req("actuator.load_rating", r.actuator && r.actuator->load_rating),
-          req("range_of_motion", r.range_of_motion.has_value()),
-          req("stroke", r.stroke.has_value()),
-          req("joint_cone", r.joint_cone.has_value()),
-          req("clearance", r.clearance.has_value()),
-          req("conditioning", r.conditioning.has_value()),
-          req("first_mode", r.first_mode.has_value()),
-          des("payload.mass", d.payload.mass.has_value()),
-          des("payload.inertia (or payload.cylinder)",
-              d.payload.inertia_cm.has_value() || d.payload.cylinder.has_value()),
-          des("legs", d.legs.has_value())};
-}
-
-std::vector<Datum> needs(ConstraintFamily f, const Data& x) {
-  switch (f) {
-    case ConstraintFamily::kResolution:
-      return {x.tolerances, x.step};
-    case ConstraintFamily::kLoad:
-      return {x.load_rating, x.mass};
-    case ConstraintFamily::kStroke:
-      return {x.stroke, x.range_of_motion};
-    case ConstraintFamily::kJointAngle:
-      return {x.joint_cone, x.range_of_motion};
-    case ConstraintFamily::kClearance:
-      return {x.clearance, x.range_of_motion};
-    case ConstraintFamily::kConditioning:
-      return {x.conditioning};
-    case ConstraintFamily::kFirstMode:
-      return {x.first_mode, x.mass, x.inertia, x.legs};
-  }
-  throw std::logic_error("needs: unknown constraint family");
-}
-
-std::vector<Datum> needs(Metric m, const Data& x) {
-  switch (m) {
-    case Metric::kMaxForcePerWeight:
-    case Metric::kIsotropyDefect:
-      return {};
-    case Metric::kAllowedStep:
-      return {x.tolerances};
-    case Metric::kFirstMode:
-      return {x.mass, x.inertia, x.legs};
-    case Metric::kStrokeUse:
-      return {x.stroke, x.range_of_motion};
-  }
-  throw std::logic_error("needs: unknown metric");
-}
-
-// Fails at `place` when `user` ("the load constraint") lacks a datum, naming the file to add it
-// to.
+// Fails at `place` when a metric's or a constraint family's entry (design/term_families.hpp)
+// needs a datum that the design and the requirement set do not give, naming the file to add it to:
+// "the load constraint needs payload.mass in the design d.yaml".
 void check_needs(const Document& doc, const Place& place, const LoadedProblem& problem,
-                 const std::string& user, const std::vector<Datum>& data) {
-  for (const Datum& datum : data) {
-    if (datum.given) continue;
-    doc.fail(place, user + " needs " + datum.name +
-                        (datum.in_design ? " in the design " + problem.design_path
-                                         : " in the requirement set " + problem.requirements_path));
-  }
-}
-
-void check_metric_needs(const Document& doc, const Place& place, const LoadedProblem& problem,
-                        const Data& data, Metric m) {
-  check_needs(doc, place, problem, std::string("the metric ") + metric_info(m).name,
-              needs(m, data));
+                 const TermFamily<double>& family) {
+  const std::optional<TermDatum> missing =
+      first_missing(family, problem.design, problem.requirements);
+  if (!missing) return;
+  doc.fail(place,
+           term_user(family) + " needs " + term_datum_name(*missing) +
+               (in_design(*missing) ? " in the design " + problem.design_path
+                                    : " in the requirement set " + problem.requirements_path));
 }
 
 // --- The blocks ------------------------------------------------------------------------------
@@ -289,8 +219,7 @@ void check_direction(const Document& doc, const Value& value, Metric m, bool max
     doc.fail(value.place, std::string(info.name) + " is a largest value: it can only be minimized");
 }
 
-Objective read_objective(const Document& doc, const Value& value, const LoadedProblem& problem,
-                         const Data& data) {
+Objective read_objective(const Document& doc, const Value& value, const LoadedProblem& problem) {
   const Mapping map(doc, value);
   map.check_known(kObjectiveKeys);
   const std::optional<Value> minimize = map.optional("minimize");
@@ -309,7 +238,7 @@ Objective read_objective(const Document& doc, const Value& value, const LoadedPr
         doc.fail(metric_value.place,
                  std::string(metric_info(m).name) + " is in the sum twice: give it one weight");
     }
-    check_metric_needs(doc, metric_value.place, problem, data, m);
+    check_needs(doc, metric_value.place, problem, term_family(m));
     objective.terms.push_back({m, weight});
   };
   if (!goal.node.IsSequence()) {
@@ -331,13 +260,13 @@ Objective read_objective(const Document& doc, const Value& value, const LoadedPr
   return objective;
 }
 
-MetricBound read_metric_bound(const Document& doc, const Value& value, const LoadedProblem& problem,
-                              const Data& data) {
+MetricBound read_metric_bound(const Document& doc, const Value& value,
+                              const LoadedProblem& problem) {
   const Mapping map(doc, value);
   map.check_known(kBoundKeys);
   const Value metric_value = map.required("metric");
   MetricBound bound{read_metric(doc, metric_value), std::nullopt, std::nullopt};
-  check_metric_needs(doc, metric_value.place, problem, data, bound.metric);
+  check_needs(doc, metric_value.place, problem, term_family(bound.metric));
   const Dimension dimension = metric_dimension(bound.metric);
   const std::optional<Value> min = map.optional("min");
   const std::optional<Value> max = map.optional("max");
@@ -350,13 +279,13 @@ MetricBound read_metric_bound(const Document& doc, const Value& value, const Loa
 }
 
 void read_constraints(const Document& doc, const Value& value, const LoadedProblem& problem,
-                      const Data& data, ProblemSpec* spec) {
+                      ProblemSpec* spec) {
   const std::vector<std::string_view> families = family_names();
   const std::vector<std::string_view> metrics = metric_names();
   std::vector<YAML::Mark> family_marks, bound_marks;  // where each entry of spec was given
   for (const Value& item : read_sequence(doc, value, "constraints")) {
     if (item.node.IsMap()) {
-      const MetricBound bound = read_metric_bound(doc, item, problem, data);
+      const MetricBound bound = read_metric_bound(doc, item, problem);
       for (std::size_t k = 0; k < spec->metric_bounds.size(); ++k) {
         if (spec->metric_bounds[k].metric == bound.metric)
           doc.fail(item.place, std::string(metric_info(bound.metric).name) +
@@ -383,14 +312,13 @@ void read_constraints(const Document& doc, const Value& value, const LoadedProbl
         doc.fail(item.place, name + " is listed twice (first at line " +
                                  std::to_string(family_marks[k].line + 1) + ")");
     }
-    check_needs(doc, item.place, problem, "the " + name + " constraint", needs(family, data));
+    check_needs(doc, item.place, problem, term_family(family));
     spec->constraints.push_back(family);
     family_marks.push_back(item.place.mark);
   }
 }
 
-ParetoSweep read_pareto(const Document& doc, const Value& value, const LoadedProblem& problem,
-                        const Data& data) {
+ParetoSweep read_pareto(const Document& doc, const Value& value, const LoadedProblem& problem) {
   const Mapping map(doc, value);
   map.check_known(kParetoKeys);
   const Value metric_value = map.required("metric");
@@ -405,7 +333,7 @@ ParetoSweep read_pareto(const Document& doc, const Value& value, const LoadedPro
       doc.fail(metric_value.place,
                name + " is bounded in constraints: the sweep sets its bound, leave that out");
   }
-  check_metric_needs(doc, metric_value.place, problem, data, sweep.metric);
+  check_needs(doc, metric_value.place, problem, term_family(sweep.metric));
   const Dimension dimension = metric_dimension(sweep.metric);
   sweep.from = read_quantity(doc, map.required("from"), dimension);
   const Value to = map.required("to");
@@ -503,12 +431,11 @@ LoadedProblem read_problem(const Document& doc, const YAML::Node& root, const st
   spec.variables =
       read_variables(doc, top.required("variables"), spec.parametrization, &problem.start_values);
 
-  const Data data = data_of(problem.requirements, problem.design);
-  spec.objective = read_objective(doc, top.required("objective"), problem, data);
+  spec.objective = read_objective(doc, top.required("objective"), problem);
   if (const std::optional<Value> constraints = top.optional("constraints"))
-    read_constraints(doc, *constraints, problem, data, &spec);
+    read_constraints(doc, *constraints, problem, &spec);
   if (const std::optional<Value> pareto = top.optional("pareto"))
-    spec.pareto = read_pareto(doc, *pareto, problem, data);
+    spec.pareto = read_pareto(doc, *pareto, problem);
   if (const std::optional<Value> solver = top.optional("solver")) {
     const bool constrained =
         !spec.constraints.empty() || !spec.metric_bounds.empty() || spec.pareto.has_value();

@@ -49,7 +49,7 @@
 //     threads: 0                        integer >= 0 (0: all cores)
 //
 // What each constraint family and metric needs (reported at its entry, naming the file it is
-// missing from):
+// missing from; each family's entry in design/term_families.hpp says it):
 //   resolution    tolerances, actuator.step          load   actuator.load_rating, payload.mass
 //   stroke        stroke, range_of_motion            joint_angle  joint_cone, range_of_motion
 //   clearance     clearance, range_of_motion         conditioning  conditioning
