@@ -6,7 +6,7 @@
 //                has more than one piece
 //   objective    sum_c w_c t_c, or sum_c w_c m_c / n_c for a one-piece metric (isotropy_defect);
 //                negated to maximize. n_c = |m_c| at the start, so each term starts near w_c
-//   constraints  every piece of every constraint family, inside its bounds (design_terms.hpp);
+//   constraints  every piece of every constraint family, inside its bounds (term_families.hpp);
 //                every piece of a bounded metric, scaled by the bound;
 //                for each epigraph term, piece_k / n_c - t_c <= 0 (a max-type metric, minimized)
 //                or >= 0 (a min-type metric, maximized): at a solution t_c is the worst piece.

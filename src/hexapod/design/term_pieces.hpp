@@ -2,7 +2,9 @@
 // where the model is undefined there. The entries of term_families.hpp point here.
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "hexapod/core/pencil_eigenvalues.hpp"
