@@ -33,6 +33,7 @@ hexapod_add_tests(
           kinematics_test.cpp
           modal_test.cpp
           pencil_eigenvalues_test.cpp
+          pose_kinematics_test.cpp
           properties_test.cpp
           resolution_test.cpp
           rotation_test.cpp
@@ -61,6 +62,7 @@ hexapod_add_tests(
           optimization_test.cpp
           parametrization_test.cpp
           problem_spec_test.cpp
+          term_families_test.cpp
   LINK hexapod::io Ceres::ceres)
 hexapod_add_tests(
   calibration
