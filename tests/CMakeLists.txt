@@ -64,9 +64,12 @@ hexapod_add_tests(
   LINK hexapod::io Ceres::ceres)
 hexapod_add_tests(
   calibration
-  SOURCES candidate_poses_test.cpp
+  SOURCES calibration_run_test.cpp
+          candidate_poses_test.cpp
           fit_test.cpp
           measurement_test.cpp
+          null_direction_test.cpp
+          plan_run_test.cpp
           plan_test.cpp
           simulated_metrology_test.cpp
   LINK hexapod::calibration)
@@ -74,6 +77,7 @@ hexapod_add_tests(
   io
   SOURCES analysis_report_test.cpp
           builtin_inputs_test.cpp
+          calibration_report_test.cpp
           check_figures_test.cpp
           check_report_test.cpp
           design_elastic_loader_test.cpp
@@ -84,7 +88,9 @@ hexapod_add_tests(
           html_browser_test.cpp
           html_report_test.cpp
           metrology_csv_test.cpp
+          null_direction_text_test.cpp
           optimize_report_test.cpp
+          plan_report_test.cpp
           plot_test.cpp
           problem_loader_test.cpp
           quantity_test.cpp

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "hexapod/analysis/note_values.hpp"
+#include "hexapod/calibration/null_direction.hpp"
 #include "hexapod/core/kinematics.hpp"
 #include "hexapod/core/ring_geometry.hpp"
 #include "hexapod/core/units.hpp"
@@ -100,6 +101,21 @@ std::array<double, kLegParameters> fitted_parameters(const LegCalibration& leg) 
   const Vec3<double>& a = leg.a_base;
   const Vec3<double>& b = leg.b_platform;
   return {a.x(), a.y(), a.z(), b.x(), b.y(), b.z(), leg.offset, leg.gain};
+}
+
+// Whether the offset is one of the parameters a near-null direction cannot tell apart.
+bool offset_is_part(const NullDirection& d) {
+  switch (d.kind) {
+    case NullDirectionKind::kOffsetUnseen:
+    case NullDirectionKind::kOffsetAgainstGain:
+    case NullDirectionKind::kOffsetAlongLeg:
+      return true;
+    case NullDirectionKind::kCombination:
+      return std::any_of(d.components.begin(), d.components.end(),
+                         [](const auto& c) { return c.first == kOffset; });
+    default:
+      return false;
+  }
 }
 
 // The largest |fitted - true| / sigma over the free parameters of every leg.
@@ -221,13 +237,12 @@ TEST(CalibrationTest, ASmallRangeCannotTellTheOffsetFromTheJointsAlongTheLeg) {
     const LegCalibration& leg = free_fit.legs[i];
     ASSERT_GT(leg.null_directions.cols(), 0) << "leg " << i + 1;
     EXPECT_LT(leg.singular_values.tail<1>()[0] / leg.singular_values[0], kIdentifiableRatio);
-    bool mentions_offset = false;
-    for (int k = 0; k < leg.null_directions.cols(); ++k) {
-      const std::string words = describe_null_direction(i, leg.null_directions.col(k), nominal);
-      EXPECT_EQ(words.rfind("leg " + std::to_string(i + 1) + ": ", 0), 0u) << words;
-      mentions_offset = mentions_offset || words.find("offset") != std::string::npos;
+    bool involves_offset = false;
+    for (const NullDirection& d : classify_null_directions(i, leg, nominal)) {
+      EXPECT_EQ(d.leg, i);
+      involves_offset = involves_offset || offset_is_part(d);
     }
-    EXPECT_TRUE(mentions_offset) << describe_null_direction(i, leg.null_directions.col(0), nominal);
+    EXPECT_TRUE(involves_offset) << "leg " << i + 1;
   }
 
   CalibrationOptions with_priors = noise_options();
@@ -369,41 +384,6 @@ TEST(CalibrationTest, FewerPosesThanFreeParametersIsAnArgumentError) {
   bad_weight[4].weight = 0;
   EXPECT_THROW(calibrate(nominal, kZeroOffsets, kUnitGains, bad_weight, noise_options()),
                std::invalid_argument);
-}
-
-TEST(CalibrationTest, DescribeNullDirectionNamesTheKnownDegeneracies) {
-  const Geometry<double> g = nominal_geometry();
-  constexpr int kLeg = 4;
-  const Pose<double>& pose = g.base_T_platform_nominal;
-  const Vec3<double> along = (pose * g.b_platform[kLeg] - g.a_base[kLeg]).normalized();
-  Eigen::VectorXd offset_along = Eigen::VectorXd::Zero(kLegParameters);
-  offset_along.segment<3>(kAx) = -along;
-  offset_along[kOffset] = 1;
-  EXPECT_NE(describe_null_direction(kLeg, offset_along, g)
-                .find("leg 5: the offset and the position "
-                      "of its joints along the leg"),
-            std::string::npos);
-  Eigen::VectorXd single = Eigen::VectorXd::Zero(kLegParameters);
-  single[kBz] = 1;
-  EXPECT_NE(describe_null_direction(kLeg, single, g).find("b_z barely changes the leg length"),
-            std::string::npos);
-  Eigen::VectorXd together = Eigen::VectorXd::Zero(kLegParameters);
-  const Vec3<double> across = along.cross(Vec3<double>::UnitZ()).normalized();
-  together.segment<3>(kAx) = across;
-  together.segment<3>(kBx) = pose.rotation.transpose() * across;
-  EXPECT_NE(describe_null_direction(kLeg, together, g).find("both of its joints"),
-            std::string::npos);
-  Eigen::VectorXd gain_offset = Eigen::VectorXd::Zero(kLegParameters);
-  gain_offset[kOffset] = 0.68;
-  gain_offset[kGain] = -1;
-  EXPECT_NE(describe_null_direction(kLeg, gain_offset, g).find("the offset and the gain"),
-            std::string::npos);
-  Eigen::VectorXd other = Eigen::VectorXd::Zero(kLegParameters);
-  other[kAz] = 0.8;
-  other[kOffset] = -0.6;
-  EXPECT_EQ(describe_null_direction(kLeg, other, g),
-            "leg 5: a_z and offset cannot be told apart with these poses (direction: a_z 0.80, "
-            "offset -0.60)");
 }
 
 }  // namespace

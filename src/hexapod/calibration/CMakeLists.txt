@@ -2,6 +2,12 @@
 # the joints and the leg readings.
 hexapod_layer(
   calibration
-  SOURCES candidate_poses.cpp fit.cpp plan.cpp simulated_metrology.cpp
+  SOURCES calibration_run.cpp
+          candidate_poses.cpp
+          fit.cpp
+          null_direction.cpp
+          plan.cpp
+          plan_run.cpp
+          simulated_metrology.cpp
   PUBLIC hexapod::analysis
   PRIVATE Ceres::ceres)

@@ -12,7 +12,6 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 
 #include "hexapod/core/kinematics.hpp"
@@ -243,13 +242,6 @@ LegCalibration calibrate_leg(int leg, const LegVector& nominal,
   return out;
 }
 
-std::string format_component(int j, double value) {
-  std::ostringstream s;
-  s.precision(2);
-  s << kParameterNames[j] << ' ' << std::fixed << value;
-  return s.str();
-}
-
 }  // namespace
 
 double calibration_prior_sigma(const CalibrationOptions& options, int parameter) {
@@ -328,65 +320,6 @@ Calibration calibrate(const Geometry<double>& nominal,
     out.gains[i] = out.legs[i].gain;
   }
   return out;
-}
-
-std::string describe_null_direction(int leg, const Eigen::VectorXd& direction,
-                                    const Geometry<double>& nominal) {
-  if (leg < 0 || leg >= kLegs)
-    throw std::invalid_argument("describe_null_direction: no leg " + std::to_string(leg));
-  if (direction.size() != kLegParameters || !(direction.norm() > 0))
-    throw std::invalid_argument("describe_null_direction: the direction must be a nonzero " +
-                                std::to_string(kLegParameters) + "-vector");
-  // Fractions of a component's share (squared) of the direction that count as "all of it",
-  // "a real part of it" and "worth naming".
-  constexpr double kDominant = 0.9, kSignificant = 0.01, kNamed = 0.05;
-  const LegVector d = direction.normalized();
-  const std::string who = "leg " + std::to_string(leg + 1) + ": ";
-  const Pose<double>& pose = nominal.base_T_platform_nominal;
-  const Vec3<double> along =
-      (pose * nominal.b_platform[leg] - nominal.a_base[leg]).normalized();  // base frame
-  const Vec3<double> da = d.segment<3>(kAx);
-  const Vec3<double> db_base = pose.rotation * d.segment<3>(kBx);  // the b part in the base frame
-  const double offset2 = d[kOffset] * d[kOffset], gain2 = d[kGain] * d[kGain];
-  const double joints2 = da.squaredNorm() + db_base.squaredNorm();
-  const double along2 = std::pow(da.dot(along), 2) + std::pow(db_base.dot(along), 2);
-
-  Eigen::Index biggest = 0;
-  const double largest2 = d.cwiseAbs2().maxCoeff(&biggest);
-  if (largest2 >= kDominant) {
-    if (biggest == kGain)
-      return who +
-             "the gain barely changes the model at these poses: the readings are all near zero";
-    if (biggest == kOffset)
-      return who + "the offset is barely seen by these poses (their weights are tiny)";
-    return who + "the joint coordinate " + kParameterNames[biggest] +
-           " barely changes the leg length at any measured pose: the leg is nearly perpendicular "
-           "to that axis at every pose";
-  }
-  if (offset2 + gain2 >= kDominant && offset2 >= kSignificant && gain2 >= kSignificant)
-    return who +
-           "the offset and the gain cannot be told apart with these poses: the readings span too "
-           "small a range";
-  if (offset2 >= kSignificant && offset2 + along2 >= kDominant)
-    return who +
-           "the offset and the position of its joints along the leg cannot be told apart with "
-           "these poses (a larger range of motion separates them)";
-  if (joints2 >= kDominant && (da - db_base).squaredNorm() <= (1 - kDominant) * joints2)
-    return who +
-           "moving both of its joints by the same amount cannot be seen with these poses (larger "
-           "rotations separate them)";
-  std::vector<int> named;
-  for (int j = 0; j < kLegParameters; ++j)
-    if (d[j] * d[j] >= kNamed) named.push_back(j);
-  std::sort(named.begin(), named.end(),
-            [&](int x, int y) { return std::abs(d[x]) > std::abs(d[y]); });
-  std::string names, components;
-  for (std::size_t k = 0; k < named.size(); ++k) {
-    names += (k == 0 ? "" : k + 1 == named.size() ? " and " : ", ");
-    names += kParameterNames[named[k]];
-    components += (k == 0 ? "" : ", ") + format_component(named[k], d[named[k]]);
-  }
-  return who + names + " cannot be told apart with these poses (direction: " + components + ")";
 }
 
 }  // namespace hexapod

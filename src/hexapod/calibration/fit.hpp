@@ -33,10 +33,10 @@
 //
 // A near-null direction is a right singular vector whose singular value is below
 // kIdentifiableRatio times the largest: a combination of parameters the poses barely see (classic
-// case: a small range of motion cannot tell the offset from the joints' position along the leg).
-// The ratio depends on the parameters' units: SI throughout (m; the gain is unitless, and its
-// column, minus the readings, is about as large as the offset's). Legs are 0..5 here, 1..6 in
-// messages.
+// case: a small range of motion cannot tell the offset from the joints' position along the leg;
+// calibration/null_direction.hpp classifies them). The ratio depends on the parameters' units: SI
+// throughout (m; the gain is unitless, and its column, minus the readings, is about as large as
+// the offset's). Legs are 0..5 here, 1..6 in messages.
 #pragma once
 
 #include <Eigen/Core>
@@ -155,14 +155,5 @@ Calibration calibrate(const Geometry<double>& nominal,
                       const std::array<double, kLegs>& nominal_offsets,
                       const std::array<double, kLegs>& nominal_gains,
                       const std::vector<Measurement>& data, const CalibrationOptions& options);
-
-// A near-null direction (an 8-vector as in LegCalibration::null_directions) of leg `leg` (0-based)
-// in plain words, such as "leg 3: the offset and the position of its joints along the leg cannot
-// be told apart with these poses". Recognised: a single coordinate (it barely changes the leg
-// length at any measured pose), offset against gain (the readings span too small a range),
-// offset against the joints along the nominal leg direction, both joints moved together across
-// the leg; otherwise the largest components ("leg 2: a_z and offset ...").
-std::string describe_null_direction(int leg, const Eigen::VectorXd& direction,
-                                    const Geometry<double>& nominal);
 
 }  // namespace hexapod

@@ -1,8 +1,5 @@
 #include "hexapod/cli/calibration_options.hpp"
 
-#include <algorithm>
-#include <utility>
-
 #include "hexapod/cli/design_options.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/quantity.hpp"
@@ -67,24 +64,6 @@ std::string calibration_model_text(const CalibrationModelOptions& o) {
          o.noise + "; priors: joints " + o.joint_prior + ", offsets " + o.offset_prior +
          (o.fit_gains ? ", gains " + o.gain_prior : "") +
          (o.hold.empty() ? "" : "; held: " + std::to_string(o.hold.size()) + " parameters");
-}
-
-std::vector<std::string> undetermined_directions(int leg, const LegUncertainty& uncertainty,
-                                                 const Geometry<double>& nominal) {
-  std::vector<std::pair<std::string, int>> described;
-  for (int k = 0; k < uncertainty.null_directions.cols(); ++k) {
-    const std::string d = describe_null_direction(leg, uncertainty.null_directions.col(k), nominal);
-    const auto same = std::find_if(described.begin(), described.end(),
-                                   [&](const auto& e) { return e.first == d; });
-    if (same == described.end())
-      described.emplace_back(d, 1);
-    else
-      ++same->second;
-  }
-  std::vector<std::string> lines;
-  for (const auto& [d, count] : described)
-    lines.push_back(count == 1 ? d : d + " (" + std::to_string(count) + " directions)");
-  return lines;
 }
 
 }  // namespace hexapod::cli

@@ -1,7 +1,7 @@
 // The calibration-model options that `calibrate` and `plan-calibration` share: --fit-gains,
 // --noise (1 sigma of a leg-length residual), --joint-prior, --offset-prior, --gain-prior and
-// --hold LEG.PARAMETER, turned into calibration/fit.hpp's CalibrationOptions; and the
-// undetermined directions of a leg in words, one line per distinct description.
+// --hold LEG.PARAMETER, turned into calibration/fit.hpp's CalibrationOptions, and echoed in words
+// as the user gave them.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "hexapod/calibration/fit.hpp"
-#include "hexapod/core/geometry.hpp"
 
 namespace hexapod::cli {
 
@@ -27,10 +26,5 @@ CalibrationOptions calibration_options(const CalibrationModelOptions& options);
 
 // "free: joints, offsets[, gains]; noise 1 um; priors: joints 0 mm, offsets 0 mm[, gains 0]".
 std::string calibration_model_text(const CalibrationModelOptions& options);
-
-// describe_null_direction of each of the leg's near-null directions (leg 0-based), the same
-// description once with "(N directions)" when it stands for several.
-std::vector<std::string> undetermined_directions(int leg, const LegUncertainty& uncertainty,
-                                                 const Geometry<double>& nominal);
 
 }  // namespace hexapod::cli

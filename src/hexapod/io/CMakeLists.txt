@@ -11,6 +11,7 @@ configure_file(builtin_inputs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.
 hexapod_layer(
   io
   SOURCES analysis_report.cpp
+          calibration_report.cpp
           check_figures.cpp
           check_report.cpp
           design_loader.cpp
@@ -22,8 +23,10 @@ hexapod_layer(
           format.cpp
           html_report.cpp
           metrology_csv.cpp
+          null_direction_text.cpp
           optimize_report.cpp
           output_dir.cpp
+          plan_report.cpp
           plot.cpp
           problem_loader.cpp
           quantity.cpp

@@ -492,4 +492,26 @@ std::string metrology_csv(const MetrologyData& data,
   return out.str();
 }
 
+std::vector<Measurement> metrology_measurements(const MetrologyData& data) {
+  std::vector<Measurement> measured;
+  for (const MetrologyRow& row : data.rows)
+    measured.push_back({row.base_T_platform, row.readings, row.weight});
+  return measured;
+}
+
+MetrologyData metrology_data(const std::string& source, const std::vector<Measurement>& measured) {
+  MetrologyData data;
+  data.source = source;
+  for (std::size_t n = 0; n < measured.size(); ++n) {
+    MetrologyRow row;
+    row.pose_id = "P" + std::to_string(n + 1);
+    row.line = 0;
+    row.base_T_platform = measured[n].base_T_platform;
+    row.readings = measured[n].readings;
+    row.weight = measured[n].weight;
+    data.rows.push_back(row);
+  }
+  return data;
+}
+
 }  // namespace hexapod::io

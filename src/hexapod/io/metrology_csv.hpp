@@ -36,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "hexapod/calibration/measurement.hpp"
 #include "hexapod/core/geometry.hpp"
 #include "hexapod/core/types.hpp"
 
@@ -73,5 +74,11 @@ MetrologyData read_metrology_text(const std::string& text, const std::string& di
 // Rx Ry Rz is singular, the round trip is coarser than that.
 std::string metrology_csv(const MetrologyData& data,
                           const std::vector<std::string>& header_comments);
+
+// The rows as the fit takes them: pose, readings and weight.
+std::vector<Measurement> metrology_measurements(const MetrologyData& data);
+
+// Measurements as rows named "P1", "P2", ... (line 0: not read from a file).
+MetrologyData metrology_data(const std::string& source, const std::vector<Measurement>& measured);
 
 }  // namespace hexapod::io

@@ -1,0 +1,107 @@
+#include "hexapod/calibration/calibration_run.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "hexapod/core/forward_kinematics.hpp"
+#include "hexapod/core/kinematics.hpp"
+
+namespace hexapod {
+namespace {
+
+// e_ik, m.
+double length_residual(const Geometry<double>& g, double offset, double gain, int leg,
+                       const Measurement& m) {
+  return leg_length(m.base_T_platform, g.a_base[leg], g.b_platform[leg]) - offset -
+         gain * m.readings[leg];
+}
+
+}  // namespace
+
+ResidualSummary leg_residuals(const Geometry<double>& g, double offset, double gain, int leg,
+                              const std::vector<Measurement>& data) {
+  ResidualSummary r;
+  for (const Measurement& m : data) {
+    const double e = length_residual(g, offset, gain, leg, m);
+    r.rms += e * e;
+    r.max = std::max(r.max, std::abs(e));
+  }
+  r.rms = std::sqrt(r.rms / static_cast<double>(data.size()));
+  return r;
+}
+
+PoseErrorSummary pose_errors(const Geometry<double>& g, const std::array<double, kLegs>& offsets,
+                             const std::array<double, kLegs>& gains,
+                             const std::vector<Measurement>& data) {
+  PoseErrorSummary e;
+  int n = 0;
+  const Vec3<double> p = g.reference(ReferencePoint::kFocalPlane);
+  for (const Measurement& m : data) {
+    Vec6<double> lengths;
+    for (int i = 0; i < kLegs; ++i) lengths[i] = offsets[i] + gains[i] * m.readings[i];
+    const FkResult<double> fk = forward_kinematics(g, lengths, m.base_T_platform);
+    if (fk.status != FkStatus::kConverged) {
+      ++e.failed;
+      continue;
+    }
+    const double dp = (fk.pose * p - m.base_T_platform * p).norm();
+    const Eigen::AngleAxisd turn(
+        Mat3<double>(fk.pose.rotation * m.base_T_platform.rotation.transpose()));
+    const double da = std::abs(turn.angle());
+    e.position_rms += dp * dp;
+    e.angle_rms += da * da;
+    e.position_max = std::max(e.position_max, dp);
+    e.angle_max = std::max(e.angle_max, da);
+    ++n;
+  }
+  if (n > 0) {
+    e.position_rms = std::sqrt(e.position_rms / n);
+    e.angle_rms = std::sqrt(e.angle_rms / n);
+  }
+  return e;
+}
+
+CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurement>& data,
+                               const CalibrationOptions& options,
+                               const std::optional<std::vector<Measurement>>& validation) {
+  const Geometry<double>& g = nominal.geometry;
+  const LegReadings& readings = nominal.readings;
+  CalibrationRun run;
+  run.fit = calibrate(g, readings.offset, readings.gain, data, options);
+  run.poses = static_cast<int>(data.size());
+  double before2 = 0, after2 = 0;
+  run.converged = true;
+  for (int i = 0; i < kLegs; ++i) {
+    const LegCalibration& leg = run.fit.legs[i];
+    for (const Measurement& m : data)
+      run.residuals_before[i].push_back(
+          length_residual(g, readings.offset[i], readings.gain[i], i, m));
+    before2 += leg.rms_before * leg.rms_before;
+    after2 += leg.rms_after * leg.rms_after;
+    run.undetermined[i] = classify_null_directions(i, leg, g);
+    run.converged = run.converged && leg.converged;
+  }
+  run.rms_before = std::sqrt(before2 / kLegs);
+  run.rms_after = std::sqrt(after2 / kLegs);
+  for (int n = 0; n < run.poses; ++n)
+    for (int i = 0; i < kLegs; ++i)
+      if (run.fit.legs[i].robust_weights[n] < kOutlierWeight)
+        run.down_weighted.push_back(
+            {n, i, run.fit.legs[i].residuals_after[n], run.fit.legs[i].robust_weights[n]});
+  if (validation) {
+    CalibrationValidation v;
+    v.poses = static_cast<int>(validation->size());
+    for (int i = 0; i < kLegs; ++i) {
+      v.nominal[i] = leg_residuals(g, readings.offset[i], readings.gain[i], i, *validation);
+      v.calibrated[i] =
+          leg_residuals(run.fit.geometry, run.fit.offsets[i], run.fit.gains[i], i, *validation);
+    }
+    v.pose_nominal = pose_errors(g, readings.offset, readings.gain, *validation);
+    v.pose_calibrated = pose_errors(run.fit.geometry, run.fit.offsets, run.fit.gains, *validation);
+    run.validation = v;
+  }
+  return run;
+}
+
+}  // namespace hexapod

@@ -1,0 +1,50 @@
+// The report of `hexapod calibrate` (calibration/calibration_run.hpp): per leg the residual RMS
+// and max before and after, every free parameter's change from nominal with its a priori 1-sigma
+// (um; the gain in ppm), the poses the robust loss down-weights, the directions the data cannot
+// determine and, with validation data, the leg residuals and the focal-plane pose error of both
+// models; as text, as JSON (lengths in mm, pose errors in um and arcsec)
+//   {design, data, poses, residual_rms_mm: {before, after}, base_joints_mm, platform_joints_mm,
+//    offsets_mm, gains, sigma: {...}, undetermined, outliers, validation: {data, legs, pose_error}}
+// as Markdown (report.md, with the residual figure), and the results directory.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+
+#include "hexapod/calibration/calibration_run.hpp"
+#include "hexapod/core/design.hpp"
+#include "hexapod/io/metrology_csv.hpp"
+#include "hexapod/io/plot.hpp"
+
+namespace hexapod::io {
+
+struct CalibrationContext {
+  std::string design_origin;  // the design file, or "built-in default (...)"
+  std::string model;          // the model options in words: "free: joints, offsets; noise ..."
+  std::string noise;          // the 1-sigma noise as the user gave it: "1 um"
+  Loss loss = Loss::kNone;
+  std::string loss_scale;  // as the user gave it: "100 um"
+  std::string validation;  // the validation data's file; empty: none
+};
+
+std::string calibration_text(const Design& nominal, const MetrologyData& data,
+                             const CalibrationRun& run, const CalibrationContext& context);
+
+nlohmann::json calibration_json(const Design& nominal, const MetrologyData& data,
+                                const CalibrationRun& run, const CalibrationContext& context);
+
+// Leg-length residuals against the pose number, nominal model and calibrated model side by side.
+Figure calibration_residual_figure(const Design& nominal, const MetrologyData& data,
+                                   const CalibrationRun& run, const CalibrationContext& context);
+
+// Writes `dir` (io/output_dir.hpp, refused when it exists unless `force`): design.yaml (the
+// calibrated design, explicit joints and readings, from `start_yaml`, the nominal design's file
+// text), calibrate.txt and calibrate.json (the text and JSON given), report.md and, when gnuplot
+// is installed, the residual figure. Throws InputError.
+void write_calibration_results(const std::string& dir, bool force, const std::string& start_yaml,
+                               const Design& nominal, const MetrologyData& data,
+                               const CalibrationRun& run, const CalibrationContext& context,
+                               const std::string& text, const std::string& json);
+
+}  // namespace hexapod::io

@@ -1,0 +1,201 @@
+#include "hexapod/io/plan_report.hpp"
+
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "hexapod/core/units.hpp"
+#include "hexapod/io/format.hpp"
+#include "hexapod/io/metrology_csv.hpp"
+#include "hexapod/io/null_direction_text.hpp"
+#include "hexapod/io/output_dir.hpp"
+
+namespace hexapod::io {
+namespace {
+
+// A sigma in its unit: um for lengths, ppm for the gain.
+double sigma_display(int p, double sigma) { return p == kGain ? sigma * 1e6 : sigma / units::kUm; }
+
+double singular_value_ratio(const LegUncertainty& leg) {
+  if (leg.singular_values.size() == 0) return 0;
+  return leg.singular_values[leg.singular_values.size() - 1] / leg.singular_values[0];
+}
+
+std::string pose_id(std::size_t k) { return "P" + std::to_string(k + 1); }
+
+// "the stroke, joint-angle and clearance limits of FILE" or "" (none).
+std::string limits_text(const PlanContext& context) {
+  if (context.limits_origin.empty()) return "";
+  return "the stroke, joint-angle and clearance limits of " + context.limits_origin;
+}
+
+std::string candidates_line(const CalibrationPlanRequest& request, const CalibrationPlanRun& run,
+                            const PlanContext& context) {
+  const CalibrationCandidates& c = run.candidates;
+  std::ostringstream out;
+  out << "candidates: " << c.generated << " poses in +-" << context.translation << ", +-"
+      << context.rotation << " about the " << reference_point_words(request.about)
+      << " (corners, axis ends and " << request.candidates << " Sobol points); "
+      << (context.limits_origin.empty()
+              ? "all kept (--no-limits)"
+              : std::to_string(c.poses.size()) + " inside " + limits_text(context));
+  std::vector<std::string> dropped;
+  for (int k = 0; k < kMotionConstraints; ++k)
+    if (c.dropped[k] > 0)
+      dropped.push_back(std::to_string(c.dropped[k]) + " " +
+                        motion_constraint_name(static_cast<MotionConstraint>(k)));
+  if (c.unreachable > 0) dropped.push_back(std::to_string(c.unreachable) + " singular");
+  if (!dropped.empty()) {
+    out << " (dropped:";
+    for (std::size_t k = 0; k < dropped.size(); ++k) out << (k ? ", " : " ") << dropped[k];
+    out << ")";
+  }
+  return out.str();
+}
+
+// The parameters free on any leg: the columns of the sigma table.
+std::vector<int> sigma_columns(const CalibrationPlanRun& run) {
+  std::vector<int> columns;
+  for (int p = 0; p < kLegParameters; ++p) {
+    bool any = false;
+    for (const LegUncertainty& leg : run.plan.predicted) any = any || leg.free[p];
+    if (any) columns.push_back(p);
+  }
+  return columns;
+}
+
+// The planned and the random rows of each leg.
+std::array<std::pair<const char*, const LegUncertainty*>, 2> leg_rows(const CalibrationPlanRun& run,
+                                                                      int i) {
+  return {{{"planned", &run.plan.predicted[i]}, {"random", &run.baseline[i]}}};
+}
+
+void sigma_table(const CalibrationPlanRun& run, const PlanContext& context, std::ostream& out) {
+  const std::vector<int> columns = sigma_columns(run);
+  out << "predicted 1 sigma for " << context.noise << " noise (um; gain in ppm):\n"
+      << "leg  poses   ";
+  for (const int p : columns) out << pad_left(leg_parameter_name(p), 10);
+  out << "  smallest/largest singular value\n";
+  for (int i = 0; i < kLegs; ++i) {
+    for (const auto& [name, u] : leg_rows(run, i)) {
+      out << (name[0] == 'p' ? "  " + std::to_string(i + 1) + "  " : std::string(5, ' '))
+          << pad_right(name, 8);
+      for (const int p : columns)
+        out << pad_left(u->free[p] ? fixed(sigma_display(p, u->sigma[p]), 2) : "held", 10);
+      out << "  " << scientific(singular_value_ratio(*u), 2) << "\n";
+    }
+  }
+  out << "\n";
+}
+
+std::vector<std::string> plan_undetermined_lines(const CalibrationPlanRun& run) {
+  std::vector<std::string> lines;
+  for (const std::vector<NullDirection>& leg : run.undetermined)
+    for (const std::string& line : undetermined_directions(leg)) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace
+
+std::string plan_text(const Design& nominal, const CalibrationPlanRequest& request,
+                      const CalibrationPlanRun& run, const PlanContext& context) {
+  std::ostringstream out;
+  out << "hexapod plan-calibration: " << request.poses << " poses for " << nominal.name << " ("
+      << context.design_origin << ")\n"
+      << "model: " << context.model << "\n"
+      << candidates_line(request, run, context) << "\n"
+      << "plan: D-optimal (the largest sum over the legs of log det of the information), greedy "
+         "then "
+      << run.plan.exchanges << (run.plan.exchanges == 1 ? " exchange" : " exchanges")
+      << (run.plan.converged ? " (no swap improves it)" : "") << "\n"
+      << "baseline: " << request.poses << " of the same candidates at random (--seed "
+      << request.seed << ")\n\n";
+  sigma_table(run, context, out);
+  const std::vector<std::string> warnings = plan_undetermined_lines(run);
+  if (!warnings.empty()) {
+    out << "WARNING: even the planned poses cannot determine every parameter (singular values "
+           "below "
+        << kIdentifiableRatio << " of the largest):\n";
+    for (const std::string& s : warnings) out << "  " << s << "\n";
+    out << "  widen the box (--translation, --rotation), or add priors (--joint-prior, "
+           "--offset-prior), or hold parameters (--hold)\n\n";
+  }
+  out << "planned poses (displacements about the " << reference_point_words(request.about) << "):\n"
+      << "pose     x (mm)     y (mm)     z (mm)   rx (deg)   ry (deg)   rz (deg)\n";
+  for (std::size_t k = 0; k < run.plan.chosen.size(); ++k) {
+    const Vec6<double>& d = run.candidates.displacements[run.plan.chosen[k]];
+    out << pad_right(pose_id(k), 5);
+    for (int c = 0; c < 6; ++c)
+      out << pad_left(c < 3 ? fixed(d[c] / units::kMm, 3) : fixed(d[c] / units::kDeg, 4), 11);
+    out << "\n";
+  }
+  out << "\n";
+  return out.str();
+}
+
+nlohmann::json plan_json(const Design& nominal, const CalibrationPlanRequest& request,
+                         const CalibrationPlanRun& run, const PlanContext& context) {
+  const std::vector<int> columns = sigma_columns(run);
+  nlohmann::json legs = nlohmann::json::array();
+  for (int i = 0; i < kLegs; ++i) {
+    nlohmann::json leg;
+    for (const auto& [name, u] : leg_rows(run, i)) {
+      nlohmann::json sigma = nlohmann::json::object();
+      for (const int p : columns)
+        if (u->free[p])
+          sigma[std::string(leg_parameter_name(p)) + (p == kGain ? "_ppm" : "_um")] =
+              sigma_display(p, u->sigma[p]);
+      leg[name] = {{"sigma", sigma},
+                   {"smallest_over_largest_singular_value", singular_value_ratio(*u)}};
+    }
+    legs.push_back(leg);
+  }
+  nlohmann::json poses = nlohmann::json::array();
+  for (std::size_t k = 0; k < run.plan.chosen.size(); ++k) {
+    const Vec6<double>& d = run.candidates.displacements[run.plan.chosen[k]];
+    poses.push_back(
+        {{"pose_id", pose_id(k)},
+         {"displacement_mm", {d[0] / units::kMm, d[1] / units::kMm, d[2] / units::kMm}},
+         {"rotation_deg", {d[3] / units::kDeg, d[4] / units::kDeg, d[5] / units::kDeg}}});
+  }
+  nlohmann::json json;
+  json["design"] = nominal.name;
+  json["poses"] = request.poses;
+  json["candidates"] = {{"generated", run.candidates.generated},
+                        {"inside_limits", static_cast<int>(run.candidates.poses.size())}};
+  json["reference"] = std::string(reference_point_name(request.about));
+  json["noise"] = context.noise;
+  json["exchanges"] = run.plan.exchanges;
+  json["converged"] = run.plan.converged;
+  json["log_det_information"] = {{"planned", run.plan.log_det}, {"random", run.baseline_log_det}};
+  json["worst_sigma_random_over_planned"] = run.worst_sigma_random_over_planned;
+  json["legs"] = legs;
+  json["undetermined"] = plan_undetermined_lines(run);
+  json["planned_poses"] = poses;
+  return json;
+}
+
+std::string plan_poses_csv(const Design& nominal, const CalibrationPlanRequest& request,
+                           const CalibrationPlanRun& run, const PlanContext& context) {
+  return metrology_csv(
+      metrology_data("hexapod plan-calibration", run.expected),
+      {"Planned by hexapod plan-calibration for " + nominal.name + " (" + context.design_origin +
+           "): " + std::to_string(request.poses) + " D-optimal poses in +-" + context.translation +
+           ", +-" + context.rotation + " about the " +
+           std::string(reference_point_words(request.about)),
+       "L1..L6: the nominal design's readings at each pose (what to expect), not measurements; "
+       "measure them, or simulate with simulate-metrology --at"});
+}
+
+void write_plan_results(const std::string& path, bool force, const Design& nominal,
+                        const CalibrationPlanRequest& request, const CalibrationPlanRun& run,
+                        const PlanContext& context, const std::string& text,
+                        const std::string& json) {
+  OutputDirectory dir(path, force);
+  dir.write("poses.csv", plan_poses_csv(nominal, request, run, context));
+  dir.write("plan.txt", text);
+  dir.write("plan.json", json);
+  dir.commit();
+}
+
+}  // namespace hexapod::io

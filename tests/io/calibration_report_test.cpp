@@ -1,0 +1,190 @@
+// Tests of io/calibration_report.hpp on a calibration of simulated metrology of configuration 2
+// with a gross reading error, a robust loss and validation data: the text's header, tables,
+// down-weighted poses and validation in order; the JSON in mm, um and arcsec; the residual
+// figure; and the results directory (the calibrated design loads back with the fitted joints).
+#include "hexapod/io/calibration_report.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "hexapod/calibration/simulated_metrology.hpp"
+#include "hexapod/core/units.hpp"
+#include "hexapod/io/builtin_inputs.hpp"
+#include "hexapod/io/design_loader.hpp"
+#include "hexapod/io/input_error.hpp"
+#include "hexapod/io/yaml_document.hpp"
+
+namespace hexapod::io::calibration_report_test {
+namespace {
+
+namespace fs = std::filesystem;
+using units::kMm;
+using units::kUm;
+
+// The design file writes joints to 1 pm.
+constexpr double kWrittenJoint = 1e-11;  // m
+
+constexpr int kOutlierPose = 17, kOutlierLeg = 2;
+
+struct Fixture {
+  Design nominal = load_design_text(kDefaultDesignText, "built-in", {});
+  MetrologyData data;
+  CalibrationRun run;
+  CalibrationContext context{
+      "built-in default", "free: joints, offsets; noise 1 um", "1 um", Loss::kHuber, "10 um",
+      "fresh.csv"};
+};
+
+std::vector<Measurement> simulate(const Design& design, int poses, std::uint64_t pose_seed) {
+  SimulationOptions o;
+  o.poses = poses;
+  o.seed = 3;
+  o.pose_seed = pose_seed;
+  return simulate_metrology(design, o).measurements;
+}
+
+const Fixture& fixture() {
+  static const Fixture f = [] {
+    Fixture f;
+    std::vector<Measurement> measured = simulate(f.nominal, 60, 3);
+    measured[kOutlierPose].readings[kOutlierLeg] += 1 * kMm;
+    f.data = metrology_data("data.csv", measured);
+    CalibrationOptions options;
+    options.loss = Loss::kHuber;
+    options.loss_scale = 10 * kUm;
+    f.run = run_calibration(f.nominal, measured, options, simulate(f.nominal, 30, 4));
+    return f;
+  }();
+  return f;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// The index of the first line that starts with `prefix`, or -1.
+int find_line(const std::vector<std::string>& lines, const std::string& prefix) {
+  for (std::size_t k = 0; k < lines.size(); ++k)
+    if (lines[k].rfind(prefix, 0) == 0) return static_cast<int>(k);
+  return -1;
+}
+
+TEST(CalibrationReport, TextHasTheSectionsInOrder) {
+  const Fixture& f = fixture();
+  const std::string text = calibration_text(f.nominal, f.data, f.run, f.context);
+  const std::vector<std::string> lines = lines_of(text);
+  ASSERT_GT(lines.size(), 20u);
+  EXPECT_EQ(lines[0], "hexapod calibrate: " + f.nominal.name +
+                          " (built-in default) from data.csv (60 poses)");
+  EXPECT_EQ(
+      lines[1],
+      "model: |t + R b_i - a_i| = offset_i + gain_i reading_i; free: joints, offsets; noise 1 "
+      "um; loss huber at 10 um");
+  const int table = find_line(lines, "leg  rms before");
+  const int all = find_line(lines, "all  ");
+  const int changes =
+      find_line(lines, "parameter changes from nominal (1 sigma a priori, for 1 um");
+  const int down = find_line(lines, "down-weighted by the huber loss (weight < 0.5):");
+  const int validation = find_line(lines, "validation on fresh.csv (30 poses):");
+  const int pose = find_line(lines, "pose error at the focal plane");
+  EXPECT_EQ(table, 3);
+  EXPECT_EQ(all, table + 7);
+  EXPECT_LT(all, changes);
+  EXPECT_LT(changes, down);
+  EXPECT_LT(down, validation);
+  EXPECT_EQ(pose, validation + 8);
+  for (int i = 0; i < kLegs; ++i) {
+    EXPECT_EQ(lines[table + 1 + i].rfind("  " + std::to_string(i + 1) + "  ", 0), 0u);
+    EXPECT_EQ(lines[changes + 1 + i].rfind("  leg " + std::to_string(i + 1) + ":  a_x ", 0), 0u)
+        << lines[changes + 1 + i];
+  }
+  EXPECT_NE(text.find("  pose P18 (line 0), leg 3: residual "), std::string::npos) << text;
+  EXPECT_EQ(text.find("WARNING"), std::string::npos);
+  EXPECT_EQ(text.find("gain "), std::string::npos) << "gains held";
+  EXPECT_EQ(text.substr(text.size() - 2), "\n\n");
+}
+
+TEST(CalibrationReport, WithoutALossOrValidationThoseSectionsAreLeftOut) {
+  const Fixture& f = fixture();
+  CalibrationRun run = f.run;
+  run.validation.reset();
+  run.down_weighted.clear();
+  CalibrationContext context = f.context;
+  context.loss = Loss::kNone;
+  context.validation.clear();
+  const std::string text = calibration_text(f.nominal, f.data, run, context);
+  EXPECT_NE(text.find("noise 1 um; loss none\n\n"), std::string::npos) << text;
+  EXPECT_EQ(text.find("down-weighted"), std::string::npos);
+  EXPECT_EQ(text.find("validation"), std::string::npos);
+  EXPECT_FALSE(calibration_json(f.nominal, f.data, run, context).contains("validation"));
+}
+
+TEST(CalibrationReport, JsonHasTheFitInMillimetres) {
+  const Fixture& f = fixture();
+  const nlohmann::json j = calibration_json(f.nominal, f.data, f.run, f.context);
+  EXPECT_EQ(j.at("design"), f.nominal.name);
+  EXPECT_EQ(j.at("data"), "data.csv");
+  EXPECT_EQ(j.at("poses"), 60);
+  EXPECT_EQ(j.at("residual_rms_mm").at("after").get<double>(), f.run.rms_after / kMm);
+  ASSERT_EQ(j.at("base_joints_mm").size(), 6u);
+  EXPECT_EQ(j.at("base_joints_mm")[4][2].get<double>(), f.run.fit.legs[4].a_base[2] / kMm);
+  EXPECT_EQ(j.at("offsets_mm")[1].get<double>(), f.run.fit.offsets[1] / kMm);
+  EXPECT_EQ(j.at("sigma").at("gains")[0].get<double>(), 0.0) << "held";
+  EXPECT_TRUE(j.at("undetermined").empty());
+  ASSERT_EQ(j.at("outliers").size(), f.run.down_weighted.size());
+  EXPECT_EQ(j.at("validation").at("data"), "fresh.csv");
+  EXPECT_EQ(j.at("validation").at("legs").size(), 6u);
+  const nlohmann::json& calibrated = j.at("validation").at("pose_error").at("calibrated");
+  EXPECT_EQ(calibrated.at("position_rms_um").get<double>(),
+            f.run.validation->pose_calibrated.position_rms / kUm);
+  EXPECT_EQ(calibrated.at("fk_failures"), 0);
+}
+
+TEST(CalibrationReport, FigureShowsEveryLegBeforeAndAfter) {
+  const Fixture& f = fixture();
+  const Figure figure = calibration_residual_figure(f.nominal, f.data, f.run, f.context);
+  EXPECT_EQ(figure.file_stem, "residuals");
+  ASSERT_EQ(figure.panels.size(), 2u);
+  for (const Panel& panel : figure.panels) {
+    ASSERT_EQ(panel.curves.size(), 6u);
+    for (const Curve& c : panel.curves) EXPECT_EQ(c.x.size(), 60u);
+  }
+  EXPECT_EQ(figure.panels[0].curves[2].y[5], f.run.residuals_before[2][5] / kUm);
+  EXPECT_EQ(figure.panels[1].curves[2].y[5], f.run.fit.legs[2].residuals_after[5] / kUm);
+  EXPECT_EQ(figure.footnote, f.nominal.name + " (built-in default), data data.csv");
+}
+
+TEST(CalibrationReport, TheResultsDirectoryHoldsALoadableCalibratedDesign) {
+  const Fixture& f = fixture();
+  const fs::path dir =
+      fs::temp_directory_path() / ("hexapod-calibration-report-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  write_calibration_results(dir.string(), false, std::string(kDefaultDesignText), f.nominal, f.data,
+                            f.run, f.context, "TEXT\n", "{}\n");
+  EXPECT_EQ(read_file_text((dir / "calibrate.txt").string()), "TEXT\n");
+  EXPECT_EQ(read_file_text((dir / "calibrate.json").string()), "{}\n");
+  EXPECT_EQ(read_file_text((dir / "report.md").string())
+                .rfind("# " + f.nominal.name + " calibrated from data.csv\n\n```\nTEXT\n```\n", 0),
+            0u);
+  const Design calibrated = load_design_file((dir / "design.yaml").string(), {});
+  EXPECT_EQ(calibrated.name, f.nominal.name + " as calibrated");
+  for (int i = 0; i < kLegs; ++i) {
+    EXPECT_LT((calibrated.geometry.a_base[i] - f.run.fit.geometry.a_base[i]).norm(), kWrittenJoint);
+    EXPECT_NEAR(calibrated.readings.offset[i], f.run.fit.offsets[i], kWrittenJoint);
+  }
+  EXPECT_THROW(write_calibration_results(dir.string(), false, std::string(kDefaultDesignText),
+                                         f.nominal, f.data, f.run, f.context, "", ""),
+               InputError);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hexapod::io::calibration_report_test

@@ -1,0 +1,124 @@
+// Tests of io/plan_report.hpp on a plan for configuration 2: the text's header, candidates line,
+// sigma table (one planned and one random row per leg, held parameters shown as such) and planned
+// poses; the JSON; and poses.csv, which reads back as the nominal readings at the planned poses.
+#include "hexapod/io/plan_report.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "hexapod/io/builtin_inputs.hpp"
+#include "hexapod/io/design_loader.hpp"
+#include "hexapod/io/metrology_csv.hpp"
+
+namespace hexapod::io::plan_report_test {
+namespace {
+
+// poses.csv holds 15 significant digits: readings of ~0.7 m to 1e-12 m.
+constexpr double kWrittenReading = 1e-12;  // m
+
+struct Fixture {
+  Design nominal = load_design_text(kDefaultDesignText, "built-in", {});
+  CalibrationPlanRequest request;
+  CalibrationPlanRun run;
+  PlanContext context{"built-in default",
+                      "free: joints, offsets; held: 1 parameters",
+                      "1 um",
+                      "20 mm",
+                      "1 deg",
+                      ""};
+};
+
+const Fixture& fixture() {
+  static const Fixture f = [] {
+    Fixture f;
+    f.request.poses = 12;
+    f.request.candidates = 100;
+    f.request.model.held[2][kOffset] = true;
+    f.run = run_calibration_plan(f.nominal, f.request);
+    return f;
+  }();
+  return f;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+TEST(PlanReport, TextHasTheHeaderTheSigmaTableAndThePoses) {
+  const Fixture& f = fixture();
+  const std::string text = plan_text(f.nominal, f.request, f.run, f.context);
+  const std::vector<std::string> lines = lines_of(text);
+  ASSERT_GT(lines.size(), 30u);
+  EXPECT_EQ(lines[0],
+            "hexapod plan-calibration: 12 poses for " + f.nominal.name + " (built-in default)");
+  EXPECT_EQ(lines[1], "model: free: joints, offsets; held: 1 parameters");
+  EXPECT_EQ(lines[2].rfind("candidates: " + std::to_string(f.run.candidates.generated) +
+                               " poses in +-20 mm, +-1 deg about the ",
+                           0),
+            0u)
+      << lines[2];
+  EXPECT_NE(lines[2].find("(corners, axis ends and 100 Sobol points); all kept (--no-limits)"),
+            std::string::npos)
+      << lines[2];
+  EXPECT_EQ(lines[3].rfind("plan: D-optimal", 0), 0u);
+  EXPECT_EQ(lines[4], "baseline: 12 of the same candidates at random (--seed 1)");
+  EXPECT_EQ(lines[6], "predicted 1 sigma for 1 um noise (um; gain in ppm):");
+  EXPECT_EQ(lines[7],
+            "leg  poses          a_x       a_y       a_z       b_x       b_y       b_z    offset  "
+            "smallest/largest singular value");
+  for (int i = 0; i < kLegs; ++i) {
+    EXPECT_EQ(lines[8 + 2 * i].rfind("  " + std::to_string(i + 1) + "  planned ", 0), 0u);
+    EXPECT_EQ(lines[9 + 2 * i].rfind("     random  ", 0), 0u);
+  }
+  EXPECT_NE(lines[12].find("      held  "), std::string::npos) << lines[12];
+  EXPECT_EQ(lines[21], "planned poses (displacements about the motion plate):");
+  EXPECT_EQ(lines[22], "pose     x (mm)     y (mm)     z (mm)   rx (deg)   ry (deg)   rz (deg)");
+  EXPECT_EQ(lines[23].rfind("P1   ", 0), 0u);
+  EXPECT_EQ(lines.size(), 23u + 12u + 1u);  // and the blank line at the end
+  EXPECT_EQ(text.substr(text.size() - 2), "\n\n");
+}
+
+TEST(PlanReport, TheLimitsAreNamedWhenGiven) {
+  const Fixture& f = fixture();
+  PlanContext context = f.context;
+  context.limits_origin = "limits.yaml";
+  EXPECT_NE(plan_text(f.nominal, f.request, f.run, context)
+                .find(std::to_string(f.run.candidates.poses.size()) +
+                      " inside the stroke, joint-angle and clearance limits of limits.yaml"),
+            std::string::npos);
+}
+
+TEST(PlanReport, JsonHasEveryLegAndThePlannedPoses) {
+  const Fixture& f = fixture();
+  const nlohmann::json j = plan_json(f.nominal, f.request, f.run, f.context);
+  EXPECT_EQ(j.at("poses"), 12);
+  EXPECT_EQ(j.at("noise"), "1 um");
+  EXPECT_EQ(j.at("reference"), "motion_plate");
+  EXPECT_EQ(j.at("log_det_information").at("random").get<double>(), f.run.baseline_log_det);
+  ASSERT_EQ(j.at("legs").size(), 6u);
+  EXPECT_FALSE(j.at("legs")[2].at("planned").at("sigma").contains("offset_um")) << "held";
+  EXPECT_TRUE(j.at("legs")[3].at("planned").at("sigma").contains("offset_um"));
+  ASSERT_EQ(j.at("planned_poses").size(), 12u);
+  EXPECT_EQ(j.at("planned_poses")[0].at("pose_id"), "P1");
+}
+
+TEST(PlanReport, PosesCsvReadsBackAsTheExpectedReadings) {
+  const Fixture& f = fixture();
+  const MetrologyData back =
+      read_metrology_text(plan_poses_csv(f.nominal, f.request, f.run, f.context), "poses.csv");
+  ASSERT_EQ(back.rows.size(), 12u);
+  for (std::size_t k = 0; k < back.rows.size(); ++k) {
+    EXPECT_EQ(back.rows[k].pose_id, "P" + std::to_string(k + 1));
+    for (int i = 0; i < kLegs; ++i)
+      EXPECT_NEAR(back.rows[k].readings[i], f.run.expected[k].readings[i], kWrittenReading);
+  }
+}
+
+}  // namespace
+}  // namespace hexapod::io::plan_report_test
