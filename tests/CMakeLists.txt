@@ -80,9 +80,11 @@ hexapod_add_tests(
           calibration_report_test.cpp
           check_figures_test.cpp
           check_report_test.cpp
+          check_row_text_test.cpp
           design_elastic_loader_test.cpp
           design_loader_test.cpp
           design_writer_test.cpp
+          elastic_report_test.cpp
           force_figures_test.cpp
           format_test.cpp
           html_browser_test.cpp

@@ -262,13 +262,5 @@ TEST(Check, ConfigurationOneFailsWhereConfigurationTwoPasses) {
   EXPECT_EQ(one.range->box_scale.binding, MotionConstraint::kClearance);
 }
 
-TEST(Check, DescribeDisplacement) {
-  EXPECT_EQ(describe_displacement(Vec6<double>::Zero()), "the nominal pose");
-  Vec6<double> d = Vec6<double>::Zero();
-  d[kX] = 5 * kMm;
-  d[kThetaY] = -400 * kArcsec;
-  EXPECT_EQ(describe_displacement(d), "x = +5.000 mm, theta_y = -400.0 arcsec");
-}
-
 }  // namespace
 }  // namespace hexapod::check_test

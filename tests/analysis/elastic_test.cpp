@@ -74,7 +74,8 @@ TEST(Elastic, ModesWithACylinderEstimate) {
   const Vec6<double>& f = e.modal->modes.frequencies_hz;
   for (int j = 0; j + 1 < 6; ++j) EXPECT_LE(f[j], f[j + 1]);
   EXPECT_GT(f[0], 1.0);
-  EXPECT_NE(e.modal->inertia_source.find("solid cylinder"), std::string::npos);
+  ASSERT_TRUE(e.modal->inertia_source.cylinder.has_value());
+  EXPECT_EQ(*e.modal->inertia_source.cylinder, (std::array<double, 2>{0.6, 1.5}));
   // The vertical mode of a three-fold symmetric design is pure z.
   bool found_vertical = false;
   for (const ModeDescription& d : e.modal->descriptions)

@@ -16,6 +16,7 @@
 #include "hexapod/analysis/check.hpp"
 #include "hexapod/analysis/note_values.hpp"
 #include "hexapod/core/units.hpp"
+#include "hexapod/io/check_row_text.hpp"
 
 namespace hexapod::io::check_report_test {
 namespace {
@@ -83,19 +84,19 @@ const CheckResult& failing() {
   return r;
 }
 
-// A result built by hand, with '|' in the requirement, driver and basis texts.
+// A result built by hand, with '|' in the driver and basis texts.
 CheckResult hand_built() {
   CheckResult r;
   r.design_name = "hand design";
   r.requirements_name = "hand requirements";
   r.plane = ReferencePoint::kCentreOfMass;
-  r.rows.push_back({"load", "actuator load |F|", assumed("rating | assumed"), Sense::kAtMost, 25e3,
-                    17e3, 8e3, true, "N", 1, "leg 2, |F/w| 0.5825 over the orientation range"});
-  r.rows.push_back({"conditioning", "condition number", assumed("assumed"), Sense::kAtMost, 10, 12,
-                    -2, false, "", 1, "a | b | c"});
+  r.rows.push_back({"load", assumed("rating | assumed"), Sense::kAtMost, 25e3, 17e3, 8e3, true, "N",
+                    1, LoadDetail{1, 0.5825, Vec6<double>::Zero()}});
+  r.rows.push_back({"conditioning", assumed("assumed"), Sense::kAtMost, 10, 12, -2, false, "", 1,
+                    ConditioningDetail{0.5, Vec6<double>::Zero()}});
   const Provenance rfi{SourceKind::kRfi, "RFI"};
-  r.rows.push_back({"first_mode", "first eigenfrequency", rfi, Sense::kAtLeast, 20, 35.5, 15.5,
-                    true, "Hz", 1, "x translation"});
+  r.rows.push_back({"first_mode", rfi, Sense::kAtLeast, 20, 35.5, 15.5, true, "Hz", 1,
+                    FirstModeDetail{"a | b | c", {}}});
   r.pass = false;
   return r;
 }
@@ -176,7 +177,7 @@ TEST(CheckReport, TextHasAHeaderALinePerRowAndEndsWithTheVerdict) {
       EXPECT_EQ(m[4].str(), row.unit);
       const double margin = std::stod(m[1].str());
       EXPECT_NEAR(margin, row.margin / row.unit_si, half_last_digit(m[1].str()));
-      EXPECT_NE(line.find(row.driver), std::string::npos);
+      EXPECT_NE(line.find(check_driver_text(row)), std::string::npos);
     }
     EXPECT_EQ(lines.back(), check_verdict(*r));
     EXPECT_EQ(text.back(), '\n');
@@ -202,7 +203,8 @@ TEST(CheckReport, JsonHasTheVerdictAndEveryRowInItsDisplayUnit) {
       EXPECT_EQ(x.at("id"), row.id);
       EXPECT_EQ(x.at("unit"), row.unit);
       EXPECT_EQ(x.at("pass"), row.pass);
-      EXPECT_EQ(x.at("driver"), row.driver);
+      EXPECT_EQ(x.at("driver"), check_driver_text(row));
+      EXPECT_EQ(x.at("requirement"), check_requirement_text(row));
       for (const char* key : {"required", "achieved", "margin"}) ASSERT_TRUE(x.at(key).is_number());
       const double scale = 1 / row.unit_si;
       EXPECT_NEAR(x.at("required").get<double>(), row.required * scale,

@@ -14,11 +14,13 @@
 //   correction.<axis>   the same against the correction range, when an active loop corrects it
 //   focus_move.<axis>   max |change of dx| for the focus move <= limit           (Figure 9)
 //   first_mode          the lowest eigenfrequency >= the minimum                 (Appendix C)
-// Values are SI; each row names its display unit.
+// Values are SI; each row names its display unit, and its detail says what drives it
+// (io/check_row_text.hpp puts both in words).
 #pragma once
 
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "hexapod/analysis/analysis.hpp"
@@ -31,18 +33,83 @@ namespace hexapod {
 
 enum class Sense { kAtMost, kAtLeast };
 
+// What each kind of row reports beside its numbers: what words its requirement (the step, the
+// range, the distance) and what drives its achieved value (where in the range of motion or over
+// the orientations it is reached). Displacements are m, rad about the plane (zero: the nominal
+// pose); axes and legs 0-based.
+struct ResolutionDetail {
+  int axis = 0;
+  double step = 0;  // S_L, m
+  // h_i / S_L where the achieved value is reached, in the note's units (um/um; arcsec/um for a
+  // rotation).
+  double h_per_step = 0;
+  bool range_searched = false;  // false: the nominal pose only
+  // Where in the range the worst exceeds the nominal pose's; unset: the nominal pose is the worst.
+  std::optional<Vec6<double>> worst_at;
+  double allowed_step = 0;  // m, 2 half_width_i / (h_i / S_L): the step that just meets it
+};
+struct LoadDetail {
+  int leg = 0;
+  double force_per_weight = 0;  // |F/w| of that leg, the worst over the orientations
+  Vec6<double> at = Vec6<double>::Zero();
+};
+struct RangeDetail {
+  std::optional<int> axis;  // unset: the box, all axes together
+  AxisRange range;          // the axis's required range (m or rad)
+  ScaleResult scale;
+};
+struct StrokeDetail {
+  bool relative_to_nominal = false;  // the limits are changes from the nominal leg lengths
+  int leg = 0;                       // the longest (Sense::kAtMost) or shortest leg
+  Vec6<double> at = Vec6<double>::Zero();
+};
+struct JointAngleDetail {
+  JointAxes axes = JointAxes::kNominalLeg;
+  bool on_platform = false;  // the platform joint (false: the base joint)
+  int leg = 0;
+  Vec6<double> at = Vec6<double>::Zero();
+};
+struct ClearanceDetail {
+  int leg = 0, other_leg = 0;
+  Vec6<double> at = Vec6<double>::Zero();
+};
+struct ConditioningDetail {
+  double length_scale = 0;  // m, the rotations' scale in the Jacobian
+  Vec6<double> at = Vec6<double>::Zero();
+};
+// How a gravity deflection is held: against its limit, or corrected by an active loop within the
+// range of motion or within the correction range.
+enum class Correction { kNone, kWithinRange, kWithinCorrectionRange };
+struct DeflectionDetail {
+  int axis = 0;
+  Correction correction = Correction::kNone;
+  double weight = 0;            // N, the payload's
+  double theta = 0, gamma = 0;  // rad, the worst orientation (gamma unwrapped)
+};
+struct FocusMoveDetail {
+  int axis = 0;
+  double distance = 0;          // m, the focus move
+  double theta = 0, gamma = 0;  // rad, the worst orientation (gamma unwrapped)
+};
+struct FirstModeDetail {
+  std::string mode;  // the mode's name (core describe_mode)
+  InertiaSource inertia;
+};
+using CheckDetail = std::variant<ResolutionDetail, LoadDetail, RangeDetail, StrokeDetail,
+                                 JointAngleDetail, ClearanceDetail, ConditioningDetail,
+                                 DeflectionDetail, FocusMoveDetail, FirstModeDetail>;
+
 struct CheckRow {
-  std::string id;           // "resolution.theta_x", "range.box", ...
-  std::string requirement;  // in words
+  std::string id;  // "resolution.theta_x", "range.box", ...
   Provenance provenance;
   Sense sense;
   double required;  // SI
   double achieved;  // SI
   double margin;    // SI, > 0 when met: required - achieved (at most), achieved - required
   bool pass;
-  std::string unit;    // the display unit: "um", "arcsec", "mm", "deg", "N", "Hz", "" (a ratio)
-  double unit_si;      // the display unit in SI (1e-6 for um)
-  std::string driver;  // what drives the achieved value, in words
+  std::string unit;  // the display unit: "um", "arcsec", "mm", "deg", "N", "Hz", "" (a ratio)
+  double unit_si;    // the display unit in SI (1e-6 for um)
+  CheckDetail detail;
 };
 
 struct CheckOptions {
@@ -64,8 +131,5 @@ struct CheckResult {
 // inertia) or the geometry is singular.
 CheckResult run_check(const Design& design, const Requirements& requirements,
                       const CheckOptions& options = {});
-
-// "x = +5.000 mm, theta_y = -400.0 arcsec" (only the nonzero axes; "the nominal pose" if none).
-std::string describe_displacement(const Vec6<double>& displacement);
 
 }  // namespace hexapod

@@ -1,7 +1,6 @@
 #include "hexapod/analysis/elastic.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "hexapod/analysis/errors.hpp"
 #include "hexapod/core/kinematics.hpp"
@@ -28,17 +27,13 @@ DeflectionAnalysis deflection_analysis(const DeflectionMatrix<double>& v, Refere
 
 }  // namespace
 
-std::optional<std::pair<Mat3<double>, std::string>> payload_inertia(const Design& design) {
+std::optional<std::pair<Mat3<double>, InertiaSource>> payload_inertia(const Design& design) {
   const Payload& p = design.payload;
   const Mat3<double>& rotation = design.geometry.base_T_platform_nominal.rotation;
-  if (p.inertia_cm) return {{rotation * *p.inertia_cm * rotation.transpose(), "given"}};
-  if (p.cylinder && p.mass) {
-    std::ostringstream source;
-    source << "estimated as a solid cylinder of diameter " << 2 * (*p.cylinder)[0]
-           << " m and length " << (*p.cylinder)[1] << " m about the camera axis";
+  if (p.inertia_cm) return {{rotation * *p.inertia_cm * rotation.transpose(), InertiaSource{}}};
+  if (p.cylinder && p.mass)
     return {{solid_cylinder_inertia(*p.mass, (*p.cylinder)[0], (*p.cylinder)[1], rotation),
-             source.str()}};
-  }
+             InertiaSource{p.cylinder}}};
   return std::nullopt;
 }
 
@@ -47,7 +42,7 @@ ElasticAnalysis analyze_elastic(const Design& design, const ElasticOptions& opti
   ElasticAnalysis e;
   if (!design.legs) e.missing.push_back("legs (modulus and section, or axial_stiffness)");
   if (!design.payload.mass) e.missing.push_back("payload.mass");
-  const std::optional<std::pair<Mat3<double>, std::string>> inertia = payload_inertia(design);
+  const std::optional<std::pair<Mat3<double>, InertiaSource>> inertia = payload_inertia(design);
   if (!inertia) e.missing.push_back("payload.inertia or payload.cylinder");
   if (!design.legs) return e;
 

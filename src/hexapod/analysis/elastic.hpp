@@ -40,11 +40,17 @@ struct DeflectionAnalysis {
   std::array<AxisExtremes<double>, 6> from_alignment;  // dx - dx(aligned orientation)
 };
 
+// Where the payload's inertia comes from: given in the design, or estimated from payload.cylinder
+// as a solid cylinder about the camera axis.
+struct InertiaSource {
+  std::optional<std::array<double, 2>> cylinder;  // m, radius and length; unset: given
+};
+
 struct ModalAnalysis {
-  std::string inertia_source;  // "given" or the cylinder estimate
-  Mat3<double> inertia_cm;     // kg m^2, base frame
-  Mat6<double> stiffness_cm;   // K at the centre of mass
-  Modes modes;                 // about the centre of mass
+  InertiaSource inertia_source;
+  Mat3<double> inertia_cm;    // kg m^2, base frame
+  Mat6<double> stiffness_cm;  // K at the centre of mass
+  Modes modes;                // about the centre of mass
   std::array<ModeDescription, 6> descriptions;
 };
 
@@ -58,8 +64,8 @@ struct ElasticAnalysis {
 };
 
 // The payload's inertia about the CM in the base frame at the nominal pose, given or estimated
-// from payload.cylinder (needs payload.mass), and where it came from in words; empty when neither.
-std::optional<std::pair<Mat3<double>, std::string>> payload_inertia(const Design& design);
+// from payload.cylinder (needs payload.mass), and where it came from; empty when neither.
+std::optional<std::pair<Mat3<double>, InertiaSource>> payload_inertia(const Design& design);
 
 // Throws DesignError when the modes cannot be computed (a singular stiffness or mass matrix).
 ElasticAnalysis analyze_elastic(const Design& design, const ElasticOptions& options = {});

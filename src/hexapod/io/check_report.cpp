@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "hexapod/core/units.hpp"
+#include "hexapod/io/check_row_text.hpp"
 #include "hexapod/io/format.hpp"
 
 namespace hexapod::io {
@@ -105,7 +106,7 @@ std::string check_text(const CheckResult& r, const CheckContext& context) {
         << pad_left(check_required_text(row), w(required_width)) << "  "
         << pad_left(check_value_text(row.achieved, row), w(achieved_width)) << "  "
         << pad_left(check_margin_text(row), w(margin_width)) << "  " << (row.pass ? "PASS" : "FAIL")
-        << "    " << row.driver << "\n";
+        << "    " << check_driver_text(row) << "\n";
   }
   out << "\n";
   if (r.range) out << range_summary(r) << "\n";
@@ -120,7 +121,7 @@ nlohmann::json check_json(const CheckResult& r, const CheckContext& context) {
   nlohmann::json rows = nlohmann::json::array();
   for (const CheckRow& row : r.rows) {
     rows.push_back({{"id", row.id},
-                    {"requirement", row.requirement},
+                    {"requirement", check_requirement_text(row)},
                     {"source", source_text(row)},
                     {"basis", row.provenance.basis},
                     {"sense", row.sense == Sense::kAtMost ? "at_most" : "at_least"},
@@ -129,7 +130,7 @@ nlohmann::json check_json(const CheckResult& r, const CheckContext& context) {
                     {"unit", row.unit},
                     {"margin", row.margin / row.unit_si},
                     {"pass", row.pass},
-                    {"driver", row.driver}});
+                    {"driver", check_driver_text(row)}});
   }
   nlohmann::json j = {
       {"verdict", r.pass ? "pass" : "fail"},
@@ -170,10 +171,10 @@ std::string check_markdown(const CheckResult& r, const CheckContext& context,
       << "| requirement | source | required | achieved | margin | result | driven by |\n"
       << "|---|---|---:|---:|---:|---|---|\n";
   for (const CheckRow& row : r.rows) {
-    out << "| `" << row.id << "` " << cell(row.requirement) << " | " << source_text(row) << " | "
-        << check_required_text(row) << " | " << check_value_text(row.achieved, row) << " | "
-        << check_margin_text(row) << " | " << (row.pass ? "PASS" : "FAIL") << " | "
-        << cell(row.driver) << " |\n";
+    out << "| `" << row.id << "` " << cell(check_requirement_text(row)) << " | " << source_text(row)
+        << " | " << check_required_text(row) << " | " << check_value_text(row.achieved, row)
+        << " | " << check_margin_text(row) << " | " << (row.pass ? "PASS" : "FAIL") << " | "
+        << cell(check_driver_text(row)) << " |\n";
   }
   out << "\nRanges: the largest scale s for which s times the required range fits (>= 1 meets "
          "it). Margins are in the requirement's unit; positive is met.\n\n"

@@ -7,6 +7,7 @@
 #include "hexapod/analysis/analysis.hpp"
 #include "hexapod/analysis/series.hpp"
 #include "hexapod/core/units.hpp"
+#include "hexapod/io/elastic_report.hpp"
 #include "hexapod/io/format.hpp"
 
 namespace hexapod::io {
@@ -119,8 +120,8 @@ Figure mode_summary(const ModalAnalysis& modal, const FigureDesign& design) {
     footnote << (j ? "\n" : "") << "mode " << j + 1 << ": "
              << fixed(modal.modes.frequencies_hz[j], 2) << " Hz, " << modal.descriptions[j].name;
   footnote << "\n"
-           << named(design) << ".  Inertia " << modal.inertia_source << ".  hexapod "
-           << HEXAPOD_VERSION;
+           << named(design) << ".  Inertia " << inertia_source_text(modal.inertia_source)
+           << ".  hexapod " << HEXAPOD_VERSION;
   return {"modes",
           "Vibration modes (note Appendix C): K v = ω² M v at the centre of mass",
           2,

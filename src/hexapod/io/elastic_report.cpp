@@ -107,7 +107,7 @@ void add_elastic_json(const ElasticAnalysis& e, json& report) {
                        {"shapes", shapes},
                        {"about", "centre_of_mass"},
                        {"vector_units", "m and rad, mass-normalized (v^T M v = 1)"},
-                       {"inertia_source", m.inertia_source},
+                       {"inertia_source", inertia_source_text(m.inertia_source)},
                        {"neglected", kNeglected}};
   }
 }
@@ -145,7 +145,7 @@ std::string elastic_text(const ElasticAnalysis& e) {
   if (e.modal) {
     const ModalAnalysis& m = *e.modal;
     out << "\nVibration modes (note Appendix C: K v = omega^2 M v about the centre of mass)\n"
-        << "  inertia: " << m.inertia_source << "\n  " << pad_right("mode", 6)
+        << "  inertia: " << inertia_source_text(m.inertia_source) << "\n  " << pad_right("mode", 6)
         << pad_left("frequency [Hz]", 15) << "   shape (kinetic-energy shares)\n";
     for (int j = 0; j < 6; ++j)
       out << "  " << pad_right(std::to_string(j + 1), 6)
@@ -159,6 +159,14 @@ std::string elastic_text(const ElasticAnalysis& e) {
     out << " (see docs/formats.md)\n";
   }
   return out.str();
+}
+
+std::string inertia_source_text(const InertiaSource& source) {
+  if (!source.cylinder) return "given";
+  std::ostringstream text;
+  text << "estimated as a solid cylinder of diameter " << 2 * (*source.cylinder)[0]
+       << " m and length " << (*source.cylinder)[1] << " m about the camera axis";
+  return text.str();
 }
 
 }  // namespace hexapod::io

@@ -17,4 +17,8 @@ void add_elastic_json(const ElasticAnalysis& elastic, nlohmann::json& report);
 
 std::string elastic_text(const ElasticAnalysis& elastic);
 
+// "given", or "estimated as a solid cylinder of diameter 1.2 m and length 1.5 m about the camera
+// axis" (the sizes as std::ostream prints a double: 6 significant digits).
+std::string inertia_source_text(const InertiaSource& source);
+
 }  // namespace hexapod::io

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "hexapod/core/units.hpp"
+#include "hexapod/io/elastic_report.hpp"
 #include "hexapod/io/format.hpp"
 
 namespace hexapod::io {
@@ -85,7 +86,7 @@ std::string modes_csv(const Design& design, const std::string& design_origin,
   const std::string what =
       "vibration modes K v = omega^2 M v about the centre of mass (note Appendix C); shares of "
       "the kinetic energy per coordinate; vector in m and rad, mass-normalized; inertia " +
-      modal.inertia_source;
+      inertia_source_text(modal.inertia_source);
   provenance(out, design, design_origin, what.c_str());
   out << "mode,frequency_hz,name";
   for (const char* axis : {"x", "y", "z", "theta_x", "theta_y", "theta_z"})
