@@ -2,7 +2,7 @@
 // closed-form optimum is solved to tolerance by Ipopt and by NLopt; on the shipped DECam problems
 // Ipopt and NLopt agree from the same start, and the optimized designs pass the check and beat
 // configuration 2 on their objective; an infeasible start for a local solver is refused; a run
-// cut short says it did not converge.
+// cut short is not converged.
 #include "hexapod/design/optimization.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 
+#include "hexapod/io/optimize_report.hpp"
 #include "hexapod/io/problem_loader.hpp"
 
 namespace hexapod::optimization_test {
@@ -82,7 +83,7 @@ TEST(Optimization, IpoptAndNloptAgreeOnTheDecamProblemsFromTheSameStart) {
     OptimizationInput in = problem(name);
     in.solver.algorithm = Algorithm::kSlsqp;
     const OptimizationResult nlopt = optimize(in);
-    ASSERT_TRUE(nlopt.success()) << name << ": " << nlopt.verdict;
+    ASSERT_TRUE(nlopt.success()) << name << ": " << io::optimize_verdict(nlopt);
     const DesignNlp nlp(in.spec, in.design, in.requirements,
                         kBackoffPerTolerance * in.solver.constraint_tolerance);
     SolverOptions ipopt_options = in.solver;
@@ -130,13 +131,35 @@ TEST(Optimization, LocalSolverRefusesAnInfeasibleStart) {
   }
 }
 
+TEST(Optimization, WorstViolationsComeWorstFirstWithTheirBounds) {
+  OptimizationInput in = problem("decam-min-force");
+  in.spec.metric_bounds.push_back({Metric::kFirstMode, 60.0, std::nullopt});  // 35.6 Hz at start
+  const DesignNlp nlp(in.spec, in.design, in.requirements,
+                      kBackoffPerTolerance * in.solver.constraint_tolerance);
+  NlpEvaluation e;
+  ASSERT_TRUE(nlp.evaluate(nlp.start().data(), false, &e));
+  const Violations all = worst_violations(nlp, e.constraints, nlp.constraints());
+  ASSERT_GE(all.total, 1);
+  EXPECT_EQ(static_cast<int>(all.worst.size()), all.total);
+  const Violations one = worst_violations(nlp, e.constraints, 1);
+  EXPECT_EQ(one.total, all.total);
+  ASSERT_EQ(one.worst.size(), 1u);
+  EXPECT_EQ(one.worst[0].constraint, all.worst[0].constraint);
+  for (const ConstraintViolation& v : all.worst)
+    EXPECT_TRUE(v.value < v.lower || v.value > v.upper) << v.constraint;
+  bool mode = false;
+  for (const ConstraintViolation& v : all.worst)
+    mode = mode || v.constraint == "first_mode[mode 1] (bound)";
+  EXPECT_TRUE(mode);
+}
+
 TEST(Optimization, RunCutShortIsNotOptimal) {
   OptimizationInput in = problem("decam-min-force");
   in.solver.max_evaluations = 2;
   const OptimizationResult r = optimize(in);
   EXPECT_FALSE(r.converged);
   EXPECT_FALSE(r.success());
-  EXPECT_EQ(r.verdict.rfind("NOT OPTIMAL: the solver did not converge", 0), 0u) << r.verdict;
+  EXPECT_TRUE(r.solve.best >= 0);
 }
 
 TEST(Optimization, ParetoSweepMovesAlongTheFront) {
@@ -145,7 +168,7 @@ TEST(Optimization, ParetoSweepMovesAlongTheFront) {
   ASSERT_EQ(static_cast<int>(points.size()), in.spec.pareto->points);
   double previous = 0;
   for (const ParetoPoint& p : points) {
-    ASSERT_TRUE(p.result.success()) << p.bound << " Hz: " << p.result.verdict;
+    ASSERT_TRUE(p.result.success()) << p.bound << " Hz: " << io::optimize_verdict(p.result);
     const double mode = *p.result.optimum.metrics[metric_index(Metric::kFirstMode)];
     const double step = *p.result.optimum.metrics[metric_index(Metric::kAllowedStep)];
     EXPECT_GE(mode, p.bound * (1 - 1e-6));

@@ -1,11 +1,13 @@
 // The report of `hexapod optimize` (src/hexapod/io/optimize_report.hpp) for a real run of the
 // shipped min-force problem: every free variable and metric with its unit at the start and the
 // optimum, the check row by row, the verdict, the history CSV one row per iteration, the
-// convergence figure one curve per start, and the Pareto table and CSV.
+// convergence figure one curve per start, the Pareto table and CSV, and the verdict of each
+// outcome.
 #include "hexapod/io/optimize_report.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -82,6 +84,35 @@ TEST(OptimizeReport, ParetoTableAndCsvHaveOneRowPerPoint) {
   ASSERT_FALSE(figure.panels[0].curves.empty());
   EXPECT_EQ(figure.panels[0].curves.back().label, "start: DECam configuration 2");
   EXPECT_NEAR(figure.panels[0].curves.back().x[0], 35.588, 1e-3);  // Hz, its first mode
+}
+
+TEST(OptimizeReport, VerdictOfARunCutShort) {
+  OptimizationInput in = input("decam-min-force");
+  in.solver.max_evaluations = 2;
+  const OptimizationResult r = optimize(in);
+  EXPECT_EQ(optimize_verdict(r).rfind("NOT OPTIMAL: the solver did not converge", 0), 0u)
+      << optimize_verdict(r);
+}
+
+TEST(OptimizeReport, VerdictNamesEachFailureAndTheWorstViolations) {
+  OptimizationResult r;
+  EXPECT_EQ(optimize_verdict(r), "FAILED: no start could be evaluated by the solver");
+  r.solve.starts.resize(1);
+  r.solve.starts[0].status = "STOPPED";
+  r.solve.best = 0;
+  r.violations.worst = {{"load[leg 2, corner 1]", 1.5, -INFINITY, 1},
+                        {"stroke[leg 1, nominal pose]", -0.25, 0, 2}};
+  r.violations.total = 5;
+  EXPECT_EQ(optimize_verdict(r),
+            "NOT OPTIMAL: the solver did not converge (STOPPED); the point violates the problem's "
+            "constraints: load[leg 2, corner 1] = 1.5, allowed [-inf, 1]; stroke[leg 1, nominal "
+            "pose] = -0.25, allowed [0, 2] (and 3 more); the optimized design fails the check");
+  r.converged = r.feasible = true;
+  EXPECT_EQ(optimize_verdict(r), "NOT OPTIMAL: the optimized design fails the check");
+  r.check_pass = true;
+  EXPECT_EQ(optimize_verdict(r),
+            "OPTIMAL: the solver converged (STOPPED), the point meets every constraint, and the "
+            "optimized design passes every requirement of the check");
 }
 
 }  // namespace

@@ -9,27 +9,18 @@
 namespace hexapod {
 namespace {
 
-// "resolution[theta_x, corner 3] = 1.2 (bounds [-inf, 1])" for the worst violated constraints.
-std::string worst_violations(const Nlp& nlp, const std::vector<double>& g, int count) {
-  std::vector<std::pair<double, int>> violated;
-  for (int i = 0; i < nlp.constraints(); ++i) {
-    const double v = std::max(nlp.constraint_lower()[i] - g[i], g[i] - nlp.constraint_upper()[i]);
-    if (v > 0) violated.emplace_back(v, i);
-  }
-  std::sort(violated.begin(), violated.end(), [](const auto& a, const auto& b) {
-    return a.first != b.first ? a.first > b.first : a.second < b.second;
-  });
+// "resolution[theta_x, corner 3] = 1.2, allowed [-inf, 1]; ..." for an error message.
+std::string violations_text(const Violations& v) {
   std::ostringstream text;
-  for (int k = 0; k < std::min<int>(count, static_cast<int>(violated.size())); ++k) {
-    const int i = violated[k].second;
+  for (std::size_t k = 0; k < v.worst.size(); ++k) {
+    const ConstraintViolation& c = v.worst[k];
     char buffer[160];
     std::snprintf(buffer, sizeof buffer, "%s%s = %.6g, allowed [%.6g, %.6g]", k ? "; " : "",
-                  nlp.constraint_name(i).c_str(), g[i], nlp.constraint_lower()[i],
-                  nlp.constraint_upper()[i]);
+                  c.constraint.c_str(), c.value, c.lower, c.upper);
     text << buffer;
   }
-  if (static_cast<int>(violated.size()) > count)
-    text << " (and " << violated.size() - count << " more)";
+  if (v.total > static_cast<int>(v.worst.size()))
+    text << " (and " << v.total - static_cast<int>(v.worst.size()) << " more)";
   return text.str();
 }
 
@@ -46,8 +37,8 @@ OptimizationResult optimize_from(const OptimizationInput& input, bool require_fe
       throw InfeasibleStart(
           std::string("the starting design violates the problem's constraints, and a local "
                       "solver (") +
-          algorithm_name(input.solver.algorithm) +
-          ") from one start needs a feasible one: " + worst_violations(nlp, e.constraints, 3) +
+          algorithm_name(input.solver.algorithm) + ") from one start needs a feasible one: " +
+          violations_text(worst_violations(nlp, e.constraints, kReportedViolations)) +
           ". Start from a design that meets them, or search with solver.starts > 1 or isres");
   }
   OptimizationResult r;
@@ -55,7 +46,6 @@ OptimizationResult optimize_from(const OptimizationInput& input, bool require_fe
   r.start = evaluate_design(input, nlp.design_values(x0.data()), input.design.name);
   if (r.solve.best < 0) {
     r.optimum = r.start;
-    r.verdict = "FAILED: no start could be evaluated by the solver";
     return r;
   }
   const StartResult& best = r.solve.best_start();
@@ -64,27 +54,34 @@ OptimizationResult optimize_from(const OptimizationInput& input, bool require_fe
   r.optimum = evaluate_design(input, nlp.design_values(best.x.data()),
                               input.design.name + " optimized for " + input.spec.name);
   r.check_pass = r.optimum.check.pass;
-  if (r.success()) {
-    r.verdict = "OPTIMAL: the solver converged (" + best.status +
-                "), the point meets every constraint, and the optimized design passes every "
-                "requirement of the check";
-  } else {
-    std::vector<std::string> why;
-    if (!r.converged) why.push_back("the solver did not converge (" + best.status + ")");
-    if (!r.feasible) {
-      NlpEvaluation e;
-      nlp.evaluate(best.x.data(), false, &e);
-      why.push_back("the point violates the problem's constraints: " +
-                    worst_violations(nlp, e.constraints, 3));
-    }
-    if (!r.check_pass) why.push_back("the optimized design fails the check");
-    r.verdict = "NOT OPTIMAL: ";
-    for (std::size_t k = 0; k < why.size(); ++k) r.verdict += (k ? "; " : "") + why[k];
+  if (!r.feasible) {
+    NlpEvaluation e;
+    nlp.evaluate(best.x.data(), false, &e);
+    r.violations = worst_violations(nlp, e.constraints, kReportedViolations);
   }
   return r;
 }
 
 }  // namespace
+
+Violations worst_violations(const Nlp& nlp, const std::vector<double>& g, int count) {
+  std::vector<std::pair<double, int>> violated;
+  for (int i = 0; i < nlp.constraints(); ++i) {
+    const double v = std::max(nlp.constraint_lower()[i] - g[i], g[i] - nlp.constraint_upper()[i]);
+    if (v > 0) violated.emplace_back(v, i);
+  }
+  std::sort(violated.begin(), violated.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second < b.second;
+  });
+  Violations out;
+  out.total = static_cast<int>(violated.size());
+  for (int k = 0; k < std::min(count, out.total); ++k) {
+    const int i = violated[k].second;
+    out.worst.push_back(
+        {nlp.constraint_name(i), g[i], nlp.constraint_lower()[i], nlp.constraint_upper()[i]});
+  }
+  return out;
+}
 
 DesignEvaluation evaluate_design(const OptimizationInput& input, const std::vector<double>& values,
                                  const std::string& name) {

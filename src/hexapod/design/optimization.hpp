@@ -8,7 +8,8 @@
 //      full range-of-motion sample (analysis/check.hpp), as the starting design is.
 //
 // A run succeeds only when the solver converged, the point is feasible for the Nlp and the
-// optimized design passes the check; otherwise the verdict says which failed. A Pareto sweep
+// optimized design passes the check; otherwise the result says which failed (io words the
+// verdict). A Pareto sweep
 // repeats 2-3 with the sweep metric bounded at each value in turn, each solve starting from the
 // previous optimum (continuation).
 #pragma once
@@ -51,14 +52,33 @@ struct DesignEvaluation {
   CheckResult check;
 };
 
+// A constraint a point violates: its Nlp name ("resolution[theta_x, corner 3]"), value and bounds
+// (in the Nlp's scaling).
+struct ConstraintViolation {
+  std::string constraint;
+  double value = 0, lower = 0, upper = 0;
+};
+
+// The constraints a point violates: the `count` worst (by the amount outside the bounds, ties to
+// the lower index) and how many in all.
+struct Violations {
+  std::vector<ConstraintViolation> worst;
+  int total = 0;
+};
+
+Violations worst_violations(const Nlp& nlp, const std::vector<double>& constraints, int count);
+
+// How many violated constraints a result keeps (OptimizationResult::violations).
+inline constexpr int kReportedViolations = 3;
+
 struct OptimizationResult {
-  SolveResult solve;
+  SolveResult solve;  // solve.best < 0: no start could be evaluated (start kept as the optimum)
   DesignEvaluation start, optimum;
   bool converged = false;   // the best start's solver status
   bool feasible = false;    // the best point within the Nlp's constraints
   bool check_pass = false;  // the optimized design passes every requirement
   bool success() const { return converged && feasible && check_pass; }
-  std::string verdict;  // one line, in words
+  Violations violations;  // the best point's, when it is not feasible
 };
 
 // The exact metrics, the check and the design for design values. Throws DesignError when the

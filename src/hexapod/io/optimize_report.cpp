@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "hexapod/core/units.hpp"
@@ -147,7 +148,40 @@ const char* kNotes =
     "Metrics are re-evaluated exactly at the optimum (no smoothing), at the nominal pose and the "
     "corners of the range of motion; the check uses its full sample of the range.\n";
 
+// "resolution[theta_x, corner 3] = 1.2, allowed [-inf, 1]; ... (and 4 more)"
+std::string violations_words(const Violations& v) {
+  std::ostringstream text;
+  for (std::size_t k = 0; k < v.worst.size(); ++k) {
+    const ConstraintViolation& c = v.worst[k];
+    char buffer[160];
+    std::snprintf(buffer, sizeof buffer, "%s%s = %.6g, allowed [%.6g, %.6g]", k ? "; " : "",
+                  c.constraint.c_str(), c.value, c.lower, c.upper);
+    text << buffer;
+  }
+  if (v.total > static_cast<int>(v.worst.size()))
+    text << " (and " << v.total - static_cast<int>(v.worst.size()) << " more)";
+  return text.str();
+}
+
 }  // namespace
+
+std::string optimize_verdict(const OptimizationResult& r) {
+  if (r.solve.best < 0) return "FAILED: no start could be evaluated by the solver";
+  const std::string& status = r.solve.best_start().status;
+  if (r.success())
+    return "OPTIMAL: the solver converged (" + status +
+           "), the point meets every constraint, and the optimized design passes every "
+           "requirement of the check";
+  std::vector<std::string> why;
+  if (!r.converged) why.push_back("the solver did not converge (" + status + ")");
+  if (!r.feasible)
+    why.push_back("the point violates the problem's constraints: " +
+                  violations_words(r.violations));
+  if (!r.check_pass) why.push_back("the optimized design fails the check");
+  std::string verdict = "NOT OPTIMAL: ";
+  for (std::size_t k = 0; k < why.size(); ++k) verdict += (k ? "; " : "") + why[k];
+  return verdict;
+}
 
 std::string optimize_text(const OptimizationInput& input, const OptimizationResult& r,
                           const OptimizeContext& context) {
@@ -161,7 +195,7 @@ std::string optimize_text(const OptimizationInput& input, const OptimizationResu
       << metric_table(input, r).text() << "\n"
       << check_table(r).text() << "\n"
       << kNotes << "check of the optimum: " << check_verdict(r.optimum.check) << "\n\n"
-      << r.verdict << "\n";
+      << optimize_verdict(r) << "\n";
   return out.str();
 }
 
@@ -214,7 +248,7 @@ std::string optimize_markdown(const OptimizationInput& input, const Optimization
       << "`)\n"
       << "- objective: " << objective_words(input) << "\n"
       << "- solver: " << solver_words(input, r) << "\n\n"
-      << "**" << r.verdict << "**\n\n"
+      << "**" << optimize_verdict(r) << "**\n\n"
       << "## Variables\n\n"
       << variable_table(input, r).markdown() << "\n## Metrics\n\n"
       << metric_table(input, r).markdown() << "\n"

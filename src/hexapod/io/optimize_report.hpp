@@ -24,6 +24,11 @@ struct OptimizeContext {
   std::string requirements_origin;  // the requirement set's file
 };
 
+// One line: "OPTIMAL: the solver converged (STATUS), ...", "NOT OPTIMAL: " and each of what
+// failed (the solver did not converge, the worst violated constraints, the check), or "FAILED: no
+// start could be evaluated by the solver".
+std::string optimize_verdict(const OptimizationResult& result);
+
 std::string optimize_text(const OptimizationInput& input, const OptimizationResult& result,
                           const OptimizeContext& context);
 std::string history_csv(const SolveResult& solve);
