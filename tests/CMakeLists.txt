@@ -45,6 +45,7 @@ hexapod_add_tests(
   analysis
   SOURCES analysis_test.cpp
           check_test.cpp
+          design_analysis_test.cpp
           elastic_test.cpp
           note_tables_test.cpp
           range_of_motion_test.cpp
@@ -76,6 +77,7 @@ hexapod_add_tests(
 hexapod_add_tests(
   io
   SOURCES analysis_report_test.cpp
+          analysis_results_test.cpp
           builtin_inputs_test.cpp
           calibration_report_test.cpp
           check_figures_test.cpp

@@ -3,6 +3,7 @@ hexapod_layer(
   analysis
   SOURCES analysis.cpp
           check.cpp
+          design_analysis.cpp
           elastic.cpp
           geometry_checks.cpp
           note_method.cpp

@@ -11,6 +11,7 @@ configure_file(builtin_inputs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.
 hexapod_layer(
   io
   SOURCES analysis_report.cpp
+          analysis_results.cpp
           calibration_report.cpp
           check_figures.cpp
           check_report.cpp

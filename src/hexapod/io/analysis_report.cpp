@@ -197,4 +197,10 @@ std::string analysis_text(const Design& design, const Analysis& a, const ReportC
   return out.str();
 }
 
+std::string tolerance_source_text(const Requirements& requirements, const std::string& origin) {
+  if (!requirements.tolerances) return "none in " + origin;
+  const Provenance& p = requirements.tolerances->provenance;
+  return std::string(source_kind_name(p.kind)) + ", " + origin + ": " + p.basis;
+}
+
 }  // namespace hexapod::io

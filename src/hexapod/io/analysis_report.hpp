@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hexapod/analysis/analysis.hpp"
+#include "hexapod/analysis/requirements.hpp"
 #include "hexapod/core/design.hpp"
 
 namespace hexapod::io {
@@ -15,6 +16,15 @@ struct ReportContext {
   std::string design_origin;  // the file it came from, or "built-in default (...)"
   std::string tolerance_source;
 };
+
+// The tolerance source when no requirement set is given: the note's RFI (note_rfi_tolerances).
+inline constexpr const char* kNoteToleranceSource =
+    "RFI as quoted by the note (Section 4): x = y = +-25 um, z = +-5 um, theta_x = theta_y = "
+    "+-1 arcsec";
+
+// The tolerance source of a requirement set read from `origin`: "KIND, ORIGIN: BASIS", or "none in
+// ORIGIN" when the set gives no tolerances.
+std::string tolerance_source_text(const Requirements& requirements, const std::string& origin);
 
 nlohmann::json analysis_json(const Design& design, const Analysis& analysis,
                              const ReportContext& context);

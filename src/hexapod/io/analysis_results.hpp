@@ -1,0 +1,29 @@
+// The results directory of `hexapod analyze` (filled into an io/output_dir.hpp directory, which
+// the caller commits): analysis.txt and analysis.json
+// (the report as given), the CSV series (io/series_csv.hpp: forces against gamma, resolution
+// against delta0, and where the design gives them the deflection and focus-move series and the
+// modes, in 1 deg steps) and, when gnuplot is installed, the note's Figures 3, 4, 7, 8, 9 and the
+// mode summary.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "hexapod/analysis/design_analysis.hpp"
+#include "hexapod/core/design.hpp"
+#include "hexapod/io/output_dir.hpp"
+
+namespace hexapod::io {
+
+struct AnalysisResultsContext {
+  std::string design_origin;  // the design file, or "built-in default (...)"
+  std::string focus_move;     // the focus move as the user gave it: "10 mm"
+};
+
+// Notes on `log` when gnuplot is missing. Throws InputError (a file that cannot be written,
+// gnuplot failing).
+void write_analysis_results(OutputDirectory& dir, const Design& design,
+                            const DesignAnalysis& result, const AnalysisResultsContext& context,
+                            const std::string& text, const std::string& json, std::ostream& log);
+
+}  // namespace hexapod::io
