@@ -82,6 +82,7 @@ hexapod_add_tests(
           calibration_report_test.cpp
           check_figures_test.cpp
           check_report_test.cpp
+          check_results_test.cpp
           check_row_text_test.cpp
           design_elastic_loader_test.cpp
           design_loader_test.cpp

@@ -15,6 +15,7 @@ hexapod_layer(
           calibration_report.cpp
           check_figures.cpp
           check_report.cpp
+          check_results.cpp
           check_row_text.cpp
           design_loader.cpp
           design_writer.cpp
