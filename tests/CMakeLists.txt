@@ -95,6 +95,7 @@ hexapod_add_tests(
           metrology_csv_test.cpp
           null_direction_text_test.cpp
           optimize_report_test.cpp
+          optimize_results_test.cpp
           plan_report_test.cpp
           plot_test.cpp
           problem_loader_test.cpp

@@ -1,26 +1,26 @@
 // hexapod optimize PROBLEM: search a ring design for the best value of the problem's objective
 // under its constraints (design/optimization.hpp), re-evaluate the optimum exactly and check it
 // against the requirement set. Progress on stderr; the table of start against optimum, the check
-// and the verdict on stdout; results/<problem>/ (or --out) gets the optimized design (design.yaml,
-// loadable by analyze and check), history.csv, optimize.txt and report.md with the convergence
-// figure; a Pareto sweep adds pareto.csv, its figure and one design per point. Exit status 0 when
-// the optimum is converged, feasible and passes the check, 1 otherwise, 2 on bad input.
+// and the verdict on stdout (io/optimize_report.hpp); results/<problem>/ (or --out) gets the
+// optimized design, history.csv, optimize.txt and report.md with the convergence figure, or for a
+// Pareto sweep pareto.csv, its figure and one design per point (io/optimize_results.hpp). Exit
+// status 0 when the optimum is converged, feasible and passes the check, 1 otherwise, 2 on bad
+// input.
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <optional>
 
 #include "hexapod/analysis/errors.hpp"
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/design_options.hpp"
 #include "hexapod/design/optimization.hpp"
-#include "hexapod/io/design_writer.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/optimize_report.hpp"
+#include "hexapod/io/optimize_results.hpp"
 #include "hexapod/io/output_dir.hpp"
 #include "hexapod/io/problem_loader.hpp"
-#include "hexapod/io/yaml_document.hpp"
 
 namespace hexapod::cli {
 namespace {
@@ -44,27 +44,6 @@ ProgressCallback progress_printer(bool quiet) {
   };
 }
 
-std::vector<std::string> design_header(const io::LoadedProblem& problem, const std::string& what) {
-  return {"Optimized by hexapod optimize " + problem.path + " (" + what + ")",
-          "from the starting design " + problem.design_path,
-          "against the requirements " + problem.requirements_path,
-          "payload and legs as in the starting design"};
-}
-
-std::string design_file(const io::LoadedProblem& problem, const DesignEvaluation& e,
-                        const std::string& what) {
-  return io::ring_design_yaml(io::read_file_text(problem.design_path), e.design.name,
-                              "hexapod optimize " + problem.path, *e.design.rings,
-                              design_header(problem, what));
-}
-
-void render(const io::Figure& figure, io::OutputDirectory& dir, const std::string& caption,
-            std::vector<io::ReportFigure>* figures) {
-  if (!io::gnuplot_available()) return;
-  io::render_figure(figure, dir.staging_path());
-  figures->push_back({figure.file_stem + ".png", caption});
-}
-
 int run_optimize(const OptimizeCliOptions& options) {
   const io::LoadedProblem problem = io::load_problem_file(options.problem);
   OptimizationInput input{problem.spec, problem.solver, problem.design, problem.requirements};
@@ -84,47 +63,27 @@ int run_optimize(const OptimizeCliOptions& options) {
       options.output.dir.empty()
           ? "results/" + std::filesystem::path(options.problem).stem().string()
           : options.output.dir;
-  io::OutputDirectory dir(out_dir, options.output.force);
-  const io::FigureDesign figure_design{problem.spec.name, problem.path};
+  io::OutputDirectory dir(out_dir, options.output.force);  // before the search: refused early
   const ProgressCallback progress = progress_printer(options.quiet);
-
+  const auto finish = [&](const std::string& text, bool success) {
+    dir.commit();
+    std::cout << text;
+    std::cerr << "hexapod: wrote " << out_dir << "/\n";
+    return success ? 0 : 1;
+  };
   try {
     if (input.spec.pareto) {
       const std::vector<ParetoPoint> points = pareto_sweep(input, progress);
       const std::string text = io::pareto_text(input, points, context);
-      std::vector<io::ReportFigure> figures;
-      render(io::pareto_figure(input, points, figure_design), dir, "Pareto front", &figures);
-      dir.write("pareto.csv", io::pareto_csv(input, points));
-      dir.write("pareto.txt", text);
+      io::write_pareto_results(dir, problem, input, points, context, text);
       bool all = true;
-      for (std::size_t k = 0; k < points.size(); ++k) {
-        const std::string name = "pareto-" + std::to_string(k + 1);
-        dir.write(name + ".yaml", design_file(problem, points[k].result.optimum,
-                                              "Pareto point " + std::to_string(k + 1)));
-        dir.write(name + ".txt", io::optimize_text(input, points[k].result, context));
-        all = all && points[k].result.success();
-      }
-      dir.write("report.md", "# " + problem.spec.name + "\n\n```\n" + text + "```\n\n" +
-                                 (figures.empty() ? "" : "![Pareto front](pareto.png)\n"));
-      dir.commit();
-      std::cout << text;
-      std::cerr << "hexapod: wrote " << out_dir << "/\n";
-      return all ? 0 : 1;
+      for (const ParetoPoint& p : points) all = all && p.result.success();
+      return finish(text, all);
     }
     const OptimizationResult result = optimize(input, progress);
     const std::string text = io::optimize_text(input, result, context);
-    std::vector<io::ReportFigure> figures;
-    render(io::convergence_figure(result.solve, figure_design), dir,
-           "Convergence: the objective and the largest constraint violation per iteration",
-           &figures);
-    dir.write("design.yaml", design_file(problem, result.optimum, "optimum"));
-    dir.write("history.csv", io::history_csv(result.solve));
-    dir.write("optimize.txt", text);
-    dir.write("report.md", io::optimize_markdown(input, result, context, figures));
-    dir.commit();
-    std::cout << text;
-    std::cerr << "hexapod: wrote " << out_dir << "/\n";
-    return result.success() ? 0 : 1;
+    io::write_optimize_results(dir, problem, input, result, context, text);
+    return finish(text, result.success());
   } catch (const std::invalid_argument& e) {
     throw io::InputError(problem.path + ": " + e.what());
   } catch (const DesignError& e) {

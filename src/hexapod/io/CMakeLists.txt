@@ -28,6 +28,7 @@ hexapod_layer(
           metrology_csv.cpp
           null_direction_text.cpp
           optimize_report.cpp
+          optimize_results.cpp
           output_dir.cpp
           plan_report.cpp
           plot.cpp
