@@ -102,6 +102,7 @@ hexapod_add_tests(
           quantity_test.cpp
           reproduction_doc_test.cpp
           requirements_loader_test.cpp
+          simulation_results_test.cpp
           variations_test.cpp
           yaml_document_test.cpp
   LINK hexapod::io)

@@ -440,5 +440,24 @@ TEST(MetrologyCsvTest, BadQuoting) {
                        "m.csv:2: column 1: text after the closing quote"));
 }
 
+TEST(MetrologyCsv, MeasurementsAndRowsConvertBothWays) {
+  std::vector<Measurement> measured(2);
+  measured[0].base_T_platform.translation = Vec3<double>(0.001, 0.002, 0.7);
+  measured[0].readings << 1, 2, 3, 4, 5, 6;
+  measured[1].weight = 0.5;
+  const MetrologyData data = metrology_data("sim", measured);
+  EXPECT_EQ(data.source, "sim");
+  ASSERT_EQ(data.rows.size(), 2u);
+  EXPECT_EQ(data.rows[0].pose_id, "P1");
+  EXPECT_EQ(data.rows[1].pose_id, "P2");
+  EXPECT_EQ(data.rows[1].line, 0);
+  EXPECT_EQ(data.rows[1].weight, 0.5);
+  const std::vector<Measurement> back = metrology_measurements(data);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].base_T_platform.translation, measured[0].base_T_platform.translation);
+  EXPECT_EQ(back[0].readings, measured[0].readings);
+  EXPECT_EQ(back[1].weight, 0.5);
+}
+
 }  // namespace
 }  // namespace hexapod::io::metrology_csv_test

@@ -37,6 +37,7 @@ hexapod_layer(
           reproduction.cpp
           requirements_loader.cpp
           series_csv.cpp
+          simulation_results.cpp
           yaml_document.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.cpp
   PUBLIC hexapod::design hexapod::calibration yaml-cpp nlohmann_json::nlohmann_json)

@@ -1,0 +1,51 @@
+// The results of `hexapod simulate-metrology` (calibration/simulated_metrology.hpp), filled into
+// an io/output_dir.hpp directory, which the caller commits: data.csv (the measurements as
+// metrology CSV, poses P1, P2, ...: io/metrology_csv.hpp) and truth.yaml (the as-built design,
+// explicit joints with its readings: io/design_writer.hpp), both led by the same comments; and the
+// one-paragraph summary the command prints.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "hexapod/calibration/simulated_metrology.hpp"
+#include "hexapod/core/design.hpp"
+#include "hexapod/io/output_dir.hpp"
+
+namespace hexapod::io {
+
+// The simulation's settings as the user gave them: the quantities as typed, with their units.
+struct SimulationSettings {
+  std::uint64_t seed = 1;
+  std::optional<std::uint64_t> pose_seed;
+  std::string at;  // the metrology CSV whose poses were measured; empty: drawn in the box
+  std::string translation, rotation;
+  ReferencePoint about = ReferencePoint::kMotionPlate;
+  std::string joint_error, offset_error, gain_error;
+  std::string noise, position_noise, angle_noise;
+};
+
+// "seed 3, pose seed 4; poses in +-20 mm and +-1 deg about the motion plate; joint errors 0.5
+// mm, ... (1 sigma); noise 1 um on readings, 0 um and 0 arcsec on poses"
+std::string simulation_settings_text(const SimulationSettings& settings);
+
+struct SimulationContext {
+  std::string design_origin;  // the design file, or "built-in default (...)"
+  // The design's file text: truth.yaml keeps its payload and legs blocks (--set overrides of
+  // those are not carried over; the geometry and readings are the simulated ones).
+  std::string start_yaml;
+  SimulationSettings settings;
+};
+
+// Throws InputError when a file cannot be written.
+void write_simulation_results(OutputDirectory& dir, const Design& nominal,
+                              const SimulatedMetrology& simulation,
+                              const SimulationContext& context);
+
+// "hexapod simulate-metrology: N poses of NAME as built (simulated), SETTINGS" and the files
+// written under `dir`, two lines.
+std::string simulation_summary(const Design& nominal, const SimulatedMetrology& simulation,
+                               const SimulationContext& context, const std::string& dir);
+
+}  // namespace hexapod::io

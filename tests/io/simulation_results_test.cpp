@@ -1,0 +1,79 @@
+// Tests of io/simulation_results.hpp: the settings in words, the summary, and the directory's
+// data.csv (the measurements, read back to the CSV's precision) and truth.yaml (the as-built
+// design, loaded back), both led by the same comments.
+#include "hexapod/io/simulation_results.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "hexapod/io/builtin_inputs.hpp"
+#include "hexapod/io/design_loader.hpp"
+#include "hexapod/io/metrology_csv.hpp"
+#include "hexapod/io/yaml_document.hpp"
+#include "support/results_dir.hpp"
+
+namespace hexapod::io::simulation_results_test {
+namespace {
+
+// data.csv holds 15 significant digits (readings of ~0.7 m to 1e-12 m); truth.yaml joints to 1 pm.
+constexpr double kWrittenReading = 1e-12;  // m
+constexpr double kWrittenJoint = 1e-11;    // m
+
+SimulationSettings settings() {
+  return {3,        4,      "",  "20 mm", "1 deg", ReferencePoint::kMotionPlate,
+          "0.5 mm", "1 mm", "0", "1 um",  "0 um",  "0 arcsec"};
+}
+
+TEST(SimulationResults, SettingsInWords) {
+  EXPECT_EQ(
+      simulation_settings_text(settings()),
+      "seed 3, pose seed 4; poses in +-20 mm and +-1 deg about the motion plate; joint errors "
+      "0.5 mm, offset errors 1 mm, gain errors 0 (1 sigma); noise 1 um on readings, 0 um and "
+      "0 arcsec on poses");
+  SimulationSettings at = settings();
+  at.pose_seed.reset();
+  at.at = "plan/poses.csv";
+  EXPECT_EQ(simulation_settings_text(at).rfind("seed 3; the poses of plan/poses.csv; joint", 0), 0u)
+      << simulation_settings_text(at);
+}
+
+TEST(SimulationResults, TheDirectoryHoldsTheDataAndTheTruth) {
+  const Design nominal = load_design_text(kDefaultDesignText, "built-in", {});
+  SimulationOptions o;
+  o.poses = 12;
+  const SimulatedMetrology sim = simulate_metrology(nominal, o);
+  const SimulationContext context{"built-in default", std::string(kDefaultDesignText), settings()};
+  const std::filesystem::path dir = support::fresh_results_dir("simulation-results");
+  {
+    OutputDirectory out(dir, false);
+    write_simulation_results(out, nominal, sim, context);
+    out.commit();
+  }
+  EXPECT_EQ(support::file_names(dir), (std::set<std::string>{"data.csv", "truth.yaml"}));
+  const std::string csv = read_file_text((dir / "data.csv").string());
+  const std::string header = "# Simulated by hexapod simulate-metrology from built-in default\n# " +
+                             simulation_settings_text(context.settings) + "\n";
+  EXPECT_EQ(csv.rfind(header, 0), 0u) << csv.substr(0, 300);
+  const MetrologyData data = read_metrology_text(csv, "data.csv");
+  ASSERT_EQ(data.rows.size(), 12u);
+  for (std::size_t n = 0; n < data.rows.size(); ++n) {
+    EXPECT_EQ(data.rows[n].pose_id, "P" + std::to_string(n + 1));
+    for (int i = 0; i < kLegs; ++i)
+      EXPECT_NEAR(data.rows[n].readings[i], sim.measurements[n].readings[i], kWrittenReading);
+  }
+  const Design truth = load_design_file((dir / "truth.yaml").string());
+  EXPECT_EQ(truth.name, nominal.name + " as built (simulated)");
+  for (int i = 0; i < kLegs; ++i)
+    EXPECT_LT((truth.geometry.a_base[i] - sim.truth.a_base[i]).norm(), kWrittenJoint);
+  EXPECT_EQ(simulation_summary(nominal, sim, context, "out"),
+            "hexapod simulate-metrology: 12 poses of " + nominal.name + " as built (simulated), " +
+                simulation_settings_text(context.settings) +
+                "\nwrote out/data.csv (the measurements) and out/truth.yaml (the as-built "
+                "design)\n");
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hexapod::io::simulation_results_test
