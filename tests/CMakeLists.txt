@@ -80,6 +80,7 @@ hexapod_add_tests(
           analysis_results_test.cpp
           builtin_inputs_test.cpp
           calibration_report_test.cpp
+          calibration_results_test.cpp
           check_figures_test.cpp
           check_report_test.cpp
           check_results_test.cpp
@@ -97,6 +98,7 @@ hexapod_add_tests(
           optimize_report_test.cpp
           optimize_results_test.cpp
           plan_report_test.cpp
+          plan_results_test.cpp
           plot_test.cpp
           problem_loader_test.cpp
           quantity_test.cpp

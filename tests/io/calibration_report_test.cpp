@@ -1,13 +1,11 @@
 // Tests of io/calibration_report.hpp on a calibration of simulated metrology of configuration 2
 // with a gross reading error, a robust loss and validation data: the text's header, tables,
 // down-weighted poses and validation in order; the JSON in mm, um and arcsec; the residual
-// figure; and the results directory (the calibrated design loads back with the fitted joints).
+// figure.
 #include "hexapod/io/calibration_report.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,18 +14,12 @@
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/builtin_inputs.hpp"
 #include "hexapod/io/design_loader.hpp"
-#include "hexapod/io/input_error.hpp"
-#include "hexapod/io/yaml_document.hpp"
 
 namespace hexapod::io::calibration_report_test {
 namespace {
 
-namespace fs = std::filesystem;
 using units::kMm;
 using units::kUm;
-
-// The design file writes joints to 1 pm.
-constexpr double kWrittenJoint = 1e-11;  // m
 
 constexpr int kOutlierPose = 17, kOutlierLeg = 2;
 
@@ -160,30 +152,6 @@ TEST(CalibrationReport, FigureShowsEveryLegBeforeAndAfter) {
   EXPECT_EQ(figure.panels[0].curves[2].y[5], f.run.residuals_before[2][5] / kUm);
   EXPECT_EQ(figure.panels[1].curves[2].y[5], f.run.fit.legs[2].residuals_after[5] / kUm);
   EXPECT_EQ(figure.footnote, f.nominal.name + " (built-in default), data data.csv");
-}
-
-TEST(CalibrationReport, TheResultsDirectoryHoldsALoadableCalibratedDesign) {
-  const Fixture& f = fixture();
-  const fs::path dir =
-      fs::temp_directory_path() / ("hexapod-calibration-report-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  write_calibration_results(dir.string(), false, std::string(kDefaultDesignText), f.nominal, f.data,
-                            f.run, f.context, "TEXT\n", "{}\n");
-  EXPECT_EQ(read_file_text((dir / "calibrate.txt").string()), "TEXT\n");
-  EXPECT_EQ(read_file_text((dir / "calibrate.json").string()), "{}\n");
-  EXPECT_EQ(read_file_text((dir / "report.md").string())
-                .rfind("# " + f.nominal.name + " calibrated from data.csv\n\n```\nTEXT\n```\n", 0),
-            0u);
-  const Design calibrated = load_design_file((dir / "design.yaml").string(), {});
-  EXPECT_EQ(calibrated.name, f.nominal.name + " as calibrated");
-  for (int i = 0; i < kLegs; ++i) {
-    EXPECT_LT((calibrated.geometry.a_base[i] - f.run.fit.geometry.a_base[i]).norm(), kWrittenJoint);
-    EXPECT_NEAR(calibrated.readings.offset[i], f.run.fit.offsets[i], kWrittenJoint);
-  }
-  EXPECT_THROW(write_calibration_results(dir.string(), false, std::string(kDefaultDesignText),
-                                         f.nominal, f.data, f.run, f.context, "", ""),
-               InputError);
-  fs::remove_all(dir);
 }
 
 }  // namespace

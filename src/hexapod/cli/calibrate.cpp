@@ -13,6 +13,7 @@
 #include "hexapod/cli/design_options.hpp"
 #include "hexapod/io/builtin_inputs.hpp"
 #include "hexapod/io/calibration_report.hpp"
+#include "hexapod/io/calibration_results.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/quantity.hpp"
@@ -65,8 +66,9 @@ int run_calibrate(const CalibrateOptions& o) {
   if (!o.output.dir.empty()) {
     const std::string start_yaml =
         o.design.empty() ? std::string(io::kDefaultDesignText) : io::read_file_text(o.design);
-    io::write_calibration_results(o.output.dir, o.output.force, start_yaml, loaded.design, data,
-                                  run, context, text, json);
+    io::OutputDirectory dir(o.output.dir, o.output.force);
+    io::write_calibration_results(dir, start_yaml, loaded.design, data, run, context, text, json);
+    dir.commit();
     std::cerr << "hexapod: wrote " << o.output.dir << "/\n";
   }
   std::cout << (o.json ? json : text);

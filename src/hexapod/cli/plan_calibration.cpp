@@ -12,6 +12,7 @@
 #include "hexapod/cli/design_options.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/plan_report.hpp"
+#include "hexapod/io/plan_results.hpp"
 #include "hexapod/io/quantity.hpp"
 
 namespace hexapod::cli {
@@ -57,8 +58,9 @@ int run_plan(const PlanOptions& o) {
   const std::string text = io::plan_text(loaded.design, request, run, context);
   const std::string json = io::plan_json(loaded.design, request, run, context).dump(2) + "\n";
   if (!o.output.dir.empty()) {
-    io::write_plan_results(o.output.dir, o.output.force, loaded.design, request, run, context, text,
-                           json);
+    io::OutputDirectory dir(o.output.dir, o.output.force);
+    io::write_plan_results(dir, loaded.design, request, run, context, text, json);
+    dir.commit();
     std::cerr << "hexapod: wrote " << o.output.dir << "/\n";
   }
   std::cout << (o.json ? json : text);

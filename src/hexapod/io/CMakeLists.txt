@@ -13,6 +13,7 @@ hexapod_layer(
   SOURCES analysis_report.cpp
           analysis_results.cpp
           calibration_report.cpp
+          calibration_results.cpp
           check_figures.cpp
           check_report.cpp
           check_results.cpp
@@ -31,6 +32,7 @@ hexapod_layer(
           optimize_results.cpp
           output_dir.cpp
           plan_report.cpp
+          plan_results.cpp
           plot.cpp
           problem_loader.cpp
           quantity.cpp

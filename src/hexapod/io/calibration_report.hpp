@@ -5,11 +5,10 @@
 // models; as text, as JSON (lengths in mm, pose errors in um and arcsec)
 //   {design, data, poses, residual_rms_mm: {before, after}, base_joints_mm, platform_joints_mm,
 //    offsets_mm, gains, sigma: {...}, undetermined, outliers, validation: {data, legs, pose_error}}
-// as Markdown (report.md, with the residual figure), and the results directory.
+// and the residual figure (io/calibration_results.hpp writes them all).
 #pragma once
 
 #include <nlohmann/json.hpp>
-#include <ostream>
 #include <string>
 
 #include "hexapod/calibration/calibration_run.hpp"
@@ -37,14 +36,5 @@ nlohmann::json calibration_json(const Design& nominal, const MetrologyData& data
 // Leg-length residuals against the pose number, nominal model and calibrated model side by side.
 Figure calibration_residual_figure(const Design& nominal, const MetrologyData& data,
                                    const CalibrationRun& run, const CalibrationContext& context);
-
-// Writes `dir` (io/output_dir.hpp, refused when it exists unless `force`): design.yaml (the
-// calibrated design, explicit joints and readings, from `start_yaml`, the nominal design's file
-// text), calibrate.txt and calibrate.json (the text and JSON given), report.md and, when gnuplot
-// is installed, the residual figure. Throws InputError.
-void write_calibration_results(const std::string& dir, bool force, const std::string& start_yaml,
-                               const Design& nominal, const MetrologyData& data,
-                               const CalibrationRun& run, const CalibrationContext& context,
-                               const std::string& text, const std::string& json);
 
 }  // namespace hexapod::io

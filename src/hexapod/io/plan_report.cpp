@@ -8,7 +8,6 @@
 #include "hexapod/io/format.hpp"
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/null_direction_text.hpp"
-#include "hexapod/io/output_dir.hpp"
 
 namespace hexapod::io {
 namespace {
@@ -185,17 +184,6 @@ std::string plan_poses_csv(const Design& nominal, const CalibrationPlanRequest& 
            std::string(reference_point_words(request.about)),
        "L1..L6: the nominal design's readings at each pose (what to expect), not measurements; "
        "measure them, or simulate with simulate-metrology --at"});
-}
-
-void write_plan_results(const std::string& path, bool force, const Design& nominal,
-                        const CalibrationPlanRequest& request, const CalibrationPlanRun& run,
-                        const PlanContext& context, const std::string& text,
-                        const std::string& json) {
-  OutputDirectory dir(path, force);
-  dir.write("poses.csv", plan_poses_csv(nominal, request, run, context));
-  dir.write("plan.txt", text);
-  dir.write("plan.json", json);
-  dir.commit();
 }
 
 }  // namespace hexapod::io

@@ -6,7 +6,8 @@
 //   {design, poses, candidates: {generated, inside_limits}, reference, noise, exchanges,
 //    converged, log_det_information: {planned, random}, worst_sigma_random_over_planned,
 //    legs: [{planned: {sigma, ...}, random: {...}}], undetermined, planned_poses}
-// and the planned poses as metrology CSV (io/metrology_csv.hpp) with the nominal readings.
+// and the planned poses as metrology CSV (io/metrology_csv.hpp) with the nominal readings: the
+// results directory's poses.csv, beside plan.txt and plan.json.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -34,12 +35,5 @@ nlohmann::json plan_json(const Design& nominal, const CalibrationPlanRequest& re
 // poses.csv: the planned poses P1, P2, ... with the readings the nominal design gives there.
 std::string plan_poses_csv(const Design& nominal, const CalibrationPlanRequest& request,
                            const CalibrationPlanRun& run, const PlanContext& context);
-
-// Writes `dir` (io/output_dir.hpp, refused when it exists unless `force`): poses.csv, plan.txt
-// and plan.json (the text and JSON given). Throws InputError.
-void write_plan_results(const std::string& dir, bool force, const Design& nominal,
-                        const CalibrationPlanRequest& request, const CalibrationPlanRun& run,
-                        const PlanContext& context, const std::string& text,
-                        const std::string& json);
 
 }  // namespace hexapod::io

@@ -1,0 +1,33 @@
+#include "hexapod/io/calibration_results.hpp"
+
+#include "hexapod/io/design_writer.hpp"
+#include "hexapod/io/plot.hpp"
+
+namespace hexapod::io {
+
+void write_calibration_results(OutputDirectory& dir, const std::string& start_yaml,
+                               const Design& nominal, const MetrologyData& data,
+                               const CalibrationRun& run, const CalibrationContext& context,
+                               const std::string& text, const std::string& json) {
+  LegReadings readings;
+  readings.offset = run.fit.offsets;
+  readings.gain = run.fit.gains;
+  dir.write("design.yaml",
+            joints_design_yaml(start_yaml, nominal.name + " as calibrated",
+                               "hexapod calibrate " + data.source, run.fit.geometry, readings,
+                               {"Calibrated by hexapod calibrate from " + data.source + " (" +
+                                    std::to_string(run.poses) + " poses)",
+                                "starting from the design " + context.design_origin}));
+  dir.write("calibrate.txt", text);
+  dir.write("calibrate.json", json);
+  const bool figures = gnuplot_available();
+  dir.write("report.md", "# " + nominal.name + " calibrated from " + data.source + "\n\n```\n" +
+                             text + "```\n" +
+                             (figures ? "\n![Leg-length residuals before and after the "
+                                        "calibration](residuals.png)\n"
+                                      : ""));
+  if (figures)
+    render_figure(calibration_residual_figure(nominal, data, run, context), dir.staging_path());
+}
+
+}  // namespace hexapod::io
