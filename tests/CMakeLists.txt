@@ -49,6 +49,7 @@ hexapod_add_tests(
           elastic_test.cpp
           note_tables_test.cpp
           range_of_motion_test.cpp
+          reference_pose_test.cpp
   LINK hexapod::analysis)
 hexapod_add_tests(
   solvers
@@ -93,6 +94,7 @@ hexapod_add_tests(
           format_test.cpp
           html_browser_test.cpp
           html_report_test.cpp
+          kinematics_report_test.cpp
           metrology_csv_test.cpp
           null_direction_text_test.cpp
           optimize_report_test.cpp

@@ -9,6 +9,7 @@ hexapod_layer(
           note_method.cpp
           note_values.cpp
           range_of_motion.cpp
+          reference_pose.cpp
           requirements.cpp
           series.cpp
   PUBLIC hexapod::core)

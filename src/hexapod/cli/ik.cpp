@@ -1,14 +1,12 @@
-// hexapod ik [CONFIG]: leg lengths for a pose given about a reference point (note Eq. 3, 5-6).
+// hexapod ik [CONFIG]: leg lengths for a pose given about a reference point (note Eq. 3, 5-6:
+// analysis/reference_pose.hpp), reported by io/kinematics_report.hpp.
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 
+#include "hexapod/analysis/reference_pose.hpp"
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/design_options.hpp"
-#include "hexapod/core/kinematics.hpp"
-#include "hexapod/core/rotation.hpp"
-#include "hexapod/core/units.hpp"
-#include "hexapod/io/format.hpp"
+#include "hexapod/io/kinematics_report.hpp"
 #include "hexapod/io/quantity.hpp"
 
 namespace hexapod::cli {
@@ -25,7 +23,6 @@ struct IkOptions {
 
 int run_ik(const IkOptions& o) {
   const LoadedDesign loaded = load_design(o.design);
-  const Geometry<double>& g = loaded.design.geometry;
   constexpr int kLength = static_cast<int>(io::Dimension::kLength);
   constexpr int kAngle = static_cast<int>(io::Dimension::kAngle);
   const Vec3<double> dt(option_quantity("--x", o.x, kLength), option_quantity("--y", o.y, kLength),
@@ -33,45 +30,14 @@ int run_ik(const IkOptions& o) {
   const Vec3<double> angles(option_quantity("--rx", o.rx, kAngle),
                             option_quantity("--ry", o.ry, kAngle),
                             option_quantity("--rz", o.rz, kAngle));
-  const Mat3<double> rotation = o.small_angle
-                                    ? tip_tilt_twist_small(angles.x(), angles.y(), angles.z())
-                                    : tip_tilt_twist(angles.x(), angles.y(), angles.z());
-  const Pose<double> pose = pose_about(g, g.reference(reference_point(o.reference)), dt, rotation);
-  const Vec6<double> lengths = leg_lengths(g, pose);
-  const Vec6<double> nominal = leg_lengths(g, g.base_T_platform_nominal);
-  const std::string& reference = o.reference;
-  if (o.json) {
-    nlohmann::json out = {
-        {"design", {{"name", loaded.design.name}, {"file", loaded.origin}}},
-        {"reference", reference},
-        {"rotation", o.small_angle ? "small-angle I + Mx tx + My ty + Mz tz (note Eq. 36)"
-                                   : "exact Rx Ry Rz (note Eq. 33)"},
-        {"translation_um", {dt.x() / units::kUm, dt.y() / units::kUm, dt.z() / units::kUm}},
-        {"rotation_arcsec",
-         {angles.x() / units::kArcsec, angles.y() / units::kArcsec, angles.z() / units::kArcsec}},
-        {"leg_lengths_mm", nlohmann::json::array()},
-        {"length_changes_um", nlohmann::json::array()}};
-    for (int i = 0; i < kLegs; ++i) {
-      out["leg_lengths_mm"].push_back(lengths[i] / units::kMm);
-      out["length_changes_um"].push_back((lengths[i] - nominal[i]) / units::kUm);
-    }
-    std::cout << out.dump(2) << '\n';
-    return 0;
-  }
-  std::cout << "hexapod ik: " << loaded.design.name << " (" << loaded.origin << ")\n"
-            << "  pose about the " << reference << ": dx = " << io::fixed(dt.x() / units::kUm, 3)
-            << " um, dy = " << io::fixed(dt.y() / units::kUm, 3)
-            << " um, dz = " << io::fixed(dt.z() / units::kUm, 3)
-            << " um; theta_x = " << io::fixed(angles.x() / units::kArcsec, 3)
-            << " arcsec, theta_y = " << io::fixed(angles.y() / units::kArcsec, 3)
-            << " arcsec, theta_z = " << io::fixed(angles.z() / units::kArcsec, 3) << " arcsec ("
-            << (o.small_angle ? "small-angle rotation, note Eq. 36" : "exact Rx Ry Rz, note Eq. 33")
-            << ")\n  " << io::pad_right("leg", 6) << io::pad_left("length [mm]", 14)
-            << io::pad_left("change [um]", 14) << '\n';
-  for (int i = 0; i < kLegs; ++i)
-    std::cout << "  " << io::pad_right(std::to_string(i + 1), 6)
-              << io::pad_left(io::fixed(lengths[i] / units::kMm, 6), 14)
-              << io::pad_left(io::fixed((lengths[i] - nominal[i]) / units::kUm, 4), 14) << '\n';
+  const ReferencePoint about = reference_point(o.reference);
+  const LegLengthsForDisplacement ik =
+      leg_lengths_for_displacement(loaded.design.geometry, about, dt, angles, o.small_angle);
+  const io::KinematicsContext context{loaded.origin, about};
+  if (o.json)
+    std::cout << io::ik_json(loaded.design, ik, context).dump(2) << '\n';
+  else
+    std::cout << io::ik_text(loaded.design, ik, context);
   return 0;
 }
 

@@ -26,6 +26,7 @@ hexapod_layer(
           force_figures.cpp
           format.cpp
           html_report.cpp
+          kinematics_report.cpp
           metrology_csv.cpp
           null_direction_text.cpp
           optimize_report.cpp
