@@ -105,6 +105,7 @@ hexapod_add_tests(
           problem_loader_test.cpp
           quantity_test.cpp
           reproduction_doc_test.cpp
+          reproduction_results_test.cpp
           requirements_loader_test.cpp
           simulation_results_test.cpp
           variations_test.cpp

@@ -38,6 +38,7 @@ hexapod_layer(
           problem_loader.cpp
           quantity.cpp
           reproduction.cpp
+          reproduction_results.cpp
           requirements_loader.cpp
           series_csv.cpp
           simulation_results.cpp
