@@ -46,9 +46,11 @@ hexapod_add_tests(
   analysis
   SOURCES analysis_test.cpp
           check_test.cpp
+          design_analysis_test.cpp
           elastic_test.cpp
           note_tables_test.cpp
           range_of_motion_test.cpp
+          reference_pose_test.cpp
   LINK hexapod::analysis)
 hexapod_add_tests(
   solvers
@@ -66,32 +68,48 @@ hexapod_add_tests(
   LINK hexapod::io Ceres::ceres)
 hexapod_add_tests(
   calibration
-  SOURCES candidate_poses_test.cpp
+  SOURCES calibration_run_test.cpp
+          candidate_poses_test.cpp
           fit_test.cpp
           measurement_test.cpp
+          null_direction_test.cpp
+          plan_run_test.cpp
           plan_test.cpp
           simulated_metrology_test.cpp
   LINK hexapod::calibration)
 hexapod_add_tests(
   io
   SOURCES analysis_report_test.cpp
+          analysis_results_test.cpp
           builtin_inputs_test.cpp
+          calibration_report_test.cpp
+          calibration_results_test.cpp
           check_figures_test.cpp
           check_report_test.cpp
+          check_results_test.cpp
+          check_row_text_test.cpp
           design_elastic_loader_test.cpp
           design_loader_test.cpp
           design_writer_test.cpp
+          elastic_report_test.cpp
           force_figures_test.cpp
           format_test.cpp
           html_browser_test.cpp
           html_report_test.cpp
+          kinematics_report_test.cpp
           metrology_csv_test.cpp
+          null_direction_text_test.cpp
           optimize_report_test.cpp
+          optimize_results_test.cpp
+          plan_report_test.cpp
+          plan_results_test.cpp
           plot_test.cpp
           problem_loader_test.cpp
           quantity_test.cpp
           reproduction_doc_test.cpp
+          reproduction_results_test.cpp
           requirements_loader_test.cpp
+          simulation_results_test.cpp
           variations_test.cpp
           yaml_document_test.cpp
   LINK hexapod::io)

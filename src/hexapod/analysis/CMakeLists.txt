@@ -3,11 +3,13 @@ hexapod_layer(
   analysis
   SOURCES analysis.cpp
           check.cpp
+          design_analysis.cpp
           elastic.cpp
           geometry_checks.cpp
           note_method.cpp
           note_values.cpp
           range_of_motion.cpp
+          reference_pose.cpp
           requirements.cpp
           series.cpp
   PUBLIC hexapod::core)

@@ -12,7 +12,8 @@
 // reading_sigma (the gain held at nominal unless fit_gains); one ceres::Problem per leg
 // (Levenberg-Marquardt, dense QR), rho the identity, Huber or Cauchy bending at
 // e = loss_scale / s, a robust fit started from the plain one. A near-null direction is a right
-// singular vector below kIdentifiableRatio of the largest. SI units (m; the gain unitless). Legs
+// singular vector below kIdentifiableRatio of the largest (calibration/null_direction.hpp
+// classifies them). SI units (m; the gain unitless). Legs
 // are 0..5 here, 1..6 in messages.
 #pragma once
 
@@ -132,14 +133,5 @@ Calibration calibrate(const Geometry<double>& nominal,
                       const std::array<double, kLegs>& nominal_offsets,
                       const std::array<double, kLegs>& nominal_gains,
                       const std::vector<Measurement>& data, const CalibrationOptions& options);
-
-// A near-null direction (an 8-vector as in LegCalibration::null_directions) of leg `leg` (0-based)
-// in plain words, such as "leg 3: the offset and the position of its joints along the leg cannot
-// be told apart with these poses". Recognised: a single coordinate (it barely changes the leg
-// length at any measured pose), offset against gain (the readings span too small a range),
-// offset against the joints along the nominal leg direction, both joints moved together across
-// the leg; otherwise the largest components ("leg 2: a_z and offset ...").
-std::string describe_null_direction(int leg, const Eigen::VectorXd& direction,
-                                    const Geometry<double>& nominal);
 
 }  // namespace hexapod

@@ -11,8 +11,13 @@ configure_file(builtin_inputs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.
 hexapod_layer(
   io
   SOURCES analysis_report.cpp
+          analysis_results.cpp
+          calibration_report.cpp
+          calibration_results.cpp
           check_figures.cpp
           check_report.cpp
+          check_results.cpp
+          check_row_text.cpp
           design_loader.cpp
           design_writer.cpp
           elastic_figures.cpp
@@ -21,15 +26,22 @@ hexapod_layer(
           force_figures.cpp
           format.cpp
           html_report.cpp
+          kinematics_report.cpp
           metrology_csv.cpp
+          null_direction_text.cpp
           optimize_report.cpp
+          optimize_results.cpp
           output_dir.cpp
+          plan_report.cpp
+          plan_results.cpp
           plot.cpp
           problem_loader.cpp
           quantity.cpp
           reproduction.cpp
+          reproduction_results.cpp
           requirements_loader.cpp
           series_csv.cpp
+          simulation_results.cpp
           yaml_document.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.cpp
   PUBLIC hexapod::design hexapod::calibration yaml-cpp nlohmann_json::nlohmann_json)
