@@ -29,10 +29,11 @@ std::set<std::string> written(const Design& design, const std::string& name, std
   EXPECT_EQ(read_file_text((dir / "analysis.txt").string()), "TEXT\n");
   EXPECT_EQ(read_file_text((dir / "analysis.json").string()), "{}\n");
   const std::set<std::string> files = support::file_names(dir);
-  if (files.count("focus_move_vs_gamma.csv"))
+  if (files.count("focus_move_vs_gamma.csv")) {
     EXPECT_NE(read_file_text((dir / "focus_move_vs_gamma.csv").string())
                   .find("when the camera moves 10 mm along its axis (note Figure 9)"),
               std::string::npos);
+  }
   std::filesystem::remove_all(dir);
   *log = notes.str();
   return files;

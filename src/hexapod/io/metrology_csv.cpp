@@ -499,12 +499,16 @@ std::vector<Measurement> metrology_measurements(const MetrologyData& data) {
   return measured;
 }
 
+std::string generated_pose_id(std::size_t index) {
+  return std::string("P").append(std::to_string(index + 1));
+}
+
 MetrologyData metrology_data(const std::string& source, const std::vector<Measurement>& measured) {
   MetrologyData data;
   data.source = source;
   for (std::size_t n = 0; n < measured.size(); ++n) {
     MetrologyRow row;
-    row.pose_id = "P" + std::to_string(n + 1);
+    row.pose_id = generated_pose_id(n);
     row.line = 0;
     row.base_T_platform = measured[n].base_T_platform;
     row.readings = measured[n].readings;

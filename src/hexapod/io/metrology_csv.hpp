@@ -78,7 +78,10 @@ std::string metrology_csv(const MetrologyData& data,
 // The rows as the fit takes them: pose, readings and weight.
 std::vector<Measurement> metrology_measurements(const MetrologyData& data);
 
-// Measurements as rows named "P1", "P2", ... (line 0: not read from a file).
+// "P1" for index 0, "P2", ...: the pose ids of the data the tool writes.
+std::string generated_pose_id(std::size_t index);
+
+// Measurements as rows named by generated_pose_id (line 0: not read from a file).
 MetrologyData metrology_data(const std::string& source, const std::vector<Measurement>& measured);
 
 }  // namespace hexapod::io

@@ -20,8 +20,6 @@ double singular_value_ratio(const LegUncertainty& leg) {
   return leg.singular_values[leg.singular_values.size() - 1] / leg.singular_values[0];
 }
 
-std::string pose_id(std::size_t k) { return "P" + std::to_string(k + 1); }
-
 // "the stroke, joint-angle and clearance limits of FILE" or "" (none).
 std::string limits_text(const PlanContext& context) {
   if (context.limits_origin.empty()) return "";
@@ -123,7 +121,7 @@ std::string plan_text(const Design& nominal, const CalibrationPlanRequest& reque
       << "pose     x (mm)     y (mm)     z (mm)   rx (deg)   ry (deg)   rz (deg)\n";
   for (std::size_t k = 0; k < run.plan.chosen.size(); ++k) {
     const Vec6<double>& d = run.candidates.displacements[run.plan.chosen[k]];
-    out << pad_right(pose_id(k), 5);
+    out << pad_right(generated_pose_id(k), 5);
     for (int c = 0; c < 6; ++c)
       out << pad_left(c < 3 ? fixed(d[c] / units::kMm, 3) : fixed(d[c] / units::kDeg, 4), 11);
     out << "\n";
@@ -153,7 +151,7 @@ nlohmann::json plan_json(const Design& nominal, const CalibrationPlanRequest& re
   for (std::size_t k = 0; k < run.plan.chosen.size(); ++k) {
     const Vec6<double>& d = run.candidates.displacements[run.plan.chosen[k]];
     poses.push_back(
-        {{"pose_id", pose_id(k)},
+        {{"pose_id", generated_pose_id(k)},
          {"displacement_mm", {d[0] / units::kMm, d[1] / units::kMm, d[2] / units::kMm}},
          {"rotation_deg", {d[3] / units::kDeg, d[4] / units::kDeg, d[5] / units::kDeg}}});
   }
