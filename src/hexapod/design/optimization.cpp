@@ -9,21 +9,6 @@
 namespace hexapod {
 namespace {
 
-// "resolution[theta_x, corner 3] = 1.2, allowed [-inf, 1]; ..." for an error message.
-std::string violations_text(const Violations& v) {
-  std::ostringstream text;
-  for (std::size_t k = 0; k < v.worst.size(); ++k) {
-    const ConstraintViolation& c = v.worst[k];
-    char buffer[160];
-    std::snprintf(buffer, sizeof buffer, "%s%s = %.6g, allowed [%.6g, %.6g]", k ? "; " : "",
-                  c.constraint.c_str(), c.value, c.lower, c.upper);
-    text << buffer;
-  }
-  if (v.total > static_cast<int>(v.worst.size()))
-    text << " (and " << v.total - static_cast<int>(v.worst.size()) << " more)";
-  return text.str();
-}
-
 OptimizationResult optimize_from(const OptimizationInput& input, bool require_feasible_start,
                                  const ProgressCallback& progress) {
   const DesignNlp nlp(input.spec, input.design, input.requirements,
@@ -63,6 +48,20 @@ OptimizationResult optimize_from(const OptimizationInput& input, bool require_fe
 }
 
 }  // namespace
+
+std::string violations_text(const Violations& v) {
+  std::ostringstream text;
+  for (std::size_t k = 0; k < v.worst.size(); ++k) {
+    const ConstraintViolation& c = v.worst[k];
+    char buffer[160];
+    std::snprintf(buffer, sizeof buffer, "%s%s = %.6g, allowed [%.6g, %.6g]", k ? "; " : "",
+                  c.constraint.c_str(), c.value, c.lower, c.upper);
+    text << buffer;
+  }
+  if (v.total > static_cast<int>(v.worst.size()))
+    text << " (and " << v.total - static_cast<int>(v.worst.size()) << " more)";
+  return text.str();
+}
 
 Violations worst_violations(const Nlp& nlp, const std::vector<double>& g, int count) {
   std::vector<std::pair<double, int>> violated;

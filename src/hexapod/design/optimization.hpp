@@ -67,6 +67,9 @@ struct Violations {
 };
 
 Violations worst_violations(const Nlp& nlp, const std::vector<double>& constraints, int count);
+// "resolution[theta_x, corner 3] = 1.2, allowed [-inf, 1]; ... (and 4 more)": for the
+// InfeasibleStart message and the verdict io words.
+std::string violations_text(const Violations& v);
 
 // How many violated constraints a result keeps (OptimizationResult::violations).
 inline constexpr int kReportedViolations = 3;

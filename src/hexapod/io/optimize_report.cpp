@@ -148,21 +148,6 @@ const char* kNotes =
     "Metrics are re-evaluated exactly at the optimum (no smoothing), at the nominal pose and the "
     "corners of the range of motion; the check uses its full sample of the range.\n";
 
-// "resolution[theta_x, corner 3] = 1.2, allowed [-inf, 1]; ... (and 4 more)"
-std::string violations_words(const Violations& v) {
-  std::ostringstream text;
-  for (std::size_t k = 0; k < v.worst.size(); ++k) {
-    const ConstraintViolation& c = v.worst[k];
-    char buffer[160];
-    std::snprintf(buffer, sizeof buffer, "%s%s = %.6g, allowed [%.6g, %.6g]", k ? "; " : "",
-                  c.constraint.c_str(), c.value, c.lower, c.upper);
-    text << buffer;
-  }
-  if (v.total > static_cast<int>(v.worst.size()))
-    text << " (and " << v.total - static_cast<int>(v.worst.size()) << " more)";
-  return text.str();
-}
-
 }  // namespace
 
 std::string optimize_verdict(const OptimizationResult& r) {
@@ -175,8 +160,7 @@ std::string optimize_verdict(const OptimizationResult& r) {
   std::vector<std::string> why;
   if (!r.converged) why.push_back("the solver did not converge (" + status + ")");
   if (!r.feasible)
-    why.push_back("the point violates the problem's constraints: " +
-                  violations_words(r.violations));
+    why.push_back("the point violates the problem's constraints: " + violations_text(r.violations));
   if (!r.check_pass) why.push_back("the optimized design fails the check");
   std::string verdict = "NOT OPTIMAL: ";
   for (std::size_t k = 0; k < why.size(); ++k) verdict += (k ? "; " : "") + why[k];
