@@ -14,6 +14,7 @@
 #include "hexapod/calibration/simulated_metrology.hpp"
 #include "hexapod/core/ring_geometry.hpp"
 #include "hexapod/core/units.hpp"
+#include "support/note_designs.hpp"
 
 namespace hexapod::calibration_run_test {
 namespace {
@@ -29,14 +30,6 @@ constexpr double kSameSum = 1e-12;  // relative
 constexpr double kExactLength = 1e-12;  // m
 constexpr double kExactPose = 1e-9;     // m and rad
 
-Design configuration_2() {
-  Design d;
-  d.name = "configuration 2";
-  d.rings = note::configuration(2);
-  d.geometry = ring_geometry(*d.rings);
-  return d;
-}
-
 SimulatedMetrology simulate(int poses, std::uint64_t pose_seed, double translation = 20 * kMm,
                             double rotation = 1 * kDeg, double noise = 1 * kUm) {
   SimulationOptions o;
@@ -46,13 +39,13 @@ SimulatedMetrology simulate(int poses, std::uint64_t pose_seed, double translati
   o.translation_range = translation;
   o.rotation_range = rotation;
   o.reading_noise = noise;
-  return simulate_metrology(configuration_2(), o);
+  return simulate_metrology(support::note_design(2), o);
 }
 
 TEST(CalibrationRunTest, SummariesAgreeWithTheFitAndTheCalibratedModelValidates) {
   const std::vector<Measurement> data = simulate(60, 3).measurements;
   const std::vector<Measurement> fresh = simulate(30, 4).measurements;
-  const CalibrationRun run = run_calibration(configuration_2(), data, {}, fresh);
+  const CalibrationRun run = run_calibration(support::note_design(2), data, {}, fresh);
   EXPECT_EQ(run.poses, 60);
   EXPECT_TRUE(run.converged);
   double before2 = 0, after2 = 0;
@@ -82,7 +75,7 @@ TEST(CalibrationRunTest, SummariesAgreeWithTheFitAndTheCalibratedModelValidates)
   EXPECT_LE(v.pose_calibrated.position_rms, v.pose_calibrated.position_max);
   EXPECT_LE(v.pose_calibrated.angle_rms, v.pose_calibrated.angle_max);
 
-  EXPECT_FALSE(run_calibration(configuration_2(), data, {}, std::nullopt).validation);
+  EXPECT_FALSE(run_calibration(support::note_design(2), data, {}, std::nullopt).validation);
 }
 
 TEST(CalibrationRunTest, AGrossReadingErrorIsDownWeightedByARobustLoss) {
@@ -92,7 +85,7 @@ TEST(CalibrationRunTest, AGrossReadingErrorIsDownWeightedByARobustLoss) {
   CalibrationOptions options;
   options.loss = Loss::kHuber;
   options.loss_scale = 10 * kUm;
-  const CalibrationRun run = run_calibration(configuration_2(), data, options, std::nullopt);
+  const CalibrationRun run = run_calibration(support::note_design(2), data, options, std::nullopt);
   bool found = false;
   for (const DownWeightedPose& d : run.down_weighted) {
     EXPECT_LT(d.weight, kOutlierWeight);
@@ -105,7 +98,7 @@ TEST(CalibrationRunTest, AGrossReadingErrorIsDownWeightedByARobustLoss) {
 
 TEST(CalibrationRunTest, ASmallRangeLeavesUndeterminedDirections) {
   const std::vector<Measurement> data = simulate(40, 5, 1 * kMm, 0.1 * kDeg).measurements;
-  const CalibrationRun run = run_calibration(configuration_2(), data, {}, std::nullopt);
+  const CalibrationRun run = run_calibration(support::note_design(2), data, {}, std::nullopt);
   for (int i = 0; i < kLegs; ++i) {
     EXPECT_EQ(run.undetermined[i].size(),
               static_cast<std::size_t>(run.fit.legs[i].null_directions.cols()));
@@ -130,7 +123,8 @@ TEST(CalibrationRunTest, ResidualsAndPoseErrorsVanishAtTheTruth) {
 }
 
 TEST(CalibrationRunTest, BadDataIsAnArgumentError) {
-  EXPECT_THROW(run_calibration(configuration_2(), {}, {}, std::nullopt), std::invalid_argument);
+  EXPECT_THROW(run_calibration(support::note_design(2), {}, {}, std::nullopt),
+               std::invalid_argument);
 }
 
 }  // namespace

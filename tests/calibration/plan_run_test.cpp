@@ -13,6 +13,7 @@
 #include "hexapod/core/kinematics.hpp"
 #include "hexapod/core/ring_geometry.hpp"
 #include "hexapod/core/units.hpp"
+#include "support/note_designs.hpp"
 
 namespace hexapod::plan_run_test {
 namespace {
@@ -22,14 +23,6 @@ using units::kMm;
 
 // Lengths of ~0.7 m recomputed in another order: a few ulps.
 constexpr double kSameLength = 1e-14;  // m
-
-Design configuration_2() {
-  Design d;
-  d.name = "configuration 2";
-  d.rings = note::configuration(2);
-  d.geometry = ring_geometry(*d.rings);
-  return d;
-}
 
 TEST(PlanRunTest, TheBoxLeavesOutTheAxesWithoutARange) {
   const RangeOfMotionRequirement box = calibration_box(2 * kMm, 0);
@@ -55,7 +48,7 @@ TEST(PlanRunTest, TheRandomSubsetIsDistinctAscendingAndFixedBySeed) {
 }
 
 TEST(PlanRunTest, ThePlanBeatsTheBaselineAndItsReadingsAreTheNominalOnes) {
-  const Design design = configuration_2();
+  const Design design = support::note_design(2);
   CalibrationPlanRequest request;
   request.poses = 20;
   request.candidates = 200;
@@ -82,7 +75,7 @@ TEST(PlanRunTest, ATinyBoxLeavesUndeterminedDirections) {
   request.candidates = 200;
   request.translation = 1 * kMm;
   request.rotation = 0.1 * kDeg;
-  const CalibrationPlanRun run = run_calibration_plan(configuration_2(), request);
+  const CalibrationPlanRun run = run_calibration_plan(support::note_design(2), request);
   std::size_t count = 0;
   for (int i = 0; i < kLegs; ++i) {
     EXPECT_EQ(run.undetermined[i].size(),
@@ -96,7 +89,7 @@ TEST(PlanRunTest, MorePosesThanCandidatesIsAnArgumentError) {
   CalibrationPlanRequest request;
   request.poses = 1000;
   request.candidates = 10;
-  EXPECT_THROW(run_calibration_plan(configuration_2(), request), std::invalid_argument);
+  EXPECT_THROW(run_calibration_plan(support::note_design(2), request), std::invalid_argument);
 }
 
 }  // namespace

@@ -12,17 +12,10 @@
 #include "hexapod/core/kinematics.hpp"
 #include "hexapod/core/ring_geometry.hpp"
 #include "hexapod/core/rotation.hpp"
+#include "support/note_designs.hpp"
 
 namespace hexapod::simulated_metrology_test {
 namespace {
-
-Design configuration_2() {
-  Design d;
-  d.name = "configuration 2";
-  d.rings = note::configuration(2);
-  d.geometry = ring_geometry(*d.rings);
-  return d;
-}
 
 // Lengths of ~0.8 m recomputed in another order: a few ulps.
 constexpr double kModelExact = 1e-14;  // m
@@ -30,10 +23,10 @@ constexpr double kModelExact = 1e-14;  // m
 TEST(SimulatedMetrology, SameSeedSameDataOtherSeedOther) {
   SimulationOptions o;
   o.poses = 20;
-  const SimulatedMetrology a = simulate_metrology(configuration_2(), o);
-  const SimulatedMetrology b = simulate_metrology(configuration_2(), o);
+  const SimulatedMetrology a = simulate_metrology(support::note_design(2), o);
+  const SimulatedMetrology b = simulate_metrology(support::note_design(2), o);
   o.seed = 2;
-  const SimulatedMetrology c = simulate_metrology(configuration_2(), o);
+  const SimulatedMetrology c = simulate_metrology(support::note_design(2), o);
   for (int n = 0; n < o.poses; ++n) {
     EXPECT_EQ(a.measurements[n].readings, b.measurements[n].readings);
     EXPECT_NE(a.measurements[n].readings, c.measurements[n].readings);
@@ -46,7 +39,7 @@ TEST(SimulatedMetrology, WithoutNoiseTheReadingsSatisfyTheModel) {
   o.poses = 50;
   o.reading_noise = 0;
   o.gain_error = 1e-4;
-  const SimulatedMetrology s = simulate_metrology(configuration_2(), o);
+  const SimulatedMetrology s = simulate_metrology(support::note_design(2), o);
   for (const Measurement& m : s.measurements) {
     const Vec6<double> lengths = leg_lengths(s.truth, m.base_T_platform);
     for (int i = 0; i < kLegs; ++i)
@@ -56,7 +49,7 @@ TEST(SimulatedMetrology, WithoutNoiseTheReadingsSatisfyTheModel) {
   // Without any error the readings are the nominal lengths.
   SimulationOptions none = o;
   none.joint_error = none.offset_error = none.gain_error = 0;
-  const Design d = configuration_2();
+  const Design d = support::note_design(2);
   const SimulatedMetrology exact = simulate_metrology(d, none);
   for (const Measurement& m : exact.measurements)
     for (int i = 0; i < kLegs; ++i)
@@ -70,7 +63,7 @@ TEST(SimulatedMetrology, ErrorsHaveTheirSizesAndPosesStayInTheBox) {
   o.poses = 5;
   o.joint_error = 0.3e-3;
   o.reading_noise = 2e-6;
-  const Design d = configuration_2();
+  const Design d = support::note_design(2);
   double joint_sum2 = 0, noise_sum2 = 0;
   int joints = 0, readings = 0;
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {
@@ -103,9 +96,9 @@ TEST(SimulatedMetrology, GivenPosesAreMeasuredAsTheyAreWithTheSameHexapod) {
   SimulationOptions o;
   o.poses = 5;
   o.reading_noise = 0;
-  const SimulatedMetrology drawn = simulate_metrology(configuration_2(), o);
+  const SimulatedMetrology drawn = simulate_metrology(support::note_design(2), o);
   o.at = {drawn.true_poses[3], drawn.true_poses[1]};
-  const SimulatedMetrology given = simulate_metrology(configuration_2(), o);
+  const SimulatedMetrology given = simulate_metrology(support::note_design(2), o);
   ASSERT_EQ(given.measurements.size(), 2u);
   EXPECT_EQ(given.truth.a_base[2], drawn.truth.a_base[2]);  // the as-built errors: same seed
   EXPECT_EQ(given.true_poses[0].translation, drawn.true_poses[3].translation);

@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,9 +13,12 @@
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/builtin_inputs.hpp"
 #include "hexapod/io/design_loader.hpp"
+#include "support/text_lines.hpp"
 
 namespace hexapod::io::calibration_report_test {
 namespace {
+
+using support::lines_of;
 
 using units::kMm;
 using units::kUm;
@@ -53,13 +55,6 @@ const Fixture& fixture() {
     return f;
   }();
   return f;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
 }
 
 // The index of the first line that starts with `prefix`, or -1.

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,9 +16,12 @@
 #include "hexapod/analysis/note_values.hpp"
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/check_row_text.hpp"
+#include "support/text_lines.hpp"
 
 namespace hexapod::io::check_report_test {
 namespace {
+
+using support::lines_of;
 
 constexpr double kMm = units::kMm;
 constexpr double kUm = units::kUm;
@@ -99,13 +101,6 @@ CheckResult hand_built() {
                     FirstModeDetail{"a | b | c", {}}});
   r.pass = false;
   return r;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
 }
 
 int unescaped_bars(const std::string& line) {

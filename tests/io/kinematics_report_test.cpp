@@ -4,25 +4,20 @@
 
 #include <gtest/gtest.h>
 
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "hexapod/analysis/note_values.hpp"
 #include "hexapod/core/units.hpp"
+#include "support/text_lines.hpp"
 
 namespace hexapod::io::kinematics_report_test {
 namespace {
 
+using support::lines_of;
+
 using units::kArcsec;
 using units::kUm;
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
 
 const KinematicsContext kContext{"design.yaml", ReferencePoint::kFocalPlane};
 

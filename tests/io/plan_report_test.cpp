@@ -5,16 +5,18 @@
 
 #include <gtest/gtest.h>
 
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "hexapod/io/builtin_inputs.hpp"
 #include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/metrology_csv.hpp"
+#include "support/text_lines.hpp"
 
 namespace hexapod::io::plan_report_test {
 namespace {
+
+using support::lines_of;
 
 // poses.csv holds 15 significant digits: readings of ~0.7 m to 1e-12 m.
 constexpr double kWrittenReading = 1e-12;  // m
@@ -41,13 +43,6 @@ const Fixture& fixture() {
     return f;
   }();
   return f;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
 }
 
 TEST(PlanReport, TextHasTheHeaderTheSigmaTableAndThePoses) {
