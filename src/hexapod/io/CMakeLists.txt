@@ -20,6 +20,7 @@ hexapod_layer(
           check_row_text.cpp
           design_loader.cpp
           design_writer.cpp
+          display_units.cpp
           elastic_figures.cpp
           elastic_report.cpp
           figure_style.cpp
