@@ -12,6 +12,7 @@ add_executable(
   optimize.cpp
   plan_calibration.cpp
   reproduce.cpp
+  run_record.cpp
   simulate_metrology.cpp)
 set(root ${PROJECT_BINARY_DIR}/include/cli)
 file(MAKE_DIRECTORY ${root}/hexapod)

@@ -11,6 +11,7 @@
 #include "hexapod/analysis/errors.hpp"
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/design_options.hpp"
+#include "hexapod/cli/run_record.hpp"
 #include "hexapod/io/analysis_report.hpp"
 #include "hexapod/io/analysis_results.hpp"
 #include "hexapod/io/elastic_report.hpp"
@@ -51,7 +52,8 @@ int run_analyze(const AnalyzeOptions& o) {
   const LoadedDesign loaded = load_design(o.design);
   ElasticOptions elastic = elastic_options(o);
   AnalysisOptions analysis;
-  io::ReportContext context{loaded.origin, io::kNoteToleranceSource};
+  io::ReportContext context{loaded.origin, io::kNoteToleranceSource,
+                            this_run({loaded.input}, o.design.overrides)};
   if (!o.requirements.empty()) {
     // The requirement set's tolerances (at its plane) and orientation range replace the note's.
     const LoadedRequirements req = load_requirements(o.requirements);
@@ -60,6 +62,7 @@ int run_analyze(const AnalyzeOptions& o) {
     analysis.tolerances = Tolerances{q.plane, {}};
     if (q.tolerances) analysis.tolerances.half_width = q.tolerances->half_width;
     context.tolerance_source = io::tolerance_source_text(q, req.origin);
+    context.provenance.inputs.push_back(req.input);
   }
   DesignAnalysis r;
   try {
@@ -74,7 +77,8 @@ int run_analyze(const AnalyzeOptions& o) {
   const std::string json = report.dump(2) + "\n";
   if (!o.output.dir.empty()) {
     io::OutputDirectory dir(o.output.dir, o.output.force);
-    io::write_analysis_results(dir, loaded.design, r, {loaded.origin, o.focus_move}, text, json,
+    io::write_analysis_results(dir, loaded.design, r,
+                               {loaded.origin, o.focus_move, context.provenance}, text, json,
                                std::cerr);
     dir.commit();
     std::cerr << "hexapod: wrote " << o.output.dir << "/\n";

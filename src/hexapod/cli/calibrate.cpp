@@ -11,7 +11,7 @@
 #include "hexapod/cli/calibration_options.hpp"
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/design_options.hpp"
-#include "hexapod/io/builtin_inputs.hpp"
+#include "hexapod/cli/run_record.hpp"
 #include "hexapod/io/calibration_report.hpp"
 #include "hexapod/io/calibration_results.hpp"
 #include "hexapod/io/input_error.hpp"
@@ -46,28 +46,32 @@ int run_calibrate(const CalibrateOptions& o) {
   options.loss = loss_option(o.loss);
   options.loss_scale =
       option_quantity("--loss-scale", o.loss_scale, static_cast<int>(io::Dimension::kLength));
-  const io::MetrologyData data = io::read_metrology_file(o.data);
+  const std::string data_text = io::read_file_text(o.data);
+  const io::MetrologyData data = io::read_metrology_text(data_text, o.data);
+  std::vector<io::InputRecord> inputs = {loaded.input, io::file_input("data", o.data, data_text)};
   const std::vector<Measurement> measured = io::metrology_measurements(data);
   std::optional<std::vector<Measurement>> validation;
   CalibrationRun run;
   try {
     check_calibration_input(measured, options);  // before the validation data is read
-    if (!o.validate.empty())
-      validation = io::metrology_measurements(io::read_metrology_file(o.validate));
+    if (!o.validate.empty()) {
+      const std::string text = io::read_file_text(o.validate);
+      validation = io::metrology_measurements(io::read_metrology_text(text, o.validate));
+      inputs.push_back(io::file_input("validation", o.validate, text));
+    }
     run = run_calibration(loaded.design, measured, options, validation);
   } catch (const std::invalid_argument& e) {
     throw io::InputError(o.data + ": " + e.what());
   }
-  const io::CalibrationContext context{loaded.origin, calibration_model_text(o.model),
-                                       o.model.noise, options.loss,
-                                       o.loss_scale,  o.validate};
+  const io::CalibrationContext context{loaded.origin,   calibration_model_text(o.model),
+                                       o.model.noise,   options.loss,
+                                       o.loss_scale,    o.validate,
+                                       this_run(inputs)};
   const std::string text = io::calibration_text(loaded.design, data, run, context);
   const std::string json = io::calibration_json(loaded.design, data, run, context).dump(2) + "\n";
   if (!o.output.dir.empty()) {
-    const std::string start_yaml =
-        o.design.empty() ? std::string(io::kDefaultDesignText) : io::read_file_text(o.design);
     io::OutputDirectory dir(o.output.dir, o.output.force);
-    io::write_calibration_results(dir, start_yaml, loaded.design, data, run, context, text, json);
+    io::write_calibration_results(dir, loaded.text, loaded.design, data, run, context, text, json);
     dir.commit();
     std::cerr << "hexapod: wrote " << o.output.dir << "/\n";
   }

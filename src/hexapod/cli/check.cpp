@@ -11,6 +11,7 @@
 #include "hexapod/analysis/errors.hpp"
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/design_options.hpp"
+#include "hexapod/cli/run_record.hpp"
 #include "hexapod/io/check_report.hpp"
 #include "hexapod/io/check_results.hpp"
 #include "hexapod/io/input_error.hpp"
@@ -37,7 +38,8 @@ int run_check_command(const CheckCliOptions& options) {
   } catch (const DesignError& e) {
     throw io::InputError(design.origin + " against " + req.origin + ": " + e.what());
   }
-  const io::CheckContext context{design.origin, req.origin};
+  const io::CheckContext context{design.origin, req.origin,
+                                 this_run({design.input, req.input}, options.design.overrides)};
   const std::string text = io::check_text(result, context);
   const std::string json = io::check_json(result, context).dump(2) + "\n";
   if (!options.output.dir.empty()) {

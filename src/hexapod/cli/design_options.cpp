@@ -5,6 +5,7 @@
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/quantity.hpp"
 #include "hexapod/io/requirements_loader.hpp"
+#include "hexapod/io/yaml_document.hpp"
 
 namespace hexapod::cli {
 
@@ -22,9 +23,14 @@ LoadedDesign load_design(const DesignOptions& options) {
   for (const std::string& text : options.overrides) overrides.push_back(io::parse_override(text));
   if (options.config.empty()) {
     return {io::load_design_text(io::kDefaultDesignText, io::kDefaultDesignName, overrides),
-            std::string("built-in default (") + io::kDefaultDesignName + ")"};
+            std::string("built-in default (") + io::kDefaultDesignName + ")",
+            io::kDefaultDesignText,
+            io::built_in_input("design", io::kDefaultDesignName, io::kDefaultDesignText, "")};
   }
-  return {io::load_design_file(options.config, overrides), options.config};
+  std::string text = io::read_file_text(options.config);
+  Design design = io::load_design_text(text, options.config, overrides);
+  io::InputRecord input = io::file_input("design", options.config, text);
+  return {std::move(design), options.config, std::move(text), std::move(input)};
 }
 
 void add_output_options(CLI::App& command, OutputOptions& options, const std::string& what) {
@@ -35,8 +41,11 @@ void add_output_options(CLI::App& command, OutputOptions& options, const std::st
 LoadedRequirements load_requirements(const std::string& path) {
   if (path.empty())
     return {io::load_requirements_text(io::kDefaultRequirementsText, io::kDefaultRequirementsName),
-            std::string("built-in default (") + io::kDefaultRequirementsName + ")"};
-  return {io::load_requirements_file(path), path};
+            std::string("built-in default (") + io::kDefaultRequirementsName + ")",
+            io::built_in_input("requirements", io::kDefaultRequirementsName,
+                               io::kDefaultRequirementsText, "--requirements")};
+  const std::string text = io::read_file_text(path);
+  return {io::load_requirements_text(text, path), path, io::file_input("requirements", path, text)};
 }
 
 void add_reference_option(CLI::App& command, std::string& reference_name) {

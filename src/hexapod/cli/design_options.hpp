@@ -10,6 +10,7 @@
 #include "hexapod/analysis/requirements.hpp"
 #include "hexapod/core/design.hpp"
 #include "hexapod/core/geometry.hpp"
+#include "hexapod/io/run_provenance.hpp"
 
 namespace hexapod::cli {
 
@@ -21,6 +22,8 @@ struct DesignOptions {
 struct LoadedDesign {
   Design design;
   std::string origin;  // the file name, or "built-in default (configs/...)"
+  std::string text;    // the bytes read: the file's, or the built-in copy's
+  io::InputRecord input;
 };
 
 void add_design_options(CLI::App& command, DesignOptions& options);
@@ -31,6 +34,7 @@ LoadedDesign load_design(const DesignOptions& options);
 struct LoadedRequirements {
   Requirements requirements;
   std::string origin;  // the file name, or "built-in default (configs/requirements/...)"
+  io::InputRecord input;
 };
 
 // The requirement set at `path`, or the built-in DECam RFI when it is empty. Throws io::InputError.

@@ -8,6 +8,7 @@
 #include "hexapod/analysis/reference_pose.hpp"
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/design_options.hpp"
+#include "hexapod/cli/run_record.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/kinematics_report.hpp"
 #include "hexapod/io/quantity.hpp"
@@ -50,7 +51,8 @@ int run_fk(const FkOptionsCli& o) {
     throw io::InputError(std::string("fk: no pose found for these leg lengths: ") +
                          fk_status_message(fk.fk.status) + " (after " +
                          std::to_string(fk.fk.iterations) + " iterations)");
-  const io::KinematicsContext context{loaded.origin, reference_point(o.reference)};
+  const io::KinematicsContext context{loaded.origin, reference_point(o.reference),
+                                      this_run({loaded.input}, o.design.overrides)};
   if (o.json)
     std::cout << io::fk_json(loaded.design, fk, context).dump(2) << '\n';
   else

@@ -6,6 +6,7 @@
 #include "hexapod/analysis/reference_pose.hpp"
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/design_options.hpp"
+#include "hexapod/cli/run_record.hpp"
 #include "hexapod/io/kinematics_report.hpp"
 #include "hexapod/io/quantity.hpp"
 
@@ -33,7 +34,8 @@ int run_ik(const IkOptions& o) {
   const ReferencePoint about = reference_point(o.reference);
   const LegLengthsForDisplacement ik =
       leg_lengths_for_displacement(loaded.design.geometry, about, dt, angles, o.small_angle);
-  const io::KinematicsContext context{loaded.origin, about};
+  const io::KinematicsContext context{loaded.origin, about,
+                                      this_run({loaded.input}, o.design.overrides)};
   if (o.json)
     std::cout << io::ik_json(loaded.design, ik, context).dump(2) << '\n';
   else

@@ -6,6 +6,8 @@
 
 #include "hexapod/analysis/errors.hpp"
 #include "hexapod/cli/commands.hpp"
+#include "hexapod/cli/run_record.hpp"
+#include "hexapod/io/build_revision.hpp"
 #include "hexapod/io/input_error.hpp"
 
 int main(int argc, char** argv) {
@@ -13,7 +15,8 @@ int main(int argc, char** argv) {
                ": design analysis of six-leg Gough-Stewart platforms (after Gutierrez & "
                "Stefanik, \"The math of the hexapod system\", Fermilab 2008)",
                "hexapod"};
-  app.set_version_flag("--version", "hexapod " HEXAPOD_VERSION);
+  app.set_version_flag("--version", std::string("hexapod " HEXAPOD_VERSION ", revision ") +
+                                        hexapod::io::build_revision());
   app.require_subcommand(1);
   hexapod::cli::Command command;
   hexapod::cli::setup_analyze(app, &command);
@@ -25,6 +28,7 @@ int main(int argc, char** argv) {
   hexapod::cli::setup_ik(app, &command);
   hexapod::cli::setup_fk(app, &command);
   hexapod::cli::setup_reproduce(app, &command);
+  hexapod::cli::record_command_line(argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -15,6 +15,7 @@
 #include "hexapod/analysis/errors.hpp"
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/design_options.hpp"
+#include "hexapod/cli/run_record.hpp"
 #include "hexapod/design/optimization.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/optimize_report.hpp"
@@ -58,7 +59,7 @@ int run_optimize(const OptimizeCliOptions& options) {
   if (options.threads) input.solver.threads = *options.threads;
   if (options.seed) input.solver.seed = *options.seed;
   const io::OptimizeContext context{problem.spec.name, problem.path, problem.design_path,
-                                    problem.requirements_path};
+                                    problem.requirements_path, this_run(problem.inputs)};
   const std::string out_dir =
       options.output.dir.empty()
           ? "results/" + std::filesystem::path(options.problem).stem().string()

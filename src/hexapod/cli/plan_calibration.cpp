@@ -10,6 +10,7 @@
 #include "hexapod/cli/calibration_options.hpp"
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/design_options.hpp"
+#include "hexapod/cli/run_record.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/plan_report.hpp"
 #include "hexapod/io/plan_results.hpp"
@@ -47,12 +48,18 @@ int run_plan(const PlanOptions& o) {
       request.translation + request.rotation == 0)
     throw io::InputError("--translation and --rotation must not be negative, nor both zero");
   request.about = reference_point(o.reference);
-  io::PlanContext context{
-      loaded.origin, calibration_model_text(o.model), o.model.noise, o.translation, o.rotation, ""};
+  io::PlanContext context{loaded.origin,
+                          calibration_model_text(o.model),
+                          o.model.noise,
+                          o.translation,
+                          o.rotation,
+                          "",
+                          this_run({loaded.input}, o.design.overrides)};
   if (!o.no_limits) {
     const LoadedRequirements req = load_requirements(o.requirements);
     request.limits = calibration_limits(loaded.design.geometry, req.requirements);
     context.limits_origin = req.origin;
+    context.provenance.inputs.push_back(req.input);
   }
   const CalibrationPlanRun run = run_calibration_plan(loaded.design, request);
   const std::string text = io::plan_text(loaded.design, request, run, context);

@@ -11,7 +11,7 @@
 #include "hexapod/calibration/simulated_metrology.hpp"
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/design_options.hpp"
-#include "hexapod/io/builtin_inputs.hpp"
+#include "hexapod/cli/run_record.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/quantity.hpp"
@@ -58,18 +58,22 @@ int run_simulate(const SimulateOptions& o) {
       {"--rotation", o.rotation, kAngle, s.rotation_range}};
   for (const auto& q : quantities) q.value = option_quantity(q.option, q.text, q.dimension);
   s.about = reference_point(o.reference);
-  if (!o.at.empty())
-    for (const io::MetrologyRow& row : io::read_metrology_file(o.at).rows)
+  std::vector<io::InputRecord> inputs = {loaded.input};
+  if (!o.at.empty()) {
+    const std::string text = io::read_file_text(o.at);
+    for (const io::MetrologyRow& row : io::read_metrology_text(text, o.at).rows)
       s.at.push_back(row.base_T_platform);
+    inputs.push_back(io::file_input("poses", o.at, text));
+  }
   for (const auto& q : quantities)
     if (!(q.value >= 0)) throw io::InputError(std::string(q.option) + ": must not be negative");
   const SimulatedMetrology sim = simulate_metrology(loaded.design, s);
   const io::SimulationContext context{
       loaded.origin,
-      o.design.config.empty() ? std::string(io::kDefaultDesignText)
-                              : io::read_file_text(o.design.config),
+      loaded.text,
       {o.seed, o.pose_seed, o.at, o.translation, o.rotation, s.about, o.joint_error, o.offset_error,
-       o.gain_error, o.noise, o.position_noise, o.angle_noise}};
+       o.gain_error, o.noise, o.position_noise, o.angle_noise},
+      this_run(inputs, o.design.overrides)};
   io::OutputDirectory dir(o.output.dir, o.output.force);
   io::write_simulation_results(dir, loaded.design, sim, context);
   dir.commit();

@@ -8,6 +8,18 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${default_config}
 file(READ ${default_config} HEXAPOD_DEFAULT_CONFIG_TEXT)
 file(READ ${default_requirements} HEXAPOD_DEFAULT_REQUIREMENTS_TEXT)
 configure_file(builtin_inputs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.cpp @ONLY)
+
+# The source revision (io/build_revision.hpp), regenerated at every build but replaced only when it
+# changed; compiled on its own, outside the unity file, so a new revision recompiles one line.
+find_package(Git QUIET)
+set(build_revision_cpp ${CMAKE_CURRENT_BINARY_DIR}/build_revision.cpp)
+add_custom_target(
+  hexapod_build_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DGIT=${GIT_EXECUTABLE}
+          -DOUTPUT=${build_revision_cpp} -P ${PROJECT_SOURCE_DIR}/cmake/HexapodRevision.cmake
+  BYPRODUCTS ${build_revision_cpp}
+  VERBATIM)
+set_source_files_properties(${build_revision_cpp} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 hexapod_layer(
   io
   SOURCES analysis_report.cpp
@@ -40,9 +52,13 @@ hexapod_layer(
           reproduction.cpp
           reproduction_results.cpp
           requirements_loader.cpp
+          run_provenance.cpp
           series_csv.cpp
+          sha256.cpp
           simulation_results.cpp
           yaml_document.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.cpp
+          ${build_revision_cpp}
   PUBLIC hexapod::design hexapod::calibration yaml-cpp nlohmann_json::nlohmann_json)
+add_dependencies(hexapod_io hexapod_build_revision)
 target_compile_definitions(hexapod_io PUBLIC HEXAPOD_VERSION="${PROJECT_VERSION}")

@@ -106,6 +106,7 @@ json analysis_json(const Design& design, const Analysis& a, const ReportContext&
   return {
       {"design",
        {{"name", design.name}, {"source", design.source}, {"file", context.design_origin}}},
+      {"provenance", provenance_json(context.provenance)},
       {"leg_lengths_mm", vector_json(a.leg_lengths, 1 / units::kMm)},
       {"planes",
        {{"motion_plate", plane_json(g, a.motion_plate)},
@@ -140,7 +141,7 @@ json analysis_json(const Design& design, const Analysis& a, const ReportContext&
 std::string analysis_text(const Design& design, const Analysis& a, const ReportContext& context) {
   const Geometry<double>& g = design.geometry;
   std::ostringstream out;
-  out << "hexapod analyze: " << design.name << "\n  design: " << context.design_origin << '\n';
+  out << "hexapod analyze: " << design.name << '\n' << provenance_text(context.provenance, "  ");
   if (!design.source.empty()) out << "  source: " << design.source << '\n';
 
   out << "\nLeg lengths at the nominal pose [mm]\n  " << pad_right("leg", 8);

@@ -9,12 +9,14 @@
 #include "hexapod/analysis/analysis.hpp"
 #include "hexapod/analysis/requirements.hpp"
 #include "hexapod/core/design.hpp"
+#include "hexapod/io/run_provenance.hpp"
 
 namespace hexapod::io {
 
 struct ReportContext {
   std::string design_origin;  // the file it came from, or "built-in default (...)"
   std::string tolerance_source;
+  RunProvenance provenance;  // the inputs read, the overrides, the command, version, revision
 };
 
 // The tolerance source when no requirement set is given: the note's RFI (note_rfi_tolerances).

@@ -16,7 +16,7 @@ constexpr double kSeriesStep = 1 * units::kDeg;  // gamma and delta0 steps of th
 
 void write_series(OutputDirectory& dir, const Design& design, const DesignAnalysis& r,
                   const AnalysisResultsContext& context) {
-  const std::string& origin = context.design_origin;
+  const RunProvenance& origin = context.provenance;
   dir.write("forces_vs_gamma.csv",
             force_series_csv(design, origin,
                              force_series(r.nominal.forces, note_series_thetas(), kSeriesStep)));

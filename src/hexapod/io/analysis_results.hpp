@@ -12,12 +12,14 @@
 #include "hexapod/analysis/design_analysis.hpp"
 #include "hexapod/core/design.hpp"
 #include "hexapod/io/output_dir.hpp"
+#include "hexapod/io/run_provenance.hpp"
 
 namespace hexapod::io {
 
 struct AnalysisResultsContext {
   std::string design_origin;  // the design file, or "built-in default (...)"
   std::string focus_move;     // the focus move as the user gave it: "10 mm"
+  RunProvenance provenance;   // the inputs read, the overrides, the command, version, revision
 };
 
 // Notes on `log` when gnuplot is missing. Throws InputError (a file that cannot be written,

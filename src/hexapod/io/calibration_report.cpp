@@ -139,6 +139,7 @@ std::string calibration_text(const Design& nominal, const MetrologyData& data,
   std::ostringstream out;
   out << "hexapod calibrate: " << nominal.name << " (" << context.design_origin << ") from "
       << data.source << " (" << run.poses << " poses)\n"
+      << provenance_text(context.provenance, "")
       << "model: |t + R b_i - a_i| = offset_i + gain_i reading_i; " << context.model << "; loss "
       << loss_name(context.loss) << (context.loss == Loss::kNone ? "" : " at " + context.loss_scale)
       << "\n\n";
@@ -169,6 +170,7 @@ nlohmann::json calibration_json(const Design& nominal, const MetrologyData& data
   nlohmann::json json;
   json["design"] = nominal.name;
   json["data"] = data.source;
+  json["provenance"] = provenance_json(context.provenance);
   json["poses"] = run.poses;
   json["residual_rms_mm"] = {{"before", run.rms_before / units::kMm},
                              {"after", run.rms_after / units::kMm}};

@@ -12,17 +12,19 @@ void write_calibration_results(OutputDirectory& dir, const std::string& start_ya
   LegReadings readings;
   readings.offset = run.fit.offsets;
   readings.gain = run.fit.gains;
-  dir.write("design.yaml",
-            joints_design_yaml(start_yaml, nominal.name + " as calibrated",
-                               "hexapod calibrate " + data.source, run.fit.geometry, readings,
-                               {"Calibrated by hexapod calibrate from " + data.source + " (" +
-                                    std::to_string(run.poses) + " poses)",
-                                "starting from the design " + context.design_origin}));
+  dir.write(
+      "design.yaml",
+      joints_design_yaml(start_yaml, nominal.name + " as calibrated",
+                         "hexapod calibrate " + data.source, run.fit.geometry, readings,
+                         with_provenance({"Calibrated by hexapod calibrate from " + data.source +
+                                              " (" + std::to_string(run.poses) + " poses)",
+                                          "starting from the design " + context.design_origin},
+                                         context.provenance)));
   dir.write("calibrate.txt", text);
   dir.write("calibrate.json", json);
   const bool figures = gnuplot_available();
-  dir.write("report.md", "# " + nominal.name + " calibrated from " + data.source + "\n\n```\n" +
-                             text + "```\n" +
+  dir.write("report.md", "# " + nominal.name + " calibrated from " + data.source + "\n\n" +
+                             provenance_markdown(context.provenance) + "\n```\n" + text + "```\n" +
                              (figures ? "\n![Leg-length residuals before and after the "
                                         "calibration](residuals.png)\n"
                                       : ""));

@@ -86,9 +86,7 @@ std::string check_verdict(const CheckResult& r) {
 std::string check_text(const CheckResult& r, const CheckContext& context) {
   std::ostringstream out;
   out << "hexapod check: " << r.design_name << " against " << r.requirements_name << "\n"
-      << "design: " << context.design_origin << "\n"
-      << "requirements: " << context.requirements_origin << "\n"
-      << "plane: " << reference_point_words(r.plane)
+      << provenance_text(context.provenance, "") << "plane: " << reference_point_words(r.plane)
       << " (tolerances, range of motion and deflection are about it)\n\n";
   std::size_t id_width = 11, required_width = 8, achieved_width = 8, margin_width = 6;
   for (const CheckRow& row : r.rows) {
@@ -138,7 +136,8 @@ nlohmann::json check_json(const CheckResult& r, const CheckContext& context) {
       {"design", {{"name", r.design_name}, {"file", context.design_origin}}},
       {"requirement_set", {{"name", r.requirements_name}, {"file", context.requirements_origin}}},
       {"plane", std::string(reference_point_name(r.plane))},
-      {"requirements", rows}};
+      {"requirements", rows},
+      {"provenance", provenance_json(context.provenance)}};
   if (r.range) {
     const RangeOfMotionAnalysis& a = *r.range;
     // A capped scale means "at least this": nothing bound up to the search's cap.
@@ -167,7 +166,8 @@ std::string check_markdown(const CheckResult& r, const CheckContext& context,
       << "- Plane: the " << reference_point_words(r.plane)
       << " (tolerances, range of motion and deflection are about it)\n";
   if (r.range) out << "- " << range_summary(r) << "\n";
-  out << "\n## Requirements\n\n"
+  out << "\n"
+      << provenance_markdown(context.provenance) << "\n## Requirements\n\n"
       << "| requirement | source | required | achieved | margin | result | driven by |\n"
       << "|---|---|---:|---:|---:|---|---|\n";
   for (const CheckRow& row : r.rows) {

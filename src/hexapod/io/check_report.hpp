@@ -9,12 +9,14 @@
 #include <vector>
 
 #include "hexapod/analysis/check.hpp"
+#include "hexapod/io/run_provenance.hpp"
 
 namespace hexapod::io {
 
 struct CheckContext {
   std::string design_origin;        // the design file, or "built-in default (...)"
   std::string requirements_origin;  // the requirements file, or "built-in default (...)"
+  RunProvenance provenance;  // the inputs read, the overrides, the command, version, revision
 };
 
 // One row's numbers in its display unit: "12.34 um", "<= 50.00 um", "+1.310 mm" (a shortfall that

@@ -27,9 +27,10 @@ std::string ik_text(const Design& design, const LegLengthsForDisplacement& ik,
   const Vec3<double>& dt = ik.translation;
   const Vec3<double>& angles = ik.angles;
   std::ostringstream out;
-  out << "hexapod ik: " << design.name << " (" << context.design_origin << ")\n"
-      << "  pose about the " << reference_point_name(context.about)
-      << ": dx = " << fixed(dt.x() / units::kUm, 3) << " um, dy = " << fixed(dt.y() / units::kUm, 3)
+  out << "hexapod ik: " << design.name << '\n'
+      << provenance_text(context.provenance, "  ") << "  pose about the "
+      << reference_point_name(context.about) << ": dx = " << fixed(dt.x() / units::kUm, 3)
+      << " um, dy = " << fixed(dt.y() / units::kUm, 3)
       << " um, dz = " << fixed(dt.z() / units::kUm, 3)
       << " um; theta_x = " << fixed(angles.x() / units::kArcsec, 3)
       << " arcsec, theta_y = " << fixed(angles.y() / units::kArcsec, 3)
@@ -48,6 +49,7 @@ nlohmann::json ik_json(const Design& design, const LegLengthsForDisplacement& ik
                        const KinematicsContext& context) {
   nlohmann::json out = {
       {"design", design_entry(design, context)},
+      {"provenance", provenance_json(context.provenance)},
       {"reference", std::string(reference_point_name(context.about))},
       {"rotation", ik.small_angle ? "small-angle I + Mx tx + My ty + Mz tz (note Eq. 36)"
                                   : "exact Rx Ry Rz (note Eq. 33)"},
@@ -65,9 +67,9 @@ nlohmann::json ik_json(const Design& design, const LegLengthsForDisplacement& ik
 std::string fk_text(const Design& design, const DisplacementForLengths& fk,
                     const KinematicsContext& context) {
   std::ostringstream out;
-  out << "hexapod fk: " << design.name << " (" << context.design_origin << ")\n"
-      << "  pose about the " << reference_point_name(context.about)
-      << " (R = Rx Ry Rz, note Eq. 33):\n";
+  out << "hexapod fk: " << design.name << '\n'
+      << provenance_text(context.provenance, "  ") << "  pose about the "
+      << reference_point_name(context.about) << " (R = Rx Ry Rz, note Eq. 33):\n";
   const char* names[3] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k)
     out << "    d" << names[k] << " = " << pad_left(fixed(fk.translation[k] / units::kUm, 4), 14)
@@ -83,6 +85,7 @@ std::string fk_text(const Design& design, const DisplacementForLengths& fk,
 nlohmann::json fk_json(const Design& design, const DisplacementForLengths& fk,
                        const KinematicsContext& context) {
   return {{"design", design_entry(design, context)},
+          {"provenance", provenance_json(context.provenance)},
           {"reference", std::string(reference_point_name(context.about))},
           {"translation_um", um_triple(fk.translation)},
           {"rotation_arcsec", arcsec_triple(fk.angles)},

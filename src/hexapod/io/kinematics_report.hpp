@@ -8,12 +8,14 @@
 
 #include "hexapod/analysis/reference_pose.hpp"
 #include "hexapod/core/design.hpp"
+#include "hexapod/io/run_provenance.hpp"
 
 namespace hexapod::io {
 
 struct KinematicsContext {
   std::string design_origin;  // the design file, or "built-in default (...)"
   ReferencePoint about = ReferencePoint::kMotionPlate;
+  RunProvenance provenance;  // the inputs read, the overrides, the command, version, revision
 };
 
 std::string ik_text(const Design& design, const LegLengthsForDisplacement& ik,

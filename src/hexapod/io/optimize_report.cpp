@@ -170,9 +170,9 @@ std::string optimize_verdict(const OptimizationResult& r) {
 std::string optimize_text(const OptimizationInput& input, const OptimizationResult& r,
                           const OptimizeContext& context) {
   std::ostringstream out;
-  out << "hexapod optimize: " << context.problem_name << " (" << context.problem_origin << ")\n"
-      << "start: " << input.design.name << " (" << context.design_origin << ")\n"
-      << "requirements: " << input.requirements.name << " (" << context.requirements_origin << ")\n"
+  out << "hexapod optimize: " << context.problem_name << "\n"
+      << provenance_text(context.provenance, "") << "start: " << input.design.name << "\n"
+      << "requirement set: " << input.requirements.name << "\n"
       << "objective: " << objective_words(input) << "\n"
       << "solver: " << solver_words(input, r) << "\n\n"
       << variable_table(input, r).text() << "\n"
@@ -232,6 +232,7 @@ std::string optimize_markdown(const OptimizationInput& input, const Optimization
       << "`)\n"
       << "- objective: " << objective_words(input) << "\n"
       << "- solver: " << solver_words(input, r) << "\n\n"
+      << provenance_markdown(context.provenance) << "\n"
       << "**" << optimize_verdict(r) << "**\n\n"
       << "## Variables\n\n"
       << variable_table(input, r).markdown() << "\n## Metrics\n\n"
@@ -252,9 +253,10 @@ std::string pareto_text(const OptimizationInput& input, const std::vector<Pareto
   const MetricInfo& swept = metric_info(sweep.metric);
   const MetricInfo& objective = metric_info(input.spec.objective.terms.front().metric);
   std::ostringstream out;
-  out << "hexapod optimize: " << context.problem_name << " (" << context.problem_origin << ")\n"
-      << "Pareto sweep: " << objective_words(input) << " with " << swept.name
-      << (swept.aggregate == Aggregate::kMin ? " >= " : " <= ") << "each bound\n\n";
+  out << "hexapod optimize: " << context.problem_name << "\n"
+      << provenance_text(context.provenance, "") << "Pareto sweep: " << objective_words(input)
+      << " with " << swept.name << (swept.aggregate == Aggregate::kMin ? " >= " : " <= ")
+      << "each bound\n\n";
   Table t{{{"bound", objective.name, swept.name, "converged", "feasible", "check"}}};
   for (const ParetoPoint& p : points) {
     t.rows.push_back(

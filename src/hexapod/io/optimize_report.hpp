@@ -12,6 +12,7 @@
 #include "hexapod/io/check_report.hpp"
 #include "hexapod/io/figure_style.hpp"
 #include "hexapod/io/plot.hpp"
+#include "hexapod/io/run_provenance.hpp"
 
 namespace hexapod::io {
 
@@ -20,6 +21,7 @@ struct OptimizeContext {
   std::string problem_origin;       // the problem file as given
   std::string design_origin;        // the starting design's file
   std::string requirements_origin;  // the requirement set's file
+  RunProvenance provenance;  // the inputs read, the overrides, the command, version, revision
 };
 
 // One line: "OPTIMAL: the solver converged (STATUS), ...", "NOT OPTIMAL: " and each of what

@@ -99,7 +99,7 @@ std::string plan_text(const Design& nominal, const CalibrationPlanRequest& reque
   std::ostringstream out;
   out << "hexapod plan-calibration: " << request.poses << " poses for " << nominal.name << " ("
       << context.design_origin << ")\n"
-      << "model: " << context.model << "\n"
+      << provenance_text(context.provenance, "") << "model: " << context.model << "\n"
       << candidates_line(request, run, context) << "\n"
       << "plan: D-optimal (the largest sum over the legs of log det of the information), greedy "
          "then "
@@ -158,6 +158,7 @@ nlohmann::json plan_json(const Design& nominal, const CalibrationPlanRequest& re
   nlohmann::json json;
   json["design"] = nominal.name;
   json["poses"] = request.poses;
+  json["provenance"] = provenance_json(context.provenance);
   json["candidates"] = {{"generated", run.candidates.generated},
                         {"inside_limits", static_cast<int>(run.candidates.poses.size())}};
   json["reference"] = std::string(reference_point_name(request.about));
@@ -176,12 +177,14 @@ std::string plan_poses_csv(const Design& nominal, const CalibrationPlanRequest& 
                            const CalibrationPlanRun& run, const PlanContext& context) {
   return metrology_csv(
       metrology_data("hexapod plan-calibration", run.expected),
-      {"Planned by hexapod plan-calibration for " + nominal.name + " (" + context.design_origin +
-           "): " + std::to_string(request.poses) + " D-optimal poses in +-" + context.translation +
-           ", +-" + context.rotation + " about the " +
-           std::string(reference_point_words(request.about)),
-       "L1..L6: the nominal design's readings at each pose (what to expect), not measurements; "
-       "measure them, or simulate with simulate-metrology --at"});
+      with_provenance(
+          {"Planned by hexapod plan-calibration for " + nominal.name + " (" +
+               context.design_origin + "): " + std::to_string(request.poses) +
+               " D-optimal poses in +-" + context.translation + ", +-" + context.rotation +
+               " about the " + std::string(reference_point_words(request.about)),
+           "L1..L6: the nominal design's readings at each pose (what to expect), not measurements; "
+           "measure them, or simulate with simulate-metrology --at"},
+          context.provenance));
 }
 
 }  // namespace hexapod::io

@@ -15,6 +15,7 @@
 
 #include "hexapod/calibration/plan_run.hpp"
 #include "hexapod/core/design.hpp"
+#include "hexapod/io/run_provenance.hpp"
 
 namespace hexapod::io {
 
@@ -24,6 +25,7 @@ struct PlanContext {
   // As the user gave them: "1 um", "20 mm", "1 deg".
   std::string noise, translation, rotation;
   std::string limits_origin;  // the requirement set whose limits the poses respect; empty: none
+  RunProvenance provenance;   // the inputs read, the overrides, the command, version, revision
 };
 
 std::string plan_text(const Design& nominal, const CalibrationPlanRequest& request,

@@ -407,10 +407,20 @@ LoadedProblem read_problem(const Document& doc, const YAML::Node& root, const st
   const Value design = top.required("design");
   problem.design = load_named_file<Design>(
       doc, design, base_dir, "design",
-      [](const std::string& file) { return load_design_file(file); }, &problem.design_path);
-  problem.requirements =
-      load_named_file<Requirements>(doc, top.required("requirements"), base_dir, "requirement set",
-                                    load_requirements_file, &problem.requirements_path);
+      [&problem](const std::string& file) {
+        problem.design_text = read_file_text(file);
+        problem.inputs.push_back(file_input("design", file, problem.design_text));
+        return load_design_text(problem.design_text, file);
+      },
+      &problem.design_path);
+  problem.requirements = load_named_file<Requirements>(
+      doc, top.required("requirements"), base_dir, "requirement set",
+      [&problem](const std::string& file) {
+        const std::string text = read_file_text(file);
+        problem.inputs.push_back(file_input("requirements", file, text));
+        return load_requirements_text(text, file);
+      },
+      &problem.requirements_path);
   const std::optional<Value> parametrization = top.optional("parametrization");
   if (parametrization)
     spec.parametrization = static_cast<Parametrization>(
@@ -453,8 +463,11 @@ LoadedProblem load_problem_text(const std::string& yaml_text, const std::string&
 }
 
 LoadedProblem load_problem_file(const std::string& path) {
-  return load_problem_text(read_file_text(path), path,
-                           std::filesystem::path(path).parent_path().string());
+  const std::string text = read_file_text(path);
+  LoadedProblem problem =
+      load_problem_text(text, path, std::filesystem::path(path).parent_path().string());
+  problem.inputs.insert(problem.inputs.begin(), file_input("problem", path, text));
+  return problem;
 }
 
 }  // namespace hexapod::io

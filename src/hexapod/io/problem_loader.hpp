@@ -14,6 +14,7 @@
 #include "hexapod/analysis/requirements.hpp"
 #include "hexapod/core/design.hpp"
 #include "hexapod/design/problem_spec.hpp"
+#include "hexapod/io/run_provenance.hpp"
 #include "hexapod/solvers/solve.hpp"
 
 namespace hexapod::io {
@@ -25,6 +26,10 @@ struct LoadedProblem {
   Requirements requirements;  // the requirement set the constraints come from
   std::string path;           // the problem file as given (the display name for text)
   std::string design_path, requirements_path;  // as resolved against the problem's directory
+  std::string design_text;                     // the starting design's file as read
+  // Every file read, with its SHA-256: the problem (load_problem_file only), the design and the
+  // requirement set.
+  std::vector<InputRecord> inputs;
   // values_from_rings(spec.parametrization, *design.rings): the start, with a free variable's
   // value moved onto its bound when it misses it by rounding only (kBoundRounding).
   std::vector<double> start_values;

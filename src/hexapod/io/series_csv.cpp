@@ -13,21 +13,21 @@ namespace {
 // Ten significant digits: far finer than any plotted or tabulated figure needs.
 constexpr int kSeriesDigits = 10;
 
-void provenance(std::ostringstream& out, const Design& design, const std::string& origin,
-                const char* what) {
-  out << "# hexapod " << HEXAPOD_VERSION << ": " << what << '\n'
-      << "# design: " << design.name << " (" << origin << ")\n";
+void provenance_header(std::ostringstream& out, const Design& design,
+                       const RunProvenance& provenance, const char* what) {
+  out << "# " << what << '\n' << "# design name: " << design.name << '\n';
+  for (const std::string& line : provenance_comment_lines(provenance)) out << "# " << line << '\n';
 }
 
 }  // namespace
 
-std::string force_series_csv(const Design& design, const std::string& design_origin,
+std::string force_series_csv(const Design& design, const RunProvenance& provenance,
                              const std::vector<ForceSeriesPoint>& series) {
   std::ostringstream out;
-  provenance(out, design, design_origin,
-             "actuator force per unit payload weight F/w over the telescope orientation "
-             "(note Figures 3-6); positive = compression; gravity g = (sin theta cos gamma, "
-             "-sin theta sin gamma, -cos theta) in the hexapod frame");
+  provenance_header(out, design, provenance,
+                    "actuator force per unit payload weight F/w over the telescope orientation "
+                    "(note Figures 3-6); positive = compression; gravity g = (sin theta cos gamma, "
+                    "-sin theta sin gamma, -cos theta) in the hexapod frame");
   out << "theta_deg,gamma_deg";
   for (int i = 1; i <= kLegs; ++i) out << ",F" << i << "_per_w";
   out << '\n';
@@ -40,7 +40,7 @@ std::string force_series_csv(const Design& design, const std::string& design_ori
   return out.str();
 }
 
-std::string resolution_series_csv(const Design& design, const std::string& design_origin,
+std::string resolution_series_csv(const Design& design, const RunProvenance& provenance,
                                   ReferencePoint plane,
                                   const std::vector<ResolutionSeriesPoint>& series) {
   std::ostringstream out;
@@ -48,7 +48,7 @@ std::string resolution_series_csv(const Design& design, const std::string& desig
                            std::string(reference_point_name(plane)) +
                            " as the joints turn about z by delta0 (note Figure 7); um per um of "
                            "leg for x, y, z and arcsec per um for rotations";
-  provenance(out, design, design_origin, what.c_str());
+  provenance_header(out, design, provenance, what.c_str());
   out << "delta0_deg";
   for (const char* axis : {"x", "y", "z", "theta_x", "theta_y", "theta_z"})
     out << ",h_" << axis << "_per_S_L";
@@ -64,11 +64,11 @@ std::string resolution_series_csv(const Design& design, const std::string& desig
   return out.str();
 }
 
-std::string deflection_series_csv(const Design& design, const std::string& design_origin,
+std::string deflection_series_csv(const Design& design, const RunProvenance& provenance,
                                   const std::string& what,
                                   const std::vector<DeflectionSeriesPoint>& series) {
   std::ostringstream out;
-  provenance(out, design, design_origin, what.c_str());
+  provenance_header(out, design, provenance, what.c_str());
   out << "theta_deg,gamma_deg,dx_um,dy_um,dz_um,dtheta_x_arcsec,dtheta_y_arcsec,dtheta_z_arcsec\n";
   for (const DeflectionSeriesPoint& p : series) {
     out << significant(p.theta / units::kDeg, kSeriesDigits) << ','
@@ -80,14 +80,14 @@ std::string deflection_series_csv(const Design& design, const std::string& desig
   return out.str();
 }
 
-std::string modes_csv(const Design& design, const std::string& design_origin,
+std::string modes_csv(const Design& design, const RunProvenance& provenance,
                       const ModalAnalysis& modal) {
   std::ostringstream out;
   const std::string what =
       "vibration modes K v = omega^2 M v about the centre of mass (note Appendix C); shares of "
       "the kinetic energy per coordinate; vector in m and rad, mass-normalized; inertia " +
       inertia_source_text(modal.inertia_source);
-  provenance(out, design, design_origin, what.c_str());
+  provenance_header(out, design, provenance, what.c_str());
   out << "mode,frequency_hz,name";
   for (const char* axis : {"x", "y", "z", "theta_x", "theta_y", "theta_z"})
     out << ",share_" << axis;

@@ -9,8 +9,9 @@ namespace hexapod::io {
 namespace {
 
 std::vector<std::string> simulation_header(const SimulationContext& context) {
-  return {"Simulated by hexapod simulate-metrology from " + context.design_origin,
-          simulation_settings_text(context.settings)};
+  return with_provenance({"Simulated by hexapod simulate-metrology from " + context.design_origin,
+                          simulation_settings_text(context.settings)},
+                         context.provenance);
 }
 
 }  // namespace

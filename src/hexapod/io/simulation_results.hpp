@@ -12,6 +12,7 @@
 #include "hexapod/calibration/simulated_metrology.hpp"
 #include "hexapod/core/design.hpp"
 #include "hexapod/io/output_dir.hpp"
+#include "hexapod/io/run_provenance.hpp"
 
 namespace hexapod::io {
 
@@ -36,6 +37,7 @@ struct SimulationContext {
   // those are not carried over; the geometry and readings are the simulated ones).
   std::string start_yaml;
   SimulationSettings settings;
+  RunProvenance provenance;  // the inputs read, the overrides, the command, version, revision
 };
 
 // Throws InputError when a file cannot be written.
