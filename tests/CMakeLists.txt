@@ -109,6 +109,8 @@ hexapod_add_tests(
           reproduction_doc_test.cpp
           reproduction_results_test.cpp
           requirements_loader_test.cpp
+          run_provenance_test.cpp
+          sha256_test.cpp
           simulation_results_test.cpp
           variations_test.cpp
           yaml_document_test.cpp
@@ -130,6 +132,7 @@ hexapod_add_tests(
           main_cli_test.cpp
           optimize_cli_test.cpp
           plan_calibration_cli_test.cpp
+          provenance_cli_test.cpp
           simulate_metrology_cli_test.cpp
   LINK hexapod::io)
 add_dependencies(hexapod_cli_tests hexapod)

@@ -1,12 +1,17 @@
 // The worked examples in README.md, docs/check.md, docs/optimization.md and docs/calibration.md
 // are real output: each fenced block that starts with a command's first line must equal what that
-// command prints now.
+// command prints now, but for one word: the header's "revision REV" names the commit the binary
+// was built from, which changes with every commit, so the docs show "revision <rev>" and the
+// binary's own revision (from `hexapod --version`) is replaced by that placeholder here.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
 #include <utility>
+#include <vector>
 
+#include "hexapod/io/run_provenance.hpp"
+#include "hexapod/io/sha256.hpp"
 #include "support/run_command.hpp"
 
 namespace hexapod::support::docs_examples_test {
@@ -30,17 +35,30 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text;
 }
 
-// `rename` maps a scratch directory back to the one the doc shows (commands that read files
-// another documented command wrote).
+// The revision this binary was built from: "hexapod VERSION, revision REV" from --version.
+std::string binary_revision() {
+  const std::string version = run_hexapod("--version").out;
+  const std::string lead = ", revision ";
+  const std::size_t at = version.find(lead);
+  if (at == std::string::npos) return "";
+  return version.substr(at + lead.size(), version.find('\n') - at - lead.size());
+}
+
+// `renames` map what differs from run to run back to what the doc shows: a scratch directory to
+// the one the doc names (commands that read files another documented command wrote), and the
+// hashes of such files, which record the command that wrote them and so its paths, to a
+// placeholder.
 void expect_documented(const std::string& doc_name, const std::string& arguments,
                        const std::string& first_line,
-                       const std::pair<std::string, std::string>& rename = {}) {
+                       const std::vector<std::pair<std::string, std::string>>& renames = {}) {
   const std::string doc = read_file(kSource + "/" + doc_name);
   const std::string block = block_starting_with(doc, first_line);
   ASSERT_FALSE(block.empty()) << doc_name << " has no example starting with: " << first_line;
   const CommandResult r = run_hexapod(arguments);
-  const std::string out =
-      rename.first.empty() ? r.out : replaced(r.out, rename.first, rename.second);
+  const std::string revision = binary_revision();
+  ASSERT_FALSE(revision.empty()) << "hexapod --version names no revision";
+  std::string out = replaced(r.out, "revision " + revision + "\n", "revision <rev>\n");
+  for (const auto& [from, to] : renames) out = replaced(out, from, to);
   EXPECT_EQ(block, out) << doc_name << " is out of date: regenerate the example of `hexapod "
                         << arguments << "`";
 }
@@ -58,6 +76,11 @@ TEST(DocsExamples, CheckOfTheRubinHexapod) {
   // names print as the docs show them.
   expect_documented("docs/check.md", kRubinArguments, "hexapod check: Rubin");
   expect_documented("README.md", kRubinArguments, "hexapod check: Rubin");
+}
+
+// The short hash the text header shows for a file.
+std::string short_hash(const std::filesystem::path& file) {
+  return io::sha256_hex(read_file(file)).substr(0, io::kShortHashDigits);
 }
 
 // optimize writes its results too: into a scratch directory, which does not change what it prints.
@@ -101,7 +124,10 @@ TEST(DocsExamples, CalibrateOnSimulatedMetrology) {
   expect_documented("docs/calibration.md",
                     "calibrate " + design + " " + dir + "/sim-fit/data.csv --validate " + dir +
                         "/sim-fresh/data.csv",
-                    "hexapod calibrate: DECam configuration 2", {dir, "results"});
+                    "hexapod calibrate: DECam configuration 2",
+                    {{dir, "results"},
+                     {short_hash(scratch / "sim-fit/data.csv"), "<hash>"},
+                     {short_hash(scratch / "sim-fresh/data.csv"), "<hash>"}});
   expect_documented("docs/calibration.md", "plan-calibration " + design + " --poses 30",
                     "hexapod plan-calibration: 30 poses");
   std::filesystem::remove_all(scratch);
