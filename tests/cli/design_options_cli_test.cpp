@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "support/run_command.hpp"
 
@@ -18,12 +19,21 @@ TEST(DesignOptionsCli, TheBuiltInRequirementsAreTheShippedFile) {
   const CommandResult shipped = run_hexapod("check --json --requirements " + file);
   ASSERT_EQ(builtin.status, 0) << builtin.err;
   ASSERT_EQ(shipped.status, 0) << shipped.err;
-  const std::string origin_builtin = "built-in default (configs/requirements/decam-rfi.yaml)";
-  std::string expected = shipped.out;
-  const std::size_t at = expected.find(file);
-  ASSERT_NE(at, std::string::npos);
-  expected.replace(at, file.size(), origin_builtin);
-  EXPECT_EQ(builtin.out, expected);  // the same numbers; only the origin differs
+  nlohmann::json from_builtin = nlohmann::json::parse(builtin.out);
+  nlohmann::json from_shipped = nlohmann::json::parse(shipped.out);
+  // The same bytes: the built-in copy's hash is the shipped file's.
+  const nlohmann::json& builtin_input = from_builtin["provenance"]["inputs"][1];
+  const nlohmann::json& shipped_input = from_shipped["provenance"]["inputs"][1];
+  EXPECT_EQ(builtin_input["path"], "built-in: configs/requirements/decam-rfi.yaml");
+  EXPECT_EQ(builtin_input["built_in"], true);
+  EXPECT_EQ(shipped_input["path"], file);
+  EXPECT_EQ(builtin_input["sha256"], shipped_input["sha256"]);
+  // The same numbers; only the origin (and the provenance, the command line) differs.
+  from_builtin.erase("provenance");
+  from_shipped.erase("provenance");
+  from_shipped["requirement_set"]["file"] =
+      "built-in default (configs/requirements/decam-rfi.yaml)";
+  EXPECT_EQ(from_builtin, from_shipped);
 }
 
 TEST(DesignOptionsCli, BadOptionValuesNameTheOption) {

@@ -35,8 +35,10 @@ TEST(OptimizeCli, MinForceConvergesAndItsDesignPassesCheck) {
   EXPECT_EQ(r.out.find("nan"), std::string::npos);
   for (const char* file : {"design.yaml", "history.csv", "optimize.txt", "report.md"})
     EXPECT_TRUE(fs::exists(dir / file)) << file;
-  EXPECT_EQ(read_file(dir / "history.csv").rfind("start,iteration,objective,max_violation\n", 0),
-            0u);
+  // The provenance comment lines, then the header row.
+  const std::string history = read_file(dir / "history.csv");
+  EXPECT_EQ(history.rfind("# command: ", 0), 0u) << history.substr(0, 200);
+  EXPECT_NE(history.find("\nstart,iteration,objective,max_violation\n"), std::string::npos);
   const CommandResult check = run_hexapod("check " + (dir / "design.yaml").string());
   EXPECT_EQ(check.status, 0) << check.err << check.out;
   EXPECT_NE(check.out.find("PASS:"), std::string::npos);

@@ -8,22 +8,30 @@
 #include "hexapod/analysis/analysis.hpp"
 #include "hexapod/analysis/note_values.hpp"
 #include "hexapod/core/units.hpp"
+#include "hexapod/io/sha256.hpp"
 
 namespace hexapod::io::analysis_report_test {
 namespace {
 
-const ReportContext kContext{"test design file", "test tolerances"};
+const ReportContext kContext{
+    "test design file", "test tolerances",
+    RunProvenance{{"hexapod", "analyze"}, {file_input("design", "d.yaml", "x")}, {}, "1.0", "r"}};
 
 TEST(AnalysisReport, TextAndJsonOfConfigurationTwo) {
   const Design design = note::design(2);
   const Analysis a = analyze(design.geometry);
   const std::string text = analysis_text(design, a, kContext);
-  EXPECT_NE(text.find("design: test design file"), std::string::npos);
+  // The header names the input with its short hash, and the JSON carries the provenance.
+  EXPECT_NE(text.find("\n  design: d.yaml (sha256 " + sha256_hex("x").substr(0, 12) + ")\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\n  hexapod 1.0, revision r\n"), std::string::npos) << text;
   EXPECT_NE(text.find("tolerances: test tolerances"), std::string::npos);
   EXPECT_NE(text.find("required actuator step: 3.30 um (set by theta_x)"), std::string::npos);
   const nlohmann::json j = analysis_json(design, a, kContext);
   EXPECT_NEAR(j["steps"]["required_um"].get<double>(), a.steps.required_step / units::kUm, 1e-12);
   EXPECT_EQ(j["steps"]["limiting_axis"], "theta_x");
+  EXPECT_EQ(j["provenance"], provenance_json(kContext.provenance));
   EXPECT_EQ(j["steps"]["allowed_um"].size(), 5u);  // x, y, z, theta_x, theta_y have tolerances
 }
 

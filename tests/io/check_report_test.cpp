@@ -35,7 +35,14 @@ double half_last_digit(const std::string& number) {
   return 0.5 * std::pow(10.0, -decimals) * (1 + 1e-9);
 }
 
-const CheckContext kContext{"configs/decam-configuration-2.yaml", "test-requirements.yaml"};
+const CheckContext kContext{
+    "configs/decam-configuration-2.yaml", "test-requirements.yaml",
+    RunProvenance{{"hexapod", "check"},
+                  {file_input("design", "configs/decam-configuration-2.yaml", "d"),
+                   file_input("requirements", "test-requirements.yaml", "r")},
+                  {},
+                  "1.0",
+                  "abc"}};
 
 Provenance assumed(const std::string& basis) { return {SourceKind::kAssumption, basis}; }
 
@@ -151,8 +158,9 @@ TEST(CheckReport, TextHasAHeaderALinePerRowAndEndsWithTheVerdict) {
     const std::vector<std::string> lines = lines_of(text);
     ASSERT_FALSE(lines.empty());
     EXPECT_EQ(lines[0], "hexapod check: DECam configuration 2 against test requirements");
-    EXPECT_NE(text.find("design: " + kContext.design_origin + "\n"), std::string::npos);
-    EXPECT_NE(text.find("requirements: " + kContext.requirements_origin + "\n"), std::string::npos);
+    EXPECT_NE(text.find("\n" + provenance_text(kContext.provenance, "")), std::string::npos);
+    EXPECT_NE(text.find("requirements: " + kContext.requirements_origin + " (sha256 "),
+              std::string::npos);
     int headers = 0;
     for (const std::string& line : lines)
       if (starts_with(line, "requirement ") && line.find("result  driven by") != std::string::npos)

@@ -43,7 +43,8 @@ TEST(OptimizeResults, TheOptimumLoadsBackBesideItsHistoryAndReport) {
   EXPECT_EQ(support::file_names(dir),
             (std::set<std::string>{"design.yaml", "history.csv", "optimize.txt", "report.md"}));
   EXPECT_EQ(read_file_text((dir / "optimize.txt").string()), "TEXT\n");
-  EXPECT_EQ(read_file_text((dir / "history.csv").string()), history_csv(result.solve));
+  EXPECT_EQ(read_file_text((dir / "history.csv").string()),
+            provenance_comment_block(run.context.provenance) + history_csv(result.solve));
   EXPECT_EQ(read_file_text((dir / "report.md").string()),
             optimize_markdown(run.input, result, run.context, {}));
   const Design optimum = load_design_file((dir / "design.yaml").string());

@@ -44,7 +44,8 @@ TEST(SimulationResults, TheDirectoryHoldsTheDataAndTheTruth) {
   SimulationOptions o;
   o.poses = 12;
   const SimulatedMetrology sim = simulate_metrology(nominal, o);
-  const SimulationContext context{"built-in default", std::string(kDefaultDesignText), settings()};
+  const SimulationContext context{"built-in default", std::string(kDefaultDesignText), settings(),
+                                  run_provenance({"hexapod", "simulate-metrology"})};
   const std::filesystem::path dir = support::fresh_results_dir("simulation-results");
   {
     OutputDirectory out(dir, false);
@@ -56,6 +57,11 @@ TEST(SimulationResults, TheDirectoryHoldsTheDataAndTheTruth) {
   const std::string header = "# Simulated by hexapod simulate-metrology from built-in default\n# " +
                              simulation_settings_text(context.settings) + "\n";
   EXPECT_EQ(csv.rfind(header, 0), 0u) << csv.substr(0, 300);
+  // Then the provenance, in data.csv and in truth.yaml.
+  EXPECT_EQ(csv.find("# command: hexapod simulate-metrology\n"), header.size()) << csv;
+  EXPECT_NE(
+      read_file_text((dir / "truth.yaml").string()).find("# command: hexapod simulate-metrology\n"),
+      std::string::npos);
   const MetrologyData data = read_metrology_text(csv, "data.csv");
   ASSERT_EQ(data.rows.size(), 12u);
   for (std::size_t n = 0; n < data.rows.size(); ++n) {
