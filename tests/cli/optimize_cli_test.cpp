@@ -32,7 +32,11 @@ TEST(OptimizeCli, MinForceConvergesAndItsDesignPassesCheck) {
   for (const char* text : {"motion_ring_radius", " mm ", " deg ", "max_force_per_weight",
                            "objective", "first_mode", " Hz", "resolution.theta_x", "OPTIMAL:"})
     EXPECT_NE(r.out.find(text), std::string::npos) << text;
-  EXPECT_EQ(r.out.find("nan"), std::string::npos);
+  // No value is "nan" (the file paths, which the header names, may hold those letters).
+  std::string values = r.out;
+  for (std::size_t at = values.find(kSource); at != std::string::npos; at = values.find(kSource))
+    values.erase(at, kSource.size());
+  EXPECT_EQ(values.find("nan"), std::string::npos);
   for (const char* file : {"design.yaml", "history.csv", "optimize.txt", "report.md"})
     EXPECT_TRUE(fs::exists(dir / file)) << file;
   // The provenance comment lines, then the header row.

@@ -41,9 +41,9 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
-nlohmann::json provenance_of(const std::string& arguments) {
+nlohmann::json provenance_of(const std::string& arguments, int status = 0) {
   const CommandResult r = run_hexapod(arguments);
-  EXPECT_EQ(r.status, 0) << arguments << "\n" << r.err;
+  EXPECT_EQ(r.status, status) << arguments << "\n" << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
   EXPECT_FALSE(j.is_discarded()) << arguments << "\n" << r.out;
   EXPECT_TRUE(j.contains("provenance")) << arguments;
@@ -101,7 +101,8 @@ TEST(ProvenanceCli, AnalyzeOfTheBuiltInWithAnOverride) {
 }
 
 TEST(ProvenanceCli, CheckOfAFileAgainstTheBuiltInRequirements) {
-  const nlohmann::json p = provenance_of("check " + kDesign + " --json");
+  // Configuration 1 fails the RFI (exit 1); the JSON is written all the same.
+  const nlohmann::json p = provenance_of("check " + kDesign + " --json", 1);
   expect_file_input(p, "design", kDesign);
   expect_built_in(p, "requirements", kBuiltInRequirements);
   EXPECT_EQ(p["overrides"], nlohmann::json::array());
@@ -118,12 +119,12 @@ TEST(ProvenanceCli, KinematicsAndPlan) {
   const nlohmann::json ik = provenance_of("ik " + kDesign + " --x 25um --json");
   expect_file_input(ik, "design", kDesign);
   const nlohmann::json fk =
-      provenance_of("fk --set payload.mass=300kg --changes 0,0,0,0,0,1um --json");
+      provenance_of("fk --set payload.mass=300kg --changes 0um,0um,0um,0um,0um,1um --json");
   expect_built_in(fk, "design", kBuiltInDesign);
   EXPECT_EQ(fk["overrides"], nlohmann::json::array({"payload.mass=300kg"}));
   const nlohmann::json plan =
-      provenance_of("plan-calibration " + kDesign + " --poses 8 --candidates 200 --json");
-  expect_file_input(plan, "design", kDesign);
+      provenance_of("plan-calibration " + kBuiltInDesign + " --poses 8 --candidates 200 --json");
+  expect_file_input(plan, "design", kBuiltInDesign);
   expect_built_in(plan, "requirements", kBuiltInRequirements);
 }
 

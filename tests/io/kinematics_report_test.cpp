@@ -27,7 +27,7 @@ TEST(KinematicsReport, IkTextAndJson) {
       d.geometry, kContext.about, Vec3<double>(25 * kUm, 0, 0), Vec3<double>(kArcsec, 0, 0), true);
   const std::vector<std::string> lines = lines_of(ik_text(d, ik, kContext));
   ASSERT_EQ(lines.size(), 9u);
-  EXPECT_EQ(lines[0], "hexapod ik: " + d.name + " (design.yaml)");
+  EXPECT_EQ(lines[0], "hexapod ik: " + d.name);  // the inputs follow, when a run is recorded
   EXPECT_EQ(lines[1],
             "  pose about the focal_plane: dx = 25.000 um, dy = 0.000 um, dz = 0.000 um; theta_x = "
             "1.000 arcsec, theta_y = 0.000 arcsec, theta_z = 0.000 arcsec (small-angle rotation, "
@@ -53,7 +53,7 @@ TEST(KinematicsReport, FkTextAndJson) {
   ASSERT_EQ(fk.fk.status, FkStatus::kConverged);
   const std::vector<std::string> lines = lines_of(fk_text(d, fk, kContext));
   ASSERT_EQ(lines.size(), 9u);
-  EXPECT_EQ(lines[0], "hexapod fk: " + d.name + " (design.yaml)");
+  EXPECT_EQ(lines[0], "hexapod fk: " + d.name);
   EXPECT_EQ(lines[1], "  pose about the focal_plane (R = Rx Ry Rz, note Eq. 33):");
   EXPECT_EQ(lines[2].rfind("    dx = ", 0), 0u);
   EXPECT_EQ(lines[5].rfind("    theta_x = ", 0), 0u);

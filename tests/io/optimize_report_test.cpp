@@ -31,7 +31,7 @@ TEST(OptimizeReport, TextShowsStartAgainstOptimumWithUnits) {
   const OptimizationResult r = optimize(in);
   const std::string text = optimize_text(in, r, kContext);
   for (const char* fragment :
-       {"hexapod optimize: min force (problems/decam-min-force.yaml)",
+       {"hexapod optimize: min force\n",
         "objective: minimize "
         "max_force_per_weight",
         "solver: slsqp, 1 start; best start 1: FTOL_REACHED", "motion_ring_radius       612.500 mm",

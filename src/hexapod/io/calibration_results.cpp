@@ -24,7 +24,7 @@ void write_calibration_results(OutputDirectory& dir, const std::string& start_ya
   dir.write("calibrate.json", json);
   const bool figures = gnuplot_available();
   dir.write("report.md", "# " + nominal.name + " calibrated from " + data.source + "\n\n" +
-                             provenance_markdown(context.provenance) + "\n```\n" + text + "```\n" +
+                             provenance_markdown(context.provenance) + "```\n" + text + "```\n" +
                              (figures ? "\n![Leg-length residuals before and after the "
                                         "calibration](residuals.png)\n"
                                       : ""));

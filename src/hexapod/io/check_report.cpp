@@ -167,7 +167,7 @@ std::string check_markdown(const CheckResult& r, const CheckContext& context,
       << " (tolerances, range of motion and deflection are about it)\n";
   if (r.range) out << "- " << range_summary(r) << "\n";
   out << "\n"
-      << provenance_markdown(context.provenance) << "\n## Requirements\n\n"
+      << provenance_markdown(context.provenance) << "## Requirements\n\n"
       << "| requirement | source | required | achieved | margin | result | driven by |\n"
       << "|---|---|---:|---:|---:|---|---|\n";
   for (const CheckRow& row : r.rows) {

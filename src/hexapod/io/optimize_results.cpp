@@ -63,8 +63,8 @@ void write_pareto_results(OutputDirectory& dir, const LoadedProblem& problem,
     dir.write(name + ".txt", optimize_text(input, points[k].result, context));
   }
   dir.write("report.md", "# " + problem.spec.name + "\n\n" +
-                             provenance_markdown(context.provenance) + "\n```\n" + text +
-                             "```\n\n" + (figures.empty() ? "" : "![Pareto front](pareto.png)\n"));
+                             provenance_markdown(context.provenance) + "```\n" + text + "```\n\n" +
+                             (figures.empty() ? "" : "![Pareto front](pareto.png)\n"));
 }
 
 }  // namespace hexapod::io

@@ -52,6 +52,9 @@ void wrap(std::ostringstream& out, const std::string& text, const std::string& i
   out << line << '\n';
 }
 
+// A writer called with a default-constructed record (no run: a library caller) writes none.
+bool recorded(const RunProvenance& p) { return !p.command.empty() || !p.inputs.empty(); }
+
 std::string version_line(const RunProvenance& p) {
   return "hexapod " + p.version + ", revision " + p.revision;
 }
@@ -73,6 +76,7 @@ InputRecord built_in_input(const std::string& role, const std::string& shipped_p
 
 std::string provenance_text(const RunProvenance& p, const std::string& indent) {
   std::ostringstream out;
+  if (!recorded(p)) return "";
   for (const InputRecord& in : p.inputs) {
     const std::string hash = "(sha256 " + in.sha256.substr(0, kShortHashDigits) + ")";
     if (!in.built_in) {
@@ -92,6 +96,7 @@ std::string provenance_text(const RunProvenance& p, const std::string& indent) {
 }
 
 std::vector<std::string> provenance_comment_lines(const RunProvenance& p) {
+  if (!recorded(p)) return {};
   std::vector<std::string> lines = {"command: " + command_line(p.command)};
   for (const InputRecord& in : p.inputs)
     lines.push_back(in.role + ": " + in.path + " sha256 " + in.sha256);
@@ -113,11 +118,12 @@ std::string provenance_comment_block(const RunProvenance& p) {
 
 std::string provenance_markdown(const RunProvenance& p) {
   std::ostringstream out;
+  if (!recorded(p)) return "";
   out << "## Computed from\n\n- command: `" << command_line(p.command) << "`\n";
   for (const InputRecord& in : p.inputs)
     out << "- " << in.role << ": `" << in.path << "`, sha256 `" << in.sha256 << "`\n";
   if (!p.overrides.empty()) out << "- overrides: `" << overrides_line(p.overrides) << "`\n";
-  out << "- hexapod " << p.version << ", revision `" << p.revision << "`\n";
+  out << "- hexapod " << p.version << ", revision `" << p.revision << "`\n\n";
   return out.str();
 }
 

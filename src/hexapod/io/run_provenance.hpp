@@ -4,7 +4,8 @@
 // project version and the git revision the binary was built from. io words it four ways: header
 // lines for the terminal (a 12-digit hash, at most 100 columns), "# " comment lines for YAML and
 // CSV, a "Computed from" Markdown section, and the `provenance` object of every --json output
-// (docs/formats.md, "Provenance").
+// (docs/formats.md, "Provenance"). A record with neither a command nor an input (a writer called
+// without a run, as a library) is written as nothing, and as the JSON object of its empty fields.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -61,7 +62,7 @@ std::vector<std::string> with_provenance(std::vector<std::string> header,
 // provenance_comment_lines as "# " lines: the first lines of a CSV file.
 std::string provenance_comment_block(const RunProvenance& provenance);
 
-// "## Computed from" and a bullet list of the comment lines' content, for report.md (and through
+// "## Computed from", a blank line, a bullet list and a blank line: a bullet list of the comment lines' content, for report.md (and through
 // it report.html).
 std::string provenance_markdown(const RunProvenance& provenance);
 
