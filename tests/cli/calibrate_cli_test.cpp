@@ -76,7 +76,11 @@ TEST(CalibrateCli, TextReportAndOutputDesign) {
   for (const char* fragment : {"hexapod calibrate: DECam configuration 2", "rms before",
                                "parameter changes from nominal", "offset", " um"})
     EXPECT_NE(r.out.find(fragment), std::string::npos) << fragment << "\n" << r.out;
-  EXPECT_EQ(r.out.find("nan"), std::string::npos);
+  // No value is "nan" (the file paths, which the header names, may hold those letters).
+  std::string values = r.out;
+  for (std::size_t at = values.find(kSource); at != std::string::npos; at = values.find(kSource))
+    values.erase(at, kSource.size());
+  EXPECT_EQ(values.find("nan"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "design.yaml"));
   EXPECT_TRUE(fs::exists(out / "calibrate.json"));
   EXPECT_NE(read_file(out / "report.md").find("rms before"), std::string::npos);

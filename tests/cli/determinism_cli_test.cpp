@@ -41,8 +41,8 @@ std::string without_dir(std::string text, const fs::path& dir) {
 }
 
 // Runs `command --out DIR` twice into two new directories and expects the same status, the same
-// standard output (where it names DIR, as simulate-metrology does, up to the name) and the same
-// files with the same bytes.
+// standard output and the same files with the same bytes, up to the name of DIR where they give
+// it (simulate-metrology's output, and the command line each written file's provenance records).
 void expect_two_runs_alike(const std::string& command) {
   const fs::path a = scratch("a"), b = scratch("b");
   const CommandResult first = run_hexapod(command + " --out " + a.string());
@@ -54,7 +54,8 @@ void expect_two_runs_alike(const std::string& command) {
   ASSERT_EQ(files_a.size(), files_b.size()) << command;
   for (const auto& [name, bytes] : files_a) {
     ASSERT_TRUE(files_b.count(name)) << command << ": " << name;
-    EXPECT_TRUE(bytes == files_b.at(name)) << command << ": " << name << " differs";
+    EXPECT_TRUE(without_dir(bytes, a) == without_dir(files_b.at(name), b))
+        << command << ": " << name << " differs";
   }
   fs::remove_all(a);
   fs::remove_all(b);
