@@ -30,8 +30,15 @@ TEST(SimulateMetrologyCli, WritesDataAndTruthThatLoad) {
   const std::string csv = read_file(a / "data.csv");
   EXPECT_NE(csv.find("pose_id,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,L1_mm"), std::string::npos)
       << csv.substr(0, 400);
-  EXPECT_EQ(csv, read_file(b / "data.csv"));
-  EXPECT_EQ(read_file(a / "truth.yaml"), read_file(b / "truth.yaml"));
+  // The same bytes, but for the --out directory the recorded command line names.
+  const auto file_as_a = [&](const std::string& name) {
+    std::string text = read_file(b / name);
+    const std::size_t at = text.find(b.string());
+    if (at != std::string::npos) text.replace(at, b.string().size(), a.string());
+    return text;
+  };
+  EXPECT_EQ(csv, file_as_a("data.csv"));
+  EXPECT_EQ(read_file(a / "truth.yaml"), file_as_a("truth.yaml"));
   EXPECT_NE(read_file(a / "truth.yaml").find("readings:"), std::string::npos);
   const CommandResult analyze = run_hexapod("analyze " + (a / "truth.yaml").string());
   EXPECT_EQ(analyze.status, 0) << analyze.err;
