@@ -49,6 +49,7 @@ hexapod_add_tests(
           design_analysis_test.cpp
           elastic_test.cpp
           note_tables_test.cpp
+          placement_limits_test.cpp
           range_of_motion_test.cpp
           reference_pose_test.cpp
   LINK hexapod::analysis)

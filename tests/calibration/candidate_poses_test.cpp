@@ -57,7 +57,7 @@ TEST(CalibrationPosesTest, WithoutLimitsEveryPointOfTheBoxIsAPoseAboutTheReferen
 
 TEST(CalibrationPosesTest, LimitsDropThePosesOutsideStrokeAndJointConeAndKeepTheRest) {
   const Geometry<double> g = ring_geometry(note::configuration(2));
-  const MotionLimits limits = calibration_limits(g, decam_limits());
+  const MotionLimits limits = placement_limits(g, decam_limits());
   EXPECT_FALSE(limits.max_condition.has_value());
   EXPECT_FALSE(limits.load_rating.has_value());
   const CalibrationCandidates c = calibration_candidates(g, ReferencePoint::kMotionPlate,
@@ -79,7 +79,7 @@ TEST(CalibrationPosesTest, ABoxEntirelyOutsideTheLimitsIsAnError) {
   RangeOfMotionRequirement box{support::assumed(), {}};
   box.axes[2] = AxisRange{40 * kMm, 60 * kMm};  // every pose 40 mm or more up: beyond the stroke
   EXPECT_THROW(calibration_candidates(g, ReferencePoint::kMotionPlate, box, 10,
-                                      calibration_limits(g, decam_limits())),
+                                      placement_limits(g, decam_limits())),
                DesignError);
 }
 

@@ -72,7 +72,8 @@ TEST(AnalyzeCli, OutWritesEverySeriesAndRefusesToOverwrite) {
   EXPECT_NE(csv.find("\n90,360,"), std::string::npos);
   const CommandResult again = run_hexapod("analyze --out " + dir.string());
   EXPECT_EQ(again.status, 2);
-  EXPECT_NE(again.err.find("already exists"), std::string::npos);
+  EXPECT_NE(again.err.find(" exists: pass --force to replace it, or --out NEWDIR"),
+            std::string::npos);
   EXPECT_TRUE(again.out.empty());
   EXPECT_EQ(run_hexapod("analyze --force --out " + dir.string()).status, 0);
   fs::remove_all(dir);

@@ -1,4 +1,5 @@
-// `hexapod ik` and `hexapod fk` end to end: a round trip through both, and a clear failure.
+// `hexapod ik` and `hexapod fk` end to end: a round trip through both, readings, limits (exit 1
+// with a warning), values with a space or split over two arguments, and a clear failure.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -53,6 +54,55 @@ TEST(KinematicsCli, OptionWithoutUnitIsRejected) {
   const CommandResult fk = run_hexapod("fk --changes 1um,2um");
   EXPECT_EQ(fk.status, 2);
   EXPECT_NE(fk.err.find("expected 6"), std::string::npos) << fk.err;
+}
+
+TEST(KinematicsCli, FkFromIksReadingsGivesThePoseBack) {
+  // The default design reads lengths (offset 0, gain 1); with --set the readings differ.
+  const std::string design = "--set 'readings={offset: 600 mm, gain: 2}' --reference focal_plane";
+  const CommandResult ik = run_hexapod("ik --json " + design + " --x '25 um' --ry 3arcsec");
+  ASSERT_EQ(ik.status, 0) << ik.err;
+  const nlohmann::json j = nlohmann::json::parse(ik.out);
+  std::string readings;
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(j["readings_mm"][i].get<double>(), (j["leg_lengths_mm"][i].get<double>() - 600) / 2,
+                1e-9);
+    char item[64];
+    std::snprintf(item, sizeof item, " %.12fmm", j["readings_mm"][i].get<double>());
+    readings += item;
+  }
+  const CommandResult fk = run_hexapod("fk --json " + design + " --readings" + readings);
+  ASSERT_EQ(fk.status, 0) << fk.err;
+  const nlohmann::json pose = nlohmann::json::parse(fk.out);
+  EXPECT_NEAR(pose["translation_um"][0].get<double>(), 25, 1e-5);
+  EXPECT_NEAR(pose["rotation_arcsec"][1].get<double>(), 3, 1e-5);
+}
+
+TEST(KinematicsCli, AViolatedLimitWarnsAndExitsOne) {
+  const std::string rfi = " --requirements configs/requirements/decam-rfi.yaml";
+  const CommandResult far = run_hexapod("ik --z 500mm" + rfi);
+  EXPECT_EQ(far.status, 1) << far.err;
+  EXPECT_NE(far.out.find("warning: leg stroke: leg "), std::string::npos) << far.out;
+  const CommandResult near = run_hexapod("ik --z 5um" + rfi);
+  EXPECT_EQ(near.status, 0) << near.err;
+  EXPECT_NE(near.out.find("within the limits of configs/requirements/decam-rfi.yaml"),
+            std::string::npos)
+      << near.out;
+  // Without --requirements nothing is checked.
+  const CommandResult unchecked = run_hexapod("ik --z 500mm");
+  EXPECT_EQ(unchecked.status, 0);
+  EXPECT_EQ(unchecked.out.find("warning"), std::string::npos);
+}
+
+TEST(KinematicsCli, AValueSplitOverTwoArgumentsIsNamed) {
+  const CommandResult ik = run_hexapod("ik --x 25 um");
+  EXPECT_EQ(ik.status, 2);
+  EXPECT_NE(ik.err.find("the value of --x is split over two arguments ('25' 'um'): write --x "
+                        "25um or --x '25 um'"),
+            std::string::npos)
+      << ik.err;
+  EXPECT_TRUE(ik.out.empty());
+  EXPECT_EQ(run_hexapod("ik --x '25 um'").status, 0);
+  EXPECT_EQ(run_hexapod("ik --x=25um").status, 0);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The executable's entry point (src/hexapod/cli/main.cpp): the top-level help lists every
-// subcommand and --version names the release.
+// subcommand, --version names the release, and a mistyped subcommand or option gets the closest
+// known one (exit status 2).
 #include <gtest/gtest.h>
 
 #include "support/run_command.hpp"
@@ -19,6 +20,33 @@ TEST(MainCli, VersionNamesTheRelease) {
   const CommandResult r = run_hexapod("--version");
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.out, "hexapod " HEXAPOD_VERSION "\n");
+}
+
+TEST(MainCli, AMistypedCommandGetsDidYouMean) {
+  for (const auto& [typed, meant] : {std::pair{"analyse", "analyze"}, std::pair{"chek", "check"}}) {
+    const CommandResult r = run_hexapod(typed);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err, std::string("hexapod: error: unknown command '") + typed +
+                         "'; did you mean '" + meant + "'?\n");
+  }
+  const CommandResult far = run_hexapod("frobnicate");
+  EXPECT_EQ(far.status, 2);
+  EXPECT_NE(far.err.find("unknown command 'frobnicate' (commands: analyze, check"),
+            std::string::npos)
+      << far.err;
+}
+
+TEST(MainCli, AMistypedOptionGetsDidYouMean) {
+  const CommandResult r = run_hexapod("check --requirement configs/requirements/decam-rfi.yaml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "hexapod: error: unknown option '--requirement' for 'hexapod check'; did you mean "
+            "'--requirements'?\n");
+  const CommandResult far = run_hexapod("ik --frobnicate 1");
+  EXPECT_EQ(far.status, 2);
+  EXPECT_NE(far.err.find("unknown option '--frobnicate' for 'hexapod ik' (see hexapod ik --help)"),
+            std::string::npos)
+      << far.err;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // Tests of io/kinematics_report.hpp: ik's and fk's text (header, units, one row per leg) and JSON
-// (the same numbers in um, arcsec and mm) for configuration 2.
+// (the same numbers in um, arcsec and mm, with the readings) for configuration 2; large motions
+// in mm and deg; a violated limit as a warning.
 #include "hexapod/io/kinematics_report.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 
 #include "hexapod/analysis/note_values.hpp"
 #include "hexapod/core/units.hpp"
+#include "support/requirement_fixtures.hpp"
 #include "support/text_lines.hpp"
 
 namespace hexapod::io::kinematics_report_test {
@@ -22,18 +24,22 @@ using units::kUm;
 const KinematicsContext kContext{"design.yaml", ReferencePoint::kFocalPlane};
 
 TEST(KinematicsReport, IkTextAndJson) {
-  const Design d = note::design(2);
+  Design d = note::design(2);
+  d.readings.offset.fill(600 * units::kMm);
+  d.readings.gain.fill(2);
   const LegLengthsForDisplacement ik = leg_lengths_for_displacement(
-      d.geometry, kContext.about, Vec3<double>(25 * kUm, 0, 0), Vec3<double>(kArcsec, 0, 0), true);
+      d, kContext.about, Vec3<double>(25 * kUm, 0, 0), Vec3<double>(kArcsec, 0, 0), true);
   const std::vector<std::string> lines = lines_of(ik_text(d, ik, kContext));
-  ASSERT_EQ(lines.size(), 9u);
+  ASSERT_EQ(lines.size(), 10u);
   EXPECT_EQ(lines[0], "hexapod ik: " + d.name + " (design.yaml)");
   EXPECT_EQ(lines[1],
-            "  pose about the focal_plane: dx = 25.000 um, dy = 0.000 um, dz = 0.000 um; theta_x = "
-            "1.000 arcsec, theta_y = 0.000 arcsec, theta_z = 0.000 arcsec (small-angle rotation, "
-            "note Eq. 36)");
-  EXPECT_EQ(lines[2], "  leg      length [mm]   change [um]");
-  EXPECT_EQ(lines[3].rfind("  1     ", 0), 0u);
+            "  pose about the focal_plane: dx = 25.00000 um, dy = 0 um, dz = 0 um; theta_x = "
+            "1.000000 arcsec, theta_y = 0 arcsec, theta_z = 0 arcsec");
+  EXPECT_EQ(lines[2],
+            "  (small-angle rotation, note Eq. 36; readings from the design's offsets and gains)");
+  EXPECT_EQ(lines[3], "  leg        length [mm]     change [um]      reading [um]");
+  EXPECT_EQ(lines[4].rfind("  1     ", 0), 0u);
+  for (const std::string& line : lines) EXPECT_LE(line.size(), 100u) << line;
   const nlohmann::json j = ik_json(d, ik, kContext);
   EXPECT_EQ(j.at("reference"), "focal_plane");
   EXPECT_EQ(j.at("design").at("file"), "design.yaml");
@@ -42,29 +48,74 @@ TEST(KinematicsReport, IkTextAndJson) {
   EXPECT_EQ(j.at("length_changes_um")[2].get<double>(),
             (ik.lengths[2] - ik.nominal_lengths[2]) / kUm);
   EXPECT_EQ(j.at("rotation"), "small-angle I + Mx tx + My ty + Mz tz (note Eq. 36)");
+  EXPECT_DOUBLE_EQ(j.at("readings_mm")[0].get<double>(), (ik.lengths[0] / units::kMm - 600) / 2);
+  EXPECT_EQ(j.at("reading_gains")[3].get<double>(), 2);
+  EXPECT_TRUE(j.at("limits").is_null());
 }
 
-TEST(KinematicsReport, FkTextAndJson) {
+TEST(KinematicsReport, FkTextAndJsonReadWell) {
   const Design d = note::design(2);
   Vec6<double> changes = Vec6<double>::Zero();
   changes[0] = 10 * kUm;
   const DisplacementForLengths fk =
-      displacement_for_lengths(d.geometry, kContext.about, changes, true);
+      displacement_for_legs(d, kContext.about, changes, LegInput::kChanges);
   ASSERT_EQ(fk.fk.status, FkStatus::kConverged);
   const std::vector<std::string> lines = lines_of(fk_text(d, fk, kContext));
-  ASSERT_EQ(lines.size(), 9u);
+  ASSERT_EQ(lines.size(), 16u);
   EXPECT_EQ(lines[0], "hexapod fk: " + d.name + " (design.yaml)");
   EXPECT_EQ(lines[1], "  pose about the focal_plane (R = Rx Ry Rz, note Eq. 33):");
   EXPECT_EQ(lines[2].rfind("    dx = ", 0), 0u);
   EXPECT_EQ(lines[5].rfind("    theta_x = ", 0), 0u);
-  EXPECT_EQ(lines[8].rfind("  converged in " + std::to_string(fk.fk.iterations) +
-                               " Newton iterations; largest leg residual ",
-                           0),
+  EXPECT_EQ(lines[8], "  leg        length [mm]     change [um]      reading [mm]");
+  EXPECT_EQ(lines[15].rfind("  converged in " + std::to_string(fk.fk.iterations) +
+                                " Newton iterations; largest leg residual ",
+                            0),
             0u);
   const nlohmann::json j = fk_json(d, fk, kContext);
   EXPECT_EQ(j.at("iterations"), fk.fk.iterations);
   EXPECT_EQ(j.at("rotation_arcsec")[1].get<double>(), fk.angles[1] / kArcsec);
   EXPECT_EQ(j.at("rotation_convention"), "R = Rx(theta_x) Ry(theta_y) Rz(theta_z) (note Eq. 33)");
+  EXPECT_DOUBLE_EQ(j.at("length_changes_um")[0].get<double>(),
+                   (fk.lengths[0] - fk.nominal_lengths[0]) / kUm);
+}
+
+// A large motion reads in mm and deg, never as 123836.2409 um or 30793.3515 arcsec.
+TEST(KinematicsReport, LargeMotionsInMmAndDeg) {
+  const Design d = note::design(2);
+  const LegLengthsForDisplacement ik =
+      leg_lengths_for_displacement(d, kContext.about, Vec3<double>(0, 0, 20 * units::kMm),
+                                   Vec3<double>(0, 0, 2 * units::kDeg), false);
+  const DisplacementForLengths fk =
+      displacement_for_legs(d, kContext.about, ik.lengths, LegInput::kLengths);
+  ASSERT_EQ(fk.fk.status, FkStatus::kConverged);
+  const std::vector<std::string> lines = lines_of(fk_text(d, fk, kContext));
+  EXPECT_EQ(lines[4], "    dz = 20.00000 mm");
+  EXPECT_EQ(lines[7], "    theta_z = 2.000000 deg");
+}
+
+// With limits: one warning per violated limit, naming the leg and the stroke.
+TEST(KinematicsReport, AViolatedLimitIsAWarning) {
+  const Design d = note::design(2);
+  Requirements r;
+  r.stroke = StrokeRequirement{support::assumed(), true, {}, {}};
+  r.stroke->min.fill(-15 * units::kMm);
+  r.stroke->max.fill(15 * units::kMm);
+  const LegLengthsForDisplacement ik = leg_lengths_for_displacement(
+      d, kContext.about, Vec3<double>(0, 0, 500 * units::kMm), Vec3<double>::Zero(), false);
+  Vec6<double> displacement = Vec6<double>::Zero();
+  displacement[2] = 500 * units::kMm;
+  KinematicsContext context = kContext;
+  context.limits = KinematicsLimits{
+      "rfi.yaml", check_placement(d.geometry, placement_limits(d.geometry, r), kContext.about,
+                                  ik.base_T_platform, displacement)};
+  const std::vector<std::string> lines = lines_of(ik_text(d, ik, context));
+  ASSERT_EQ(lines.size(), 12u);
+  EXPECT_EQ(lines[10], "  outside the limits of rfi.yaml (leg stroke):");
+  EXPECT_EQ(lines[11].rfind("  warning: leg stroke: leg ", 0), 0u) << lines[11];
+  EXPECT_NE(lines[11].find("outside its stroke"), std::string::npos);
+  const nlohmann::json j = ik_json(d, ik, context);
+  EXPECT_FALSE(j.at("limits").at("pass").get<bool>());
+  EXPECT_EQ(j.at("limits").at("violations")[0].at("limit"), "leg stroke");
 }
 
 }  // namespace

@@ -8,6 +8,7 @@ hexapod_layer(
           geometry_checks.cpp
           note_method.cpp
           note_values.cpp
+          placement_limits.cpp
           range_of_motion.cpp
           reference_pose.cpp
           requirements.cpp

@@ -131,11 +131,17 @@ MotionEvaluator::MotionEvaluator(const Geometry<double>& geometry, ReferencePoin
 
 PoseEvaluation MotionEvaluator::evaluate(const Vec6<double>& displacement,
                                          double condition_of_interest) const {
+  return evaluate_pose(displaced_pose(geometry_, p_platform_, displacement), displacement,
+                       condition_of_interest);
+}
+
+PoseEvaluation MotionEvaluator::evaluate_pose(const Pose<double>& base_T_platform,
+                                              const Vec6<double>& displacement,
+                                              double condition_of_interest) const {
   const Geometry<double>& g = geometry_;
   PoseEvaluation e;
   e.displacement = displacement;
-  PoseKinematics<double> k =
-      pose_kinematics(g, displaced_pose(g, p_platform_, displacement), p_platform_);
+  PoseKinematics<double> k = pose_kinematics(g, base_T_platform, p_platform_);
   const std::array<Vec3<double>, kLegs>& r = k.legs.joint_base;
   e.leg_lengths = k.legs.lengths;
   const JointAngles<double> angles = joint_angles(limits_.axes, k.legs, k.base_T_platform.rotation);

@@ -80,6 +80,11 @@ class MotionEvaluator {
   // `condition` is exact when it exceeds condition_of_interest; below that it may be an upper
   // bound (condition_exact false), which is all a check against a larger limit needs.
   PoseEvaluation evaluate(const Vec6<double>& displacement, double condition_of_interest = 0) const;
+  // The same at a pose given directly (ik's small-angle rotation, fk's solution); `displacement`
+  // is recorded as given.
+  PoseEvaluation evaluate_pose(const Pose<double>& base_T_platform,
+                               const Vec6<double>& displacement,
+                               double condition_of_interest = 0) const;
   const MotionLimits& limits() const { return limits_; }
 
  private:

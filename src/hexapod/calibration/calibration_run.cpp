@@ -6,6 +6,7 @@
 
 #include "hexapod/core/forward_kinematics.hpp"
 #include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/leg_readings.hpp"
 
 namespace hexapod {
 namespace {
@@ -38,9 +39,8 @@ PoseErrorSummary pose_errors(const Geometry<double>& g, const std::array<double,
   int n = 0;
   const Vec3<double> p = g.reference(ReferencePoint::kFocalPlane);
   for (const Measurement& m : data) {
-    Vec6<double> lengths;
-    for (int i = 0; i < kLegs; ++i) lengths[i] = offsets[i] + gains[i] * m.readings[i];
-    const FkResult<double> fk = forward_kinematics(g, lengths, m.base_T_platform);
+    const FkResult<double> fk = forward_kinematics(
+        g, leg_lengths_from_readings(LegReadings{offsets, gains}, m.readings), m.base_T_platform);
     if (fk.status != FkStatus::kConverged) {
       ++e.failed;
       continue;

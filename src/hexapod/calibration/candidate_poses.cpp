@@ -5,16 +5,6 @@
 
 namespace hexapod {
 
-MotionLimits calibration_limits(const Geometry<double>& geometry,
-                                const Requirements& requirements) {
-  Requirements kept;
-  kept.plane = requirements.plane;
-  kept.stroke = requirements.stroke;
-  kept.joint_cone = requirements.joint_cone;
-  kept.clearance = requirements.clearance;
-  return motion_limits(geometry, kept, std::nullopt);
-}
-
 CalibrationCandidates calibration_candidates(const Geometry<double>& geometry, ReferencePoint about,
                                              const RangeOfMotionRequirement& box, int samples,
                                              const std::optional<MotionLimits>& limits) {

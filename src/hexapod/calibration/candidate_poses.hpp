@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "hexapod/analysis/placement_limits.hpp"
 #include "hexapod/analysis/range_of_motion.hpp"
 #include "hexapod/analysis/requirements.hpp"
 #include "hexapod/core/geometry.hpp"
@@ -25,11 +26,7 @@ struct CalibrationCandidates {
   int unreachable = 0;  // dropped: a singular Jacobian there
 };
 
-// The limits a calibration's poses respect, from a requirement set: its stroke, joint cone and
-// clearance (the conditioning and load limits are about operation, not about where the hexapod
-// may be moved slowly for metrology, and are left out). Throws DesignError as motion_limits.
-MotionLimits calibration_limits(const Geometry<double>& geometry, const Requirements& requirements);
-
+// `limits`: a requirement set's placement_limits (analysis/placement_limits.hpp), or none.
 // Throws DesignError when the box has no axis with a range, or when no pose is left.
 CalibrationCandidates calibration_candidates(const Geometry<double>& geometry, ReferencePoint about,
                                              const RangeOfMotionRequirement& box, int samples,

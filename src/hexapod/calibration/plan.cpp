@@ -10,6 +10,7 @@
 #include <string>
 
 #include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/leg_readings.hpp"
 
 namespace hexapod {
 namespace {
@@ -110,12 +111,12 @@ std::vector<Measurement> nominal_measurements(const Geometry<double>& g,
                                               const std::array<double, kLegs>& offsets,
                                               const std::array<double, kLegs>& gains,
                                               const std::vector<Pose<double>>& poses) {
+  const LegReadings readings{offsets, gains};
   std::vector<Measurement> data;
   for (const Pose<double>& pose : poses) {
     Measurement m;
     m.base_T_platform = pose;
-    const Vec6<double> lengths = leg_lengths(g, pose);
-    for (int i = 0; i < kLegs; ++i) m.readings[i] = (lengths[i] - offsets[i]) / gains[i];
+    m.readings = leg_readings_from_lengths(readings, leg_lengths(g, pose));
     data.push_back(m);
   }
   return data;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 namespace hexapod {
 
@@ -27,7 +29,22 @@ std::vector<int> random_subset(int n, int count, std::uint64_t seed) {
   return order;
 }
 
+void check_plan_size(int poses, const CalibrationOptions& model) {
+  for (int i = 0; i < kLegs; ++i) {
+    const std::array<bool, kLegParameters> free = free_parameters(model, i);
+    const int needed = static_cast<int>(std::count(free.begin(), free.end(), true));
+    if (poses < needed)
+      throw std::invalid_argument(
+          "plan-calibration: a plan of " + std::to_string(poses) +
+          " poses cannot determine the parameters: it needs at least " + std::to_string(needed) +
+          " poses (leg " + std::to_string(i + 1) + " has " + std::to_string(needed) +
+          " free parameters); ask for more poses in the plan (--poses " + std::to_string(needed) +
+          " or more, many more for a useful calibration), or hold parameters");
+  }
+}
+
 CalibrationPlanRun run_calibration_plan(const Design& nominal, const CalibrationPlanRequest& r) {
+  check_plan_size(r.poses, r.model);
   const Geometry<double>& g = nominal.geometry;
   const LegReadings& readings = nominal.readings;
   CalibrationPlanRun run;

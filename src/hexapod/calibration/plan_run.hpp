@@ -52,9 +52,13 @@ RangeOfMotionRequirement calibration_box(double translation, double rotation);
 // @pre 0 <= count <= n.
 std::vector<int> random_subset(int n, int count, std::uint64_t seed);
 
-// @throws DesignError as calibration_candidates (no pose left), std::invalid_argument as
-// plan_calibration and predict_calibration (more poses than candidates, fewer than a leg's free
-// parameters, bad model options).
+// Throws std::invalid_argument, worded for the plan, when `poses` is fewer than a leg's free
+// parameters under `model` (the plan could not determine them).
+void check_plan_size(int poses, const CalibrationOptions& model);
+
+// @throws std::invalid_argument from check_plan_size first, DesignError as calibration_candidates
+// (no pose left), std::invalid_argument as plan_calibration and predict_calibration (more poses
+// than candidates, bad model options).
 CalibrationPlanRun run_calibration_plan(const Design& nominal,
                                         const CalibrationPlanRequest& request);
 

@@ -6,6 +6,7 @@
 
 #include "hexapod/analysis/errors.hpp"
 #include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/leg_readings.hpp"
 #include "hexapod/core/rotation.hpp"
 #include "hexapod/core/units.hpp"
 
@@ -61,7 +62,7 @@ SimulatedMetrology simulate_metrology(const Design& design, const SimulationOpti
     Measurement m;
     for (int i = 0; i < kLegs; ++i) {
       if (!(lengths[i] > 0)) throw DesignError("a simulated pose gives a leg of zero length");
-      m.readings[i] = (lengths[i] - s.truth_readings.offset[i]) / s.truth_readings.gain[i] +
+      m.readings[i] = leg_reading_from_length(s.truth_readings, i, lengths[i]) +
                       pose_draw.normal(o.reading_noise);
     }
     m.base_T_platform = pose;

@@ -2,12 +2,14 @@
 add_executable(
   hexapod
   analyze.cpp
+  argument_checks.cpp
   calibrate.cpp
   calibration_options.cpp
   check.cpp
   design_options.cpp
   fk.cpp
   ik.cpp
+  kinematics_options.cpp
   main.cpp
   optimize.cpp
   plan_calibration.cpp

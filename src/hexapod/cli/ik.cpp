@@ -1,11 +1,14 @@
-// hexapod ik [CONFIG]: leg lengths for a pose given about a reference point (note Eq. 3, 5-6:
-// analysis/reference_pose.hpp), reported by io/kinematics_report.hpp.
+// hexapod ik [CONFIG]: leg lengths and actuator readings for a pose given about a reference point
+// (note Eq. 3, 5-6: analysis/reference_pose.hpp), reported by io/kinematics_report.hpp; with
+// --requirements FILE the pose is checked against its stroke, joint cone and clearance limits
+// (exit status 1 when one is violated).
 #include <iostream>
 #include <memory>
 
 #include "hexapod/analysis/reference_pose.hpp"
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/design_options.hpp"
+#include "hexapod/cli/kinematics_options.hpp"
 #include "hexapod/io/kinematics_report.hpp"
 #include "hexapod/io/quantity.hpp"
 
@@ -18,6 +21,7 @@ struct IkOptions {
   std::string x = "0 um", y = "0 um", z = "0 um";
   std::string rx = "0 arcsec", ry = "0 arcsec", rz = "0 arcsec";
   bool small_angle = false;
+  std::string requirements;  // empty: no limits checked
   bool json = false;
 };
 
@@ -32,13 +36,17 @@ int run_ik(const IkOptions& o) {
                             option_quantity("--rz", o.rz, kAngle));
   const ReferencePoint about = reference_point(o.reference);
   const LegLengthsForDisplacement ik =
-      leg_lengths_for_displacement(loaded.design.geometry, about, dt, angles, o.small_angle);
-  const io::KinematicsContext context{loaded.origin, about};
+      leg_lengths_for_displacement(loaded.design, about, dt, angles, o.small_angle);
+  Vec6<double> displacement;
+  displacement << dt, angles;
+  const io::KinematicsContext context{
+      loaded.origin, about,
+      kinematics_limits(o.requirements, loaded.design, about, ik.base_T_platform, displacement)};
   if (o.json)
     std::cout << io::ik_json(loaded.design, ik, context).dump(2) << '\n';
   else
     std::cout << io::ik_text(loaded.design, ik, context);
-  return 0;
+  return limits_status(context);
 }
 
 }  // namespace
@@ -47,11 +55,13 @@ void setup_ik(CLI::App& app, Command* command) {
   auto options = std::make_shared<IkOptions>();
   CLI::App* sub = app.add_subcommand(
       "ik",
-      "Inverse kinematics: the six leg lengths for a pose about a reference point.\n"
+      "Inverse kinematics: the six leg lengths, and the actuator readings (the design's reading "
+      "offsets and gains), for a pose about a reference point; with --requirements, a warning per "
+      "violated stroke, joint cone or clearance limit and exit status 1.\n"
       "Example: hexapod ik --reference focal_plane --x 25um --rx 1arcsec");
   add_design_options(*sub, options->design);
   add_reference_option(*sub, options->reference);
-  sub->add_option("--x", options->x, "translation along x, with unit (e.g. 25um)")
+  sub->add_option("--x", options->x, "translation along x, with unit (e.g. 25um or '25 um')")
       ->capture_default_str();
   sub->add_option("--y", options->y, "translation along y, with unit")->capture_default_str();
   sub->add_option("--z", options->z, "translation along z, with unit")->capture_default_str();
@@ -61,6 +71,7 @@ void setup_ik(CLI::App& app, Command* command) {
   sub->add_option("--rz", options->rz, "twist: rotation about z, with unit")->capture_default_str();
   sub->add_flag("--small-angle", options->small_angle,
                 "use the note's first-order rotation (Eq. 36) instead of the exact Rx Ry Rz");
+  add_limits_option(*sub, options->requirements);
   sub->add_flag("--json", options->json, "print JSON");
   sub->callback([options, command] { *command = [options] { return run_ik(*options); }; });
 }

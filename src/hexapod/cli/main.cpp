@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "hexapod/analysis/errors.hpp"
+#include "hexapod/cli/argument_checks.hpp"
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/io/input_error.hpp"
 
@@ -25,6 +26,12 @@ int main(int argc, char** argv) {
   hexapod::cli::setup_ik(app, &command);
   hexapod::cli::setup_fk(app, &command);
   hexapod::cli::setup_reproduce(app, &command);
+  try {
+    hexapod::cli::check_arguments(app, argc, argv);
+  } catch (const hexapod::io::InputError& e) {
+    std::cerr << "hexapod: error: " << e.what() << '\n';
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,9 +1,12 @@
 // hexapod optimize PROBLEM: search a ring design for the best value of the problem's objective
 // under its constraints (design/optimization.hpp), re-evaluate the optimum exactly and check it
 // against the requirement set. Progress on stderr; the table of start against optimum, the check
-// and the verdict on stdout (io/optimize_report.hpp); results/<problem>/ (or --out) gets the
-// optimized design, history.csv, optimize.txt and report.md with the convergence figure, or for a
-// Pareto sweep pareto.csv, its figure and one design per point (io/optimize_results.hpp). Exit
+// and the verdict on stdout (io/optimize_report.hpp), or with --json the result as JSON
+// (io/optimize_json.hpp); --set KEY=VALUE overrides the starting design the problem names.
+// results/<problem>/ (or --out; missing parents are made) gets the optimized design,
+// history.csv, optimize.txt, optimize.json and report.md with the convergence figure, or for a
+// Pareto sweep pareto.csv, pareto.json, its figure and one design per point
+// (io/optimize_results.hpp). Exit
 // status 0 when the optimum is converged, feasible and passes the check, 1 otherwise, 2 on bad
 // input.
 #include <cstdio>
@@ -16,7 +19,9 @@
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/design_options.hpp"
 #include "hexapod/design/optimization.hpp"
+#include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/input_error.hpp"
+#include "hexapod/io/optimize_json.hpp"
 #include "hexapod/io/optimize_report.hpp"
 #include "hexapod/io/optimize_results.hpp"
 #include "hexapod/io/output_dir.hpp"
@@ -30,8 +35,10 @@ struct OptimizeCliOptions {
   std::string solver;  // empty: the problem's
   std::optional<int> starts, threads;
   std::optional<std::uint64_t> seed;
-  OutputOptions output;  // empty dir: results/<problem file stem>
+  std::vector<std::string> overrides;  // --set on the starting design
+  OutputOptions output;                // empty dir: results/<problem file stem>
   bool quiet = false;
+  bool json = false;
 };
 
 // Every iteration of the first five, then every tenth (NLopt counts evaluations as iterations).
@@ -45,7 +52,9 @@ ProgressCallback progress_printer(bool quiet) {
 }
 
 int run_optimize(const OptimizeCliOptions& options) {
-  const io::LoadedProblem problem = io::load_problem_file(options.problem);
+  std::vector<io::Override> overrides;
+  for (const std::string& text : options.overrides) overrides.push_back(io::parse_override(text));
+  const io::LoadedProblem problem = io::load_problem_file(options.problem, overrides);
   OptimizationInput input{problem.spec, problem.solver, problem.design, problem.requirements};
   if (!options.solver.empty()) {
     Algorithm a;
@@ -65,9 +74,9 @@ int run_optimize(const OptimizeCliOptions& options) {
           : options.output.dir;
   io::OutputDirectory dir(out_dir, options.output.force);  // before the search: refused early
   const ProgressCallback progress = progress_printer(options.quiet);
-  const auto finish = [&](const std::string& text, bool success) {
+  const auto finish = [&](const std::string& text, const std::string& json, bool success) {
     dir.commit();
-    std::cout << text;
+    std::cout << (options.json ? json : text);
     std::cerr << "hexapod: wrote " << out_dir << "/\n";
     return success ? 0 : 1;
   };
@@ -75,15 +84,19 @@ int run_optimize(const OptimizeCliOptions& options) {
     if (input.spec.pareto) {
       const std::vector<ParetoPoint> points = pareto_sweep(input, progress);
       const std::string text = io::pareto_text(input, points, context);
+      const std::string json = io::pareto_json(problem, input, points, context).dump(2) + "\n";
       io::write_pareto_results(dir, problem, input, points, context, text);
+      dir.write("pareto.json", json);
       bool all = true;
       for (const ParetoPoint& p : points) all = all && p.result.success();
-      return finish(text, all);
+      return finish(text, json, all);
     }
     const OptimizationResult result = optimize(input, progress);
     const std::string text = io::optimize_text(input, result, context);
+    const std::string json = io::optimize_json(problem, input, result, context).dump(2) + "\n";
     io::write_optimize_results(dir, problem, input, result, context, text);
-    return finish(text, result.success());
+    dir.write("optimize.json", json);
+    return finish(text, json, result.success());
   } catch (const std::invalid_argument& e) {
     throw io::InputError(problem.path + ": " + e.what());
   } catch (const DesignError& e) {
@@ -111,10 +124,15 @@ void setup_optimize(CLI::App& app, Command* command) {
   sub->add_option("--seed", options->seed, "override the multistart seed");
   sub->add_option("--threads", options->threads, "threads for the starts (0: all cores)")
       ->check(CLI::Range(0, 1024));
+  sub->add_option("--set", options->overrides,
+                  "override a value of the starting design the problem names, e.g. --set "
+                  "payload.mass=600kg (repeatable; as analyze's --set)");
   sub->add_flag("--quiet", options->quiet, "no progress on stderr");
+  sub->add_flag("--json", options->json, "print the result as JSON instead of the table");
   add_output_options(*sub, options->output,
-                     "design.yaml, history.csv, optimize.txt, report.md and the convergence "
-                     "figure (default: results/<problem file name>)");
+                     "design.yaml, history.csv, optimize.txt, optimize.json, report.md and the "
+                     "convergence figure (default: results/<problem file name>, made with its "
+                     "parents)");
   sub->callback([options, command] { *command = [options] { return run_optimize(*options); }; });
 }
 

@@ -51,7 +51,7 @@ int run_plan(const PlanOptions& o) {
       loaded.origin, calibration_model_text(o.model), o.model.noise, o.translation, o.rotation, ""};
   if (!o.no_limits) {
     const LoadedRequirements req = load_requirements(o.requirements);
-    request.limits = calibration_limits(loaded.design.geometry, req.requirements);
+    request.limits = placement_limits(loaded.design.geometry, req.requirements);
     context.limits_origin = req.origin;
   }
   const CalibrationPlanRun run = run_calibration_plan(loaded.design, request);

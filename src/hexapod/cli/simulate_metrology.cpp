@@ -3,7 +3,8 @@
 // on it (poses in a box, reading and instrument noise; calibration/simulated_metrology.hpp). Writes
 // DIR/data.csv (the metrology CSV that `hexapod calibrate` reads) and DIR/truth.yaml (the as-built
 // design; io/simulation_results.hpp), for planning a calibration: how many poses, over what
-// range, with what instrument.
+// range, with what instrument. --json prints the settings and the as-built truth as JSON
+// (io/simulation_json.hpp) instead of the summary.
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -15,6 +16,7 @@
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/quantity.hpp"
+#include "hexapod/io/simulation_json.hpp"
 #include "hexapod/io/simulation_results.hpp"
 #include "hexapod/io/yaml_document.hpp"
 
@@ -32,6 +34,7 @@ struct SimulateOptions {
   std::string reference = "motion_plate";
   std::string at;  // a metrology CSV whose poses to measure at
   OutputOptions output;
+  bool json = false;
 };
 
 int run_simulate(const SimulateOptions& o) {
@@ -73,7 +76,10 @@ int run_simulate(const SimulateOptions& o) {
   io::OutputDirectory dir(o.output.dir, o.output.force);
   io::write_simulation_results(dir, loaded.design, sim, context);
   dir.commit();
-  std::cout << io::simulation_summary(loaded.design, sim, context, o.output.dir);
+  if (o.json)
+    std::cout << io::simulation_json(loaded.design, sim, context, o.output.dir).dump(2) << '\n';
+  else
+    std::cout << io::simulation_summary(loaded.design, sim, context, o.output.dir);
   return 0;
 }
 
@@ -115,6 +121,8 @@ void setup_simulate_metrology(CLI::App& app, Command* command) {
   sub->add_option("--out", options->output.dir, "the new directory for data.csv and truth.yaml")
       ->required();
   sub->add_flag("--force", options->output.force, "replace the --out directory if it exists");
+  sub->add_flag("--json", options->json,
+                "print the settings and the as-built truth as JSON instead of the summary");
   sub->callback([options, command] { *command = [options] { return run_simulate(*options); }; });
 }
 

@@ -30,6 +30,7 @@ hexapod_layer(
           kinematics_report.cpp
           metrology_csv.cpp
           null_direction_text.cpp
+          optimize_json.cpp
           optimize_report.cpp
           optimize_results.cpp
           output_dir.cpp
@@ -42,6 +43,7 @@ hexapod_layer(
           reproduction_results.cpp
           requirements_loader.cpp
           series_csv.cpp
+          simulation_json.cpp
           simulation_results.cpp
           yaml_document.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.cpp

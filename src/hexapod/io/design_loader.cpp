@@ -348,6 +348,17 @@ Design load_design_text(const std::string& yaml_text, const std::string& display
   return read_design(Document(display_name, overrides), root);
 }
 
+std::string design_text_with_overrides(const std::string& yaml_text,
+                                       const std::string& display_name,
+                                       const std::vector<Override>& overrides) {
+  if (overrides.empty()) return yaml_text;
+  YAML::Node root = load_mapping_document(yaml_text, display_name, "design", kDesignKeys);
+  for (const Override& o : overrides) apply_override(root, o);
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
+}
+
 Design load_design_file(const std::string& path, const std::vector<Override>& overrides) {
   return load_design_text(read_file_text(path), path, overrides);
 }

@@ -25,4 +25,11 @@ Design load_design_file(const std::string& path, const std::vector<Override>& ov
 Design load_design_text(const std::string& yaml_text, const std::string& display_name,
                         const std::vector<Override>& overrides = {});
 
+// `yaml_text` with `overrides` applied, as YAML (its comments are kept only when there is no
+// override): the text a derived design's file (optimize's design.yaml) starts from when the
+// starting design was loaded with --set. Throws InputError as load_design_text.
+std::string design_text_with_overrides(const std::string& yaml_text,
+                                       const std::string& display_name,
+                                       const std::vector<Override>& overrides);
+
 }  // namespace hexapod::io

@@ -1,12 +1,18 @@
 #include "hexapod/io/kinematics_report.hpp"
 
 #include <sstream>
+#include <string_view>
+#include <vector>
 
 #include "hexapod/core/units.hpp"
+#include "hexapod/io/display_units.hpp"
 #include "hexapod/io/format.hpp"
 
 namespace hexapod::io {
 namespace {
+
+// Significant digits of the pose values: 0.1 nm on a 1 mm move, 0.1 narcsec on 1 deg.
+constexpr int kPoseDigits = 7;
 
 nlohmann::json design_entry(const Design& design, const KinematicsContext& context) {
   return {{"name", design.name}, {"file", context.design_origin}};
@@ -20,27 +26,160 @@ nlohmann::json arcsec_triple(const Vec3<double>& rad) {
   return {rad.x() / units::kArcsec, rad.y() / units::kArcsec, rad.z() / units::kArcsec};
 }
 
+nlohmann::json mm_six(const Vec6<double>& m) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int i = 0; i < kLegs; ++i) out.push_back(m[i] / units::kMm);
+  return out;
+}
+
+nlohmann::json um_six(const Vec6<double>& m) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int i = 0; i < kLegs; ++i) out.push_back(m[i] / units::kUm);
+  return out;
+}
+
+nlohmann::json readings_entry(const Design& design, const Vec6<double>& readings) {
+  nlohmann::json offsets = nlohmann::json::array(), gains = nlohmann::json::array();
+  for (int i = 0; i < kLegs; ++i) {
+    offsets.push_back(design.readings.offset[i] / units::kMm);
+    gains.push_back(design.readings.gain[i]);
+  }
+  return {
+      {"readings_mm", mm_six(readings)}, {"reading_offsets_mm", offsets}, {"reading_gains", gains}};
+}
+
+// Fixed decimals for a column of lengths in `unit`: 0.1 nm in um, 1 nm in mm and m.
+int length_decimals(const DisplayUnit& unit) {
+  const std::string_view name = unit.name;
+  if (name == "um") return 4;
+  if (name == "mm") return 6;
+  return 9;
+}
+
+std::string leg_column(const Vec6<double>& values, int leg, const DisplayUnit& unit) {
+  return fixed(values[leg] / unit.si_per_unit, length_decimals(unit));
+}
+
+// The leg table: length in mm, change from nominal and reading each in its column's unit.
+std::string leg_table(const Vec6<double>& lengths, const Vec6<double>& nominal,
+                      const Vec6<double>& readings) {
+  const Vec6<double> changes = lengths - nominal;
+  const DisplayUnit mm{"mm", units::kMm};
+  const DisplayUnit change_unit = length_unit_for(std::span<const double>(changes.data(), kLegs));
+  const DisplayUnit reading_unit = length_unit_for(std::span<const double>(readings.data(), kLegs));
+  std::ostringstream out;
+  out << "  " << pad_right("leg", 6) << pad_left("length [mm]", 16)
+      << pad_left(std::string("change [") + change_unit.name + "]", 16)
+      << pad_left(std::string("reading [") + reading_unit.name + "]", 18) << '\n';
+  for (int i = 0; i < kLegs; ++i)
+    out << "  " << pad_right(std::to_string(i + 1), 6) << pad_left(leg_column(lengths, i, mm), 16)
+        << pad_left(leg_column(changes, i, change_unit), 16)
+        << pad_left(leg_column(readings, i, reading_unit), 18) << '\n';
+  return out.str();
+}
+
+std::string checked_names(const MotionLimits& limits) {
+  std::vector<std::string_view> names;
+  if (limits.length_min) names.push_back(motion_constraint_name(MotionConstraint::kStroke));
+  if (limits.cone_half_angle)
+    names.push_back(motion_constraint_name(MotionConstraint::kJointAngle));
+  if (limits.leg_diameter) names.push_back(motion_constraint_name(MotionConstraint::kClearance));
+  std::string text;
+  for (const std::string_view name : names) text += (text.empty() ? "" : ", ") + std::string(name);
+  return text;
+}
+
+std::string violation_text(const PlacementCheck& check, MotionConstraint c) {
+  const PoseEvaluation& e = check.evaluation;
+  const MotionLimits& limits = check.limits;
+  const int leg = e.margin_leg[static_cast<int>(c)];
+  std::ostringstream out;
+  out << "warning: " << motion_constraint_name(c) << ": ";
+  switch (c) {
+    case MotionConstraint::kStroke: {
+      out << "leg " << leg + 1 << " is " << length_text(e.leg_lengths[leg], kPoseDigits)
+          << " long, outside its stroke " << length_text((*limits.length_min)[leg], kPoseDigits)
+          << " .. " << length_text((*limits.length_max)[leg], kPoseDigits);
+      std::string others;
+      for (int i = 0; i < kLegs; ++i)
+        if (i != leg && (e.leg_lengths[i] < (*limits.length_min)[i] ||
+                         e.leg_lengths[i] > (*limits.length_max)[i]))
+          others += (others.empty() ? "" : ", ") + std::to_string(i + 1);
+      if (!others.empty()) out << " (also outside theirs: legs " << others << ")";
+      break;
+    }
+    case MotionConstraint::kJointAngle: {
+      const bool base = e.base_joint_angles[leg] >= e.platform_joint_angles[leg];
+      out << angle_text(base ? e.base_joint_angles[leg] : e.platform_joint_angles[leg])
+          << " at the " << (base ? "base" : "platform") << " joint of leg " << leg + 1
+          << ", allowed <= " << angle_text(*limits.cone_half_angle);
+      break;
+    }
+    case MotionConstraint::kClearance:
+      out << "legs " << e.gap_legs[0] + 1 << " and " << e.gap_legs[1] + 1 << " are "
+          << length_text(e.min_gap)
+          << " apart (surface gap), required >= " << length_text(limits.min_gap);
+      break;
+    default:  // conditioning and load are not placement limits
+      out << "margin " << e.margin[static_cast<int>(c)].value_or(0);
+      break;
+  }
+  return out.str();
+}
+
+nlohmann::json limits_json(const std::optional<KinematicsLimits>& limits) {
+  if (!limits) return nullptr;
+  const PlacementCheck& check = limits->check;
+  nlohmann::json violations = nlohmann::json::array();
+  for (const MotionConstraint c : check.violated) {
+    const int k = static_cast<int>(c);
+    const int leg = check.evaluation.margin_leg[k];
+    violations.push_back({{"limit", motion_constraint_name(c)},
+                          {"leg", leg >= 0 ? nlohmann::json(leg + 1) : nlohmann::json(nullptr)},
+                          {"margin", *check.evaluation.margin[k]},
+                          {"margin_unit", c == MotionConstraint::kJointAngle ? "rad" : "m"},
+                          {"message", violation_text(check, c)}});
+  }
+  return {{"requirements", limits->origin},
+          {"checked", checked_names(check.limits)},
+          {"pass", check.pass()},
+          {"violations", violations}};
+}
+
+std::string limits_block(const std::optional<KinematicsLimits>& limits) {
+  return limits ? placement_text(*limits) : "";
+}
+
 }  // namespace
+
+std::string placement_text(const KinematicsLimits& limits) {
+  const PlacementCheck& check = limits.check;
+  const std::string checked = checked_names(check.limits);
+  if (checked.empty())
+    return "  " + limits.origin + " gives no stroke, joint cone or clearance limit: none checked\n";
+  if (check.pass()) return "  within the limits of " + limits.origin + ": " + checked + "\n";
+  std::string out = "  outside the limits of " + limits.origin + " (" + checked + "):\n";
+  for (const MotionConstraint c : check.violated) out += "  " + violation_text(check, c) + "\n";
+  return out;
+}
 
 std::string ik_text(const Design& design, const LegLengthsForDisplacement& ik,
                     const KinematicsContext& context) {
-  const Vec3<double>& dt = ik.translation;
-  const Vec3<double>& angles = ik.angles;
   std::ostringstream out;
   out << "hexapod ik: " << design.name << " (" << context.design_origin << ")\n"
-      << "  pose about the " << reference_point_name(context.about)
-      << ": dx = " << fixed(dt.x() / units::kUm, 3) << " um, dy = " << fixed(dt.y() / units::kUm, 3)
-      << " um, dz = " << fixed(dt.z() / units::kUm, 3)
-      << " um; theta_x = " << fixed(angles.x() / units::kArcsec, 3)
-      << " arcsec, theta_y = " << fixed(angles.y() / units::kArcsec, 3)
-      << " arcsec, theta_z = " << fixed(angles.z() / units::kArcsec, 3) << " arcsec ("
+      << "  pose about the " << reference_point_name(context.about) << ": ";
+  const char* names[6] = {"dx", "dy", "dz", "theta_x", "theta_y", "theta_z"};
+  for (int k = 0; k < 6; ++k) {
+    const double value = k < 3 ? ik.translation[k] : ik.angles[k - 3];
+    out << (k == 0   ? ""
+            : k == 3 ? "; "
+                     : ", ")
+        << names[k] << " = " << motion_text(k, value, kPoseDigits);
+  }
+  out << "\n  ("
       << (ik.small_angle ? "small-angle rotation, note Eq. 36" : "exact Rx Ry Rz, note Eq. 33")
-      << ")\n  " << pad_right("leg", 6) << pad_left("length [mm]", 14)
-      << pad_left("change [um]", 14) << '\n';
-  for (int i = 0; i < kLegs; ++i)
-    out << "  " << pad_right(std::to_string(i + 1), 6)
-        << pad_left(fixed(ik.lengths[i] / units::kMm, 6), 14)
-        << pad_left(fixed((ik.lengths[i] - ik.nominal_lengths[i]) / units::kUm, 4), 14) << '\n';
+      << "; readings from the design's offsets and gains)\n"
+      << leg_table(ik.lengths, ik.nominal_lengths, ik.readings) << limits_block(context.limits);
   return out.str();
 }
 
@@ -53,12 +192,10 @@ nlohmann::json ik_json(const Design& design, const LegLengthsForDisplacement& ik
                                   : "exact Rx Ry Rz (note Eq. 33)"},
       {"translation_um", um_triple(ik.translation)},
       {"rotation_arcsec", arcsec_triple(ik.angles)},
-      {"leg_lengths_mm", nlohmann::json::array()},
-      {"length_changes_um", nlohmann::json::array()}};
-  for (int i = 0; i < kLegs; ++i) {
-    out["leg_lengths_mm"].push_back(ik.lengths[i] / units::kMm);
-    out["length_changes_um"].push_back((ik.lengths[i] - ik.nominal_lengths[i]) / units::kUm);
-  }
+      {"leg_lengths_mm", mm_six(ik.lengths)},
+      {"length_changes_um", um_six(ik.lengths - ik.nominal_lengths)}};
+  out.update(readings_entry(design, ik.readings));
+  out["limits"] = limits_json(context.limits);
   return out;
 }
 
@@ -70,25 +207,32 @@ std::string fk_text(const Design& design, const DisplacementForLengths& fk,
       << " (R = Rx Ry Rz, note Eq. 33):\n";
   const char* names[3] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k)
-    out << "    d" << names[k] << " = " << pad_left(fixed(fk.translation[k] / units::kUm, 4), 14)
-        << " um\n";
+    out << "    d" << names[k] << " = " << motion_text(k, fk.translation[k], kPoseDigits) << '\n';
   for (int k = 0; k < 3; ++k)
-    out << "    theta_" << names[k] << " = "
-        << pad_left(fixed(fk.angles[k] / units::kArcsec, 4), 10) << " arcsec\n";
-  out << "  converged in " << fk.fk.iterations << " Newton iterations; largest leg residual "
-      << fixed(fk.fk.max_residual / 1e-9, 6) << " nm\n";
+    out << "    theta_" << names[k] << " = " << motion_text(k + 3, fk.angles[k], kPoseDigits)
+        << '\n';
+  out << leg_table(fk.lengths, fk.nominal_lengths, fk.readings) << "  converged in "
+      << fk.fk.iterations << " Newton iterations; largest leg residual "
+      << fixed(fk.fk.max_residual / 1e-9, 6) << " nm\n"
+      << limits_block(context.limits);
   return out.str();
 }
 
 nlohmann::json fk_json(const Design& design, const DisplacementForLengths& fk,
                        const KinematicsContext& context) {
-  return {{"design", design_entry(design, context)},
-          {"reference", std::string(reference_point_name(context.about))},
-          {"translation_um", um_triple(fk.translation)},
-          {"rotation_arcsec", arcsec_triple(fk.angles)},
-          {"rotation_convention", "R = Rx(theta_x) Ry(theta_y) Rz(theta_z) (note Eq. 33)"},
-          {"iterations", fk.fk.iterations},
-          {"max_residual_nm", fk.fk.max_residual / 1e-9}};
+  nlohmann::json out = {
+      {"design", design_entry(design, context)},
+      {"reference", std::string(reference_point_name(context.about))},
+      {"translation_um", um_triple(fk.translation)},
+      {"rotation_arcsec", arcsec_triple(fk.angles)},
+      {"rotation_convention", "R = Rx(theta_x) Ry(theta_y) Rz(theta_z) (note Eq. 33)"},
+      {"leg_lengths_mm", mm_six(fk.lengths)},
+      {"length_changes_um", um_six(fk.lengths - fk.nominal_lengths)},
+      {"iterations", fk.fk.iterations},
+      {"max_residual_nm", fk.fk.max_residual / 1e-9}};
+  out.update(readings_entry(design, fk.readings));
+  out["limits"] = limits_json(context.limits);
+  return out;
 }
 
 }  // namespace hexapod::io

@@ -1,19 +1,31 @@
 // The reports of `hexapod ik` and `hexapod fk` (analysis/reference_pose.hpp), as text and as
-// JSON: translations in um, rotations in arcsec, leg lengths in mm and their changes in um; fk
-// adds its Newton iterations and the largest leg residual in nm.
+// JSON. Text in units that read well (io/display_units.hpp: um, mm or m; arcsec or deg): leg
+// lengths in mm, their changes and the actuator readings (the design's offsets and gains) in one
+// unit per column; fk adds its Newton iterations and the largest leg residual. With a requirement
+// set's placement limits (analysis/placement_limits.hpp: stroke, joint cone, clearance) a
+// "warning:" line per violated limit, or one line saying the pose is within them. The JSON keeps
+// fixed units named in its keys (um, arcsec, mm; docs/formats.md, "ik and fk JSON").
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
+#include "hexapod/analysis/placement_limits.hpp"
 #include "hexapod/analysis/reference_pose.hpp"
 #include "hexapod/core/design.hpp"
 
 namespace hexapod::io {
 
+struct KinematicsLimits {
+  std::string origin;  // the requirement set's file, or "built-in default (...)"
+  PlacementCheck check;
+};
+
 struct KinematicsContext {
   std::string design_origin;  // the design file, or "built-in default (...)"
   ReferencePoint about = ReferencePoint::kMotionPlate;
+  std::optional<KinematicsLimits> limits;  // checked only when a requirement set was given
 };
 
 std::string ik_text(const Design& design, const LegLengthsForDisplacement& ik,
@@ -26,5 +38,9 @@ std::string fk_text(const Design& design, const DisplacementForLengths& fk,
                     const KinematicsContext& context);
 nlohmann::json fk_json(const Design& design, const DisplacementForLengths& fk,
                        const KinematicsContext& context);
+
+// "warning: leg stroke: leg 3 is 1102 mm long, outside 672.0 mm .. 692.0 mm" per violated limit,
+// or "within the stroke, joint cone and clearance limits of FILE"; one line each, indented.
+std::string placement_text(const KinematicsLimits& limits);
 
 }  // namespace hexapod::io

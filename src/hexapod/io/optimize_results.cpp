@@ -1,5 +1,6 @@
 #include "hexapod/io/optimize_results.hpp"
 
+#include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/design_writer.hpp"
 #include "hexapod/io/figure_style.hpp"
 #include "hexapod/io/plot.hpp"
@@ -11,12 +12,15 @@ namespace {
 // The optimized design's file: the starting design's text with the rings replaced.
 std::string optimized_design_yaml(const LoadedProblem& problem, const DesignEvaluation& e,
                                   const std::string& what) {
-  return ring_design_yaml(read_file_text(problem.design_path), e.design.name,
-                          "hexapod optimize " + problem.path, *e.design.rings,
-                          {"Optimized by hexapod optimize " + problem.path + " (" + what + ")",
-                           "from the starting design " + problem.design_path,
-                           "against the requirements " + problem.requirements_path,
-                           "payload and legs as in the starting design"});
+  std::string start = problem.design_path;
+  for (const Override& o : problem.design_overrides) start += " --set " + o.text;
+  return ring_design_yaml(
+      design_text_with_overrides(read_file_text(problem.design_path), problem.design_path,
+                                 problem.design_overrides),
+      e.design.name, "hexapod optimize " + problem.path, *e.design.rings,
+      {"Optimized by hexapod optimize " + problem.path + " (" + what + ")",
+       "from the starting design " + start, "against the requirements " + problem.requirements_path,
+       "payload and legs as in the starting design"});
 }
 
 // Renders the figure into the directory when gnuplot is installed and lists it for report.md.

@@ -15,23 +15,35 @@ OutputDirectory::OutputDirectory(fs::path target, bool force)
   if (target_.filename().empty()) target_ = target_.parent_path();
   std::error_code ec;
   if (fs::exists(target_, ec) && !force_)
-    throw InputError(target_.string() + ": already exists; choose another --out or add --force");
+    throw InputError(target_.string() + " exists: pass --force to replace it, or --out NEWDIR");
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+  for (fs::path p = parent; !p.empty() && !fs::exists(p, ec); p = p.parent_path())
+    made_parents_.push_back(p);
+  // The destructor does not run when the constructor throws: undo the parents made here.
+  const auto fail = [this](const std::string& message) {
+    std::error_code ignored;
+    for (const fs::path& p : made_parents_) fs::remove(p, ignored);
+    throw InputError(message);
+  };
+  for (auto p = made_parents_.rbegin(); p != made_parents_.rend(); ++p)
+    if (!fs::create_directory(*p, ec) && !fs::is_directory(*p))
+      fail(target_.string() + ": cannot create its parent directory " + p->string() + ": " +
+           ec.message());
   if (!fs::is_directory(parent, ec))
-    throw InputError(target_.string() + ": parent directory " + parent.string() +
-                     " does not exist");
+    fail(target_.string() + ": " + parent.string() + " is not a directory");
   std::string staging_name = ".";
   staging_name.append(target_.filename().string()).append(".tmp-").append(std::to_string(getpid()));
   staging_ = parent / staging_name;
   fs::remove_all(staging_, ec);
   if (!fs::create_directory(staging_, ec))
-    throw InputError(staging_.string() + ": cannot create: " + ec.message());
+    fail(staging_.string() + ": cannot create: " + ec.message());
 }
 
 OutputDirectory::~OutputDirectory() {
   if (committed_) return;
   std::error_code ec;
   fs::remove_all(staging_, ec);
+  for (const fs::path& p : made_parents_) fs::remove(p, ec);  // only while empty
 }
 
 void OutputDirectory::write(const std::string& name, const std::string& contents) {

@@ -1,10 +1,13 @@
 // Writing a results directory all at once: files go to a temporary sibling directory that is
 // renamed to the target only when every file is written, so a failure leaves no partial output.
-// An existing target is refused unless `force` is set (then it is replaced).
+// Missing parent directories are made (results/ for results/<name>), and removed again when
+// nothing is committed. An existing target is refused unless `force` is set (then it is
+// replaced): "DIR exists: pass --force to replace it, or --out NEWDIR".
 #pragma once
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace hexapod::io {
 
@@ -24,6 +27,7 @@ class OutputDirectory {
  private:
   std::filesystem::path target_;
   std::filesystem::path staging_;
+  std::vector<std::filesystem::path> made_parents_;  // deepest first
   bool force_;
   bool committed_ = false;
 };

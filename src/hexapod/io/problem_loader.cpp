@@ -392,11 +392,13 @@ SolverOptions read_solver(const Document& doc, const Value& value, bool constrai
 }
 
 LoadedProblem read_problem(const Document& doc, const YAML::Node& root, const std::string& path,
-                           const std::string& base_dir) {
+                           const std::string& base_dir,
+                           const std::vector<Override>& design_overrides) {
   const Mapping top(doc, {root, {"", root.Mark()}});
   top.check_known(kProblemKeys);
   LoadedProblem problem;
   problem.path = path;
+  problem.design_overrides = design_overrides;
   ProblemSpec& spec = problem.spec;
   const Value name = top.required("name");
   spec.name = read_text(doc, name);
@@ -407,7 +409,8 @@ LoadedProblem read_problem(const Document& doc, const YAML::Node& root, const st
   const Value design = top.required("design");
   problem.design = load_named_file<Design>(
       doc, design, base_dir, "design",
-      [](const std::string& file) { return load_design_file(file); }, &problem.design_path);
+      [&](const std::string& file) { return load_design_file(file, design_overrides); },
+      &problem.design_path);
   problem.requirements =
       load_named_file<Requirements>(doc, top.required("requirements"), base_dir, "requirement set",
                                     load_requirements_file, &problem.requirements_path);
@@ -447,14 +450,17 @@ LoadedProblem read_problem(const Document& doc, const YAML::Node& root, const st
 }  // namespace
 
 LoadedProblem load_problem_text(const std::string& yaml_text, const std::string& display_name,
-                                const std::string& base_dir) {
+                                const std::string& base_dir,
+                                const std::vector<Override>& design_overrides) {
   const YAML::Node root = load_mapping_document(yaml_text, display_name, "problem", kProblemKeys);
-  return read_problem(Document(display_name, kNoOverrides), root, display_name, base_dir);
+  return read_problem(Document(display_name, kNoOverrides), root, display_name, base_dir,
+                      design_overrides);
 }
 
-LoadedProblem load_problem_file(const std::string& path) {
+LoadedProblem load_problem_file(const std::string& path,
+                                const std::vector<Override>& design_overrides) {
   return load_problem_text(read_file_text(path), path,
-                           std::filesystem::path(path).parent_path().string());
+                           std::filesystem::path(path).parent_path().string(), design_overrides);
 }
 
 }  // namespace hexapod::io

@@ -25,6 +25,7 @@ struct LoadedProblem {
   Requirements requirements;  // the requirement set the constraints come from
   std::string path;           // the problem file as given (the display name for text)
   std::string design_path, requirements_path;  // as resolved against the problem's directory
+  std::vector<Override> design_overrides;      // --set KEY=VALUE on the starting design
   // values_from_rings(spec.parametrization, *design.rings): the start, with a free variable's
   // value moved onto its bound when it misses it by rounding only (kBoundRounding).
   std::vector<double> start_values;
@@ -33,11 +34,15 @@ struct LoadedProblem {
 // Relative to the larger of 1 and the bound's magnitude (SI).
 inline constexpr double kBoundRounding = 1e-12;
 
-LoadedProblem load_problem_file(const std::string& path);
+// `design_overrides` apply to the starting design the problem names, as analyze's --set
+// (io/design_loader.hpp); their errors name the option.
+LoadedProblem load_problem_file(const std::string& path,
+                                const std::vector<Override>& design_overrides = {});
 
 // The same for YAML text; `display_name` stands for the file in messages, and the design and
 // requirements paths are relative to `base_dir` ("" for the working directory).
 LoadedProblem load_problem_text(const std::string& yaml_text, const std::string& display_name,
-                                const std::string& base_dir);
+                                const std::string& base_dir,
+                                const std::vector<Override>& design_overrides = {});
 
 }  // namespace hexapod::io

@@ -54,12 +54,18 @@ std::string join(Keys words) {
   return text;
 }
 
-std::string did_you_mean(std::string_view name, Keys known) {
+std::optional<std::string_view> likely_typo_of(std::string_view name, Keys known) {
   const auto closest = std::min_element(known.begin(), known.end(), [&](auto a, auto b) {
     return edit_distance(name, a) < edit_distance(name, b);
   });
-  if (closest == known.end() || edit_distance(name, *closest) > kTypoEditDistance) return "";
-  return ", did you mean '" + std::string(*closest) + "'?";
+  if (closest == known.end() || edit_distance(name, *closest) > kTypoEditDistance)
+    return std::nullopt;
+  return *closest;
+}
+
+std::string did_you_mean(std::string_view name, Keys known) {
+  const std::optional<std::string_view> closest = likely_typo_of(name, known);
+  return closest ? ", did you mean '" + std::string(*closest) + "'?" : "";
 }
 
 std::string unknown_key_message(std::string_view key, Keys known) {

@@ -36,6 +36,10 @@ inline const std::vector<Override> kNoOverrides;
 // "a, b, c".
 std::string join(Keys words);
 
+// The one of `known` that `name` is a likely typo of (within 2 single-character edits), if any;
+// shared by the YAML readers and the command line (subcommands and options).
+std::optional<std::string_view> likely_typo_of(std::string_view name, Keys known);
+
 // ", did you mean 'x'?" when `name` is a likely typo of one of `known`, else "".
 std::string did_you_mean(std::string_view name, Keys known);
 

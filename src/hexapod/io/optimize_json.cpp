@@ -1,0 +1,109 @@
+#include "hexapod/io/optimize_json.hpp"
+
+#include <cmath>
+
+#include "hexapod/design/parametrization.hpp"
+#include "hexapod/io/check_report.hpp"
+
+namespace hexapod::io {
+namespace {
+
+nlohmann::json finite_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json optional_value(const std::optional<double>& value) {
+  return value ? finite_or_null(*value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json problem_entry(const LoadedProblem& problem, const OptimizeContext& context) {
+  nlohmann::json overrides = nlohmann::json::array();
+  for (const Override& o : problem.design_overrides) overrides.push_back(o.text);
+  return {{"name", context.problem_name},
+          {"file", context.problem_origin},
+          {"design", context.design_origin},
+          {"design_overrides", overrides},
+          {"requirements", context.requirements_origin}};
+}
+
+nlohmann::json solver_entry(const SolveResult& solve) {
+  nlohmann::json starts = nlohmann::json::array();
+  for (const StartResult& s : solve.starts)
+    starts.push_back({{"start", s.start + 1},
+                      {"evaluated", s.evaluated},
+                      {"converged", s.converged},
+                      {"status", s.status},
+                      {"objective", finite_or_null(s.objective)},
+                      {"max_violation", finite_or_null(s.max_violation)},
+                      {"iterations", s.iterations},
+                      {"evaluations", s.evaluations}});
+  return {{"algorithm", algorithm_name(solve.algorithm)},
+          {"best_start", solve.best >= 0 ? nlohmann::json(solve.best + 1) : nlohmann::json()},
+          {"constraint_tolerance", solve.constraint_tolerance},
+          {"starts", starts}};
+}
+
+nlohmann::json result_entry(const LoadedProblem& problem, const OptimizationInput& input,
+                            const OptimizationResult& result, const OptimizeContext& context) {
+  nlohmann::json variables = nlohmann::json::array();
+  const std::vector<DesignVariable>& all = design_variables(input.spec.parametrization);
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    bool free = false;
+    for (const VariableBound& b : input.spec.variables)
+      free = free || b.index == static_cast<int>(k);
+    variables.push_back({{"name", all[k].name},
+                         {"unit", all[k].angle ? "rad" : "m"},
+                         {"free", free},
+                         {"start", result.start.values.at(k)},
+                         {"optimum", result.optimum.values.at(k)}});
+  }
+  nlohmann::json metrics = nlohmann::json::array();
+  const std::vector<MetricInfo>& infos = metric_infos();
+  for (std::size_t m = 0; m < infos.size(); ++m) {
+    const auto value = [&](const DesignEvaluation& e) {
+      return m < e.metrics.size() ? optional_value(e.metrics[m]) : nlohmann::json(nullptr);
+    };
+    metrics.push_back({{"name", infos[m].name},
+                       {"display_unit_si", infos[m].unit_si},
+                       {"display_unit", infos[m].unit},
+                       {"start", value(result.start)},
+                       {"optimum", value(result.optimum)}});
+  }
+  nlohmann::json worst = nlohmann::json::array();
+  for (const ConstraintViolation& v : result.violations.worst)
+    worst.push_back(
+        {{"constraint", v.constraint}, {"value", v.value}, {"lower", v.lower}, {"upper", v.upper}});
+  const CheckContext check_context{"the optimum of " + problem.path, context.requirements_origin};
+  return {{"verdict", optimize_verdict(result)},
+          {"success", result.success()},
+          {"converged", result.converged},
+          {"feasible", result.feasible},
+          {"check_pass", result.check_pass},
+          {"solver", solver_entry(result.solve)},
+          {"variables", variables},
+          {"metrics", metrics},
+          {"violations", {{"total", result.violations.total}, {"worst", worst}}},
+          {"check", check_json(result.optimum.check, check_context)}};
+}
+
+}  // namespace
+
+nlohmann::json optimize_json(const LoadedProblem& problem, const OptimizationInput& input,
+                             const OptimizationResult& result, const OptimizeContext& context) {
+  nlohmann::json out = {{"problem", problem_entry(problem, context)}};
+  out.update(result_entry(problem, input, result, context));
+  return out;
+}
+
+nlohmann::json pareto_json(const LoadedProblem& problem, const OptimizationInput& input,
+                           const std::vector<ParetoPoint>& points, const OptimizeContext& context) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const ParetoPoint& p : points) {
+    nlohmann::json point = {{"bound", p.bound}};
+    point.update(result_entry(problem, input, p.result, context));
+    list.push_back(point);
+  }
+  return {{"problem", problem_entry(problem, context)}, {"pareto", list}};
+}
+
+}  // namespace hexapod::io

@@ -1,0 +1,52 @@
+#include "hexapod/io/simulation_json.hpp"
+
+#include "hexapod/core/units.hpp"
+
+namespace hexapod::io {
+namespace {
+
+nlohmann::json mm_vectors(const std::array<Vec3<double>, kLegs>& truth,
+                          const std::array<Vec3<double>, kLegs>& nominal) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int i = 0; i < kLegs; ++i) {
+    const Vec3<double> d = truth[i] - nominal[i];
+    out.push_back({d.x() / units::kMm, d.y() / units::kMm, d.z() / units::kMm});
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json simulation_json(const Design& nominal, const SimulatedMetrology& simulation,
+                               const SimulationContext& context, const std::string& dir) {
+  const SimulationSettings& s = context.settings;
+  nlohmann::json offsets = nlohmann::json::array(), gains = nlohmann::json::array();
+  for (int i = 0; i < kLegs; ++i) {
+    offsets.push_back(simulation.truth_readings.offset[i] / units::kMm);
+    gains.push_back(simulation.truth_readings.gain[i]);
+  }
+  return {{"design", {{"name", nominal.name}, {"file", context.design_origin}}},
+          {"settings",
+           {{"seed", s.seed},
+            {"pose_seed", s.pose_seed ? nlohmann::json(*s.pose_seed) : nlohmann::json(nullptr)},
+            {"at", s.at.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.at)},
+            {"translation", s.translation},
+            {"rotation", s.rotation},
+            {"reference", std::string(reference_point_name(s.about))},
+            {"joint_error", s.joint_error},
+            {"offset_error", s.offset_error},
+            {"gain_error", s.gain_error},
+            {"noise", s.noise},
+            {"position_noise", s.position_noise},
+            {"angle_noise", s.angle_noise}}},
+          {"poses", simulation.measurements.size()},
+          {"truth",
+           {{"base_joint_errors_mm", mm_vectors(simulation.truth.a_base, nominal.geometry.a_base)},
+            {"platform_joint_errors_mm",
+             mm_vectors(simulation.truth.b_platform, nominal.geometry.b_platform)},
+            {"reading_offsets_mm", offsets},
+            {"reading_gains", gains}}},
+          {"files", {{"data", dir + "/data.csv"}, {"truth", dir + "/truth.yaml"}}}};
+}
+
+}  // namespace hexapod::io
