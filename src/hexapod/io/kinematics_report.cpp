@@ -97,9 +97,9 @@ std::string violation_text(const PlacementCheck& check, MotionConstraint c) {
   out << "warning: " << motion_constraint_name(c) << ": ";
   switch (c) {
     case MotionConstraint::kStroke: {
-      out << "leg " << leg + 1 << " is " << length_text(e.leg_lengths[leg], kPoseDigits)
-          << " long, outside its stroke " << length_text((*limits.length_min)[leg], kPoseDigits)
-          << " .. " << length_text((*limits.length_max)[leg], kPoseDigits);
+      out << "leg " << leg + 1 << " is " << io::length_text(e.leg_lengths[leg], kPoseDigits)
+          << " long, outside its stroke " << io::length_text((*limits.length_min)[leg], kPoseDigits)
+          << " .. " << io::length_text((*limits.length_max)[leg], kPoseDigits);
       std::string others;
       for (int i = 0; i < kLegs; ++i)
         if (i != leg && (e.leg_lengths[i] < (*limits.length_min)[i] ||
@@ -110,15 +110,15 @@ std::string violation_text(const PlacementCheck& check, MotionConstraint c) {
     }
     case MotionConstraint::kJointAngle: {
       const bool base = e.base_joint_angles[leg] >= e.platform_joint_angles[leg];
-      out << angle_text(base ? e.base_joint_angles[leg] : e.platform_joint_angles[leg])
+      out << io::angle_text(base ? e.base_joint_angles[leg] : e.platform_joint_angles[leg])
           << " at the " << (base ? "base" : "platform") << " joint of leg " << leg + 1
-          << ", allowed <= " << angle_text(*limits.cone_half_angle);
+          << ", allowed <= " << io::angle_text(*limits.cone_half_angle);
       break;
     }
     case MotionConstraint::kClearance:
       out << "legs " << e.gap_legs[0] + 1 << " and " << e.gap_legs[1] + 1 << " are "
-          << length_text(e.min_gap)
-          << " apart (surface gap), required >= " << length_text(limits.min_gap);
+          << io::length_text(e.min_gap)
+          << " apart (surface gap), required >= " << io::length_text(limits.min_gap);
       break;
     default:  // conditioning and load are not placement limits
       out << "margin " << e.margin[static_cast<int>(c)].value_or(0);
@@ -174,7 +174,7 @@ std::string ik_text(const Design& design, const LegLengthsForDisplacement& ik,
     out << (k == 0   ? ""
             : k == 3 ? "; "
                      : ", ")
-        << names[k] << " = " << motion_text(k, value, kPoseDigits);
+        << names[k] << " = " << io::motion_text(k, value, kPoseDigits);
   }
   out << "\n  ("
       << (ik.small_angle ? "small-angle rotation, note Eq. 36" : "exact Rx Ry Rz, note Eq. 33")
@@ -207,9 +207,10 @@ std::string fk_text(const Design& design, const DisplacementForLengths& fk,
       << " (R = Rx Ry Rz, note Eq. 33):\n";
   const char* names[3] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k)
-    out << "    d" << names[k] << " = " << motion_text(k, fk.translation[k], kPoseDigits) << '\n';
+    out << "    d" << names[k] << " = " << io::motion_text(k, fk.translation[k], kPoseDigits)
+        << '\n';
   for (int k = 0; k < 3; ++k)
-    out << "    theta_" << names[k] << " = " << motion_text(k + 3, fk.angles[k], kPoseDigits)
+    out << "    theta_" << names[k] << " = " << io::motion_text(k + 3, fk.angles[k], kPoseDigits)
         << '\n';
   out << leg_table(fk.lengths, fk.nominal_lengths, fk.readings) << "  converged in "
       << fk.fk.iterations << " Newton iterations; largest leg residual "
