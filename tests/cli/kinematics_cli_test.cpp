@@ -84,7 +84,8 @@ TEST(KinematicsCli, AViolatedLimitWarnsAndExitsOne) {
   EXPECT_NE(far.out.find("warning: leg stroke: leg "), std::string::npos) << far.out;
   const CommandResult near = run_hexapod("ik --z 5um" + rfi);
   EXPECT_EQ(near.status, 0) << near.err;
-  EXPECT_NE(near.out.find("within the limits of configs/requirements/decam-rfi.yaml"),
+  EXPECT_NE(near.out.find("  limits of configs/requirements/decam-rfi.yaml:\n    checked: leg "
+                          "stroke, joint angle, leg clearance\n    within every one\n"),
             std::string::npos)
       << near.out;
   // Without --requirements nothing is checked.

@@ -30,15 +30,15 @@ TEST(KinematicsReport, IkTextAndJson) {
   const LegLengthsForDisplacement ik = leg_lengths_for_displacement(
       d, kContext.about, Vec3<double>(25 * kUm, 0, 0), Vec3<double>(kArcsec, 0, 0), true);
   const std::vector<std::string> lines = lines_of(ik_text(d, ik, kContext));
-  ASSERT_EQ(lines.size(), 10u);
+  ASSERT_EQ(lines.size(), 12u);
   EXPECT_EQ(lines[0], "hexapod ik: " + d.name + " (design.yaml)");
-  EXPECT_EQ(lines[1],
-            "  pose about the focal_plane: dx = 25.00000 um, dy = 0 um, dz = 0 um; theta_x = "
-            "1.000000 arcsec, theta_y = 0 arcsec, theta_z = 0 arcsec");
-  EXPECT_EQ(lines[2],
+  EXPECT_EQ(lines[1], "  pose about the focal_plane:");
+  EXPECT_EQ(lines[2], "    dx = 25.00000 um, dy = 0 um, dz = 0 um");
+  EXPECT_EQ(lines[3], "    theta_x = 1.000000 arcsec, theta_y = 0 arcsec, theta_z = 0 arcsec");
+  EXPECT_EQ(lines[4],
             "  (small-angle rotation, note Eq. 36; readings from the design's offsets and gains)");
-  EXPECT_EQ(lines[3], "  leg        length [mm]     change [um]      reading [um]");
-  EXPECT_EQ(lines[4].rfind("  1     ", 0), 0u);
+  EXPECT_EQ(lines[5], "  leg        length [mm]     change [um]      reading [mm]");
+  EXPECT_EQ(lines[6].rfind("  1     ", 0), 0u);
   for (const std::string& line : lines) EXPECT_LE(line.size(), 100u) << line;
   const nlohmann::json j = ik_json(d, ik, kContext);
   EXPECT_EQ(j.at("reference"), "focal_plane");
@@ -109,10 +109,13 @@ TEST(KinematicsReport, AViolatedLimitIsAWarning) {
       "rfi.yaml", check_placement(d.geometry, placement_limits(d.geometry, r), kContext.about,
                                   ik.base_T_platform, displacement)};
   const std::vector<std::string> lines = lines_of(ik_text(d, ik, context));
-  ASSERT_EQ(lines.size(), 12u);
-  EXPECT_EQ(lines[10], "  outside the limits of rfi.yaml (leg stroke):");
-  EXPECT_EQ(lines[11].rfind("  warning: leg stroke: leg ", 0), 0u) << lines[11];
-  EXPECT_NE(lines[11].find("outside its stroke"), std::string::npos);
+  ASSERT_EQ(lines.size(), 16u);
+  EXPECT_EQ(lines[12], "  limits of rfi.yaml:");
+  EXPECT_EQ(lines[13], "    checked: leg stroke");
+  EXPECT_EQ(lines[14].rfind("    warning: leg stroke: leg ", 0), 0u) << lines[14];
+  EXPECT_NE(lines[14].find("outside its stroke"), std::string::npos);
+  EXPECT_EQ(lines[15].rfind("      also outside their stroke: legs ", 0), 0u) << lines[15];
+  for (const std::string& line : lines) EXPECT_LE(line.size(), 100u) << line;
   const nlohmann::json j = ik_json(d, ik, context);
   EXPECT_FALSE(j.at("limits").at("pass").get<bool>());
   EXPECT_EQ(j.at("limits").at("violations")[0].at("limit"), "leg stroke");

@@ -105,7 +105,7 @@ std::string violation_text(const PlacementCheck& check, MotionConstraint c) {
         if (i != leg && (e.leg_lengths[i] < (*limits.length_min)[i] ||
                          e.leg_lengths[i] > (*limits.length_max)[i]))
           others += (others.empty() ? "" : ", ") + std::to_string(i + 1);
-      if (!others.empty()) out << " (also outside theirs: legs " << others << ")";
+      if (!others.empty()) out << "\n      also outside their stroke: legs " << others;
       break;
     }
     case MotionConstraint::kJointAngle: {
@@ -157,9 +157,9 @@ std::string placement_text(const KinematicsLimits& limits) {
   const std::string checked = checked_names(check.limits);
   if (checked.empty())
     return "  " + limits.origin + " gives no stroke, joint cone or clearance limit: none checked\n";
-  if (check.pass()) return "  within the limits of " + limits.origin + ": " + checked + "\n";
-  std::string out = "  outside the limits of " + limits.origin + " (" + checked + "):\n";
-  for (const MotionConstraint c : check.violated) out += "  " + violation_text(check, c) + "\n";
+  std::string out = "  limits of " + limits.origin + ":\n    checked: " + checked + "\n";
+  if (check.pass()) return out + "    within every one\n";
+  for (const MotionConstraint c : check.violated) out += "    " + violation_text(check, c) + "\n";
   return out;
 }
 
@@ -167,14 +167,12 @@ std::string ik_text(const Design& design, const LegLengthsForDisplacement& ik,
                     const KinematicsContext& context) {
   std::ostringstream out;
   out << "hexapod ik: " << design.name << " (" << context.design_origin << ")\n"
-      << "  pose about the " << reference_point_name(context.about) << ": ";
+      << "  pose about the " << reference_point_name(context.about) << ":";
   const char* names[6] = {"dx", "dy", "dz", "theta_x", "theta_y", "theta_z"};
   for (int k = 0; k < 6; ++k) {
     const double value = k < 3 ? ik.translation[k] : ik.angles[k - 3];
-    out << (k == 0   ? ""
-            : k == 3 ? "; "
-                     : ", ")
-        << names[k] << " = " << io::motion_text(k, value, kPoseDigits);
+    out << (k % 3 == 0 ? "\n    " : ", ") << names[k] << " = "
+        << io::motion_text(k, value, kPoseDigits);
   }
   out << "\n  ("
       << (ik.small_angle ? "small-angle rotation, note Eq. 36" : "exact Rx Ry Rz, note Eq. 33")

@@ -39,8 +39,9 @@ std::string fk_text(const Design& design, const DisplacementForLengths& fk,
 nlohmann::json fk_json(const Design& design, const DisplacementForLengths& fk,
                        const KinematicsContext& context);
 
-// "warning: leg stroke: leg 3 is 1102 mm long, outside 672.0 mm .. 692.0 mm" per violated limit,
-// or "within the stroke, joint cone and clearance limits of FILE"; one line each, indented.
+// "limits of FILE:", "checked: leg stroke, joint angle, leg clearance", then "within every one"
+// or per violated limit "warning: leg stroke: leg 4 is 1.102462 m long, outside its stroke
+// 667.2185 mm .. 697.2185 mm" (other legs out of stroke on the next line).
 std::string placement_text(const KinematicsLimits& limits);
 
 }  // namespace hexapod::io
