@@ -1,6 +1,6 @@
-// The worked examples in README.md, docs/check.md, docs/optimization.md and docs/calibration.md
-// are real output: each fenced block that starts with a command's first line must equal what that
-// command prints now.
+// The worked examples in README.md (check, optimize, ik), docs/check.md, docs/optimization.md and
+// docs/calibration.md are real output: each fenced block that starts with a command's first line
+// must equal what that command prints now.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -48,6 +48,11 @@ void expect_documented(const std::string& doc_name, const std::string& arguments
 constexpr const char* kRubinArguments =
     "check configs/rubin-camera-hexapod.yaml --requirements "
     "configs/requirements/rubin-camera-hexapod.yaml";
+
+TEST(DocsExamples, IkBeyondTheStroke) {
+  expect_documented("README.md", "ik --z 500mm --requirements configs/requirements/decam-rfi.yaml",
+                    "hexapod ik: DECam configuration 2");
+}
 
 TEST(DocsExamples, CheckOfTheDefault) {
   expect_documented("docs/check.md", "check", "hexapod check: DECam configuration 2");

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "support/run_command.hpp"
 
@@ -48,6 +49,31 @@ TEST(OptimizeCli, MinForceConvergesAndItsDesignPassesCheck) {
   EXPECT_EQ(again.status, 2);
   EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
   fs::remove_all(dir);
+}
+
+// --set overrides the starting design, --json prints the result that optimize.json holds, and
+// the default results/<problem> is made with results/ when it is missing.
+TEST(OptimizeCli, SetAndJsonAndTheDefaultDirectory) {
+  const fs::path work = fresh_dir("default-dir");
+  fs::create_directories(work);
+  const CommandResult r =
+      run_hexapod("optimize " + kMinForce + " --quiet --json --set payload.mass=2800kg",
+                  "cd " + work.string() + " &&");
+  ASSERT_LE(r.status, 1) << r.err << r.out;
+  const fs::path dir = work / "results" / "decam-min-force";
+  ASSERT_TRUE(fs::exists(dir / "optimize.json")) << r.err;
+  EXPECT_EQ(read_file(dir / "optimize.json"), r.out);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("problem").at("design_overrides")[0], "payload.mass=2800kg");
+  EXPECT_EQ(j.at("success").get<bool>(), r.status == 0);
+  EXPECT_TRUE(j.at("check").is_object());
+  const std::string design = read_file(dir / "design.yaml");
+  EXPECT_NE(design.find("--set payload.mass=2800kg"), std::string::npos);
+  EXPECT_NE(design.find("mass: 2800kg"), std::string::npos) << design;
+  const CommandResult bad = run_hexapod("optimize " + kMinForce + " --set payload.mass=600");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--set payload.mass=600"), std::string::npos) << bad.err;
+  fs::remove_all(work);
 }
 
 TEST(OptimizeCli, ARunThatCannotConvergeExitsOne) {
