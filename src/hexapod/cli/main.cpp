@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "hexapod/analysis/errors.hpp"
+#include "hexapod/cli/argument_checks.hpp"
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/run_record.hpp"
 #include "hexapod/io/build_revision.hpp"
@@ -29,6 +30,12 @@ int main(int argc, char** argv) {
   hexapod::cli::setup_fk(app, &command);
   hexapod::cli::setup_reproduce(app, &command);
   hexapod::cli::record_command_line(argc, argv);
+  try {
+    hexapod::cli::check_arguments(app, argc, argv);
+  } catch (const hexapod::io::InputError& e) {
+    std::cerr << "hexapod: error: " << e.what() << '\n';
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

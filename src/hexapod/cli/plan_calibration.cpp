@@ -57,7 +57,7 @@ int run_plan(const PlanOptions& o) {
                           this_run({loaded.input}, o.design.overrides)};
   if (!o.no_limits) {
     const LoadedRequirements req = load_requirements(o.requirements);
-    request.limits = calibration_limits(loaded.design.geometry, req.requirements);
+    request.limits = placement_limits(loaded.design.geometry, req.requirements);
     context.limits_origin = req.origin;
     context.provenance.inputs.push_back(req.input);
   }

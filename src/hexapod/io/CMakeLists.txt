@@ -42,6 +42,7 @@ hexapod_layer(
           kinematics_report.cpp
           metrology_csv.cpp
           null_direction_text.cpp
+          optimize_json.cpp
           optimize_report.cpp
           optimize_results.cpp
           output_dir.cpp
@@ -56,6 +57,7 @@ hexapod_layer(
           run_provenance.cpp
           series_csv.cpp
           sha256.cpp
+          simulation_json.cpp
           simulation_results.cpp
           yaml_document.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.cpp

@@ -1,5 +1,6 @@
 #include "hexapod/io/optimize_results.hpp"
 
+#include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/design_writer.hpp"
 #include "hexapod/io/figure_style.hpp"
 #include "hexapod/io/plot.hpp"
@@ -10,10 +11,14 @@ namespace {
 // The optimized design's file: the starting design's text with the rings replaced.
 std::string optimized_design_yaml(const LoadedProblem& problem, const DesignEvaluation& e,
                                   const std::string& what, const OptimizeContext& context) {
+  std::string start = problem.design_path;
+  for (const Override& o : problem.design_overrides) start += " --set " + o.text;
   return ring_design_yaml(
-      problem.design_text, e.design.name, "hexapod optimize " + problem.path, *e.design.rings,
+      design_text_with_overrides(problem.design_text, problem.design_path,
+                                 problem.design_overrides),
+      e.design.name, "hexapod optimize " + problem.path, *e.design.rings,
       with_provenance({"Optimized by hexapod optimize " + problem.path + " (" + what + ")",
-                       "from the starting design " + problem.design_path,
+                       "from the starting design " + start,
                        "against the requirements " + problem.requirements_path,
                        "payload and legs as in the starting design"},
                       context.provenance));

@@ -392,11 +392,13 @@ SolverOptions read_solver(const Document& doc, const Value& value, bool constrai
 }
 
 LoadedProblem read_problem(const Document& doc, const YAML::Node& root, const std::string& path,
-                           const std::string& base_dir) {
+                           const std::string& base_dir,
+                           const std::vector<Override>& design_overrides) {
   const Mapping top(doc, {root, {"", root.Mark()}});
   top.check_known(kProblemKeys);
   LoadedProblem problem;
   problem.path = path;
+  problem.design_overrides = design_overrides;
   ProblemSpec& spec = problem.spec;
   const Value name = top.required("name");
   spec.name = read_text(doc, name);
@@ -407,10 +409,10 @@ LoadedProblem read_problem(const Document& doc, const YAML::Node& root, const st
   const Value design = top.required("design");
   problem.design = load_named_file<Design>(
       doc, design, base_dir, "design",
-      [&problem](const std::string& file) {
+      [&problem, &design_overrides](const std::string& file) {
         problem.design_text = read_file_text(file);
         problem.inputs.push_back(file_input("design", file, problem.design_text));
-        return load_design_text(problem.design_text, file);
+        return load_design_text(problem.design_text, file, design_overrides);
       },
       &problem.design_path);
   problem.requirements = load_named_file<Requirements>(
@@ -457,15 +459,18 @@ LoadedProblem read_problem(const Document& doc, const YAML::Node& root, const st
 }  // namespace
 
 LoadedProblem load_problem_text(const std::string& yaml_text, const std::string& display_name,
-                                const std::string& base_dir) {
+                                const std::string& base_dir,
+                                const std::vector<Override>& design_overrides) {
   const YAML::Node root = load_mapping_document(yaml_text, display_name, "problem", kProblemKeys);
-  return read_problem(Document(display_name, kNoOverrides), root, display_name, base_dir);
+  return read_problem(Document(display_name, kNoOverrides), root, display_name, base_dir,
+                      design_overrides);
 }
 
-LoadedProblem load_problem_file(const std::string& path) {
+LoadedProblem load_problem_file(const std::string& path,
+                                const std::vector<Override>& design_overrides) {
   const std::string text = read_file_text(path);
-  LoadedProblem problem =
-      load_problem_text(text, path, std::filesystem::path(path).parent_path().string());
+  LoadedProblem problem = load_problem_text(
+      text, path, std::filesystem::path(path).parent_path().string(), design_overrides);
   problem.inputs.insert(problem.inputs.begin(), file_input("problem", path, text));
   return problem;
 }
