@@ -21,7 +21,7 @@ using support::lines_of;
 using units::kArcsec;
 using units::kUm;
 
-const KinematicsContext kContext{"design.yaml", ReferencePoint::kFocalPlane, std::nullopt};
+const KinematicsContext kContext{"design.yaml", ReferencePoint::kFocalPlane, {}, std::nullopt};
 
 TEST(KinematicsReport, IkTextAndJson) {
   Design d = note::design(2);

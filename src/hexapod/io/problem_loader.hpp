@@ -15,6 +15,7 @@
 #include "hexapod/core/design.hpp"
 #include "hexapod/design/problem_spec.hpp"
 #include "hexapod/io/run_provenance.hpp"
+#include "hexapod/io/yaml_document.hpp"
 #include "hexapod/solvers/solve.hpp"
 
 namespace hexapod::io {
