@@ -52,6 +52,7 @@ int run_analyze(const AnalyzeOptions& o) {
   ElasticOptions elastic = elastic_options(o);
   AnalysisOptions analysis;
   io::ReportContext context{loaded.origin, io::kNoteToleranceSource};
+  io::AnalysisResultsContext results{loaded.origin, o.focus_move};
   if (!o.requirements.empty()) {
     // The requirement set's tolerances (at its plane) and orientation range replace the note's.
     const LoadedRequirements req = load_requirements(o.requirements);
@@ -60,6 +61,7 @@ int run_analyze(const AnalyzeOptions& o) {
     analysis.tolerances = Tolerances{q.plane, {}};
     if (q.tolerances) analysis.tolerances.half_width = q.tolerances->half_width;
     context.tolerance_source = io::tolerance_source_text(q, req.origin);
+    if (q.tolerances) results.tolerance_source = source_kind_name(q.tolerances->provenance.kind);
   }
   DesignAnalysis r;
   try {
@@ -74,8 +76,7 @@ int run_analyze(const AnalyzeOptions& o) {
   const std::string json = report.dump(2) + "\n";
   if (!o.output.dir.empty()) {
     io::OutputDirectory dir(o.output.dir, o.output.force);
-    io::write_analysis_results(dir, loaded.design, r, {loaded.origin, o.focus_move}, text, json,
-                               std::cerr);
+    io::write_analysis_results(dir, loaded.design, r, results, text, json, std::cerr);
     dir.commit();
     std::cerr << "hexapod: wrote " << o.output.dir << "/\n";
   }

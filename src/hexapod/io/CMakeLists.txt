@@ -12,6 +12,7 @@ hexapod_layer(
   io
   SOURCES analysis_report.cpp
           analysis_results.cpp
+          calibration_figures.cpp
           calibration_report.cpp
           calibration_results.cpp
           check_figures.cpp

@@ -49,7 +49,10 @@ std::vector<Figure> analysis_figures(const Design& design, const DesignAnalysis&
   std::vector<Figure> figures = {figure_3(r.nominal.forces, figure_design),
                                  figure_4(r.nominal.forces, figure_design),
                                  figure_7(design.geometry, figure_design)};
-  if (e.gravity) figures.push_back(figure_8(*e.gravity, figure_design));
+  if (e.gravity)
+    figures.push_back(
+        figure_8(*e.gravity, figure_design,
+                 tolerance_bands(r.nominal.steps.tolerances, context.tolerance_source)));
   if (e.focus_move)
     figures.push_back(figure_9(*e.focus_move, e.focus_move_distance, figure_design));
   if (e.modal) figures.push_back(mode_summary(*e.modal, figure_design));

@@ -2,8 +2,8 @@
 // the caller commits): analysis.txt and analysis.json
 // (the report as given), the CSV series (io/series_csv.hpp: forces against gamma, resolution
 // against delta0, and where the design gives them the deflection and focus-move series and the
-// modes, in 1 deg steps) and, when gnuplot is installed, the note's Figures 3, 4, 7, 8, 9 and the
-// mode summary.
+// modes, in 1 deg steps) and, when gnuplot is installed, the note's Figures 3, 4, 7, 8 (with the
+// tolerances of the analysis as bands), 9 and the mode summary.
 #pragma once
 
 #include <ostream>
@@ -18,6 +18,8 @@ namespace hexapod::io {
 struct AnalysisResultsContext {
   std::string design_origin;  // the design file, or "built-in default (...)"
   std::string focus_move;     // the focus move as the user gave it: "10 mm"
+  // Where the tolerances come from, in Figure 8's key (the band of each axis with one).
+  std::string tolerance_source = "RFI, as the note quotes it";
 };
 
 // Notes on `log` when gnuplot is missing. Throws InputError (a file that cannot be written,

@@ -4,7 +4,6 @@
 #include <vector>
 
 #include "hexapod/core/units.hpp"
-#include "hexapod/io/figure_style.hpp"
 #include "hexapod/io/format.hpp"
 #include "hexapod/io/null_direction_text.hpp"
 
@@ -210,30 +209,6 @@ nlohmann::json calibration_json(const Design& nominal, const MetrologyData& data
                             {"calibrated", pose_error_json(v.pose_calibrated)}}}};
   }
   return json;
-}
-
-Figure calibration_residual_figure(const Design& nominal, const MetrologyData& data,
-                                   const CalibrationRun& run, const CalibrationContext& context) {
-  Panel before{"Leg-length residuals, nominal model", "pose", "residual (um)", {}, {}, {}, {}};
-  Panel after{"Leg-length residuals, calibrated model", "pose", "residual (um)", {}, {}, {}, {}};
-  const char* colors[kLegs] = {kBlue, kRed, kGreen, kMagenta, kLightBlue, kBlack};
-  for (int i = 0; i < kLegs; ++i) {
-    Curve b{"leg " + std::to_string(i + 1), colors[i], {}, {}, true};
-    Curve a = b;
-    for (int n = 0; n < run.poses; ++n) {
-      b.x.push_back(static_cast<double>(n + 1));
-      b.y.push_back(run.residuals_before[i][n] / kUm);
-      a.x.push_back(static_cast<double>(n + 1));
-      a.y.push_back(run.fit.legs[i].residuals_after[n] / kUm);
-    }
-    before.curves.push_back(b);
-    after.curves.push_back(a);
-  }
-  return Figure{"residuals",
-                "Calibration residuals",
-                2,
-                {before, after},
-                nominal.name + " (" + context.design_origin + "), data " + data.source};
 }
 
 }  // namespace hexapod::io

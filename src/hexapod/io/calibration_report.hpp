@@ -5,7 +5,7 @@
 // models; as text, as JSON (lengths in mm, pose errors in um and arcsec)
 //   {design, data, poses, residual_rms_mm: {before, after}, base_joints_mm, platform_joints_mm,
 //    offsets_mm, gains, sigma: {...}, undetermined, outliers, validation: {data, legs, pose_error}}
-// and the residual figure (io/calibration_results.hpp writes them all).
+// (io/calibration_results.hpp writes them, with the figure of io/calibration_figures.hpp).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -14,7 +14,6 @@
 #include "hexapod/calibration/calibration_run.hpp"
 #include "hexapod/core/design.hpp"
 #include "hexapod/io/metrology_csv.hpp"
-#include "hexapod/io/plot.hpp"
 
 namespace hexapod::io {
 
@@ -32,9 +31,5 @@ std::string calibration_text(const Design& nominal, const MetrologyData& data,
 
 nlohmann::json calibration_json(const Design& nominal, const MetrologyData& data,
                                 const CalibrationRun& run, const CalibrationContext& context);
-
-// Leg-length residuals against the pose number, nominal model and calibrated model side by side.
-Figure calibration_residual_figure(const Design& nominal, const MetrologyData& data,
-                                   const CalibrationRun& run, const CalibrationContext& context);
 
 }  // namespace hexapod::io

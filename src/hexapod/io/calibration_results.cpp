@@ -1,6 +1,8 @@
 #include "hexapod/io/calibration_results.hpp"
 
+#include "hexapod/io/calibration_figures.hpp"
 #include "hexapod/io/design_writer.hpp"
+#include "hexapod/io/html_report.hpp"
 #include "hexapod/io/plot.hpp"
 
 namespace hexapod::io {
@@ -21,13 +23,17 @@ void write_calibration_results(OutputDirectory& dir, const std::string& start_ya
   dir.write("calibrate.txt", text);
   dir.write("calibrate.json", json);
   const bool figures = gnuplot_available();
-  dir.write("report.md", "# " + nominal.name + " calibrated from " + data.source + "\n\n```\n" +
-                             text + "```\n" +
-                             (figures ? "\n![Leg-length residuals before and after the "
-                                        "calibration](residuals.png)\n"
-                                      : ""));
   if (figures)
     render_figure(calibration_residual_figure(nominal, data, run, context), dir.staging_path());
+  const std::string markdown =
+      "# " + nominal.name + " calibrated from " + data.source + "\n\n```\n" + text + "```\n" +
+      (figures ? "\n![Leg-length residuals before and after the calibration, per leg against its "
+                 "extension, and their histograms](residuals.png)\n"
+               : "");
+  dir.write("report.md", markdown);
+  dir.write("report.html",
+            markdown_to_html(markdown, nominal.name + " calibrated from " + data.source,
+                             dir.staging_path()));
 }
 
 }  // namespace hexapod::io

@@ -1,6 +1,8 @@
 #include "hexapod/io/check_figures.hpp"
 
 #include <algorithm>
+#include <array>
+#include <optional>
 #include <string>
 
 #include "hexapod/analysis/analysis.hpp"
@@ -13,6 +15,11 @@ namespace {
 constexpr const char* kLegColors[kLegs] = {kRed, kBlue, kGreen, kMagenta, kLightBlue, kBlack};
 constexpr const char* kGrey = "#808080";
 constexpr double kHeadroom = 1.25;  // the y range beyond the largest value shown
+constexpr const char* kPassColor = kGreen;
+constexpr const char* kFailColor = kRed;
+constexpr double kScaleBarWidth = 0.6;  // of the unit spacing of the slots
+// The axes as the tic labels name them.
+constexpr const char* kAxisLabels[6] = {"x", "y", "z", "θx", "θy", "θz"};
 
 }  // namespace
 
@@ -36,7 +43,7 @@ Figure check_legs_figure(const RangeOfMotionAnalysis& range,
          kLegColors[i],
          {i + 1.0, i + 1.0},
          {lo, hi},
-         true});
+         CurveStyle::kLinesPoints});
   }
   if (stroke) {
     for (int side = 0; side < 2; ++side) {
@@ -65,33 +72,56 @@ Figure check_legs_figure(const RangeOfMotionAnalysis& range,
 }
 
 Figure check_scales_figure(const RangeOfMotionAnalysis& range, const FigureDesign& design) {
+  constexpr int kSlots = 7;  // the six axes alone, then all of them together
   Panel panel{"The largest scale of the required range that fits (1 = exactly the range)",
-              "1-6: x, y, z, θx, θy, θz alone;  7: all axes together",
+              "the range scaled",
               "scale",
               {},
-              std::array<double, 2>{0.5, 7.5},
+              std::array<double, 2>{0.5, kSlots + 0.5},
               {1, 2, 3, 4, 5, 6, 7},
+              {},
               {}};
+  for (int k = 0; k < 6; ++k) panel.x_tic_labels.push_back(std::string(kAxisLabels[k]) + " alone");
+  panel.x_tic_labels.push_back("all axes");
+  std::array<std::optional<ScaleResult>, kSlots> scales;
+  for (int k = 0; k < 6; ++k) scales[k] = range.axis_scale[k];
+  scales[6] = range.box_scale;
   double top = 1;
-  const auto stem = [&](double x, double scale, bool capped, const std::string& name,
-                        const char* color) {
-    top = std::max(top, scale);
-    panel.curves.push_back({name + ": " + fixed(scale, 3) + (capped ? " (search cap)" : ""),
-                            color,
-                            {x, x},
-                            {0, scale},
-                            true});
-  };
-  for (int k = 0; k < 6; ++k) {
-    if (range.axis_scale[k])
-      stem(k + 1, range.axis_scale[k]->scale, range.axis_scale[k]->capped,
-           std::string(kAxisNames[k]) + " alone", kBlue);
+  for (const auto& scale : scales)
+    if (scale) top = std::max(top, scale->scale);
+  top *= kHeadroom;
+  for (int k = 0; k < kSlots; ++k) {
+    const std::string name = k < 6 ? std::string(kAxisNames[k]) + " alone" : "all axes";
+    const double x = k + 1.0;
+    if (!scales[k]) {
+      // No range required on the axis: nothing to evaluate, the slot hatched to the top.
+      panel.curves.push_back({name + ": not evaluated (no range required)",
+                              kGrey,
+                              {x},
+                              {top},
+                              CurveStyle::kHatchedBars,
+                              kScaleBarWidth});
+      continue;
+    }
+    const bool pass = scales[k]->scale >= 1;
+    panel.curves.push_back({name + ": " + fixed(scales[k]->scale, 3) +
+                                (scales[k]->capped ? " (search cap)" : "") +
+                                (pass ? ", fits" : ", does not fit"),
+                            pass ? kPassColor : kFailColor,
+                            {x},
+                            {scales[k]->scale},
+                            CurveStyle::kBars,
+                            kScaleBarWidth});
   }
-  stem(7, range.box_scale.scale, range.box_scale.capped, "all axes", kRed);
-  panel.curves.push_back({"required", kBlack, {0.5, 7.5}, {1, 1}});
-  panel.y_range = std::array<double, 2>{0, top * 1.1};
-  return Figure{
-      "check-scales", "Range of motion: how far each range could grow", 1, {panel}, named(design)};
+  panel.curves.push_back({"required", kBlack, {0.5, kSlots + 0.5}, {1, 1}});
+  panel.y_range = std::array<double, 2>{0, top};
+  return Figure{"check-scales",
+                "Range of motion: how far each range could grow",
+                1,
+                {panel},
+                named(design) +
+                    "\nGreen: the range fits (scale at least 1); red: it does not; "
+                    "grey, hatched: not evaluated"};
 }
 
 }  // namespace hexapod::io

@@ -1,7 +1,9 @@
 // The figures of the `hexapod check` report, as plot Figures (io/plot.hpp):
 //   check-legs    each leg's length change from nominal at every pose of the range of motion
 //                 (corners, axis ends, Sobol sample, in that order), with the stroke limits
-//   check-scales  the largest scale of each axis's range alone and of the combined box, against 1
+//   check-scales  the largest scale of each axis's range alone and of the combined box, against 1:
+//                 one bar per slot, green when it fits (scale >= 1), red when not, grey and
+//                 hatched for an axis without a required range (not evaluated)
 #pragma once
 
 #include <optional>

@@ -1,5 +1,6 @@
 #include "hexapod/io/check_results.hpp"
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -27,9 +28,15 @@ std::vector<std::pair<Figure, std::string>> check_report_figures(const Requireme
   figures.emplace_back(figure_3(result.nominal.forces, figure_design),
                        "Actuator force per unit weight over the telescope's orientations "
                        "(note Figure 3)");
-  if (result.elastic.gravity)
-    figures.emplace_back(figure_8(*result.elastic.gravity, figure_design),
+  if (result.elastic.gravity) {
+    // The limits the check applied to the deflection, else the tolerances.
+    std::optional<DeflectionBands> bands = check_deflection_bands(result, requirements.plane);
+    if (!bands && requirements.tolerances)
+      bands = tolerance_bands({requirements.plane, requirements.tolerances->half_width},
+                              source_kind_name(requirements.tolerances->provenance.kind));
+    figures.emplace_back(figure_8(*result.elastic.gravity, figure_design, bands),
                          "Gravity deflection of the plane over the orientations (note Figure 8)");
+  }
   return figures;
 }
 

@@ -1,5 +1,6 @@
 #include "hexapod/io/figure_style.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -21,6 +22,20 @@ Panel full_turn_panel(std::string title, std::string x_label, std::string y_labe
   panel.x_range = std::array<double, 2>{0, kFullTurn_deg};
   for (double tic = 0; tic <= kFullTurn_deg; tic += tic_step_deg) panel.x_tics.push_back(tic);
   return panel;
+}
+
+std::vector<double> round_tics(double lo, double hi, int max_count) {
+  const double rough = (hi - lo) / std::max(max_count - 1, 1);
+  const double decade = std::pow(10.0, std::floor(std::log10(rough)));
+  double step = 10 * decade;
+  for (const double factor : {1.0, 2.0, 5.0})
+    if (factor * decade >= rough) {
+      step = factor * decade;
+      break;
+    }
+  std::vector<double> tics;
+  for (double k = std::ceil(lo / step); k * step <= hi; ++k) tics.push_back(k * step);
+  return tics;
 }
 
 std::string named(const FigureDesign& design) {

@@ -1,10 +1,11 @@
 // What the note's figures share (Figures 3-9): the colours of its theta curves (light blue, blue,
-// green, red, black for theta = 0, 30, 45, 60, 90 deg), a gamma axis over a full turn, and a
-// footnote naming the design.
+// green, red, black for theta = 0, 30, 45, 60, 90 deg), a gamma axis over a full turn, round tic
+// steps, and a footnote naming the design.
 #pragma once
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/plot.hpp"
@@ -38,6 +39,10 @@ std::string theta_label(double theta_rad);
 // steps by default; wider for narrow panels).
 Panel full_turn_panel(std::string title, std::string x_label, std::string y_label,
                       double tic_step_deg = 60);
+
+// Tic positions in [lo, hi] at a round step (1, 2 or 5 times a power of ten), the smallest step
+// that gives at most `max_count` of them: labels that do not run into each other. lo < hi.
+std::vector<double> round_tics(double lo, double hi, int max_count);
 
 // "Design: NAME (ORIGIN)"
 std::string named(const FigureDesign& design);

@@ -298,8 +298,9 @@ Figure pareto_figure(const OptimizationInput& input, const std::vector<ParetoPoi
            (std::string(info.unit).empty() ? "" : ")");
   };
   Panel panel{"Pareto front (epsilon constraint)", label(swept), label(objective), {}, {}, {}, {}};
-  Curve good{"optimal and passing the check", kBlue, {}, {}, true};
-  Curve bad{"not optimal or failing the check", kRed, {}, {}, true};
+  // The front joined in the order of the sweep; the other points alone.
+  Curve good{"optimal and passing the check", kBlue, {}, {}, CurveStyle::kLinesPoints};
+  Curve bad{"not optimal or failing the check", kRed, {}, {}, CurveStyle::kPoints};
   for (const ParetoPoint& p : points) {
     const std::optional<double>& o = p.result.optimum.metrics[metric_index(objective.metric)];
     const std::optional<double>& s = p.result.optimum.metrics[metric_index(swept.metric)];
@@ -320,7 +321,7 @@ Figure pareto_figure(const OptimizationInput& input, const std::vector<ParetoPoi
                               kBlack,
                               {*s / swept.unit_si},
                               {*o / objective.unit_si},
-                              true});
+                              CurveStyle::kPoints});
   }
   return Figure{"pareto", "Pareto front", 1, {panel}, named(design)};
 }

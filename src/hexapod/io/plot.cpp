@@ -23,6 +23,12 @@ constexpr int kMultiPanelWidth_px = 1600, kMultiPanelHeight_px = 1000;
 constexpr int kSinglePanelWidth_px = 1200, kSinglePanelHeight_px = 800;
 constexpr int kFont_pt = 14, kTitleFont_pt = 18, kFootnoteFont_pt = 11;
 constexpr double kLineWidth = 2;
+// Marks: those of a short sequence stand out, those of scattered data (hundreds of points) stay
+// apart; sizes in gnuplot's point-size units.
+constexpr double kMarkSize = 1.5, kScatterMarkSize = 0.6;
+// A bar's fill lets the grid show through a little; a band's lets the curves over it show.
+constexpr double kBarOpacity = 0.8, kBandOpacity = 0.2;
+constexpr int kHatchPattern = 4;  // gnuplot's diagonal hatch
 // pngcairo draws a point of font size as 96/72 px; the SVG's text is scaled to the same size.
 constexpr double kSvgFontScale = 96.0 / 72;
 // The screen fraction kept free at the bottom for each line of the footnote.
@@ -113,6 +119,30 @@ bool is_file_stem(const std::string& stem) {
   return true;
 }
 
+void check(const Curve& curve, const std::string& on) {
+  if (!is_color(curve.color)) throw InputError(on + ": color '" + curve.color + "' is not #rrggbb");
+  if (curve.x.empty()) throw InputError(on + ": no points");
+  if (curve.x.size() != curve.y.size())
+    throw InputError(on + ": " + std::to_string(curve.x.size()) + " x values but " +
+                     std::to_string(curve.y.size()) + " y values");
+  const bool band = curve.style == CurveStyle::kBand;
+  if (band && curve.y_high.size() != curve.x.size())
+    throw InputError(on + ": " + std::to_string(curve.x.size()) + " x values but " +
+                     std::to_string(curve.y_high.size()) + " upper edges of the band");
+  if (!band && !curve.y_high.empty()) throw InputError(on + ": upper edges on a curve not a band");
+  if (!(std::isfinite(curve.bar_width) && curve.bar_width > 0))
+    throw InputError(on + ": the bar width " + significant(curve.bar_width, kPlotDigits) +
+                     " is not positive");
+  for (std::size_t k = 0; k < curve.x.size(); ++k) {
+    const double high = band ? curve.y_high[k] : 0;
+    if (!std::isfinite(curve.x[k]) || !std::isfinite(curve.y[k]) || !std::isfinite(high))
+      throw InputError(on + ", point " + std::to_string(k + 1) + ": (" +
+                       significant(curve.x[k], kPlotDigits) + ", " +
+                       significant(curve.y[k], kPlotDigits) +
+                       (band ? ", " + significant(high, kPlotDigits) : "") + ") is not finite");
+  }
+}
+
 void check(const Figure& figure) {
   const std::string where = "figure '" + figure.file_stem + "'";
   if (!is_file_stem(figure.file_stem))
@@ -129,20 +159,10 @@ void check(const Figure& figure) {
         throw InputError(at + ": a range is not finite");
     for (const double tic : panel.x_tics)
       if (!std::isfinite(tic)) throw InputError(at + ": a tic is not finite");
-    for (const Curve& curve : panel.curves) {
-      const std::string on = at + ", curve '" + curve.label + "'";
-      if (!is_color(curve.color))
-        throw InputError(on + ": color '" + curve.color + "' is not #rrggbb");
-      if (curve.x.empty()) throw InputError(on + ": no points");
-      if (curve.x.size() != curve.y.size())
-        throw InputError(on + ": " + std::to_string(curve.x.size()) + " x values but " +
-                         std::to_string(curve.y.size()) + " y values");
-      for (std::size_t k = 0; k < curve.x.size(); ++k)
-        if (!std::isfinite(curve.x[k]) || !std::isfinite(curve.y[k]))
-          throw InputError(on + ", point " + std::to_string(k + 1) + ": (" +
-                           significant(curve.x[k], kPlotDigits) + ", " +
-                           significant(curve.y[k], kPlotDigits) + ") is not finite");
-    }
+    if (!panel.x_tic_labels.empty() && panel.x_tic_labels.size() != panel.x_tics.size())
+      throw InputError(at + ": " + std::to_string(panel.x_tic_labels.size()) + " tic labels for " +
+                       std::to_string(panel.x_tics.size()) + " tics");
+    for (const Curve& curve : panel.curves) check(curve, at + ", curve '" + curve.label + "'");
   }
 }
 
@@ -155,13 +175,40 @@ std::string preamble(const Figure& figure) {
     for (std::size_t c = 0; c < figure.panels[p].curves.size(); ++c) {
       const Curve& curve = figure.panels[p].curves[c];
       out << '\n' << block_name(p, c) << " << EOD\n";
-      for (std::size_t k = 0; k < curve.x.size(); ++k)
-        out << significant(curve.x[k], kPlotDigits) << ' ' << significant(curve.y[k], kPlotDigits)
-            << '\n';
+      for (std::size_t k = 0; k < curve.x.size(); ++k) {
+        out << significant(curve.x[k], kPlotDigits) << ' ' << significant(curve.y[k], kPlotDigits);
+        if (curve.style == CurveStyle::kBand)
+          out << ' ' << significant(curve.y_high[k], kPlotDigits);
+        out << '\n';
+      }
       out << "EOD\n";
     }
   }
   return out.str();
+}
+
+// The `using ... with ...` of a curve, up to its colour.
+std::string style_clause(const Curve& curve) {
+  const std::string width = "(" + significant(curve.bar_width, kPlotDigits) + ")";
+  const std::string line = " lw " + significant(kLineWidth, kPlotDigits);
+  switch (curve.style) {
+    case CurveStyle::kLines:
+      return "using 1:2 with lines" + line;
+    case CurveStyle::kLinesPoints:
+      return "using 1:2 with linespoints pt 7 ps " + significant(kMarkSize, kPlotDigits) + line;
+    case CurveStyle::kPoints:
+      return "using 1:2 with points pt 7 ps " + significant(kScatterMarkSize, kPlotDigits);
+    case CurveStyle::kBars:
+      return "using 1:2:" + width + " with boxes fs solid " +
+             significant(kBarOpacity, kPlotDigits) + " noborder";
+    case CurveStyle::kHatchedBars:
+      return "using 1:2:" + width + " with boxes fs pattern " + std::to_string(kHatchPattern) +
+             " border" + line;
+    case CurveStyle::kBand:
+      return "using 1:2:3 with filledcurves fs transparent solid " +
+             significant(kBandOpacity, kPlotDigits) + " noborder";
+  }
+  return {};
 }
 
 // Draws the figure from the datablocks into one output.
@@ -197,16 +244,16 @@ std::string drawing(const Figure& figure, const std::string& terminal_line,
     } else {
       out << "set xtics (";
       for (std::size_t k = 0; k < panel.x_tics.size(); ++k)
-        out << (k > 0 ? ", " : "") << significant(panel.x_tics[k], kPlotDigits);
+        out << (k > 0 ? ", " : "")
+            << (panel.x_tic_labels.empty() ? "" : quoted(panel.x_tic_labels[k]) + ' ')
+            << significant(panel.x_tics[k], kPlotDigits);
       out << ")\n";
     }
     out << "plot ";
     for (std::size_t c = 0; c < panel.curves.size(); ++c) {
       const Curve& curve = panel.curves[c];
-      out << (c > 0 ? ", \\\n     " : "") << block_name(p, c) << " using 1:2 with "
-          << (curve.points ? "linespoints pt 7 ps 1.5" : "lines") << " lw "
-          << significant(kLineWidth, kPlotDigits) << " lc rgb '" << curve.color << "' title "
-          << quoted(curve.label);
+      out << (c > 0 ? ", \\\n     " : "") << block_name(p, c) << ' ' << style_clause(curve)
+          << " lc rgb '" << curve.color << "' title " << quoted(curve.label);
     }
     out << '\n';
     if (p == 0)

@@ -2,10 +2,14 @@
 //
 // A Figure is a page of Panels in a grid (`set multiplot layout rows,columns title ...`), each
 // Panel a set of labelled, coloured Curves y(x) with a title, axis labels (which carry the units),
-// a key and a grid. gnuplot_script turns a Figure into a self-contained gnuplot script: the data
-// inline as $panel<p>_curve<c> datablocks, every text in single quotes (where gnuplot substitutes
-// neither `command` nor @macro; ' is written '') and rendered literally (noenhanced: '_' and '^'
-// stay as they are). Only finite numbers are ever written.
+// a key outside the plot (it never covers the data) and a grid. A Curve is drawn in the style its
+// data calls for: lines for a finely sampled function, points for scattered measurements, bars
+// for categories and histograms (hatched for a category without a value), a filled band between
+// two edges for a tolerance. Curves are drawn in order, so a band given first lies under the rest.
+// gnuplot_script turns a Figure into a self-contained gnuplot script: the data inline as
+// $panel<p>_curve<c> datablocks, every text in single quotes (where gnuplot substitutes neither
+// `command` nor @macro; ' is written '') and rendered literally (noenhanced: '_' and '^' stay as
+// they are). Only finite numbers are ever written.
 #pragma once
 
 #include <array>
@@ -16,11 +20,22 @@
 
 namespace hexapod::io {
 
+enum class CurveStyle {
+  kLines,        // joined by lines: a function sampled finely
+  kLinesPoints,  // each point marked and joined: a short ordered sequence
+  kPoints,       // each point marked, nothing joined: scattered data
+  kBars,         // a filled bar from 0 to y at each x, bar_width wide: categories, histograms
+  kHatchedBars,  // the same outlined and hatched: a category that has no value
+  kBand,         // filled between y (the lower edge) and y_high at each x: a tolerance band
+};
+
 struct Curve {
   std::string label;  // the key entry
   std::string color;  // "#rrggbb"
   std::vector<double> x, y;
-  bool points = false;  // mark each point (for discrete data such as modes), joined by lines
+  CurveStyle style = CurveStyle::kLines;
+  double bar_width = 0.8;           // kBars and kHatchedBars: in x units
+  std::vector<double> y_high = {};  // kBand only: the upper edge at each x
 };
 
 struct Panel {
@@ -29,6 +44,7 @@ struct Panel {
   std::optional<std::array<double, 2>> x_range;  // empty: gnuplot's autoscale
   std::vector<double> x_tics;                    // tic positions; empty: automatic
   std::optional<std::array<double, 2>> y_range;  // empty: gnuplot's autoscale
+  std::vector<std::string> x_tic_labels = {};    // one per x tic, for categories; empty: numbers
 };
 
 struct Figure {
@@ -44,9 +60,10 @@ bool gnuplot_available();
 
 // A gnuplot script drawing `figure` on the terminal set by `terminal_line` (a whole command, e.g.
 // "set terminal pngcairo size 1600,1000") into `output_file`. Throws InputError when the figure
-// cannot be drawn: no panels, columns < 1, a panel without curves, an empty curve, x and y of
-// different lengths, a color not "#rrggbb", or a number that is not finite (named by figure, panel,
-// curve and point).
+// cannot be drawn: no panels, columns < 1, a panel without curves, tic labels not one per tic, an
+// empty curve, x and y (or a band's y_high) of different lengths, y_high on a curve that is not a
+// band, a bar width not positive, a color not "#rrggbb", or a number that is not finite (named by
+// figure, panel, curve and point).
 std::string gnuplot_script(const Figure& figure, const std::string& terminal_line,
                            const std::string& output_file);
 
