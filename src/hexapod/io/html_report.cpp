@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Readable tables (borders, zebra rows, numbers right-aligned in tabular figures), monospace code,
-// figures no wider than the page, PASS green and FAIL red.
+// values with their units on one line, figures no wider than the page, PASS green and FAIL red.
 constexpr std::string_view kStyle = R"(body {
   font-family: system-ui, -apple-system, "Segoe UI", Roboto, "DejaVu Sans", sans-serif;
   line-height: 1.5; color: #1f2328; background: #fff;
@@ -33,6 +33,7 @@ th, td { border: 1px solid #c8ccd1; padding: 0.25em 0.6em; vertical-align: top; 
 th { background: #f3f4f6; text-align: left; }
 tbody tr:nth-child(even) td { background: #f9fafb; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+td.value { font-variant-numeric: tabular-nums; white-space: nowrap; }
 th.left, td.left { text-align: left; }
 th.center, td.center { text-align: center; }
 th.right, td.right { text-align: right; }
@@ -351,6 +352,49 @@ class Renderer {
     return digit;
   }
 
+  // A value with its unit, perhaps after a comparison: "<= 50.00 um", "+40.24 um", "25 kN".
+  static bool is_quantity(std::string_view cell) {
+    for (const std::string_view prefix : {"<=", ">=", "≤", "≥", "<", ">"})
+      if (starts_with(cell, prefix)) {
+        cell = trim(cell.substr(prefix.size()));
+        break;
+      }
+    const size_t space = cell.rfind(' ');
+    return space != std::string_view::npos && is_numeric(cell.substr(0, space)) &&
+           is_unit(cell.substr(space + 1));
+  }
+
+  static bool is_unit(std::string_view word) {
+    static constexpr std::string_view kUnits[] = {
+        "um", "μm", "µm", "mm",  "m", "nm", "arcsec", "deg",       "°",    "rad",  "N",
+        "kN", "Hz", "kg", "ppm", "s", "%",  "um/um",  "arcsec/um", "N/um", "um/kN"};
+    return std::find(std::begin(kUnits), std::end(kUnits), word) != std::end(kUnits);
+  }
+
+  // `text` with each space between a number and the unit after it (or between a comparison and
+  // the number) a no-break space, so that a value never breaks across lines: "<= 50.00 um".
+  static std::string units_kept_with_numbers(std::string_view text) {
+    static constexpr std::string_view kNoBreakSpace = "\u00a0";
+    std::string out;
+    for (size_t i = 0; i < text.size(); ++i) {
+      if (text[i] == ' ' && i > 0) {
+        const std::string_view before = text.substr(0, i);
+        const std::string_view after = text.substr(i + 1);
+        const size_t end = after.find_first_of(" ,;)");
+        const bool number_before = std::isdigit(static_cast<unsigned char>(before.back())) != 0;
+        const bool comparison_before = before.ends_with("<=") || before.ends_with(">=");
+        if ((number_before && is_unit(after.substr(0, end))) ||
+            (comparison_before && !after.empty() &&
+             std::string_view("+-−0123456789.").find(after.front()) != std::string_view::npos)) {
+          out += kNoBreakSpace;
+          continue;
+        }
+      }
+      out += text[i];
+    }
+    return out;
+  }
+
   std::string blocks(const std::vector<std::string>& lines) {
     std::string out;
     for (size_t i = 0; i < lines.size();) {
@@ -434,10 +478,11 @@ class Renderer {
           break;
       }
       if (tag == "td" && is_numeric(text)) classes += classes.empty() ? "num" : " num";
+      if (tag == "td" && is_quantity(text)) classes += classes.empty() ? "value" : " value";
       InlineOptions options;
       options.mark_verdicts = true;
       return "<" + tag + (classes.empty() ? "" : " class=\"" + classes + "\"") + ">" +
-             render_inline(text, options) + "</" + tag + ">";
+             render_inline(units_kept_with_numbers(text), options) + "</" + tag + ">";
     };
     out += "<div class=\"table\">\n<table>\n<thead>\n<tr>";
     const std::vector<std::string> header = split_row(lines[i]);
