@@ -91,6 +91,7 @@ hexapod_add_tests(
           design_elastic_loader_test.cpp
           design_loader_test.cpp
           design_writer_test.cpp
+          elastic_figures_test.cpp
           elastic_report_test.cpp
           force_figures_test.cpp
           format_test.cpp

@@ -1,7 +1,7 @@
 // Tests of io/calibration_report.hpp on a calibration of simulated metrology of configuration 2
 // with a gross reading error, a robust loss and validation data: the text's header, tables,
 // down-weighted poses and validation in order; the JSON in mm, um and arcsec; the residual
-// figure.
+// figure of io/calibration_figures.hpp (points against the extension, histograms).
 #include "hexapod/io/calibration_report.hpp"
 
 #include <gtest/gtest.h>
@@ -10,8 +10,10 @@
 #include <vector>
 
 #include "hexapod/calibration/simulated_metrology.hpp"
+#include "hexapod/core/kinematics.hpp"
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/builtin_inputs.hpp"
+#include "hexapod/io/calibration_figures.hpp"
 #include "hexapod/io/design_loader.hpp"
 #include "support/text_lines.hpp"
 
@@ -135,18 +137,57 @@ TEST(CalibrationReport, JsonHasTheFitInMillimetres) {
   EXPECT_EQ(calibrated.at("fk_failures"), 0);
 }
 
-TEST(CalibrationReport, FigureShowsEveryLegBeforeAndAfter) {
+TEST(CalibrationReport, FigureShowsEveryLegsResidualsAgainstItsExtensionAndTheirHistograms) {
   const Fixture& f = fixture();
   const Figure figure = calibration_residual_figure(f.nominal, f.data, f.run, f.context);
   EXPECT_EQ(figure.file_stem, "residuals");
-  ASSERT_EQ(figure.panels.size(), 2u);
-  for (const Panel& panel : figure.panels) {
+  ASSERT_EQ(figure.panels.size(), 4u);
+  // Top: the nominal and the calibrated model, a point per pose and leg, against the extension.
+  for (int p = 0; p < 2; ++p) {
+    const Panel& panel = figure.panels[p];
+    EXPECT_EQ(panel.x_label, "leg extension from nominal (mm)");
+    EXPECT_EQ(panel.y_label, "residual (μm)");
     ASSERT_EQ(panel.curves.size(), 6u);
-    for (const Curve& c : panel.curves) EXPECT_EQ(c.x.size(), 60u);
+    for (const Curve& c : panel.curves) {
+      EXPECT_EQ(c.style, CurveStyle::kPoints) << c.label;
+      EXPECT_EQ(c.x.size(), 60u);
+    }
   }
   EXPECT_EQ(figure.panels[0].curves[2].y[5], f.run.residuals_before[2][5] / kUm);
   EXPECT_EQ(figure.panels[1].curves[2].y[5], f.run.fit.legs[2].residuals_after[5] / kUm);
-  EXPECT_EQ(figure.footnote, f.nominal.name + " (built-in default), data data.csv");
+  // The extension of leg 3 at pose 6: the nominal model's length minus the nominal length.
+  const Vec6<double> nominal_lengths =
+      leg_lengths(f.nominal.geometry, f.nominal.geometry.base_T_platform_nominal);
+  const double length =
+      f.nominal.readings.offset[2] + f.nominal.readings.gain[2] * f.data.rows[5].readings[2];
+  EXPECT_NEAR(figure.panels[0].curves[2].x[5], (length - nominal_lengths[2]) / kMm, 1e-9);
+  // Bottom: histograms that count every residual once.
+  for (int p = 2; p < 4; ++p) {
+    ASSERT_EQ(figure.panels[p].curves.size(), 1u);
+    const Curve& bars = figure.panels[p].curves[0];
+    EXPECT_EQ(bars.style, CurveStyle::kBars);
+    double count = 0;
+    for (const double n : bars.y) count += n;
+    EXPECT_EQ(count, 6 * 60);
+  }
+  const std::string script = gnuplot_script(figure, "set terminal svg", "out.svg");
+  EXPECT_EQ(script.find("with lines"), std::string::npos) << "nothing is joined";
+  EXPECT_EQ(script.find("with linespoints"), std::string::npos);
+  EXPECT_NE(script.find("with points"), std::string::npos);
+  EXPECT_NE(script.find("with boxes"), std::string::npos);
+  EXPECT_EQ(
+      figure.footnote.rfind("Design: " + f.nominal.name + " (built-in default), data data.csv", 0),
+      0u);
+}
+
+TEST(CalibrationFigures, HistogramCountsEachValueInItsBin) {
+  const Curve bars = histogram_curve({0, 0.5, 1, 1, 3.9, 4}, 4, "h", "#000000");
+  EXPECT_EQ(bars.x, (std::vector<double>{0.5, 1.5, 2.5, 3.5}));
+  EXPECT_EQ(bars.y, (std::vector<double>{2, 2, 0, 2})) << "the top edge belongs to the last bin";
+  EXPECT_EQ(histogram_bins(1200), 12);
+  const Curve one = histogram_curve({2, 2}, 5, "h", "#000000");
+  EXPECT_EQ(one.x, (std::vector<double>{2}));
+  EXPECT_EQ(one.y, (std::vector<double>{2}));
 }
 
 }  // namespace

@@ -37,11 +37,17 @@ TEST(CalibrationResults, TheDirectoryHoldsALoadableCalibratedDesign) {
     out.commit();
   }
   EXPECT_EQ(support::file_names(dir),
-            (std::set<std::string>{"calibrate.json", "calibrate.txt", "design.yaml", "report.md"}));
+            (std::set<std::string>{"calibrate.json", "calibrate.txt", "design.yaml", "report.html",
+                                   "report.md"}));
   EXPECT_EQ(read_file_text((dir / "calibrate.txt").string()), "TEXT\n");
   EXPECT_EQ(read_file_text((dir / "calibrate.json").string()), "{}\n");
   EXPECT_EQ(read_file_text((dir / "report.md").string()),
             "# " + nominal.name + " calibrated from data.csv\n\n```\nTEXT\n```\n");
+  // The same page as HTML.
+  const std::string html = read_file_text((dir / "report.html").string());
+  EXPECT_NE(html.find("<title>" + nominal.name + " calibrated from data.csv</title>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<pre><code>TEXT\n</code></pre>"), std::string::npos) << html;
   const Design calibrated = load_design_file((dir / "design.yaml").string());
   EXPECT_EQ(calibrated.name, nominal.name + " as calibrated");
   for (int i = 0; i < kLegs; ++i) {

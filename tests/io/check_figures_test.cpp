@@ -131,34 +131,49 @@ TEST(CheckFigures, LegsFigureWithoutAStrokeHasOnlyTheLegs) {
   expect_script_is_finite(figure);
 }
 
-TEST(CheckFigures, ScalesFigureHasEachAxisTheBoxAndTheRequiredLine) {
+TEST(CheckFigures, ScalesFigureHasABarPerSlotColouredByVerdict) {
   const Figure figure = check_scales_figure(range(), kDesign);
   EXPECT_EQ(figure.file_stem, "check-scales");
   ASSERT_EQ(figure.panels.size(), 1u);
   const Panel& panel = figure.panels[0];
-  // x, z and theta_y alone, all axes, required.
-  ASSERT_EQ(panel.curves.size(), 5u);
-  const int axes[3] = {0, 2, 4};
-  for (int k = 0; k < 3; ++k) {
-    const Curve& stem = panel.curves[k];
-    SCOPED_TRACE(stem.label);
-    EXPECT_EQ(stem.label.rfind(std::string(kAxisNames[axes[k]]) + " alone: ", 0), 0u);
-    ASSERT_EQ(stem.x.size(), 2u);
-    EXPECT_EQ(stem.x[0], axes[k] + 1);
-    EXPECT_EQ(stem.x[1], axes[k] + 1);
-    ASSERT_TRUE(range().axis_scale[axes[k]].has_value());
-    EXPECT_EQ(stem.y, (std::vector<double>{0, range().axis_scale[axes[k]]->scale}));
+  // Six axes, all axes together, required: no slot is empty.
+  ASSERT_EQ(panel.curves.size(), 8u);
+  EXPECT_EQ(panel.x_tic_labels.size(), 7u);
+  EXPECT_EQ(panel.x_tic_labels[6], "all axes");
+  for (int k = 0; k < 6; ++k) {
+    const Curve& bar = panel.curves[k];
+    SCOPED_TRACE(bar.label);
+    EXPECT_EQ(bar.label.rfind(std::string(kAxisNames[k]) + " alone: ", 0), 0u);
+    EXPECT_EQ(bar.x, (std::vector<double>{k + 1.0}));
+    if (range().axis_scale[k]) {
+      const double scale = range().axis_scale[k]->scale;
+      EXPECT_EQ(bar.style, CurveStyle::kBars);
+      EXPECT_EQ(bar.y, (std::vector<double>{scale}));
+      EXPECT_EQ(bar.color, scale >= 1 ? kGreen : kRed);
+    } else {
+      EXPECT_EQ(bar.style, CurveStyle::kHatchedBars) << "not evaluated";
+      EXPECT_NE(bar.label.find("not evaluated"), std::string::npos);
+      EXPECT_NE(bar.color, kGreen);
+      EXPECT_NE(bar.color, kRed);
+    }
   }
-  const Curve& box = panel.curves[3];
+  // x, z and theta_y have ranges; y, theta_x, theta_z do not.
+  EXPECT_EQ(panel.curves[1].style, CurveStyle::kHatchedBars);
+  EXPECT_EQ(panel.curves[2].style, CurveStyle::kBars);
+  const Curve& box = panel.curves[6];
   EXPECT_EQ(box.label.rfind("all axes: ", 0), 0u);
-  EXPECT_EQ(box.x, (std::vector<double>{7, 7}));
-  EXPECT_EQ(box.y, (std::vector<double>{0, range().box_scale.scale}));
-  const Curve& required = panel.curves[4];
+  EXPECT_EQ(box.y, (std::vector<double>{range().box_scale.scale}));
+  EXPECT_EQ(box.color, range().box_scale.scale >= 1 ? kGreen : kRed)
+      << "coloured by its verdict, not by being the box";
+  const Curve& required = panel.curves[7];
   EXPECT_EQ(required.label, "required");
   EXPECT_EQ(required.y, (std::vector<double>{1, 1}));
-  EXPECT_EQ(required.x, (std::vector<double>{0.5, 7.5}));
   expect_y_range_holds_everything(panel);
   EXPECT_EQ((*panel.y_range)[0], 0);
+  const std::string script = gnuplot_script(figure, "set terminal svg", "out.svg");
+  EXPECT_NE(script.find("with boxes fs solid"), std::string::npos);
+  EXPECT_NE(script.find("with boxes fs pattern"), std::string::npos);
+  EXPECT_NE(script.find("lc rgb '" + std::string(kGreen) + "'"), std::string::npos) << script;
   expect_script_is_finite(figure);
 }
 

@@ -171,11 +171,30 @@ TEST(HtmlReport, RightAlignsNumericCellsAndMarksPassAndFail) {
                        "<td class=\"num\">±5%</td>"
                        "<td><strong><span class=\"fail\">FAIL</span></strong></td>"))
       << html;
-  EXPECT_TRUE(contains(html, "<td>12 um</td><td>PASSED, FAILS, <code>PASS</code></td>")) << html;
+  EXPECT_TRUE(contains(
+      html, "<td class=\"value\">12\u00a0um</td><td>PASSED, FAILS, <code>PASS</code></td>"))
+      << html;
   EXPECT_TRUE(contains(html, "<td class=\"num\">1.980 / 1.9777 ¹</td><td>(missing)</td>")) << html;
   EXPECT_TRUE(contains(html, "<th></th><th>x</th><th>verdict</th>")) << html;
   // Outside tables the words are plain.
   EXPECT_EQ(body("PASS or FAIL\n"), "<p>PASS or FAIL</p>\n");
+}
+
+TEST(HtmlReport, KeepsEveryNumberWithItsUnit) {
+  const std::string html = body(
+      "| required | achieved | driven by |\n|---:|---:|---|\n"
+      "| <= 50.00 um | 9.76 um | step 15.37 um at x = +5.000 mm, 3 poses |\n"
+      "| >= 1.000 | 17307 N | 90.0 deg |\n");
+  // A value cell never wraps, and its number and unit are joined by a no-break space.
+  EXPECT_TRUE(contains(html, "<td class=\"right value\">&lt;=\u00a050.00\u00a0um</td>")) << html;
+  EXPECT_TRUE(contains(html, "<td class=\"right value\">9.76\u00a0um</td>")) << html;
+  EXPECT_TRUE(contains(html, "<td class=\"right value\">&gt;=\u00a01.000</td>")) << html;
+  EXPECT_TRUE(contains(html, "<td class=\"right value\">17307\u00a0N</td>")) << html;
+  // Inside text too, but a number before a word that is no unit keeps its space.
+  EXPECT_TRUE(contains(html, "<td>step 15.37\u00a0um at x = +5.000\u00a0mm, 3 poses</td>")) << html;
+  EXPECT_TRUE(contains(html, "<td class=\"value\">90.0\u00a0deg</td>")) << html;
+  EXPECT_TRUE(contains(markdown_to_html("x\n", "t", "."),
+                       "td.value { font-variant-numeric: tabular-nums; white-space: nowrap; }"));
 }
 
 TEST(HtmlReport, EndsATableAtABlankLineOrAnotherBlock) {

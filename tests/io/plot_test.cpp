@@ -115,6 +115,43 @@ TEST(PlotScript, BreaksLinesWithNewlineEscapes) {
   EXPECT_NE(script.find("title 'first'.\"\\n\".'second'"), std::string::npos) << script;
 }
 
+TEST(PlotScript, DrawsEachCurveInItsStyle) {
+  Figure f = figure(1, 1);
+  Panel& p = f.panels[0];
+  p.curves[0].style = CurveStyle::kPoints;
+  p.curves[1].style = CurveStyle::kBars;
+  p.curves[1].bar_width = 0.25;
+  p.curves.push_back({"hatched", "#808080", {1}, {2}, CurveStyle::kHatchedBars});
+  p.curves.push_back({"band", "#00ff00", {0, 360}, {-1, -1}, CurveStyle::kBand, 0.8, {1, 1}});
+  p.curves.push_back({"joined", "#0000ff", {0, 1}, {0, 1}, CurveStyle::kLinesPoints});
+  p.x_tic_labels = {"a", "b", "c's", "d"};
+  const std::string script = gnuplot_script(f, kTerminal, "out.svg");
+  EXPECT_NE(script.find("$panel1_curve1 using 1:2 with points pt 7"), std::string::npos) << script;
+  EXPECT_NE(script.find("$panel1_curve2 using 1:2:(0.25) with boxes fs solid"), std::string::npos);
+  EXPECT_NE(script.find("$panel1_curve3 using 1:2:(0.8) with boxes fs pattern"), std::string::npos);
+  EXPECT_NE(script.find("$panel1_curve4 using 1:2:3 with filledcurves"), std::string::npos);
+  EXPECT_NE(script.find("$panel1_curve4 << EOD\n0 -1 1\n360 -1 1\nEOD\n"), std::string::npos);
+  EXPECT_NE(script.find("$panel1_curve5 using 1:2 with linespoints"), std::string::npos);
+  EXPECT_EQ(script.find("with lines "), std::string::npos);
+  EXPECT_NE(script.find("set xtics ('a' 0, 'b' 120, 'c''s' 240, 'd' 360)"), std::string::npos);
+}
+
+TEST(PlotScript, RefusesBadBandsBarsAndTicLabels) {
+  Figure band = figure(1, 1);
+  band.panels[0].curves[0].style = CurveStyle::kBand;
+  EXPECT_THROW(gnuplot_script(band, kTerminal, "out.svg"), InputError) << "no upper edges";
+  Figure edges = figure(1, 1);
+  edges.panels[0].curves[0].y_high = {1, 1, 1};
+  EXPECT_THROW(gnuplot_script(edges, kTerminal, "out.svg"), InputError) << "edges, not a band";
+  Figure bar = figure(1, 1);
+  bar.panels[0].curves[0].style = CurveStyle::kBars;
+  bar.panels[0].curves[0].bar_width = 0;
+  EXPECT_THROW(gnuplot_script(bar, kTerminal, "out.svg"), InputError);
+  Figure tics = figure(1, 1);
+  tics.panels[0].x_tic_labels = {"one"};
+  EXPECT_THROW(gnuplot_script(tics, kTerminal, "out.svg"), InputError);
+}
+
 TEST(PlotScript, RefusesANaN) {
   Figure f = figure(2, 2);
   f.panels[1].curves[1].y[1] = std::numeric_limits<double>::quiet_NaN();

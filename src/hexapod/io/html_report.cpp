@@ -352,13 +352,17 @@ class Renderer {
     return digit;
   }
 
-  // A value with its unit, perhaps after a comparison: "<= 50.00 um", "+40.24 um", "25 kN".
+  // A value with its unit, perhaps after a comparison: "<= 50.00 um", "+40.24 um", "25 kN", or
+  // a compared number: ">= 1.000".
   static bool is_quantity(std::string_view cell) {
+    bool compared = false;
     for (const std::string_view prefix : {"<=", ">=", "≤", "≥", "<", ">"})
       if (starts_with(cell, prefix)) {
         cell = trim(cell.substr(prefix.size()));
+        compared = true;
         break;
       }
+    if (compared && is_numeric(cell)) return true;
     const size_t space = cell.rfind(' ');
     return space != std::string_view::npos && is_numeric(cell.substr(0, space)) &&
            is_unit(cell.substr(space + 1));
