@@ -54,6 +54,7 @@ int run_analyze(const AnalyzeOptions& o) {
   AnalysisOptions analysis;
   io::ReportContext context{loaded.origin, io::kNoteToleranceSource,
                             this_run({loaded.input}, o.design.overrides)};
+  io::AnalysisResultsContext results{loaded.origin, o.focus_move};
   if (!o.requirements.empty()) {
     // The requirement set's tolerances (at its plane) and orientation range replace the note's.
     const LoadedRequirements req = load_requirements(o.requirements);
@@ -63,6 +64,7 @@ int run_analyze(const AnalyzeOptions& o) {
     if (q.tolerances) analysis.tolerances.half_width = q.tolerances->half_width;
     context.tolerance_source = io::tolerance_source_text(q, req.origin);
     context.provenance.inputs.push_back(req.input);
+    if (q.tolerances) results.tolerance_source = source_kind_name(q.tolerances->provenance.kind);
   }
   DesignAnalysis r;
   try {
@@ -77,9 +79,8 @@ int run_analyze(const AnalyzeOptions& o) {
   const std::string json = report.dump(2) + "\n";
   if (!o.output.dir.empty()) {
     io::OutputDirectory dir(o.output.dir, o.output.force);
-    io::write_analysis_results(dir, loaded.design, r,
-                               {loaded.origin, o.focus_move, context.provenance}, text, json,
-                               std::cerr);
+    results.provenance = context.provenance;
+    io::write_analysis_results(dir, loaded.design, r, results, text, json, std::cerr);
     dir.commit();
     std::cerr << "hexapod: wrote " << o.output.dir << "/\n";
   }
