@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "support/browser.hpp"
@@ -22,7 +23,7 @@ TEST(CheckCli, DefaultIsConfiguration2AgainstTheDecamRfi) {
   const CommandResult r = run_hexapod("check");
   ASSERT_EQ(r.status, 0) << r.err << r.out;
   EXPECT_NE(r.out.find("DECam configuration 2 against DECam RFI"), std::string::npos);
-  EXPECT_NE(r.out.find("PASS: DECam configuration 2 meets all"), std::string::npos);
+  EXPECT_NE(r.out.find("PASS: all 27 requirements pass"), std::string::npos);
   for (const char* id : {"resolution.theta_x", "load", "range.box", "stroke", "joint_angle",
                          "clearance", "conditioning", "correction.x", "focus_move.z", "first_mode"})
     EXPECT_NE(r.out.find(id), std::string::npos) << id;
@@ -34,11 +35,79 @@ TEST(CheckCli, AFailingRequirementExitsOne) {
   const CommandResult r = run_hexapod("check " + kRubin);
   EXPECT_EQ(r.status, 1) << r.err;
   // The controller's per-axis limits each fit the stroke, but not all together.
-  EXPECT_NE(r.out.find("FAIL: Rubin Observatory camera hexapod fails"), std::string::npos);
-  EXPECT_NE(r.out.find("range.box"), std::string::npos);
+  EXPECT_NE(r.out.find("FAIL: 2 requirements fail, 7 pass\n  fail: range.box, stroke\n"),
+            std::string::npos)
+      << r.out;
   const CommandResult tight = run_hexapod("check --set payload.mass=30000kg");
   EXPECT_EQ(tight.status, 1);
   EXPECT_NE(tight.out.find("FAIL"), std::string::npos);
+}
+
+// One cause counts once: a payload whose weight the nominal pose cannot carry fails the load, and
+// the range rows are not evaluated because of it, each saying so.
+TEST(CheckCli, ARequirementFailingAtTheNominalPoseIsOneCause) {
+  const CommandResult r = run_hexapod("check --set payload.mass=4500kg");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.out.find("FAIL: 1 requirement fails, 6 not evaluated because of it, 20 pass\n"
+                       "  fail: load\n"
+                       "  not evaluated because the actuator load fails at the nominal pose (load): "
+                       "range.x,"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("NOT EVALUATED\n    not evaluated: the actuator load fails at the nominal "
+                       "pose (load)\n"),
+            std::string::npos)
+      << r.out;
+  const CommandResult one =
+      run_hexapod("check --json " + kSource + "/configs/decam-configuration-1.yaml");
+  EXPECT_EQ(one.status, 1);
+  const nlohmann::json j = nlohmann::json::parse(one.out);
+  int failed = 0, not_evaluated = 0;
+  for (const nlohmann::json& row : j["requirements"]) {
+    if (row["status"] == "fail") ++failed;
+    if (row["status"] != "not_evaluated") continue;
+    ++not_evaluated;
+    EXPECT_EQ(row["not_evaluated_because"],
+              "the leg clearance fails at the nominal pose (clearance)");
+    EXPECT_TRUE(row["achieved"].is_null());
+  }
+  EXPECT_EQ(failed, 2);  // resolution.theta_x and clearance
+  EXPECT_EQ(not_evaluated, 6);
+}
+
+// A design without a legs block: the elastic rows are not evaluated, everything else is checked,
+// and the verdict is fail or incomplete (exit 1), never an input error.
+TEST(CheckCli, MissingDesignDataLeavesOnlyItsRowsUnevaluated) {
+  const CommandResult r = run_hexapod("check " + kSource + "/configs/rubin-camera-hexapod.yaml");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_NE(r.out.find("not evaluated because the design has no legs block: correction.x,"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("\nresolution.theta_x "), std::string::npos) << "the rest is checked";
+  const nlohmann::json j = nlohmann::json::parse(
+      run_hexapod("check --json " + kSource + "/configs/rubin-camera-hexapod.yaml").out);
+  for (const nlohmann::json& row : j["requirements"]) {
+    const std::string id = row["id"];
+    const bool elastic = id.starts_with("correction.") || id.starts_with("focus_move.") ||
+                         id.starts_with("deflection.") || id == "first_mode";
+    EXPECT_EQ(row["status"] == "not_evaluated", elastic) << id;
+    if (elastic) EXPECT_EQ(row["not_evaluated_because"], "the design has no legs block") << id;
+  }
+}
+
+// No line of check's output is wider than 100 columns, for the default design, configuration 1
+// (with its failures) and the Rubin design (no legs block), against their requirement sets.
+TEST(CheckCli, EveryLineFitsOneHundredColumns) {
+  for (const std::string& args :
+       {std::string(""), kSource + "/configs/decam-configuration-1.yaml",
+        kSource + "/configs/rubin-camera-hexapod.yaml", kRubin}) {
+    const CommandResult r = run_hexapod("check " + args);
+    ASSERT_NE(r.status, 2) << args << r.err;
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);)
+      EXPECT_LE(line.size(), 100u) << args << ": " << line;
+  }
 }
 
 TEST(CheckCli, JsonHasTheVerdictAndEveryRequirement) {
@@ -49,15 +118,17 @@ TEST(CheckCli, JsonHasTheVerdictAndEveryRequirement) {
   ASSERT_FALSE(j["requirements"].empty());
   bool box_failed = false;
   for (const nlohmann::json& row : j["requirements"]) {
-    for (const char* key : {"id", "required", "achieved", "unit", "margin", "pass"})
+    for (const char* key :
+         {"id", "required", "achieved", "unit", "margin", "status", "not_evaluated_because"})
       EXPECT_TRUE(row.contains(key)) << key;
     const double margin = row["margin"].get<double>();
-    EXPECT_EQ(row["pass"].get<bool>(), margin >= 0) << row["id"];
+    EXPECT_EQ(row["status"], margin >= 0 ? "pass" : "fail") << row["id"];
+    EXPECT_TRUE(row["not_evaluated_because"].is_null());
     const std::string id = row["id"];
     if (id.starts_with("range.") && id != "range.box") {
-      EXPECT_TRUE(row["pass"].get<bool>()) << id;  // each axis alone fits
+      EXPECT_EQ(row["status"], "pass") << id;  // each axis alone fits
     }
-    if (id == "range.box") box_failed = !row["pass"].get<bool>();
+    if (id == "range.box") box_failed = row["status"] == "fail";
     if (id == "stroke") {
       EXPECT_EQ(row["unit"], "mm");
     }
@@ -89,7 +160,7 @@ TEST(CheckCli, ExplicitJointsCheckAsTheRings) {
     const std::string id = a["id"];
     const double tolerance = id.starts_with("range.") ? kScaleTolerance : kRelative * std::abs(x);
     EXPECT_NEAR(x, y, tolerance + 1e-12) << id;
-    EXPECT_EQ(a["pass"], b["pass"]) << id;
+    EXPECT_EQ(a["status"], b["status"]) << id;
   }
 }
 
@@ -106,13 +177,14 @@ TEST(CheckCli, BadRequirementsExitTwoNamingThePlace) {
   const CommandResult missing = run_hexapod("check --requirements " + (dir / "no.yaml").string());
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.err.find("cannot open"), std::string::npos);
-  // A requirement that needs design data the design does not give.
+  // A requirement that needs design data the design does not give: not evaluated, incomplete.
   std::ofstream(file) << "name: modes\nfirst_mode: {source: assumption, min_frequency: 10 Hz}\n";
   const CommandResult no_legs = run_hexapod(
       "check " + kSource + "/configs/rubin-camera-hexapod.yaml --requirements " + file.string());
-  EXPECT_EQ(no_legs.status, 2);
-  EXPECT_NE(no_legs.err.find("first_mode requirement needs"), std::string::npos) << no_legs.err;
-  EXPECT_TRUE(no_legs.out.empty());
+  EXPECT_EQ(no_legs.status, 1) << no_legs.err;
+  EXPECT_NE(no_legs.out.find("INCOMPLETE: 1 not evaluated for missing design data, 0 pass\n"),
+            std::string::npos)
+      << no_legs.out;
   fs::remove_all(dir);
 }
 
@@ -125,12 +197,12 @@ TEST(CheckCli, OutWritesTheReportAndABrowserRendersIt) {
   for (const char* name : {"report.md", "report.html", "check.json", "check.txt"})
     EXPECT_TRUE(fs::exists(out / name)) << name;
   const std::string markdown = read_file(out / "report.md");
-  EXPECT_NE(markdown.find("**PASS: DECam configuration 2"), std::string::npos);
+  EXPECT_NE(markdown.find("**PASS: all 27 requirements pass**"), std::string::npos);
   EXPECT_EQ(run_hexapod("check --out " + out.string()).status, 2);  // not overwritten
   HEXAPOD_SKIP_OR_FAIL_WITHOUT_BROWSER();
   const BrowserResult page = open_in_browser(out / "report.html");
   ASSERT_TRUE(page.loaded) << page.error;
-  EXPECT_NE(page.text.find("PASS: DECam configuration 2 meets all"), std::string::npos);
+  EXPECT_NE(page.text.find("PASS: all 27 requirements pass"), std::string::npos);
   ASSERT_EQ(page.images.size(), 4u);  // legs, scales, Figure 3, Figure 8
   for (const BrowserImage& image : page.images) {
     EXPECT_TRUE(image.complete) << image.alt;

@@ -113,8 +113,8 @@ TEST(Optimization, IpoptAndNloptAgreeOnTheDecamProblemsFromTheSameStart) {
       EXPECT_GT(optimum, start * 1.01) << name;
     else
       EXPECT_LT(optimum, start * 0.99) << name;
-    EXPECT_TRUE(nlopt.optimum.check.pass) << name;
-    EXPECT_TRUE(nlopt.start.check.pass) << name;
+    EXPECT_EQ(nlopt.optimum.check.verdict, CheckVerdict::kPass) << name;
+    EXPECT_EQ(nlopt.start.check.verdict, CheckVerdict::kPass) << name;
   }
 }
 

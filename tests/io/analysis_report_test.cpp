@@ -20,7 +20,7 @@ TEST(AnalysisReport, TextAndJsonOfConfigurationTwo) {
   const std::string text = analysis_text(design, a, kContext);
   EXPECT_NE(text.find("design: test design file"), std::string::npos);
   EXPECT_NE(text.find("tolerances: test tolerances"), std::string::npos);
-  EXPECT_NE(text.find("required actuator step: 3.30 um (set by theta_x)"), std::string::npos);
+  EXPECT_NE(text.find("allowed actuator step: 3.30 um at the nominal pose, focal plane (set by theta_x)"), std::string::npos);
   const nlohmann::json j = analysis_json(design, a, kContext);
   EXPECT_NEAR(j["steps"]["required_um"].get<double>(), a.steps.required_step / units::kUm, 1e-12);
   EXPECT_EQ(j["steps"]["limiting_axis"], "theta_x");
@@ -35,7 +35,7 @@ TEST(AnalysisReport, NoToleranceMeansNoRequiredStep) {
   ASSERT_EQ(a.steps.limiting_axis, -1);
   const std::string text = analysis_text(design, a, kContext);
   EXPECT_NE(text.find("no axis has a tolerance: no actuator step is required"), std::string::npos);
-  EXPECT_EQ(text.find("required actuator step"), std::string::npos);
+  EXPECT_EQ(text.find("allowed actuator step:"), std::string::npos);
   EXPECT_EQ(text.find("inf"), std::string::npos);
   const nlohmann::json j = analysis_json(design, a, kContext);
   EXPECT_TRUE(j["steps"]["required_um"].is_null());

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <regex>
@@ -86,21 +87,38 @@ const CheckResult& failing() {
   return r;
 }
 
-// A result built by hand, with '|' in the driver and basis texts.
+// A result built by hand, with '|' in the driver and basis texts, and a row not evaluated because
+// another fails at the nominal pose.
 CheckResult hand_built() {
   CheckResult r;
   r.design_name = "hand design";
   r.requirements_name = "hand requirements";
   r.plane = ReferencePoint::kCentreOfMass;
-  r.rows.push_back({"load", assumed("rating | assumed"), Sense::kAtMost, 25e3, 17e3, 8e3, true, "N",
-                    1, LoadDetail{1, 0.5825, Vec6<double>::Zero()}});
-  r.rows.push_back({"conditioning", assumed("assumed"), Sense::kAtMost, 10, 12, -2, false, "", 1,
+  r.rows.push_back({"load", assumed("rating | assumed"), Sense::kAtMost, 25e3, 17e3, 8e3,
+                    CheckStatus::kPass, std::nullopt, "N", 1,
+                    LoadDetail{1, 0.5825, Vec6<double>::Zero()}});
+  r.rows.push_back({"conditioning", assumed("assumed"), Sense::kAtMost, 10, 12, -2,
+                    CheckStatus::kFail, std::nullopt, "", 1,
                     ConditioningDetail{0.5, Vec6<double>::Zero()}});
   const Provenance rfi{SourceKind::kRfi, "RFI"};
-  r.rows.push_back({"first_mode", rfi, Sense::kAtLeast, 20, 35.5, 15.5, true, "Hz", 1,
-                    FirstModeDetail{"a | b | c", {}}});
-  r.pass = false;
+  r.rows.push_back({"first_mode", rfi, Sense::kAtLeast, 20, 35.5, 15.5, CheckStatus::kPass,
+                    std::nullopt, "Hz", 1, FirstModeDetail{"a | b | c", {}}});
+  r.rows.push_back({"range.box", assumed("box"), Sense::kAtLeast, 1, std::nullopt, std::nullopt,
+                    CheckStatus::kNotEvaluated,
+                    FailsAtNominalPose{MotionConstraint::kConditioning, "conditioning"}, "", 1,
+                    RangeDetail{}});
+  r.verdict = CheckVerdict::kFail;
   return r;
+}
+
+// The SI size of a unit the text shows.
+double unit_si(const std::string& unit) {
+  if (unit == "um") return kUm;
+  if (unit == "mm") return kMm;
+  if (unit == "m") return 1;
+  if (unit == "arcsec") return kArcsec;
+  if (unit == "deg") return units::kDeg;
+  return 1;  // N, Hz, a ratio
 }
 
 int unescaped_bars(const std::string& line) {
@@ -126,55 +144,80 @@ TEST(CheckReport, TheRequirementSetsGiveTheExpectedRows) {
   for (const CheckRow& row : passing().rows) ids.push_back(row.id);
   EXPECT_EQ(ids, (std::vector<std::string>{"resolution.x", "resolution.z", "load", "range.x",
                                            "range.theta_x", "range.box", "stroke"}));
-  EXPECT_TRUE(passing().pass);
-  EXPECT_FALSE(failing().pass);
+  EXPECT_EQ(passing().verdict, CheckVerdict::kPass);
+  EXPECT_EQ(failing().verdict, CheckVerdict::kFail);
   for (const CheckRow& row : failing().rows)
-    EXPECT_EQ(row.pass, row.id != "resolution.x" && row.id != "resolution.z") << row.id;
+    EXPECT_EQ(row.status == CheckStatus::kPass,
+              row.id != "resolution.x" && row.id != "resolution.z")
+        << row.id;
 }
 
-TEST(CheckReport, VerdictCountsTheRequirementsOrNamesTheFailures) {
-  EXPECT_EQ(check_verdict(passing()),
-            "PASS: DECam configuration 2 meets all 7 requirements of test requirements");
-  EXPECT_EQ(check_verdict(failing()),
-            "FAIL: DECam configuration 2 fails 2 of 7 requirements of test requirements: "
-            "resolution.x, resolution.z");
+TEST(CheckReport, VerdictCountsTheFailuresAndWhatTheyLeaveUnevaluated) {
+  EXPECT_EQ(check_verdict(passing()), "PASS: all 7 requirements pass");
+  EXPECT_EQ(check_verdict(failing()), "FAIL: 2 requirements fail, 5 pass");
   EXPECT_EQ(check_verdict(hand_built()),
-            "FAIL: hand design fails 1 of 3 requirements of hand requirements: conditioning");
+            "FAIL: 1 requirement fails, 1 not evaluated because of it, 2 pass");
+  CheckResult incomplete = hand_built();
+  incomplete.rows[1].status = CheckStatus::kPass;
+  incomplete.rows[3].not_evaluated_because = MissingDesignData{DesignDatum::kLegs};
+  incomplete.verdict = CheckVerdict::kIncomplete;
+  EXPECT_EQ(check_verdict(incomplete),
+            "INCOMPLETE: 1 not evaluated for missing design data, 3 pass");
+  const std::string text = check_text(incomplete, kContext);
+  EXPECT_NE(text.find("\n    not evaluated: the design has no legs block\n"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\n  not evaluated because the design has no legs block: range.box\n"),
+            std::string::npos)
+      << text;
 }
 
 TEST(CheckReport, TextHasAHeaderALinePerRowAndEndsWithTheVerdict) {
-  // The margin column and the result: "<sign><number>[ <unit>]  PASS|FAIL    <driver>".
+  const CheckResult hand = hand_built();
+  // The margin column and the result: "<sign><number>[ <unit>]  PASS|FAIL|NOT EVALUATED", what
+  // drives the row on the indented lines below it.
   const std::regex margin_and_result(
-      R"(  ([+-]?[0-9]+(\.[0-9]+)?)( ([A-Za-z]+))?  (PASS|FAIL)    )");
-  for (const CheckResult* r : {&passing(), &failing()}) {
+      R"(  ([+-]?[0-9]+(\.[0-9]+)?|n/a)( ([A-Za-z]+))?  (PASS|FAIL|NOT EVALUATED)$)");
+  for (const CheckResult* r : {&passing(), &failing(), &hand}) {
     const std::string text = check_text(*r, kContext);
     const std::vector<std::string> lines = lines_of(text);
     ASSERT_FALSE(lines.empty());
-    EXPECT_EQ(lines[0], "hexapod check: DECam configuration 2 against test requirements");
+    EXPECT_EQ(lines[0], "hexapod check: " + r->design_name + " against " + r->requirements_name);
     EXPECT_NE(text.find("design: " + kContext.design_origin + "\n"), std::string::npos);
     EXPECT_NE(text.find("requirements: " + kContext.requirements_origin + "\n"), std::string::npos);
     int headers = 0;
     for (const std::string& line : lines)
-      if (starts_with(line, "requirement ") && line.find("result  driven by") != std::string::npos)
-        ++headers;
+      if (starts_with(line, "requirement ") && line.find("  result") != std::string::npos) ++headers;
     EXPECT_EQ(headers, 1);
     for (const CheckRow& row : r->rows) {
       SCOPED_TRACE(row.id);
-      std::vector<std::string> matching;
-      for (const std::string& line : lines)
-        if (starts_with(line, row.id + " ")) matching.push_back(line);
+      std::vector<std::size_t> matching;
+      for (std::size_t k = 0; k < lines.size(); ++k)
+        if (starts_with(lines[k], row.id + " ")) matching.push_back(k);
       ASSERT_EQ(matching.size(), 1u);
-      const std::string& line = matching[0];
+      const std::string& line = lines[matching[0]];
+      EXPECT_LE(line.size(), 100u) << line;
       std::smatch m;
       ASSERT_TRUE(std::regex_search(line, m, margin_and_result)) << line;
-      EXPECT_EQ(m[5].str(), row.pass ? "PASS" : "FAIL");
-      EXPECT_EQ(m[1].str()[0], row.pass ? '+' : '-') << "a met requirement's margin is +";
-      EXPECT_EQ(m[4].str(), row.unit);
-      const double margin = std::stod(m[1].str());
-      EXPECT_NEAR(margin, row.margin / row.unit_si, half_last_digit(m[1].str()));
-      EXPECT_NE(line.find(check_driver_text(row)), std::string::npos);
+      EXPECT_EQ(m[5].str(), check_status_text(row.status));
+      if (row.margin) {
+        EXPECT_EQ(m[1].str()[0], *row.margin >= 0 ? '+' : '-') << "a met requirement's margin is +";
+        EXPECT_EQ(m[4].str().empty(), row.unit.empty());
+        const double margin = std::stod(m[1].str());
+        EXPECT_NEAR(margin, *row.margin / unit_si(m[4].str()), half_last_digit(m[1].str()));
+      } else {
+        EXPECT_EQ(m[1].str(), "n/a");
+      }
+      // The driver, wrapped onto the lines below, indented by 4.
+      std::string driver;
+      for (std::size_t k = matching[0] + 1; k < lines.size() && starts_with(lines[k], "    "); ++k) {
+        EXPECT_LE(lines[k].size(), 100u) << lines[k];
+        driver += (driver.empty() ? "" : " ") + lines[k].substr(4);
+      }
+      EXPECT_EQ(driver, check_driver_text(row));
     }
-    EXPECT_EQ(lines.back(), check_verdict(*r));
+    const auto verdict = std::find(lines.begin(), lines.end(), check_verdict(*r));
+    ASSERT_NE(verdict, lines.end());
+    if (r->verdict == CheckVerdict::kPass) EXPECT_EQ(lines.back(), check_verdict(*r));
     EXPECT_EQ(text.back(), '\n');
     expect_only_finite_numbers(text);
   }
@@ -183,7 +226,8 @@ TEST(CheckReport, TextHasAHeaderALinePerRowAndEndsWithTheVerdict) {
 TEST(CheckReport, JsonHasTheVerdictAndEveryRowInItsDisplayUnit) {
   for (const CheckResult* r : {&passing(), &failing()}) {
     const nlohmann::json j = check_json(*r, kContext);
-    EXPECT_EQ(j.at("verdict"), r->pass ? "pass" : "fail");
+    const bool pass = r->verdict == CheckVerdict::kPass;
+    EXPECT_EQ(j.at("verdict"), pass ? "pass" : "fail");
     EXPECT_EQ(j.at("summary"), check_verdict(*r));
     EXPECT_EQ(j.at("design").at("name"), "DECam configuration 2");
     EXPECT_EQ(j.at("design").at("file"), kContext.design_origin);
@@ -197,26 +241,27 @@ TEST(CheckReport, JsonHasTheVerdictAndEveryRowInItsDisplayUnit) {
       SCOPED_TRACE(row.id);
       EXPECT_EQ(x.at("id"), row.id);
       EXPECT_EQ(x.at("unit"), row.unit);
-      EXPECT_EQ(x.at("pass"), row.pass);
+      EXPECT_EQ(x.at("status"), row.status == CheckStatus::kPass ? "pass" : "fail");
+      EXPECT_TRUE(x.at("not_evaluated_because").is_null());
       EXPECT_EQ(x.at("driver"), check_driver_text(row));
       EXPECT_EQ(x.at("requirement"), check_requirement_text(row));
       for (const char* key : {"required", "achieved", "margin"}) ASSERT_TRUE(x.at(key).is_number());
       const double scale = 1 / row.unit_si;
       EXPECT_NEAR(x.at("required").get<double>(), row.required * scale,
                   kUnitRelative * std::abs(row.required * scale));
-      EXPECT_NEAR(x.at("achieved").get<double>(), row.achieved * scale,
-                  kUnitRelative * std::abs(row.achieved * scale));
-      EXPECT_NEAR(x.at("margin").get<double>(), row.margin * scale,
-                  kUnitRelative * std::abs(row.margin * scale));
-      EXPECT_EQ(x.at("margin").get<double>() >= 0, row.pass);
+      EXPECT_NEAR(x.at("achieved").get<double>(), *row.achieved * scale,
+                  kUnitRelative * std::abs(*row.achieved * scale));
+      EXPECT_NEAR(x.at("margin").get<double>(), *row.margin * scale,
+                  kUnitRelative * std::abs(*row.margin * scale));
+      EXPECT_EQ(x.at("margin").get<double>() >= 0, row.status == CheckStatus::kPass);
     }
     // A +-25 um tolerance on x is a 50 um resolution requirement, shown in um; a +-5 um one on z,
     // 10 um; the load rating in N; the range scales as ratios.
     EXPECT_EQ(rows[0].at("id"), "resolution.x");
     EXPECT_EQ(rows[0].at("unit"), "um");
-    EXPECT_NEAR(rows[0].at("required").get<double>(), r->pass ? 50 : 2, kUnitRelative * 50);
+    EXPECT_NEAR(rows[0].at("required").get<double>(), pass ? 50 : 2, kUnitRelative * 50);
     EXPECT_EQ(rows[0].at("sense"), "at_most");
-    EXPECT_NEAR(rows[1].at("required").get<double>(), r->pass ? 10 : 1, kUnitRelative * 10);
+    EXPECT_NEAR(rows[1].at("required").get<double>(), pass ? 10 : 1, kUnitRelative * 10);
     EXPECT_EQ(rows[2].at("unit"), "N");
     EXPECT_NEAR(rows[2].at("required").get<double>(), 25e3, kUnitRelative * 25e3);
     EXPECT_EQ(rows[5].at("id"), "range.box");
@@ -229,13 +274,19 @@ TEST(CheckReport, JsonHasTheVerdictAndEveryRowInItsDisplayUnit) {
     const nlohmann::json& scales = j.at("range_of_motion").at("largest_scale");
     EXPECT_EQ(scales.size(), 3u);  // x, theta_x and the box
     EXPECT_EQ(scales.at("box").get<double>(), r->range->box_scale.scale);
-    const std::string dumped = j.dump();
-    EXPECT_EQ(dumped.find("null"), std::string::npos) << "a non-finite number";
-    expect_only_finite_numbers(dumped);
+    expect_only_finite_numbers(j.dump());
   }
   const nlohmann::json hand = check_json(hand_built(), kContext);
   EXPECT_FALSE(hand.contains("range_of_motion"));
   EXPECT_EQ(hand.at("verdict"), "fail");
+  // A row not evaluated: null values and the cause, once.
+  const nlohmann::json& box = hand.at("requirements").at(3);
+  EXPECT_EQ(box.at("status"), "not_evaluated");
+  EXPECT_TRUE(box.at("achieved").is_null());
+  EXPECT_TRUE(box.at("margin").is_null());
+  EXPECT_TRUE(box.at("driver").is_null());
+  EXPECT_EQ(box.at("not_evaluated_because"),
+            "the Jacobian condition fails at the nominal pose (conditioning)");
 }
 
 // The rows of the Markdown table under `heading`, up to the next blank line.
@@ -264,7 +315,9 @@ TEST(CheckReport, MarkdownTablesHaveARowPerRequirementAndEscapeBars) {
     for (std::size_t k = 0; k < r.rows.size(); ++k) {
       const std::string& line = requirements[k + 2];
       EXPECT_TRUE(starts_with(line, "| `" + r.rows[k].id + "` ")) << line;
-      EXPECT_NE(line.find(r.rows[k].pass ? "| PASS |" : "| FAIL |"), std::string::npos) << line;
+      EXPECT_NE(line.find("| " + std::string(check_status_text(r.rows[k].status)) + " |"),
+                std::string::npos)
+          << line;
     }
     // The provenance table: requirement, source, basis.
     const std::vector<std::string> provenance =

@@ -37,23 +37,28 @@ TEST(CheckRowText, DescribeDisplacement) {
   d[kX] = 5 * kMm;
   d[kThetaY] = -400 * kArcsec;
   EXPECT_EQ(describe_displacement(d), "x = +5.000 mm, theta_y = -400.0 arcsec");
-  d[kThetaY] = 0.5 * kDeg;  // 1800 arcsec: in deg
-  EXPECT_EQ(describe_displacement(d), "x = +5.000 mm, theta_y = +0.5000 deg");
+  d[kThetaY] = 0.5 * kDeg;  // 1800 arcsec: still arcsec, below 1 deg
+  EXPECT_EQ(describe_displacement(d), "x = +5.000 mm, theta_y = +1800 arcsec");
+  d[kThetaY] = 1.5 * kDeg;  // deg from 3600 arcsec on; lengths in um below 1 mm
+  d[kX] = -0.332 * kMm;
+  EXPECT_EQ(describe_displacement(d), "x = -332.0 um, theta_y = +1.500 deg");
 }
 
 TEST(CheckRowText, ResolutionSaysWhereTheWorstIs) {
   ResolutionDetail d{kThetaX, 3 * kUm, 0.1234, false, std::nullopt, 5.5 * kUm};
   CheckRow row = row_of(d);
   EXPECT_EQ(check_requirement_text(row), "positioning resolution theta_x at S_L = 3 um");
-  EXPECT_EQ(check_driver_text(row), "h/S_L 0.123 arcsec/um (Eq. 11); allowed step 5.50 um");
+  EXPECT_EQ(check_driver_text(row),
+            "h/S_L 0.123 arcsec/um (Eq. 11); allowed actuator step 5.500 um, at the nominal pose");
   d.axis = kY;
   d.range_searched = true;
   EXPECT_EQ(check_driver_text(row_of(d)),
-            "h/S_L 0.123 (Eq. 11) at the nominal pose, the worst in the range; allowed step 5.50 "
-            "um");
+            "h/S_L 0.123 (Eq. 11) at the nominal pose, the worst in the range; allowed actuator "
+            "step 5.500 um, the worst over the range of motion");
   d.worst_at = x_at(-1 * kMm);
   EXPECT_EQ(check_driver_text(row_of(d)),
-            "h/S_L 0.123 (Eq. 11) at x = -1.000 mm; allowed step 5.50 um");
+            "h/S_L 0.123 (Eq. 11) at x = -1.000 mm; allowed actuator step 5.500 um, the worst over "
+            "the range of motion");
 }
 
 TEST(CheckRowText, LoadStrokeJointsClearanceAndConditioning) {
@@ -80,14 +85,14 @@ TEST(CheckRowText, RangeRowsNameTheSpanAndWhatBinds) {
   ScaleResult s{1.5, false, MotionConstraint::kStroke, x_at(3 * kMm), 2};
   const RangeDetail axis{kThetaZ, AxisRange{-0.5 * kDeg, 100 * kArcsec}, s};
   EXPECT_EQ(check_requirement_text(row_of(axis)),
-            "range of motion theta_z alone, -0.5000 deg to +100.0 arcsec (largest scale that "
+            "range of motion theta_z alone, -1800 arcsec to +100.0 arcsec (largest scale that "
             "fits)");
   EXPECT_EQ(check_driver_text(row_of(axis)),
             std::string(motion_constraint_name(MotionConstraint::kStroke)) +
                 " (leg 3) binds at x = +3.000 mm");
   const RangeDetail x{kX, AxisRange{-12.5 * kMm, 12.5 * kMm}, s};
   EXPECT_EQ(check_requirement_text(row_of(x)),
-            "range of motion x alone, -12.5 to +12.5 mm (largest scale that fits)");
+            "range of motion x alone, -12.50 mm to +12.50 mm (largest scale that fits)");
   s.capped = true;
   s.scale = 4;
   EXPECT_EQ(check_driver_text(row_of(RangeDetail{std::nullopt, {}, s})),
@@ -116,6 +121,24 @@ TEST(CheckRowText, ElasticRowsNameTheOrientationWithGammaWrapped) {
   EXPECT_EQ(check_driver_text(row_of(FirstModeDetail{"twist theta_z (100%)", {}})),
             "twist theta_z (100%) (Appendix C; inertia given)");
   EXPECT_EQ(check_requirement_text(row_of(FirstModeDetail{})), "first eigenfrequency");
+}
+
+// A row not evaluated names its cause once, from data: a limit failing at the nominal pose (and
+// the requirement that fails), or the design data that is missing.
+TEST(CheckRowText, NotEvaluatedRowsSayWhy) {
+  CheckRow row = row_of(RangeDetail{});
+  EXPECT_EQ(not_evaluated_text(row), "");
+  row.status = CheckStatus::kNotEvaluated;
+  row.not_evaluated_because = FailsAtNominalPose{MotionConstraint::kLoad, "load"};
+  EXPECT_EQ(not_evaluated_text(row), "the actuator load fails at the nominal pose (load)");
+  EXPECT_EQ(check_driver_text(row),
+            "not evaluated: the actuator load fails at the nominal pose (load)");
+  row.not_evaluated_because = MissingDesignData{DesignDatum::kLegs};
+  EXPECT_EQ(check_driver_text(row), "not evaluated: the design has no legs block");
+  row.not_evaluated_because = MissingDesignData{DesignDatum::kPayloadMass};
+  EXPECT_EQ(not_evaluated_text(row), "the design has no payload mass");
+  EXPECT_EQ(std::string(check_status_text(CheckStatus::kNotEvaluated)), "NOT EVALUATED");
+  EXPECT_EQ(std::string(check_status_text(CheckStatus::kFail)), "FAIL");
 }
 
 }  // namespace

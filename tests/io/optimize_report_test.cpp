@@ -12,6 +12,7 @@
 #include <string>
 
 #include "hexapod/io/problem_loader.hpp"
+#include "support/text_lines.hpp"
 
 namespace hexapod::io::optimize_report_test {
 namespace {
@@ -34,12 +35,18 @@ TEST(OptimizeReport, TextShowsStartAgainstOptimumWithUnits) {
        {"hexapod optimize: min force (problems/decam-min-force.yaml)",
         "objective: minimize "
         "max_force_per_weight",
-        "solver: slsqp, 1 start; best start 1: FTOL_REACHED", "motion_ring_radius       612.500 mm",
+        "solver: slsqp, 1 start; the best converged after", "motion_ring_radius       612.500 mm",
         "fixed_ring_radius", "at a bound", "max_force_per_weight     0.5825", "objective",
         "first_mode            35.588 Hz", "allowed_step           3.257 um", "resolution.theta_x",
         "PASS", "OPTIMAL: the solver"})
     EXPECT_NE(text.find(fragment), std::string::npos) << fragment << "\n" << text;
   EXPECT_EQ(text.find("nan"), std::string::npos);
+  // The solver's own words only when verbose.
+  EXPECT_EQ(text.find("FTOL_REACHED"), std::string::npos) << text;
+  OptimizeContext verbose = kContext;
+  verbose.verbose = true;
+  EXPECT_NE(optimize_text(in, r, verbose).find("best start 1: FTOL_REACHED"), std::string::npos);
+  for (const std::string& line : support::lines_of(text)) EXPECT_LE(line.size(), 100u) << line;
 
   const std::string csv = history_csv(r.solve);
   std::istringstream lines(csv);
@@ -90,29 +97,64 @@ TEST(OptimizeReport, VerdictOfARunCutShort) {
   OptimizationInput in = input("decam-min-force");
   in.solver.max_evaluations = 2;
   const OptimizationResult r = optimize(in);
-  EXPECT_EQ(optimize_verdict(r).rfind("NOT OPTIMAL: the solver did not converge", 0), 0u)
-      << optimize_verdict(r);
+  const std::string verdict = optimize_verdict(in, r);
+  EXPECT_EQ(verdict.rfind("NOT OPTIMAL: best point found; ", 0), 0u) << verdict;
+  EXPECT_NE(verdict.find("the solver stopped before converging"), std::string::npos) << verdict;
 }
 
-TEST(OptimizeReport, VerdictNamesEachFailureAndTheWorstViolations) {
+// The verdict words what failed from the requirements, in their units; the solver's names and
+// scaling ("load[leg 2, corner 1] = 1.5") stay out of it.
+TEST(OptimizeReport, VerdictNamesEachFailureInTheRequirementsUnits) {
+  OptimizationInput in = input("decam-min-force");
   OptimizationResult r;
-  EXPECT_EQ(optimize_verdict(r), "FAILED: no start could be evaluated by the solver");
+  EXPECT_EQ(optimize_verdict(in, r), "FAILED: no start could be evaluated by the solver");
   r.solve.starts.resize(1);
   r.solve.starts[0].status = "STOPPED";
   r.solve.best = 0;
   r.violations.worst = {{"load[leg 2, corner 1]", 1.5, -INFINITY, 1},
-                        {"stroke[leg 1, nominal pose]", -0.25, 0, 2}};
+                        {"max_force_per_weight[leg 4] - t", 0.1, -INFINITY, 0}};
   r.violations.total = 5;
-  EXPECT_EQ(optimize_verdict(r),
-            "NOT OPTIMAL: the solver did not converge (STOPPED); the point violates the problem's "
-            "constraints: load[leg 2, corner 1] = 1.5, allowed [-inf, 1]; stroke[leg 1, nominal "
-            "pose] = -0.25, allowed [0, 2] (and 3 more); the optimized design fails the check");
+  r.violations.families = {ConstraintFamily::kLoad};
+  r.violations.metric_bounds = {0};
+  in.spec.metric_bounds = {{Metric::kFirstMode, 80.0, std::nullopt}};
+  r.optimum.metrics.assign(metric_infos().size(), std::nullopt);
+  r.optimum.metrics[metric_index(Metric::kFirstMode)] = 44.21;
+  r.optimum.check.rows.push_back({"load", {SourceKind::kAssumption, "rating"}, Sense::kAtMost,
+                                  25000, 30521, -5521, CheckStatus::kFail, std::nullopt, "N", 1,
+                                  LoadDetail{3, 0.6, Vec6<double>::Zero()}});
+  r.optimum.check.verdict = CheckVerdict::kFail;
+  const std::string shortfall = "actuator load is 30521 N, allowed <= 25000 N: exceeded";
+  EXPECT_EQ(check_shortfall_text(r.optimum.check.rows[0]), shortfall);
+  EXPECT_EQ(optimize_verdict(in, r), "NOT OPTIMAL: best point found; NOT feasible: " + shortfall +
+                                         "; first_mode 44.210 Hz, required >= 80.000 Hz; the "
+                                         "solver stopped before converging");
+  EXPECT_EQ(optimized_design_line(in, r, "p.yaml"),
+            "best point found by hexapod optimize p.yaml, NOT feasible: " + shortfall +
+                "; first_mode 44.210 Hz, required >= 80.000 Hz; the solver stopped before "
+                "converging");
   r.converged = r.feasible = true;
-  EXPECT_EQ(optimize_verdict(r), "NOT OPTIMAL: the optimized design fails the check");
+  EXPECT_EQ(optimize_verdict(in, r), "NOT OPTIMAL: best point found; fails the check: " + shortfall);
   r.check_pass = true;
-  EXPECT_EQ(optimize_verdict(r),
-            "OPTIMAL: the solver converged (STOPPED), the point meets every constraint, and the "
-            "optimized design passes every requirement of the check");
+  r.optimum.check.rows.clear();
+  r.optimum.check.verdict = CheckVerdict::kPass;
+  EXPECT_EQ(optimize_verdict(in, r),
+            "OPTIMAL: the solver converged, the point meets every constraint, and the optimized "
+            "design passes every requirement of the check");
+  EXPECT_EQ(optimized_design_line(in, r, "p.yaml"),
+            "Optimized by hexapod optimize p.yaml (optimal: converged, feasible, passes the check)");
+}
+
+// Progress in the metric's name and unit; the start and the scaled values only when verbose.
+TEST(OptimizeReport, ProgressLineSaysTheMetric) {
+  const OptimizationInput in = input("decam-max-step");
+  const DesignProgress p{{1, 8, 10, -1.02, 0.0}, 3.3e-6};
+  EXPECT_EQ(progress_line(in, p, false), "iteration 10: allowed_step 3.300 um, constraints met");
+  EXPECT_EQ(progress_line(in, p, true).rfind("start 2/8  iteration 10: allowed_step 3.300 um", 0),
+            0u);
+  const DesignProgress violated{{0, 1, 3, 1, 0.05}, 3.3e-6};
+  EXPECT_EQ(progress_line(in, violated, false),
+            "iteration 3: allowed_step 3.300 um, constraints exceeded by up to 5.00 % of their "
+            "limits");
 }
 
 }  // namespace

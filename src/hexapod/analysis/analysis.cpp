@@ -90,10 +90,10 @@ StepAnalysis analyze_steps(const PlaneAnalysis& plane, const Tolerances& toleran
   s.limiting_axis = -1;
   for (int k = 0; k < 6; ++k) {
     if (!tolerances.half_width[k]) continue;
-    // Full width in the note's units (um or arcsec), divided by h_k / S_L (um of S_L per um).
+    // h_k / S_L from the note's units (um or arcsec per um of S_L) to SI.
     const double unit = k < 3 ? units::kUm : units::kArcsec;
-    const double width = 2 * *tolerances.half_width[k] / unit;
-    const double step = width / plane.h_per_S_L[k] * units::kUm;
+    const double step =
+        allowed_actuator_step(*tolerances.half_width[k], plane.h_per_S_L[k] * unit / units::kUm);
     s.allowed_step[k] = step;
     if (step < s.required_step) {
       s.required_step = step;

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <utility>
 
 #include "hexapod/analysis/errors.hpp"
+#include "hexapod/core/resolution.hpp"
 #include "hexapod/core/units.hpp"
 
 namespace hexapod {
@@ -29,8 +31,54 @@ DisplayUnit coarse_unit(int axis) { return axis < 3 ? kMm : kArcsec; }
 CheckRow make_row(std::string id, const Provenance& provenance, Sense sense, double required,
                   double achieved, DisplayUnit unit, CheckDetail detail) {
   const double margin = sense == Sense::kAtMost ? required - achieved : achieved - required;
-  return {std::move(id), provenance,  sense,     required, achieved,
-          margin,        margin >= 0, unit.name, unit.si,  std::move(detail)};
+  return {std::move(id),
+          provenance,
+          sense,
+          required,
+          achieved,
+          margin,
+          margin >= 0 ? CheckStatus::kPass : CheckStatus::kFail,
+          std::nullopt,
+          unit.name,
+          unit.si,
+          std::move(detail)};
+}
+
+CheckRow not_evaluated_row(std::string id, const Provenance& provenance, Sense sense,
+                           double required, DisplayUnit unit, CheckDetail detail,
+                           NotEvaluatedCause cause) {
+  return {std::move(id),  provenance, sense,   required,         std::nullopt,
+          std::nullopt,   CheckStatus::kNotEvaluated,       std::move(cause),
+          unit.name,      unit.si,    std::move(detail)};
+}
+
+// The first of `needs` the design lacks.
+std::optional<DesignDatum> first_missing(const Design& design,
+                                         std::initializer_list<DesignDatum> needs) {
+  for (const DesignDatum d : needs) {
+    const bool present = d == DesignDatum::kLegs          ? design.legs.has_value()
+                         : d == DesignDatum::kPayloadMass ? design.payload.mass.has_value()
+                                                          : payload_inertia(design).has_value();
+    if (!present) return d;
+  }
+  return std::nullopt;
+}
+
+// The requirement row of a limit of the range of motion.
+const char* requirement_of(MotionConstraint c) {
+  switch (c) {
+    case MotionConstraint::kStroke:
+      return "stroke";
+    case MotionConstraint::kJointAngle:
+      return "joint_angle";
+    case MotionConstraint::kClearance:
+      return "clearance";
+    case MotionConstraint::kConditioning:
+      return "conditioning";
+    case MotionConstraint::kLoad:
+      return "load";
+  }
+  return "";
 }
 
 void add_resolution_rows(const Requirements& req, const CheckResult& r,
@@ -56,38 +104,55 @@ void add_resolution_rows(const Requirements& req, const CheckResult& r,
         detail.worst_at = worst.displacement;
       }
     }
-    detail.allowed_step = 2 * *half / h_per_step;
+    detail.allowed_step = allowed_actuator_step(*half, h_per_step);
     rows->push_back(make_row("resolution." + std::string(kAxisNames[k]), req.tolerances->provenance,
                              Sense::kAtMost, 2 * *half, h_per_step * step, fine_unit(k), detail));
   }
 }
 
-void add_load_row(const Requirements& req, const CheckResult& r, double weight,
+void add_load_row(const Requirements& req, const CheckResult& r, std::optional<double> weight,
                   std::vector<CheckRow>* rows) {
   if (!req.actuator || !req.actuator->load_rating) return;
   LoadDetail detail{r.nominal.forces.worst_leg, r.nominal.forces.max_abs_per_weight,
                     Vec6<double>::Zero()};
+  if (!weight) {
+    rows->push_back(not_evaluated_row("load", req.actuator->provenance, Sense::kAtMost,
+                                      *req.actuator->load_rating, kNewton, detail,
+                                      MissingDesignData{DesignDatum::kPayloadMass}));
+    return;
+  }
   if (r.range && r.range->force_per_weight.value > detail.force_per_weight) {
     detail.force_per_weight = r.range->force_per_weight.value;
     detail.leg = r.range->force_per_weight.index;
     detail.at = r.range->force_per_weight.displacement;
   }
   rows->push_back(make_row("load", req.actuator->provenance, Sense::kAtMost,
-                           *req.actuator->load_rating, weight * detail.force_per_weight, kNewton,
+                           *req.actuator->load_rating, *weight * detail.force_per_weight, kNewton,
                            detail));
 }
 
+// Not evaluated when a limit fails at the nominal pose (no scale fits: the cause is that limit's
+// row), or when the box's limits need data the design lacks (`missing`).
 void add_range_rows(const Requirements& req, const RangeOfMotionAnalysis& a,
-                    std::vector<CheckRow>* rows) {
+                    std::optional<DesignDatum> missing, std::vector<CheckRow>* rows) {
   const Provenance& p = req.range_of_motion->provenance;
+  std::optional<NotEvaluatedCause> cause;
+  if (missing)
+    cause = MissingDesignData{*missing};
+  else if (a.box_scale.fails_at_nominal)
+    cause = FailsAtNominalPose{a.box_scale.binding, requirement_of(a.box_scale.binding)};
+  const auto add = [&](std::string id, const ScaleResult& scale, RangeDetail detail) {
+    rows->push_back(cause ? not_evaluated_row(std::move(id), p, Sense::kAtLeast, 1, kRatio,
+                                              std::move(detail), *cause)
+                          : make_row(std::move(id), p, Sense::kAtLeast, 1, scale.scale, kRatio,
+                                     std::move(detail)));
+  };
   for (int k = 0; k < 6; ++k) {
     if (!a.axis_scale[k]) continue;
-    rows->push_back(make_row("range." + std::string(kAxisNames[k]), p, Sense::kAtLeast, 1,
-                             a.axis_scale[k]->scale, kRatio,
-                             RangeDetail{k, *a.box.axes[k], *a.axis_scale[k]}));
+    add("range." + std::string(kAxisNames[k]), *a.axis_scale[k],
+        RangeDetail{k, *a.box.axes[k], *a.axis_scale[k]});
   }
-  rows->push_back(make_row("range.box", p, Sense::kAtLeast, 1, a.box_scale.scale, kRatio,
-                           RangeDetail{std::nullopt, {}, a.box_scale}));
+  add("range.box", a.box_scale, RangeDetail{std::nullopt, {}, a.box_scale});
 }
 
 void add_stroke_row(const Requirements& req, const MotionLimits& limits,
@@ -150,11 +215,12 @@ void add_conditioning_row(const Requirements& req, const MotionLimits& limits, c
                            req.conditioning->max_condition, condition, kRatio, detail));
 }
 
-void add_deflection_rows(const Requirements& req, const CheckResult& r,
+void add_deflection_rows(const Requirements& req, const Design& design, const CheckResult& r,
                          std::vector<CheckRow>* rows) {
   if (!req.deflection) return;
   const DeflectionRequirement& d = *req.deflection;
-  const DeflectionAnalysis& g = *r.elastic.gravity;
+  const std::optional<DesignDatum> missing =
+      first_missing(design, {DesignDatum::kLegs, DesignDatum::kPayloadMass});
   for (int k = 0; k < 6; ++k) {
     std::optional<double> limit = d.limit[k];
     Correction correction = Correction::kNone;
@@ -166,20 +232,29 @@ void add_deflection_rows(const Requirements& req, const CheckResult& r,
       correction = Correction::kWithinCorrectionRange;
     }
     if (!limit) continue;
+    std::string id = (d.corrected ? "correction." : "deflection.") + std::string(kAxisNames[k]);
+    const DisplayUnit unit = d.corrected ? coarse_unit(k) : fine_unit(k);
+    if (missing) {
+      rows->push_back(not_evaluated_row(std::move(id), d.provenance, Sense::kAtMost, *limit, unit,
+                                        DeflectionDetail{k, correction, 0, 0, 0},
+                                        MissingDesignData{*missing}));
+      continue;
+    }
+    const DeflectionAnalysis& g = r.elastic.gravity.value();
     const AxisExtremes<double>& e = g.from_alignment[k];
     const bool at_max = e.max.value >= -e.min.value;
     const OrientationExtremum<double>& worst = at_max ? e.max : e.min;
-    rows->push_back(make_row(
-        (d.corrected ? "correction." : "deflection.") + std::string(kAxisNames[k]), d.provenance,
-        Sense::kAtMost, *limit, e.max_abs, d.corrected ? coarse_unit(k) : fine_unit(k),
-        DeflectionDetail{k, correction, g.weight, worst.theta, worst.gamma}));
+    rows->push_back(make_row(std::move(id), d.provenance, Sense::kAtMost, *limit, e.max_abs, unit,
+                             DeflectionDetail{k, correction, g.weight, worst.theta, worst.gamma}));
   }
 }
 
-void add_focus_rows(const Requirements& req, const CheckResult& r, std::vector<CheckRow>* rows) {
+void add_focus_rows(const Requirements& req, const Design& design, const CheckResult& r,
+                    std::vector<CheckRow>* rows) {
   if (!req.focus_move) return;
   const FocusMoveRequirement& f = *req.focus_move;
-  const DeflectionAnalysis& change = *r.elastic.focus_move;
+  const std::optional<DesignDatum> missing =
+      first_missing(design, {DesignDatum::kLegs, DesignDatum::kPayloadMass});
   for (int k = 0; k < 6; ++k) {
     std::optional<double> limit = f.limit[k];
     Provenance provenance = f.provenance;
@@ -188,34 +263,36 @@ void add_focus_rows(const Requirements& req, const CheckResult& r, std::vector<C
       provenance = req.tolerances->provenance;
     }
     if (!limit) continue;
-    const AxisExtremes<double>& e = change.absolute[k];
+    std::string id = "focus_move." + std::string(kAxisNames[k]);
+    if (missing) {
+      rows->push_back(not_evaluated_row(std::move(id), provenance, Sense::kAtMost, *limit,
+                                        fine_unit(k), FocusMoveDetail{k, f.distance, 0, 0},
+                                        MissingDesignData{*missing}));
+      continue;
+    }
+    const AxisExtremes<double>& e = r.elastic.focus_move.value().absolute[k];
     const OrientationExtremum<double>& worst = e.max.value >= -e.min.value ? e.max : e.min;
-    rows->push_back(make_row("focus_move." + std::string(kAxisNames[k]), provenance, Sense::kAtMost,
-                             *limit, e.max_abs, fine_unit(k),
+    rows->push_back(make_row(std::move(id), provenance, Sense::kAtMost, *limit, e.max_abs,
+                             fine_unit(k),
                              FocusMoveDetail{k, f.distance, worst.theta, worst.gamma}));
   }
 }
 
-void add_mode_row(const Requirements& req, const CheckResult& r, std::vector<CheckRow>* rows) {
+void add_mode_row(const Requirements& req, const Design& design, const CheckResult& r,
+                  std::vector<CheckRow>* rows) {
   if (!req.first_mode) return;
-  const ModalAnalysis& m = *r.elastic.modal;
+  if (const std::optional<DesignDatum> missing = first_missing(
+          design, {DesignDatum::kLegs, DesignDatum::kPayloadMass, DesignDatum::kPayloadInertia})) {
+    rows->push_back(not_evaluated_row("first_mode", req.first_mode->provenance, Sense::kAtLeast,
+                                      req.first_mode->min_frequency, kHz,
+                                      FirstModeDetail{"", InertiaSource{}},
+                                      MissingDesignData{*missing}));
+    return;
+  }
+  const ModalAnalysis& m = r.elastic.modal.value();
   rows->push_back(make_row("first_mode", req.first_mode->provenance, Sense::kAtLeast,
                            req.first_mode->min_frequency, m.modes.frequencies_hz[0], kHz,
                            FirstModeDetail{m.descriptions[0].name, m.inertia_source}));
-}
-
-// What the elastic requirements need that the design does not give.
-void require_elastic(const Requirements& req, const ElasticAnalysis& e) {
-  const auto need = [&](bool wanted, bool present, const char* what) {
-    if (wanted && !present)
-      throw DesignError(
-          std::string("the ") + what + " requirement needs " +
-          (e.missing.empty() ? std::string("data the design lacks") : e.missing.front()) +
-          " in the design");
-  };
-  need(req.deflection.has_value(), e.gravity.has_value(), "deflection");
-  need(req.focus_move.has_value(), e.focus_move.has_value(), "focus_move");
-  need(req.first_mode.has_value(), e.modal.has_value(), "first_mode");
 }
 
 }  // namespace
@@ -232,7 +309,12 @@ CheckResult run_check(const Design& design, const Requirements& req, const Check
   if (req.tolerances) analysis_options.tolerances.half_width = req.tolerances->half_width;
   r.nominal = analyze(design.geometry, analysis_options);
 
-  const MotionLimits limits = motion_limits(design.geometry, req, design.payload.mass);
+  // The load rating needs the payload's weight; without it the load and the range rows (whose
+  // limits include the load) are not evaluated, the rest are.
+  const bool load_unknown = req.actuator && req.actuator->load_rating && !design.payload.mass;
+  Requirements evaluable = req;
+  if (load_unknown) evaluable.actuator->load_rating.reset();
+  const MotionLimits limits = motion_limits(design.geometry, evaluable, design.payload.mass);
   const MotionEvaluator evaluator(design.geometry, req.plane, limits);
   const PoseEvaluation nominal_pose = evaluator.evaluate(Vec6<double>::Zero());
   if (req.range_of_motion)
@@ -248,23 +330,32 @@ CheckResult run_check(const Design& design, const Requirements& req, const Check
       elastic.aligned_gamma = req.deflection->aligned_gamma;
     }
     r.elastic = analyze_elastic(design, elastic);
-    require_elastic(req, r.elastic);
   }
 
   add_resolution_rows(req, r, &r.rows);
-  add_load_row(req, r, limits.weight, &r.rows);
+  add_load_row(req, r, design.payload.mass ? std::optional<double>(limits.weight) : std::nullopt,
+               &r.rows);
   if (r.range) {
-    add_range_rows(req, *r.range, &r.rows);
+    add_range_rows(
+        req, *r.range,
+        load_unknown ? std::optional<DesignDatum>(DesignDatum::kPayloadMass) : std::nullopt,
+        &r.rows);
     add_stroke_row(req, limits, *r.range, nominal_pose.leg_lengths, &r.rows);
     add_motion_rows(req, *r.range, &r.rows);
   }
   add_conditioning_row(req, limits, r, nominal_pose.condition, &r.rows);
-  add_deflection_rows(req, r, &r.rows);
-  add_focus_rows(req, r, &r.rows);
-  add_mode_row(req, r, &r.rows);
-  r.pass = std::all_of(r.rows.begin(), r.rows.end(), [](const CheckRow& row) { return row.pass; });
+  add_deflection_rows(req, design, r, &r.rows);
+  add_focus_rows(req, design, r, &r.rows);
+  add_mode_row(req, design, r, &r.rows);
+  const auto any = [&](CheckStatus status) {
+    return std::any_of(r.rows.begin(), r.rows.end(),
+                       [&](const CheckRow& row) { return row.status == status; });
+  };
+  r.verdict = any(CheckStatus::kFail)           ? CheckVerdict::kFail
+              : any(CheckStatus::kNotEvaluated) ? CheckVerdict::kIncomplete
+                                                : CheckVerdict::kPass;
   for (const CheckRow& row : r.rows) {
-    if (!std::isfinite(row.required) || !std::isfinite(row.achieved))
+    if (!std::isfinite(row.required) || (row.achieved && !std::isfinite(*row.achieved)))
       throw DesignError("requirement " + row.id + " evaluated to a non-finite value");
   }
   return r;

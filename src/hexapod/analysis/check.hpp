@@ -5,7 +5,11 @@
 // range.<axis>, range.box, stroke, joint_angle, clearance, conditioning (over the range of
 // motion), deflection.<axis>, correction.<axis> (Figure 8), focus_move.<axis> (Figure 9) and
 // first_mode (Appendix C). Values are SI; each row names its display unit, and its detail says what
-// drives it, as data (io/check_row_text.hpp puts both in words).
+// drives it, as data (io/check_row_text.hpp puts both in words). A row that cannot be evaluated
+// says why, as data: the design lacks what it needs (legs, payload mass or inertia), or (the
+// range rows) another requirement already fails at the nominal pose, so no scale of the box fits.
+// The verdict: pass (every row passes), fail (any fails), incomplete (none fails, some are not
+// evaluated).
 #pragma once
 
 #include <optional>
@@ -89,14 +93,29 @@ using CheckDetail = std::variant<ResolutionDetail, LoadDetail, RangeDetail, Stro
                                  JointAngleDetail, ClearanceDetail, ConditioningDetail,
                                  DeflectionDetail, FocusMoveDetail, FirstModeDetail>;
 
+enum class CheckStatus { kPass, kFail, kNotEvaluated };
+
+// Design data a requirement needs.
+enum class DesignDatum { kLegs, kPayloadMass, kPayloadInertia };
+struct MissingDesignData {
+  DesignDatum datum;  // the first the design lacks
+};
+// The range rows when a limit of the box fails at the nominal pose (scale 0 for every box).
+struct FailsAtNominalPose {
+  MotionConstraint constraint;
+  std::string requirement_id;  // the row of that limit: "load", "clearance", ...
+};
+using NotEvaluatedCause = std::variant<MissingDesignData, FailsAtNominalPose>;
+
 struct CheckRow {
   std::string id;  // "resolution.theta_x", "range.box", ...
   Provenance provenance;
   Sense sense;
-  double required;  // SI
-  double achieved;  // SI
-  double margin;    // SI, > 0 when met: required - achieved (at most), achieved - required
-  bool pass;
+  double required;                 // SI
+  std::optional<double> achieved;  // SI; unset when not evaluated
+  std::optional<double> margin;  // SI, > 0 when met: required - achieved (at most), achieved - req.
+  CheckStatus status;
+  std::optional<NotEvaluatedCause> not_evaluated_because;  // set exactly when not evaluated
   std::string unit;  // the display unit: "um", "arcsec", "mm", "deg", "N", "Hz", "" (a ratio)
   double unit_si;    // the display unit in SI (1e-6 for um)
   CheckDetail detail;
@@ -106,19 +125,21 @@ struct CheckOptions {
   RangeOptions range;
 };
 
+enum class CheckVerdict { kPass, kFail, kIncomplete };
+
 struct CheckResult {
   std::string design_name;
   std::string requirements_name;
   ReferencePoint plane;
   std::vector<CheckRow> rows;
-  bool pass;
+  CheckVerdict verdict;
   Analysis nominal;
   std::optional<RangeOfMotionAnalysis> range;
   ElasticAnalysis elastic;
 };
 
-// Throws DesignError when a requirement needs design data that is missing (payload mass, legs,
-// inertia) or the geometry is singular.
+// Rows whose design data is missing are not evaluated (the rest are). Throws DesignError when the
+// geometry is singular.
 CheckResult run_check(const Design& design, const Requirements& requirements,
                       const CheckOptions& options = {});
 

@@ -292,6 +292,7 @@ ScaleResult largest_scale(const MotionEvaluator& evaluator, const std::vector<Ve
   PoseEvaluation e;
   if (violated(Vec6<double>::Zero(), &e)) {
     record(e, 0);
+    result.fails_at_nominal = true;
     return result;
   }
   const double step = 1.0 / options.scan_steps_per_unit;

@@ -103,6 +103,7 @@ struct ScaleResult {
   MotionConstraint binding;   // what limits it (when !capped)
   Vec6<double> displacement;  // where: the first violating pose, within scale_tolerance beyond
   int leg;                    // the leg or first leg of the pair involved, 0-based
+  bool fails_at_nominal = false;  // the nominal pose itself violates `binding` (scale 0)
 };
 
 struct RangeOptions {

@@ -2,7 +2,8 @@
 // set (analysis/check.hpp): the table of requirements with their margins and a one-line verdict,
 // as text or JSON (io/check_report.hpp); --out DIR also writes report.md, a self-contained
 // report.html with the figures embedded, the JSON and the figures (io/check_results.hpp). Exit
-// status 0 when every requirement passes, 1 when any fails, 2 on an input error.
+// status 0 when every requirement passes, 1 when any fails or is not evaluated (the design lacks
+// its data, or another requirement fails at the nominal pose), 2 on an input error.
 #include "hexapod/analysis/check.hpp"
 
 #include <iostream>
@@ -47,7 +48,7 @@ int run_check_command(const CheckCliOptions& options) {
     std::cerr << "hexapod: wrote " << options.output.dir << "/\n";
   }
   std::cout << (options.json ? json : text);
-  return result.pass ? 0 : 1;
+  return result.verdict == CheckVerdict::kPass ? 0 : 1;
 }
 
 }  // namespace
@@ -57,8 +58,9 @@ void setup_check(CLI::App& app, Command* command) {
   CLI::App* sub = app.add_subcommand(
       "check",
       "Check a design against a requirement set (an RFI): every requirement with its source, "
-      "the required and achieved values, the margin, PASS or FAIL and what drives it, then a "
-      "verdict. Exit status 0 when all pass, 1 when any fails, 2 on bad input.\nExample: hexapod "
+      "the required and achieved values, the margin, PASS, FAIL or NOT EVALUATED and what drives "
+      "it, then a verdict (pass, fail or incomplete). Exit status 0 when all pass, 1 when any "
+      "fails or is not evaluated, 2 on bad input.\nExample: hexapod "
       "check configs/decam-configuration-1.yaml --requirements configs/requirements/decam-rfi.yaml "
       "--out results/check-config-1");
   add_design_options(*sub, options->design);

@@ -6,7 +6,6 @@
 // Pareto sweep pareto.csv, its figure and one design per point (io/optimize_results.hpp). Exit
 // status 0 when the optimum is converged, feasible and passes the check, 1 otherwise, 2 on bad
 // input.
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -32,15 +31,15 @@ struct OptimizeCliOptions {
   std::optional<std::uint64_t> seed;
   OutputOptions output;  // empty dir: results/<problem file stem>
   bool quiet = false;
+  bool verbose = false;
 };
 
 // Every iteration of the first five, then every tenth (NLopt counts evaluations as iterations).
-ProgressCallback progress_printer(bool quiet) {
+DesignProgressCallback progress_printer(const OptimizationInput& input, bool quiet, bool verbose) {
   if (quiet) return {};
-  return [](const Progress& p) {
-    if (p.iteration > 5 && p.iteration % 10 != 0) return;
-    std::fprintf(stderr, "start %d/%d  iteration %4d  objective %.9g  max violation %.3g\n",
-                 p.start + 1, p.starts, p.iteration, p.objective, p.max_violation);
+  return [&input, verbose](const DesignProgress& p) {
+    if (p.solver.iteration > 5 && p.solver.iteration % 10 != 0) return;
+    std::cerr << io::progress_line(input, p, verbose) << "\n";
   };
 }
 
@@ -58,13 +57,13 @@ int run_optimize(const OptimizeCliOptions& options) {
   if (options.threads) input.solver.threads = *options.threads;
   if (options.seed) input.solver.seed = *options.seed;
   const io::OptimizeContext context{problem.spec.name, problem.path, problem.design_path,
-                                    problem.requirements_path};
+                                    problem.requirements_path, options.verbose};
   const std::string out_dir =
       options.output.dir.empty()
           ? "results/" + std::filesystem::path(options.problem).stem().string()
           : options.output.dir;
   io::OutputDirectory dir(out_dir, options.output.force);  // before the search: refused early
-  const ProgressCallback progress = progress_printer(options.quiet);
+  const DesignProgressCallback progress = progress_printer(input, options.quiet, options.verbose);
   const auto finish = [&](const std::string& text, bool success) {
     dir.commit();
     std::cout << text;
@@ -112,6 +111,9 @@ void setup_optimize(CLI::App& app, Command* command) {
   sub->add_option("--threads", options->threads, "threads for the starts (0: all cores)")
       ->check(CLI::Range(0, 1024));
   sub->add_flag("--quiet", options->quiet, "no progress on stderr");
+  sub->add_flag("--verbose", options->verbose,
+                "add the solver's words: its status, the best start, the violated constraints in "
+                "its names and scaling, the start of each progress line");
   add_output_options(*sub, options->output,
                      "design.yaml, history.csv, optimize.txt, report.md and the convergence "
                      "figure (default: results/<problem file name>)");

@@ -7,6 +7,9 @@
 //   error interval   h_i     = (sum_j |D_ij|) S_L                                       (Eq. 11)
 //   largest step     S_L <= W_i / (h_i / S_L)      (every error inside a full tolerance width W_i)
 // clang-format on
+// That largest step is the allowed actuator step, one definition (allowed_actuator_step) wherever
+// it is evaluated: at the nominal pose (analyze), the worst over the range of motion (check), the
+// worst over the nominal pose and the box's corners (optimize).
 // Jacobians here are converted from SI (m/m, m/rad) to the note's units (um/um, um/arcsec).
 #pragma once
 
@@ -39,6 +42,13 @@ Vec6<T> sigma_per_sigma_L(const Mat6<T>& inverse_note_units) {
 template <typename T>
 Vec6<T> h_per_S_L(const Mat6<T>& inverse_note_units) {
   return inverse_note_units.cwiseAbs().rowwise().sum();
+}
+
+// The allowed actuator step of one axis, m of leg length: 2 half_width / (h_i / S_L), with the
+// half-width and h_i / S_L in SI (m and m/m for a translation, rad and rad/m for a rotation).
+template <typename T>
+T allowed_actuator_step(double half_width, const T& h_per_step) {
+  return T(2 * half_width) / h_per_step;
 }
 
 }  // namespace hexapod

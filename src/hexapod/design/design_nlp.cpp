@@ -126,6 +126,26 @@ std::string DesignNlp::constraint_name(int i) const {
   return label;
 }
 
+DesignNlp::ConstraintOrigin DesignNlp::constraint_origin(int i) const {
+  const Row& row = rows_.at(i);
+  switch (row.kind) {
+    case Row::kFamily:
+      return {ConstraintKind::kFamily, row.group, -1};
+    case Row::kBound:
+      return {ConstraintKind::kBound, row.group, row.metric};
+    case Row::kEpigraph:
+      break;
+  }
+  return {ConstraintKind::kEpigraph, row.group, -1};
+}
+
+std::optional<double> DesignNlp::objective_metric(double objective) const {
+  if (objective_.size() != 1) return std::nullopt;
+  const ObjectivePart& part = objective_.front();
+  const double sign = spec_.objective.maximize ? -1.0 : 1.0;
+  return sign * objective / part.weight * part.normalizer;
+}
+
 std::vector<double> DesignNlp::design_values(const double* x) const {
   std::vector<double> values = base_values_;
   for (std::size_t j = 0; j < spec_.variables.size(); ++j) {

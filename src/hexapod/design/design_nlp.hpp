@@ -13,6 +13,7 @@
 // Gradients are exact (design_terms_jet.hpp), chained through the scaling of u.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,21 @@ class DesignNlp : public Nlp {
   std::string constraint_name(int i) const override;
   bool evaluate(const double* x, bool derivatives, NlpEvaluation* out) const override;
   void complete_start(double* x) const override;
+
+  // What constraint i holds: a piece of a constraint family, a piece of a bounded metric, or (the
+  // epigraph) a piece tied to its objective variable t, the solver's bookkeeping of the objective.
+  enum class ConstraintKind { kFamily, kBound, kEpigraph };
+  struct ConstraintOrigin {
+    ConstraintKind kind;
+    TermGroup group;
+    int metric_bound;  // into spec().metric_bounds (kBound), else -1
+  };
+  ConstraintOrigin constraint_origin(int i) const;
+
+  // The objective's metric at an iterate whose Nlp objective is `objective` (SI, the inverse of
+  // its scaling; for an epigraph term the bound t, which equals the worst piece once the
+  // epigraph rows hold); unset for a weighted sum of several metrics.
+  std::optional<double> objective_metric(double objective) const;
 
   const ProblemSpec& spec() const { return spec_; }
   const TermSetup& setup() const { return setup_; }

@@ -10,7 +10,7 @@ namespace hexapod {
 namespace {
 
 OptimizationResult optimize_from(const OptimizationInput& input, bool require_feasible_start,
-                                 const ProgressCallback& progress) {
+                                 const DesignProgressCallback& progress) {
   const DesignNlp nlp(input.spec, input.design, input.requirements,
                       kBackoffPerTolerance * input.solver.constraint_tolerance);
   const std::vector<double>& x0 = nlp.start();
@@ -27,7 +27,10 @@ OptimizationResult optimize_from(const OptimizationInput& input, bool require_fe
           ". Start from a design that meets them, or search with solver.starts > 1 or isres");
   }
   OptimizationResult r;
-  r.solve = solve(nlp, x0, input.solver, progress);
+  ProgressCallback solver_progress;
+  if (progress)
+    solver_progress = [&](const Progress& p) { progress({p, nlp.objective_metric(p.objective)}); };
+  r.solve = solve(nlp, x0, input.solver, solver_progress);
   r.start = evaluate_design(input, nlp.design_values(x0.data()), input.design.name);
   if (r.solve.best < 0) {
     r.optimum = r.start;
@@ -38,11 +41,11 @@ OptimizationResult optimize_from(const OptimizationInput& input, bool require_fe
   r.feasible = best.max_violation <= input.solver.constraint_tolerance;
   r.optimum = evaluate_design(input, nlp.design_values(best.x.data()),
                               input.design.name + " optimized for " + input.spec.name);
-  r.check_pass = r.optimum.check.pass;
+  r.check_pass = r.optimum.check.verdict == CheckVerdict::kPass;
   if (!r.feasible) {
     NlpEvaluation e;
     nlp.evaluate(best.x.data(), false, &e);
-    r.violations = worst_violations(nlp, e.constraints, kReportedViolations);
+    r.violations = design_violations(nlp, e.constraints, kReportedViolations);
   }
   return r;
 }
@@ -82,6 +85,24 @@ Violations worst_violations(const Nlp& nlp, const std::vector<double>& g, int co
   return out;
 }
 
+Violations design_violations(const DesignNlp& nlp, const std::vector<double>& g, int count) {
+  Violations out = worst_violations(nlp, g, count);
+  for (int i = 0; i < nlp.constraints(); ++i) {
+    if (!(g[i] < nlp.constraint_lower()[i] || g[i] > nlp.constraint_upper()[i])) continue;
+    const DesignNlp::ConstraintOrigin origin = nlp.constraint_origin(i);
+    if (origin.kind == DesignNlp::ConstraintKind::kFamily) {
+      const ConstraintFamily f = *term_family(origin.group).constraint;
+      if (std::find(out.families.begin(), out.families.end(), f) == out.families.end())
+        out.families.push_back(f);
+    } else if (origin.kind == DesignNlp::ConstraintKind::kBound) {
+      if (std::find(out.metric_bounds.begin(), out.metric_bounds.end(), origin.metric_bound) ==
+          out.metric_bounds.end())
+        out.metric_bounds.push_back(origin.metric_bound);
+    }
+  }
+  return out;
+}
+
 DesignEvaluation evaluate_design(const OptimizationInput& input, const std::vector<double>& values,
                                  const std::string& name) {
   DesignEvaluation e;
@@ -111,12 +132,13 @@ DesignEvaluation evaluate_design(const OptimizationInput& input, const std::vect
   return e;
 }
 
-OptimizationResult optimize(const OptimizationInput& input, const ProgressCallback& progress) {
+OptimizationResult optimize(const OptimizationInput& input,
+                            const DesignProgressCallback& progress) {
   return optimize_from(input, true, progress);
 }
 
 std::vector<ParetoPoint> pareto_sweep(const OptimizationInput& input,
-                                      const ProgressCallback& progress) {
+                                      const DesignProgressCallback& progress) {
   if (!input.spec.pareto) throw std::invalid_argument("pareto_sweep: the problem has no sweep");
   const ParetoSweep& sweep = *input.spec.pareto;
   const bool lower_bound = metric_info(sweep.metric).aggregate == Aggregate::kMin;

@@ -14,6 +14,7 @@
 // previous optimum (continuation).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,15 +61,23 @@ struct ConstraintViolation {
 };
 
 // The constraints a point violates: the `count` worst (by the amount outside the bounds, ties to
-// the lower index) and how many in all.
+// the lower index) and how many in all, in the Nlp's names and scaling (for the solver's side of
+// the report); and what they are about, for the user's side: the requirements (constraint
+// families) and the metric bounds with a violated piece, each once, in the Nlp's order. Epigraph
+// rows are in neither list: they bound no requirement.
 struct Violations {
   std::vector<ConstraintViolation> worst;
   int total = 0;
+  std::vector<ConstraintFamily> families;
+  std::vector<int> metric_bounds;  // into ProblemSpec::metric_bounds
 };
 
 Violations worst_violations(const Nlp& nlp, const std::vector<double>& constraints, int count);
-// "resolution[theta_x, corner 3] = 1.2, allowed [-inf, 1]; ... (and 4 more)": for the
-// InfeasibleStart message and the verdict io words.
+// worst_violations, with the families and metric bounds violated.
+Violations design_violations(const DesignNlp& nlp, const std::vector<double>& constraints,
+                             int count);
+// "resolution[theta_x, corner 3] = 1.2, allowed [-inf, 1]; ... (and 4 more)": the solver's view,
+// for the InfeasibleStart message and --verbose.
 std::string violations_text(const Violations& v);
 
 // How many violated constraints a result keeps (OptimizationResult::violations).
@@ -79,10 +88,18 @@ struct OptimizationResult {
   DesignEvaluation start, optimum;
   bool converged = false;   // the best start's solver status
   bool feasible = false;    // the best point within the Nlp's constraints
-  bool check_pass = false;  // the optimized design passes every requirement
+  bool check_pass = false;  // the optimized design passes every requirement (verdict pass)
   bool success() const { return converged && feasible && check_pass; }
   Violations violations;  // the best point's, when it is not feasible
 };
+
+// A progress report in the user's terms: the solver's, with the objective's metric at the
+// iterate (SI; unset for a weighted sum of metrics, DesignNlp::objective_metric).
+struct DesignProgress {
+  Progress solver;
+  std::optional<double> metric;
+};
+using DesignProgressCallback = std::function<void(const DesignProgress&)>;
 
 // The exact metrics, the check and the design for design values. Throws DesignError when the
 // design is singular.
@@ -91,7 +108,8 @@ DesignEvaluation evaluate_design(const OptimizationInput& input, const std::vect
 
 // Throws InfeasibleStart, DesignError (a term needs missing data; a singular start) or
 // std::invalid_argument (solver options the problem cannot take).
-OptimizationResult optimize(const OptimizationInput& input, const ProgressCallback& progress = {});
+OptimizationResult optimize(const OptimizationInput& input,
+                            const DesignProgressCallback& progress = {});
 
 struct ParetoPoint {
   double bound;  // the sweep metric's bound, SI
@@ -100,6 +118,6 @@ struct ParetoPoint {
 
 // The epsilon-constraint sweep of input.spec.pareto (which must be set).
 std::vector<ParetoPoint> pareto_sweep(const OptimizationInput& input,
-                                      const ProgressCallback& progress = {});
+                                      const DesignProgressCallback& progress = {});
 
 }  // namespace hexapod

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hexapod/core/pencil_eigenvalues.hpp"
+#include "hexapod/core/resolution.hpp"
 #include "hexapod/core/scalar_value.hpp"
 #include "hexapod/core/segment_distance.hpp"
 #include "hexapod/design/pose_terms.hpp"
@@ -22,15 +23,14 @@ bool force_per_weight_pieces(PoseTerms<T>& pose, std::vector<T>* out) {
   return true;
 }
 
-// 2 W_a / h_a, m.
+// The allowed actuator step 2 W_a / (h_a / S_L) (core/resolution.hpp), m.
 template <typename T>
 bool allowed_step_pieces(PoseTerms<T>& pose, std::vector<T>* out) {
   const Vec6<T>* h = pose.sensitivities();
   if (!h) return false;
   for (int a = 0; a < 6; ++a) {
     if (!pose.setup.half_width[a]) continue;
-    const double width = 2 * *pose.setup.half_width[a];
-    out->push_back(T(width) / (*h)[a]);
+    out->push_back(allowed_actuator_step(*pose.setup.half_width[a], (*h)[a]));
   }
   return true;
 }

@@ -42,6 +42,7 @@ hexapod_layer(
           reproduction_results.cpp
           requirements_loader.cpp
           series_csv.cpp
+          text_wrap.cpp
           simulation_results.cpp
           yaml_document.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.cpp

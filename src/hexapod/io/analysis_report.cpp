@@ -192,7 +192,8 @@ std::string analysis_text(const Design& design, const Analysis& a, const ReportC
         << pad_left(fixed(s.h_per_S_L[k], 4), 9)
         << pad_left(fixed(*s.allowed_step[k] / units::kUm, 2) + " um", 16) << '\n';
   }
-  out << "  required actuator step: " << fixed(s.required_step / units::kUm, 2) << " um (set by "
+  out << "  allowed actuator step: " << fixed(s.required_step / units::kUm, 2) << " um at the "
+      << "nominal pose, " << reference_point_words(s.tolerances.plane) << " (set by "
       << kAxisNames[s.limiting_axis] << ")\n";
   return out.str();
 }

@@ -3,26 +3,57 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/check_row_text.hpp"
+#include "hexapod/io/display_units.hpp"
 #include "hexapod/io/format.hpp"
+#include "hexapod/io/text_wrap.hpp"
 
 namespace hexapod::io {
 namespace {
 
-// Decimals for a value shown in `unit`.
-int decimals(const std::string& unit) {
-  if (unit == "um" || unit == "Hz") return 2;
-  if (unit == "mm" || unit == "arcsec" || unit == "deg" || unit.empty()) return 3;
-  return 0;  // N
+constexpr int kSignificant = 4;
+constexpr int kSmallestSignificant = 2;
+
+bool is_length(const std::string& unit) { return unit == "um" || unit == "mm" || unit == "m"; }
+bool is_angle(const std::string& unit) { return unit == "arcsec" || unit == "deg"; }
+
+// The unit a row reads well in: lengths and angles by the row's largest magnitude
+// (display_units.hpp), the rest in the row's own unit.
+DisplayUnit shown_unit(const CheckRow& row) {
+  const double largest = std::max(std::abs(row.required), std::abs(row.achieved.value_or(0)));
+  if (is_length(row.unit)) return length_unit_for(largest);
+  if (is_angle(row.unit)) return angle_unit_for(largest);
+  return {row.unit.c_str(), row.unit_si};
+}
+
+// Decimals for `significant` digits of a magnitude (in the shown unit).
+int decimals_for(double magnitude, int significant) {
+  if (!(magnitude > 0)) return 0;
+  return significant - 1 - static_cast<int>(std::floor(std::log10(magnitude)));
+}
+
+// The same decimals for the row's three values: kSignificant digits of the larger of required and
+// achieved, and at least kSmallestSignificant of the smaller (0.061 mm beside 10 mm).
+int row_decimals(const CheckRow& row, DisplayUnit unit) {
+  const double a = std::abs(row.required) / unit.si_per_unit;
+  const double b = std::abs(row.achieved.value_or(0)) / unit.si_per_unit;
+  const double larger = std::max(a, b), smaller = std::min(a, b) > 0 ? std::min(a, b) : larger;
+  if (!(larger > 0)) return kSignificant - 1;
+  return std::clamp(std::max(decimals_for(larger, kSignificant),
+                             decimals_for(smaller, kSmallestSignificant)),
+                    0, 6);
 }
 
 }  // namespace
 
-std::string check_value_text(double si, const CheckRow& row) {
-  const std::string number = fixed(si / row.unit_si, decimals(row.unit));
-  return row.unit.empty() ? number : number + " " + row.unit;
+std::string check_value_text(std::optional<double> si, const CheckRow& row) {
+  if (!si) return "n/a";
+  const DisplayUnit unit = shown_unit(row);
+  const std::string number = fixed(*si / unit.si_per_unit, row_decimals(row, unit));
+  return std::string(unit.name).empty() ? number : number + " " + unit.name;
 }
 
 std::string check_required_text(const CheckRow& row) {
@@ -32,8 +63,9 @@ std::string check_required_text(const CheckRow& row) {
 
 // "+1.310 mm", "-0.583"; a shortfall that rounds to zero still shows its sign ("-0.00 um").
 std::string check_margin_text(const CheckRow& row) {
+  if (!row.margin) return "n/a";
   const std::string text = check_value_text(row.margin, row);
-  if (row.margin >= 0) return "+" + text;
+  if (*row.margin >= 0) return "+" + text;
   return text.front() == '-' ? text : "-" + text;
 }
 
@@ -51,11 +83,21 @@ std::string cell(const std::string& text) {
   return out;
 }
 
-std::vector<const CheckRow*> failures(const CheckResult& r) {
-  std::vector<const CheckRow*> failed;
+std::vector<const CheckRow*> rows_with(const CheckResult& r, CheckStatus status) {
+  std::vector<const CheckRow*> rows;
   for (const CheckRow& row : r.rows)
-    if (!row.pass) failed.push_back(&row);
-  return failed;
+    if (row.status == status) rows.push_back(&row);
+  return rows;
+}
+
+std::string id_list(const std::vector<const CheckRow*>& rows) {
+  std::string ids;
+  for (const CheckRow* row : rows) ids += (ids.empty() ? "" : ", ") + row->id;
+  return ids;
+}
+
+std::string count_text(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
 std::string range_summary(const CheckResult& r) {
@@ -69,23 +111,75 @@ std::string range_summary(const CheckResult& r) {
          (a.all_reachable ? "" : " SINGULAR poses lie inside the box.");
 }
 
+const char* verdict_word(CheckVerdict v) {
+  switch (v) {
+    case CheckVerdict::kPass:
+      return "PASS";
+    case CheckVerdict::kFail:
+      return "FAIL";
+    case CheckVerdict::kIncomplete:
+      return "INCOMPLETE";
+  }
+  return "";
+}
+
+// The rows not evaluated, by cause in words, in the order the causes first appear.
+std::vector<std::pair<std::string, std::vector<const CheckRow*>>> by_cause(const CheckResult& r) {
+  std::vector<std::pair<std::string, std::vector<const CheckRow*>>> causes;
+  for (const CheckRow* row : rows_with(r, CheckStatus::kNotEvaluated)) {
+    const std::string because = not_evaluated_text(*row);
+    auto it = std::find_if(causes.begin(), causes.end(),
+                           [&](const auto& c) { return c.first == because; });
+    if (it == causes.end()) it = causes.insert(causes.end(), {because, {}});
+    it->second.push_back(row);
+  }
+  return causes;
+}
+
+// The rows a cause names that fail themselves (FailsAtNominalPose).
+bool caused_by_failure(const CheckRow& row) {
+  return row.not_evaluated_because &&
+         std::holds_alternative<FailsAtNominalPose>(*row.not_evaluated_because);
+}
+
+// Each line of the verdict after the first: what fails, what is not evaluated and why.
+std::vector<std::string> verdict_details(const CheckResult& r) {
+  std::vector<std::string> lines;
+  const std::vector<const CheckRow*> failed = rows_with(r, CheckStatus::kFail);
+  if (!failed.empty()) lines.push_back("fail: " + id_list(failed));
+  for (const auto& [because, rows] : by_cause(r))
+    lines.push_back("not evaluated because " + because + ": " + id_list(rows));
+  return lines;
+}
+
 }  // namespace
 
 std::string check_verdict(const CheckResult& r) {
-  const std::vector<const CheckRow*> failed = failures(r);
-  const std::string count = std::to_string(r.rows.size());
-  if (failed.empty())
-    return "PASS: " + r.design_name + " meets all " + count + " requirements of " +
-           r.requirements_name;
-  std::string ids;
-  for (const CheckRow* row : failed) ids += (ids.empty() ? "" : ", ") + row->id;
-  return "FAIL: " + r.design_name + " fails " + std::to_string(failed.size()) + " of " + count +
-         " requirements of " + r.requirements_name + ": " + ids;
+  const std::size_t failed = rows_with(r, CheckStatus::kFail).size();
+  const std::vector<const CheckRow*> skipped = rows_with(r, CheckStatus::kNotEvaluated);
+  const std::size_t passed = rows_with(r, CheckStatus::kPass).size();
+  const std::size_t after_failure =
+      std::count_if(skipped.begin(), skipped.end(), [](const CheckRow* row) {
+        return caused_by_failure(*row);
+      });
+  const std::size_t for_data = skipped.size() - after_failure;
+  std::string text = std::string(verdict_word(r.verdict)) + ": ";
+  if (r.verdict == CheckVerdict::kPass)
+    return text + "all " + std::to_string(r.rows.size()) + " requirements pass";
+  std::vector<std::string> parts;
+  if (failed) parts.push_back(count_text(failed, "requirement fails", "requirements fail"));
+  if (after_failure)
+    parts.push_back(std::to_string(after_failure) + " not evaluated because of " +
+                    (failed == 1 ? "it" : "them"));
+  if (for_data) parts.push_back(std::to_string(for_data) + " not evaluated for missing design data");
+  parts.push_back(std::to_string(passed) + " pass");
+  for (std::size_t k = 0; k < parts.size(); ++k) text += (k ? ", " : "") + parts[k];
+  return text;
 }
 
 std::string check_text(const CheckResult& r, const CheckContext& context) {
   std::ostringstream out;
-  out << "hexapod check: " << r.design_name << " against " << r.requirements_name << "\n"
+  out << wrapped("hexapod check: " + r.design_name + " against " + r.requirements_name, "")
       << "design: " << context.design_origin << "\n"
       << "requirements: " << context.requirements_origin << "\n"
       << "plane: " << reference_point_words(r.plane)
@@ -100,40 +194,79 @@ std::string check_text(const CheckResult& r, const CheckContext& context) {
   const auto w = [](std::size_t n) { return static_cast<int>(n); };
   out << pad_right("requirement", w(id_width)) << "  " << pad_right("source", 10) << "  "
       << pad_left("required", w(required_width)) << "  " << pad_left("achieved", w(achieved_width))
-      << "  " << pad_left("margin", w(margin_width)) << "  result  driven by\n";
+      << "  " << pad_left("margin", w(margin_width)) << "  result\n";
+  // What drives each row (or why it is not evaluated) on its own indented lines.
   for (const CheckRow& row : r.rows) {
     out << pad_right(row.id, w(id_width)) << "  " << pad_right(source_text(row), 10) << "  "
         << pad_left(check_required_text(row), w(required_width)) << "  "
         << pad_left(check_value_text(row.achieved, row), w(achieved_width)) << "  "
-        << pad_left(check_margin_text(row), w(margin_width)) << "  " << (row.pass ? "PASS" : "FAIL")
-        << "    " << check_driver_text(row) << "\n";
+        << pad_left(check_margin_text(row), w(margin_width)) << "  "
+        << check_status_text(row.status) << "\n"
+        << wrapped(check_driver_text(row), "    ");
   }
   out << "\n";
-  if (r.range) out << range_summary(r) << "\n";
+  if (r.range) out << wrapped(range_summary(r), "");
   out << "Ranges: the largest scale s for which s times the required range fits (>= 1 meets "
          "it).\n"
       << "Margins are in the requirement's unit; positive is met.\n\n"
-      << check_verdict(r) << "\n";
+      << wrapped(check_verdict(r), "");
+  for (const std::string& line : verdict_details(r)) out << wrapped(line, "  ");
   return out.str();
 }
+
+namespace {
+
+const char* status_key(CheckStatus s) {
+  switch (s) {
+    case CheckStatus::kPass:
+      return "pass";
+    case CheckStatus::kFail:
+      return "fail";
+    case CheckStatus::kNotEvaluated:
+      return "not_evaluated";
+  }
+  return "";
+}
+
+const char* verdict_key(CheckVerdict v) {
+  switch (v) {
+    case CheckVerdict::kPass:
+      return "pass";
+    case CheckVerdict::kFail:
+      return "fail";
+    case CheckVerdict::kIncomplete:
+      return "incomplete";
+  }
+  return "";
+}
+
+nlohmann::json in_unit(std::optional<double> si, const CheckRow& row) {
+  return si ? nlohmann::json(*si / row.unit_si) : nlohmann::json(nullptr);
+}
+
+}  // namespace
 
 nlohmann::json check_json(const CheckResult& r, const CheckContext& context) {
   nlohmann::json rows = nlohmann::json::array();
   for (const CheckRow& row : r.rows) {
+    const bool evaluated = row.status != CheckStatus::kNotEvaluated;
     rows.push_back({{"id", row.id},
                     {"requirement", check_requirement_text(row)},
                     {"source", source_text(row)},
                     {"basis", row.provenance.basis},
                     {"sense", row.sense == Sense::kAtMost ? "at_most" : "at_least"},
                     {"required", row.required / row.unit_si},
-                    {"achieved", row.achieved / row.unit_si},
+                    {"achieved", in_unit(row.achieved, row)},
                     {"unit", row.unit},
-                    {"margin", row.margin / row.unit_si},
-                    {"pass", row.pass},
-                    {"driver", check_driver_text(row)}});
+                    {"margin", in_unit(row.margin, row)},
+                    {"status", status_key(row.status)},
+                    {"not_evaluated_because", evaluated ? nlohmann::json(nullptr)
+                                                        : nlohmann::json(not_evaluated_text(row))},
+                    {"driver", evaluated ? nlohmann::json(check_driver_text(row))
+                                         : nlohmann::json(nullptr)}});
   }
   nlohmann::json j = {
-      {"verdict", r.pass ? "pass" : "fail"},
+      {"verdict", verdict_key(r.verdict)},
       {"summary", check_verdict(r)},
       {"design", {{"name", r.design_name}, {"file", context.design_origin}}},
       {"requirement_set", {{"name", r.requirements_name}, {"file", context.requirements_origin}}},
@@ -161,7 +294,10 @@ std::string check_markdown(const CheckResult& r, const CheckContext& context,
                            const std::vector<ReportFigure>& figures) {
   std::ostringstream out;
   out << "# " << r.design_name << " against " << r.requirements_name << "\n\n"
-      << "**" << check_verdict(r) << "**\n\n"
+      << "**" << check_verdict(r) << "**\n\n";
+  for (const std::string& line : verdict_details(r)) out << "- " << line << "\n";
+  if (r.verdict != CheckVerdict::kPass) out << "\n";
+  out
       << "- Design: `" << context.design_origin << "`\n"
       << "- Requirements: `" << context.requirements_origin << "`\n"
       << "- Plane: the " << reference_point_words(r.plane)
@@ -173,7 +309,7 @@ std::string check_markdown(const CheckResult& r, const CheckContext& context,
   for (const CheckRow& row : r.rows) {
     out << "| `" << row.id << "` " << cell(check_requirement_text(row)) << " | " << source_text(row)
         << " | " << check_required_text(row) << " | " << check_value_text(row.achieved, row)
-        << " | " << check_margin_text(row) << " | " << (row.pass ? "PASS" : "FAIL") << " | "
+        << " | " << check_margin_text(row) << " | " << check_status_text(row.status) << " | "
         << cell(check_driver_text(row)) << " |\n";
   }
   out << "\nRanges: the largest scale s for which s times the required range fits (>= 1 meets "

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "hexapod/core/units.hpp"
+#include "hexapod/io/display_units.hpp"
 #include "hexapod/io/elastic_report.hpp"
 
 namespace hexapod::io {
@@ -15,11 +16,10 @@ std::string printf_text(const char* spec, double value) {
   return text;
 }
 
-// Rotations in arcsec, or in deg from kDegreesFrom on (0.36 deg reads better than 1296 arcsec).
-constexpr double kDegreesFrom = 1000 * units::kArcsec;
-std::string signed_angle_text(double rad) {
-  if (std::abs(rad) >= kDegreesFrom) return printf_text("%+.4f", rad / units::kDeg) + " deg";
-  return printf_text("%+.1f", rad / units::kArcsec) + " arcsec";
+// A signed motion in the unit that reads well (display_units.hpp): "+5.000 mm", "-400.0 arcsec".
+std::string signed_motion_text(int axis, double si) {
+  const std::string text = motion_text(axis, si);
+  return si > 0 ? "+" + text : text;
 }
 
 std::string leg_name(int leg) { return "leg " + std::to_string(leg + 1); }
@@ -53,9 +53,7 @@ struct RequirementWords {
     if (!d.axis) return "range of motion, all axes together (largest scale)";
     const int k = *d.axis;
     const std::string span =
-        k < 3 ? printf_text("%+.4g", d.range.min / units::kMm) + " to " +
-                    printf_text("%+.4g", d.range.max / units::kMm) + " mm"
-              : signed_angle_text(d.range.min) + " to " + signed_angle_text(d.range.max);
+        signed_motion_text(k, d.range.min) + " to " + signed_motion_text(k, d.range.max);
     return "range of motion " + axis_name(k) + " alone, " + span + " (largest scale that fits)";
   }
   std::string operator()(const StrokeDetail& d) const {
@@ -100,7 +98,8 @@ struct DriverWords {
       text += at_text(*d.worst_at);
     else if (d.range_searched)
       text += " at the nominal pose, the worst in the range";
-    return text + "; allowed step " + printf_text("%.2f", d.allowed_step / units::kUm) + " um";
+    return text + "; allowed actuator step " + length_text(d.allowed_step) +
+           (d.range_searched ? ", the worst over the range of motion" : ", at the nominal pose");
   }
   std::string operator()(const LoadDetail& d) const {
     return leg_name(d.leg) + ", |F/w| " + printf_text("%.4f", d.force_per_weight) +
@@ -120,8 +119,7 @@ struct DriverWords {
            at_text(d.at);
   }
   std::string operator()(const ConditioningDetail& d) const {
-    return "rotations scaled by " + printf_text("%.1f", d.length_scale / units::kMm) + " mm" +
-           at_text(d.at);
+    return "rotations scaled by " + length_text(d.length_scale) + at_text(d.at);
   }
   std::string operator()(const DeflectionDetail& d) const {
     return "leg compliance under " + printf_text("%.0f", d.weight / units::kStandardGravity) +
@@ -143,7 +141,47 @@ std::string check_requirement_text(const CheckRow& row) {
 }
 
 std::string check_driver_text(const CheckRow& row) {
+  if (row.status == CheckStatus::kNotEvaluated) return "not evaluated: " + not_evaluated_text(row);
   return std::visit(DriverWords{row}, row.detail);
+}
+
+namespace {
+
+struct CauseWords {
+  std::string operator()(const MissingDesignData& m) const {
+    switch (m.datum) {
+      case DesignDatum::kLegs:
+        return "the design has no legs block";
+      case DesignDatum::kPayloadMass:
+        return "the design has no payload mass";
+      case DesignDatum::kPayloadInertia:
+        return "the design has no payload inertia (payload.inertia or payload.cylinder)";
+    }
+    return "";
+  }
+  std::string operator()(const FailsAtNominalPose& f) const {
+    return std::string("the ") + motion_constraint_name(f.constraint) +
+           " fails at the nominal pose (" + f.requirement_id + ")";
+  }
+};
+
+}  // namespace
+
+std::string not_evaluated_text(const CheckRow& row) {
+  if (!row.not_evaluated_because) return "";
+  return std::visit(CauseWords{}, *row.not_evaluated_because);
+}
+
+const char* check_status_text(CheckStatus status) {
+  switch (status) {
+    case CheckStatus::kPass:
+      return "PASS";
+    case CheckStatus::kFail:
+      return "FAIL";
+    case CheckStatus::kNotEvaluated:
+      return "NOT EVALUATED";
+  }
+  return "";
 }
 
 std::string describe_displacement(const Vec6<double>& d) {
@@ -151,8 +189,7 @@ std::string describe_displacement(const Vec6<double>& d) {
   for (int k = 0; k < 6; ++k) {
     if (d[k] == 0) continue;
     if (!text.empty()) text += ", ";
-    text += axis_name(k) + " = " +
-            (k < 3 ? printf_text("%+.3f", d[k] / units::kMm) + " mm" : signed_angle_text(d[k]));
+    text += axis_name(k) + " = " + signed_motion_text(k, d[k]);
   }
   return text.empty() ? "the nominal pose" : text;
 }

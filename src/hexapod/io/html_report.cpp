@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "hexapod/io/format.hpp"
@@ -19,7 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Readable tables (borders, zebra rows, numbers right-aligned in tabular figures), monospace code,
-// figures no wider than the page, PASS green and FAIL red.
+// figures no wider than the page, PASS green, FAIL red and NOT EVALUATED amber.
 constexpr std::string_view kStyle = R"(body {
   font-family: system-ui, -apple-system, "Segoe UI", Roboto, "DejaVu Sans", sans-serif;
   line-height: 1.5; color: #1f2328; background: #fff;
@@ -46,6 +47,7 @@ figure img { max-width: 100%; height: auto; border: 1px solid #d0d7de; }
 figcaption { color: #57606a; font-size: 0.95em; margin-top: 0.4em; }
 .pass { color: #1a7f37; font-weight: 600; }
 .fail { color: #cf222e; font-weight: 600; }
+.not-evaluated { color: #9a6700; font-weight: 600; }
 )";
 
 // No scripts and nothing loaded from outside the page: only the inline style and data: images.
@@ -570,17 +572,21 @@ class Renderer {
       out += html_escape(text);
       return;
     }
+    // The check's statuses and the class each is marked with.
+    static constexpr std::pair<std::string_view, const char*> kStatuses[] = {
+        {"PASS", "pass"}, {"FAIL", "fail"}, {"NOT EVALUATED", "not-evaluated"}};
     size_t done = 0;
-    for (size_t i = 0; i + 4 <= text.size(); ++i) {
-      const std::string_view word = text.substr(i, 4);
-      if ((word != "PASS" && word != "FAIL") || (i > 0 && is_word_byte(text[i - 1])) ||
-          (i + 4 < text.size() && is_word_byte(text[i + 4])))
-        continue;
-      out += html_escape(text.substr(done, i - done));
-      out +=
-          word == "PASS" ? "<span class=\"pass\">PASS</span>" : "<span class=\"fail\">FAIL</span>";
-      done = i + 4;
-      i += 3;
+    for (size_t i = 0; i < text.size(); ++i) {
+      for (const auto& [word, css] : kStatuses) {
+        if (text.substr(i, word.size()) != word || (i > 0 && is_word_byte(text[i - 1])) ||
+            (i + word.size() < text.size() && is_word_byte(text[i + word.size()])))
+          continue;
+        out += html_escape(text.substr(done, i - done));
+        out += "<span class=\"" + std::string(css) + "\">" + std::string(word) + "</span>";
+        done = i + word.size();
+        i = done - 1;
+        break;
+      }
     }
     out += html_escape(text.substr(done));
   }

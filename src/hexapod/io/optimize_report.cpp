@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "hexapod/core/units.hpp"
+#include "hexapod/io/check_row_text.hpp"
 #include "hexapod/io/format.hpp"
+#include "hexapod/io/text_wrap.hpp"
 
 namespace hexapod::io {
 namespace {
@@ -48,16 +50,71 @@ std::string objective_words(const OptimizationInput& input) {
   return words;
 }
 
-std::string solver_words(const OptimizationInput& input, const OptimizationResult& r) {
+// The solver's own words (its status, the best start) only when verbose.
+std::string solver_words(const OptimizationInput& input, const OptimizationResult& r,
+                         bool verbose) {
   std::ostringstream out;
   out << algorithm_name(r.solve.algorithm) << ", " << input.solver.starts
       << (input.solver.starts == 1 ? " start" : " starts");
-  if (r.solve.best >= 0) {
-    const StartResult& best = r.solve.best_start();
+  if (r.solve.best < 0) return out.str();
+  const StartResult& best = r.solve.best_start();
+  if (verbose)
     out << "; best start " << best.start + 1 << ": " << best.status << " after " << best.iterations
         << " iterations (" << best.evaluations << " evaluations)";
-  }
+  else
+    out << "; the best " << (best.converged ? "converged" : "stopped before converging")
+        << " after " << best.iterations << " iterations";
   return out.str();
+}
+
+bool is_row_of(const CheckRow& row, const std::string& family) {
+  return row.id == family || row.id.rfind(family + ".", 0) == 0;
+}
+
+// Failing rows of the optimum's check named from their requirement, in its units.
+std::vector<std::string> failing_rows_text(const CheckResult& check,
+                                           const std::vector<std::string>& families) {
+  std::vector<std::string> words;
+  for (const CheckRow& row : check.rows) {
+    if (row.status != CheckStatus::kFail) continue;
+    const bool wanted =
+        families.empty() || std::any_of(families.begin(), families.end(),
+                                        [&](const std::string& f) { return is_row_of(row, f); });
+    if (wanted) words.push_back(check_shortfall_text(row));
+  }
+  return words;
+}
+
+std::string joined(const std::vector<std::string>& parts, const char* separator) {
+  std::string text;
+  for (std::size_t k = 0; k < parts.size(); ++k) text += (k ? separator : "") + parts[k];
+  return text;
+}
+
+// What the best point violates, in the requirements' units: the rows of the check for each
+// violated constraint family (or, when the full check passes it at its limit, the family at the
+// solver's tolerance), and each violated metric bound.
+std::vector<std::string> violation_words(const OptimizationInput& input,
+                                         const OptimizationResult& r) {
+  std::vector<std::string> words;
+  for (const ConstraintFamily f : r.violations.families) {
+    const std::vector<std::string> rows =
+        failing_rows_text(r.optimum.check, {constraint_family_name(f)});
+    if (rows.empty())
+      words.push_back(std::string(constraint_family_name(f)) +
+                      " at its limit, within the solver's tolerance (the check passes it)");
+    words.insert(words.end(), rows.begin(), rows.end());
+  }
+  for (const int b : r.violations.metric_bounds) {
+    const MetricBound& bound = input.spec.metric_bounds[b];
+    const MetricInfo& info = metric_info(bound.metric);
+    const std::optional<double>& value = r.optimum.metrics[metric_index(bound.metric)];
+    std::string text = std::string(info.name) + " " + metric_text(info, value);
+    if (bound.min) text += ", required >= " + metric_text(info, bound.min);
+    if (bound.max) text += ", allowed <= " + metric_text(info, bound.max);
+    words.push_back(text);
+  }
+  return words;
 }
 
 struct Table {
@@ -139,47 +196,109 @@ Table check_table(const OptimizationResult& r) {
     t.rows.push_back({row.id, check_required_text(row),
                       before ? check_value_text(before->achieved, *before) : "",
                       check_value_text(row.achieved, row), check_margin_text(row),
-                      row.pass ? "PASS" : "FAIL"});
+                      check_status_text(row.status)});
   }
   return t;
 }
 
 const char* kNotes =
     "Metrics are re-evaluated exactly at the optimum (no smoothing), at the nominal pose and the "
-    "corners of the range of motion; the check uses its full sample of the range.\n";
+    "corners of the range of motion; the check uses its full sample of the range. allowed_step "
+    "is the allowed actuator step, the worst over the nominal pose and the box's corners (check: "
+    "the worst over its full sample; analyze: at the nominal pose).\n";
 
 }  // namespace
 
-std::string optimize_verdict(const OptimizationResult& r) {
-  if (r.solve.best < 0) return "FAILED: no start could be evaluated by the solver";
-  const std::string& status = r.solve.best_start().status;
+std::string check_shortfall_text(const CheckRow& row) {
+  const bool at_most = row.sense == Sense::kAtMost;
+  return check_requirement_text(row) + " is " + check_value_text(row.achieved, row) +
+         (at_most ? ", allowed " : ", required ") + check_required_text(row) +
+         (at_most ? ": exceeded" : ": not reached");
+}
+
+std::string optimize_outcome(const OptimizationInput& input, const OptimizationResult& r) {
+  if (r.solve.best < 0) return "no start could be evaluated by the solver";
   if (r.success())
-    return "OPTIMAL: the solver converged (" + status +
-           "), the point meets every constraint, and the optimized design passes every "
-           "requirement of the check";
+    return "the solver converged, the point meets every constraint, and the optimized design "
+           "passes every requirement of the check";
   std::vector<std::string> why;
-  if (!r.converged) why.push_back("the solver did not converge (" + status + ")");
-  if (!r.feasible)
-    why.push_back("the point violates the problem's constraints: " + violations_text(r.violations));
-  if (!r.check_pass) why.push_back("the optimized design fails the check");
-  std::string verdict = "NOT OPTIMAL: ";
-  for (std::size_t k = 0; k < why.size(); ++k) verdict += (k ? "; " : "") + why[k];
-  return verdict;
+  std::vector<std::string> worded;
+  if (!r.feasible) {
+    worded = violation_words(input, r);
+    why.push_back("NOT feasible: " +
+                  (worded.empty() ? std::string("the solver's bound on the objective is behind it")
+                                  : joined(worded, "; ")));
+  }
+  if (!r.converged) why.push_back("the solver stopped before converging");
+  if (r.optimum.check.verdict == CheckVerdict::kFail) {
+    std::vector<std::string> more;
+    for (const std::string& row : failing_rows_text(r.optimum.check, {}))
+      if (std::find(worded.begin(), worded.end(), row) == worded.end()) more.push_back(row);
+    if (!more.empty()) why.push_back("fails the check: " + joined(more, "; "));
+  } else if (r.optimum.check.verdict == CheckVerdict::kIncomplete) {
+    why.push_back("the check is incomplete (" + check_verdict(r.optimum.check) + ")");
+  }
+  return joined(why, "; ");
+}
+
+std::string optimize_verdict(const OptimizationInput& input, const OptimizationResult& r) {
+  if (r.solve.best < 0) return "FAILED: " + optimize_outcome(input, r);
+  if (r.success()) return "OPTIMAL: " + optimize_outcome(input, r);
+  return "NOT OPTIMAL: best point found; " + optimize_outcome(input, r);
+}
+
+std::string optimized_design_line(const OptimizationInput& input, const OptimizationResult& r,
+                                  const std::string& problem_path) {
+  if (r.success())
+    return "Optimized by hexapod optimize " + problem_path +
+           " (optimal: converged, feasible, passes the check)";
+  return "best point found by hexapod optimize " + problem_path + ", " +
+         optimize_outcome(input, r);
+}
+
+std::string progress_line(const OptimizationInput& input, const DesignProgress& p,
+                          bool verbose) {
+  std::ostringstream out;
+  if (verbose)
+    out << "start " << p.solver.start + 1 << "/" << p.solver.starts << "  ";
+  out << "iteration " << p.solver.iteration << ": ";
+  if (p.metric) {
+    const MetricInfo& info = metric_info(input.spec.objective.terms.front().metric);
+    out << info.name << " " << metric_text(info, p.metric);
+  } else {
+    out << "weighted objective " << fixed(p.solver.objective, 4) << " (each metric 1 at the start)";
+  }
+  if (p.solver.max_violation <= input.solver.constraint_tolerance)
+    out << ", constraints met";
+  else
+    out << ", constraints exceeded by up to " << fixed(100 * p.solver.max_violation, 2)
+        << " % of their limits";
+  if (verbose) out << "  (objective " << p.solver.objective << ", max violation "
+                   << p.solver.max_violation << ")";
+  return out.str();
 }
 
 std::string optimize_text(const OptimizationInput& input, const OptimizationResult& r,
                           const OptimizeContext& context) {
   std::ostringstream out;
-  out << "hexapod optimize: " << context.problem_name << " (" << context.problem_origin << ")\n"
-      << "start: " << input.design.name << " (" << context.design_origin << ")\n"
-      << "requirements: " << input.requirements.name << " (" << context.requirements_origin << ")\n"
+  out << wrapped("hexapod optimize: " + context.problem_name + " (" + context.problem_origin + ")",
+                 "")
+      << wrapped("start: " + input.design.name + " (" + context.design_origin + ")", "")
+      << wrapped("requirements: " + input.requirements.name + " (" + context.requirements_origin +
+                     ")",
+                 "")
       << "objective: " << objective_words(input) << "\n"
-      << "solver: " << solver_words(input, r) << "\n\n"
+      << wrapped("solver: " + solver_words(input, r, context.verbose), "") << "\n"
       << variable_table(input, r).text() << "\n"
       << metric_table(input, r).text() << "\n"
       << check_table(r).text() << "\n"
-      << kNotes << "check of the optimum: " << check_verdict(r.optimum.check) << "\n\n"
-      << optimize_verdict(r) << "\n";
+      << wrapped(kNotes, "") << "check of the optimum: " << check_verdict(r.optimum.check)
+      << "\n\n"
+      << wrapped(optimize_verdict(input, r), "", 100);
+  if (context.verbose && !r.violations.worst.empty())
+    out << wrapped("solver's view of the violated constraints (scaled): " +
+                       violations_text(r.violations),
+                   "");
   return out.str();
 }
 
@@ -231,8 +350,8 @@ std::string optimize_markdown(const OptimizationInput& input, const Optimization
       << "- requirements: " << input.requirements.name << " (`" << context.requirements_origin
       << "`)\n"
       << "- objective: " << objective_words(input) << "\n"
-      << "- solver: " << solver_words(input, r) << "\n\n"
-      << "**" << optimize_verdict(r) << "**\n\n"
+      << "- solver: " << solver_words(input, r, context.verbose) << "\n\n"
+      << "**" << optimize_verdict(input, r) << "**\n\n"
       << "## Variables\n\n"
       << variable_table(input, r).markdown() << "\n## Metrics\n\n"
       << metric_table(input, r).markdown() << "\n"
@@ -252,7 +371,8 @@ std::string pareto_text(const OptimizationInput& input, const std::vector<Pareto
   const MetricInfo& swept = metric_info(sweep.metric);
   const MetricInfo& objective = metric_info(input.spec.objective.terms.front().metric);
   std::ostringstream out;
-  out << "hexapod optimize: " << context.problem_name << " (" << context.problem_origin << ")\n"
+  out << wrapped("hexapod optimize: " + context.problem_name + " (" + context.problem_origin + ")",
+                 "")
       << "Pareto sweep: " << objective_words(input) << " with " << swept.name
       << (swept.aggregate == Aggregate::kMin ? " >= " : " <= ") << "each bound\n\n";
   Table t{{{"bound", objective.name, swept.name, "converged", "feasible", "check"}}};

@@ -20,12 +20,29 @@ struct OptimizeContext {
   std::string problem_origin;       // the problem file as given
   std::string design_origin;        // the starting design's file
   std::string requirements_origin;  // the requirement set's file
+  bool verbose = false;             // add the solver's words: its status, the best start, the
+                                    // violated constraints in its names and scaling
 };
 
-// One line: "OPTIMAL: the solver converged (STATUS), ...", "NOT OPTIMAL: " and each of what
-// failed (the solver did not converge, the worst violated constraints, the check), or "FAILED: no
+// A failing check row from its requirement, in its units: "first eigenfrequency is 44.21 Hz,
+// required >= 80.00 Hz: not reached", "actuator load is 30521 N, allowed <= 25000 N: exceeded".
+std::string check_shortfall_text(const CheckRow& row);
+
+// What came of the run, in the requirements' units: "the solver converged, ...", or each of what
+// failed ("NOT feasible: " and each violated requirement or metric bound; "the solver stopped
+// before converging"; "fails the check: " and its failing rows).
+std::string optimize_outcome(const OptimizationInput& input, const OptimizationResult& result);
+// One line: "OPTIMAL: " or "NOT OPTIMAL: best point found; " and the outcome, or "FAILED: no
 // start could be evaluated by the solver".
-std::string optimize_verdict(const OptimizationResult& result);
+std::string optimize_verdict(const OptimizationInput& input, const OptimizationResult& result);
+// The first line of the optimized design's file: "Optimized by hexapod optimize P (optimal: ...)"
+// or "best point found by hexapod optimize P, NOT feasible: ...".
+std::string optimized_design_line(const OptimizationInput& input, const OptimizationResult& result,
+                                  const std::string& problem_path);
+// A progress line: "iteration 10: max_force_per_weight 0.5712, constraints met"; verbose adds the
+// start and the solver's scaled objective and violation.
+std::string progress_line(const OptimizationInput& input, const DesignProgress& progress,
+                          bool verbose);
 
 std::string optimize_text(const OptimizationInput& input, const OptimizationResult& result,
                           const OptimizeContext& context);

@@ -2,19 +2,20 @@
 
 #include "hexapod/io/design_writer.hpp"
 #include "hexapod/io/figure_style.hpp"
+#include "hexapod/io/optimize_report.hpp"
 #include "hexapod/io/plot.hpp"
 #include "hexapod/io/yaml_document.hpp"
 
 namespace hexapod::io {
 namespace {
 
-// The optimized design's file: the starting design's text with the rings replaced.
+// The optimized design's file: the starting design's text with the rings replaced, headed by
+// what came of the run (optimize_report.hpp, optimized_design_line).
 std::string optimized_design_yaml(const LoadedProblem& problem, const DesignEvaluation& e,
-                                  const std::string& what) {
+                                  const std::string& verdict_line) {
   return ring_design_yaml(read_file_text(problem.design_path), e.design.name,
                           "hexapod optimize " + problem.path, *e.design.rings,
-                          {"Optimized by hexapod optimize " + problem.path + " (" + what + ")",
-                           "from the starting design " + problem.design_path,
+                          {verdict_line, "from the starting design " + problem.design_path,
                            "against the requirements " + problem.requirements_path,
                            "payload and legs as in the starting design"});
 }
@@ -40,7 +41,9 @@ void write_optimize_results(OutputDirectory& dir, const LoadedProblem& problem,
   render_optional(convergence_figure(result.solve, problem_figure_design(problem)), dir,
                   "Convergence: the objective and the largest constraint violation per iteration",
                   &figures);
-  dir.write("design.yaml", optimized_design_yaml(problem, result.optimum, "optimum"));
+  dir.write("design.yaml",
+            optimized_design_yaml(problem, result.optimum,
+                                  optimized_design_line(input, result, problem.path)));
   dir.write("history.csv", history_csv(result.solve));
   dir.write("optimize.txt", text);
   dir.write("report.md", optimize_markdown(input, result, context, figures));
@@ -56,8 +59,11 @@ void write_pareto_results(OutputDirectory& dir, const LoadedProblem& problem,
   dir.write("pareto.txt", text);
   for (std::size_t k = 0; k < points.size(); ++k) {
     const std::string name = "pareto-" + std::to_string(k + 1);
-    dir.write(name + ".yaml", optimized_design_yaml(problem, points[k].result.optimum,
-                                                    "Pareto point " + std::to_string(k + 1)));
+    dir.write(name + ".yaml",
+              optimized_design_yaml(problem, points[k].result.optimum,
+                                    "Pareto point " + std::to_string(k + 1) + ": " +
+                                        optimized_design_line(input, points[k].result,
+                                                              problem.path)));
     dir.write(name + ".txt", optimize_text(input, points[k].result, context));
   }
   dir.write("report.md", "# " + problem.spec.name + "\n\n```\n" + text + "```\n\n" +
