@@ -72,8 +72,10 @@ void expect_edge(const Design& d, const Requirements& req, const std::string& id
   EXPECT_GT(pass.margin.value(), 0) << id;
   EXPECT_LT(fail.margin.value(), 0) << id;
   for (const CheckRow& x : {pass, fail}) {
-    const double expected = at_most ? x.required - x.achieved.value() : x.achieved.value() - x.required;
-    EXPECT_NEAR(x.margin.value(), expected, kMarginRelativeTolerance * std::abs(x.achieved.value())) << id;
+    const double expected =
+        at_most ? x.required - x.achieved.value() : x.achieved.value() - x.required;
+    EXPECT_NEAR(x.margin.value(), expected, kMarginRelativeTolerance * std::abs(x.achieved.value()))
+        << id;
     EXPECT_NEAR(x.achieved.value(), achieved, kMarginRelativeTolerance * achieved) << id;
   }
 }
@@ -94,7 +96,8 @@ TEST(Check, ResolutionAtTheActuatorStep) {
   EXPECT_EQ(x.unit, "arcsec");
   EXPECT_DOUBLE_EQ(x.required, 2 * kArcsec);  // the full width of +-1 arcsec
   // h = (h/S_L) S_L at the nominal pose with no range of motion (Eq. 11).
-  EXPECT_NEAR(x.achieved.value(), r.nominal.steps.h_per_S_L[kThetaX] * kArcsec / kUm * 3 * kUm, 1e-15);
+  EXPECT_NEAR(x.achieved.value(), r.nominal.steps.h_per_S_L[kThetaX] * kArcsec / kUm * 3 * kUm,
+              1e-15);
   expect_edge(configuration2(), req, "resolution.theta_x",
               [](Requirements& q, double h) { q.tolerances->half_width[kThetaX] = h / 2; });
 }
@@ -104,9 +107,11 @@ TEST(Check, ResolutionIsTheWorstOverTheRange) {
   req.tolerances = ToleranceRequirement{assumed(), {}};
   req.tolerances->half_width[kX] = 25 * kUm;
   req.actuator = ActuatorRequirement{assumed(), 3 * kUm, std::nullopt};
-  const double nominal = row(run_check(configuration2(), req, fast()), "resolution.x").achieved.value();
+  const double nominal =
+      row(run_check(configuration2(), req, fast()), "resolution.x").achieved.value();
   req.range_of_motion = decam_box();
-  const double over_range = row(run_check(configuration2(), req, fast()), "resolution.x").achieved.value();
+  const double over_range =
+      row(run_check(configuration2(), req, fast()), "resolution.x").achieved.value();
   EXPECT_GT(over_range, nominal);
 }
 
@@ -178,7 +183,8 @@ TEST(Check, DeflectionAndItsCorrection) {
   const Design d = configuration2();
   const CheckResult r = run_check(d, req, fast());
   // The largest |dx - dx(zenith)| over the orientations (Figure 8).
-  EXPECT_DOUBLE_EQ(row(r, "deflection.x").achieved.value(), r.elastic.gravity->from_alignment[kX].max_abs);
+  EXPECT_DOUBLE_EQ(row(r, "deflection.x").achieved.value(),
+                   r.elastic.gravity->from_alignment[kX].max_abs);
   expect_edge(d, req, "deflection.x",
               [](Requirements& q, double x) { q.deflection->limit[kX] = x; });
   // Corrected by a loop without a stated correction range: the range of motion is the limit.

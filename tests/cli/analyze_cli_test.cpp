@@ -15,7 +15,9 @@ TEST(AnalyzeCli, DefaultIsConfiguration2) {
   const CommandResult r = run_hexapod("analyze");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("DECam configuration 2"), std::string::npos);
-  EXPECT_NE(r.out.find("allowed actuator step: 3.30 um at the nominal pose, focal plane (set by theta_x)"), std::string::npos);
+  EXPECT_NE(r.out.find(
+                "allowed actuator step: 3.30 um at the nominal pose, focal plane (set by theta_x)"),
+            std::string::npos);
   EXPECT_NE(r.out.find("maximum |F/w| = 0.5825"), std::string::npos);
   EXPECT_EQ(r.out.find("nan"), std::string::npos);
 }

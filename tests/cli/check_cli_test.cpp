@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "support/browser.hpp"
 #include "support/run_command.hpp"
@@ -48,11 +48,12 @@ TEST(CheckCli, AFailingRequirementExitsOne) {
 TEST(CheckCli, ARequirementFailingAtTheNominalPoseIsOneCause) {
   const CommandResult r = run_hexapod("check --set payload.mass=4500kg");
   EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.out.find("FAIL: 1 requirement fails, 6 not evaluated because of it, 20 pass\n"
-                       "  fail: load\n"
-                       "  not evaluated because the actuator load fails at the nominal pose (load): "
-                       "range.x,"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find("FAIL: 1 requirement fails, 6 not evaluated because of it, 20 pass\n"
+                 "  fail: load\n"
+                 "  not evaluated because the actuator load fails at the nominal pose (load): "
+                 "range.x,"),
+      std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("NOT EVALUATED\n    not evaluated: the actuator load fails at the nominal "
                        "pose (load)\n"),
@@ -99,9 +100,8 @@ TEST(CheckCli, MissingDesignDataLeavesOnlyItsRowsUnevaluated) {
 // No line of check's output is wider than 100 columns, for the default design, configuration 1
 // (with its failures) and the Rubin design (no legs block), against their requirement sets.
 TEST(CheckCli, EveryLineFitsOneHundredColumns) {
-  for (const std::string& args :
-       {std::string(""), kSource + "/configs/decam-configuration-1.yaml",
-        kSource + "/configs/rubin-camera-hexapod.yaml", kRubin}) {
+  for (const std::string& args : {std::string(""), kSource + "/configs/decam-configuration-1.yaml",
+                                  kSource + "/configs/rubin-camera-hexapod.yaml", kRubin}) {
     const CommandResult r = run_hexapod("check " + args);
     ASSERT_NE(r.status, 2) << args << r.err;
     std::istringstream lines(r.out);

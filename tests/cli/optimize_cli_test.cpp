@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "support/run_command.hpp"
 
@@ -28,7 +29,10 @@ TEST(OptimizeCli, MinForceConvergesAndItsDesignPassesCheck) {
   const fs::path dir = fresh_dir("min-force");
   const CommandResult r = run_hexapod("optimize " + kMinForce + " --out " + dir.string());
   ASSERT_EQ(r.status, 0) << r.err << r.out;
-  EXPECT_NE(r.err.find("start 1/1  iteration"), std::string::npos);  // progress on stderr
+  // Progress on stderr, by the metric's name; the solver's words only with --verbose.
+  EXPECT_NE(r.err.find("iteration 1: max_force_per_weight 0.5825"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("FTOL_REACHED"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err.find("objective 1"), std::string::npos) << r.err;
   for (const char* text : {"motion_ring_radius", " mm ", " deg ", "max_force_per_weight",
                            "objective", "first_mode", " Hz", "resolution.theta_x", "OPTIMAL:"})
     EXPECT_NE(r.out.find(text), std::string::npos) << text;
@@ -36,6 +40,9 @@ TEST(OptimizeCli, MinForceConvergesAndItsDesignPassesCheck) {
   for (const char* file : {"design.yaml", "history.csv", "optimize.txt", "report.md"})
     EXPECT_TRUE(fs::exists(dir / file)) << file;
   EXPECT_EQ(read_file(dir / "history.csv").rfind("start,iteration,objective,max_violation\n", 0),
+            0u);
+  EXPECT_EQ(read_file(dir / "design.yaml")
+                .rfind("# Optimized by hexapod optimize " + kMinForce + " (optimal: ", 0),
             0u);
   const CommandResult check = run_hexapod("check " + (dir / "design.yaml").string());
   EXPECT_EQ(check.status, 0) << check.err << check.out;
@@ -64,10 +71,68 @@ TEST(OptimizeCli, ARunThatCannotConvergeExitsOne) {
   const CommandResult r =
       run_hexapod("optimize " + problem.string() + " --quiet --out " + dir.string());
   EXPECT_EQ(r.status, 1) << r.err << r.out;
-  EXPECT_NE(r.out.find("NOT OPTIMAL: the solver did not converge"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("NOT OPTIMAL: best point found;"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the solver stopped before converging"), std::string::npos) << r.out;
+  EXPECT_EQ(read_file(dir / "design.yaml").rfind("# best point found by hexapod optimize ", 0), 0u);
   EXPECT_EQ(r.err, "hexapod: wrote " + dir.string() + "/\n");
   fs::remove_all(dir);
   fs::remove(problem);
+}
+
+// A requirement the optimizer cannot meet (the first mode at >= 80 Hz, far above what the ring
+// variables reach): the verdict and the written design say what the best point reaches against
+// what is required, in Hz, never "optimal" nor the solver's scaled values; --verbose adds them.
+TEST(OptimizeCli, AnInfeasibleRequirementIsWordedInItsUnits) {
+  const fs::path requirements = fs::temp_directory_path() / "hexapod-optimize-80hz-rfi.yaml";
+  std::string rfi = read_file(kSource + "/configs/requirements/decam-rfi.yaml");
+  const std::size_t at = rfi.find("min_frequency: 20 Hz");
+  ASSERT_NE(at, std::string::npos);
+  rfi.replace(at, 20, "min_frequency: 80 Hz");
+  std::ofstream(requirements) << rfi;
+  const fs::path problem = fs::temp_directory_path() / "hexapod-optimize-80hz.yaml";
+  std::ofstream(problem) << "name: min force at 80 Hz\n"
+                         << "design: " << kSource << "/configs/decam-configuration-2.yaml\n"
+                         << "requirements: " << requirements.string() << "\n"
+                         << "variables:\n  motion_ring_radius: [450 mm, 700 mm]\n"
+                         << "  joint_plane_separation: [350 mm, 650 mm]\n"
+                         << "objective:\n  minimize: max_force_per_weight\n"
+                         << "constraints: [load, first_mode]\n"
+                         << "solver:\n  algorithm: slsqp\n  starts: 4\n";
+  const fs::path dir = fresh_dir("80hz");
+  const CommandResult r =
+      run_hexapod("optimize " + problem.string() + " --quiet --out " + dir.string());
+  EXPECT_EQ(r.status, 1) << r.err << r.out;
+  EXPECT_NE(r.out.find("NOT feasible: first eigenfrequency is "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" Hz, required >= 80.00 Hz: not reached"), std::string::npos) << r.out;
+  for (const char* solver_words : {"first_mode[", " - t", "allowed [", "(optimum)"})
+    EXPECT_EQ(r.out.find(solver_words), std::string::npos) << solver_words << "\n" << r.out;
+  const std::string design = read_file(dir / "design.yaml");
+  EXPECT_EQ(design.rfind("# best point found by hexapod optimize " + problem.string() +
+                             ", NOT feasible: first eigenfrequency is ",
+                         0),
+            0u)
+      << design.substr(0, 300);
+  const CommandResult verbose = run_hexapod("optimize " + problem.string() +
+                                            " --quiet --verbose --force --out " + dir.string());
+  EXPECT_NE(verbose.out.find("first_mode[mode 1] = "), std::string::npos) << verbose.out;
+  EXPECT_NE(verbose.out.find("best start "), std::string::npos) << verbose.out;
+  fs::remove_all(dir);
+  fs::remove(problem);
+  fs::remove(requirements);
+}
+
+// No line of optimize's output is wider than 100 columns: a run, and a Pareto sweep.
+TEST(OptimizeCli, EveryLineFitsOneHundredColumns) {
+  const fs::path dir = fresh_dir("width");
+  for (const char* problem : {"decam-min-force", "decam-pareto-step-mode"}) {
+    const CommandResult r = run_hexapod("optimize " + kSource + "/problems/" + problem +
+                                        ".yaml --quiet --force --out " + dir.string());
+    ASSERT_EQ(r.status, 0) << problem << r.err;
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);)
+      EXPECT_LE(line.size(), 100u) << problem << ": " << line;
+  }
+  fs::remove_all(dir);
 }
 
 TEST(OptimizeCli, BadProblemsExitTwoAndWriteNothing) {

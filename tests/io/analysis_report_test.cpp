@@ -20,7 +20,9 @@ TEST(AnalysisReport, TextAndJsonOfConfigurationTwo) {
   const std::string text = analysis_text(design, a, kContext);
   EXPECT_NE(text.find("design: test design file"), std::string::npos);
   EXPECT_NE(text.find("tolerances: test tolerances"), std::string::npos);
-  EXPECT_NE(text.find("allowed actuator step: 3.30 um at the nominal pose, focal plane (set by theta_x)"), std::string::npos);
+  EXPECT_NE(
+      text.find("allowed actuator step: 3.30 um at the nominal pose, focal plane (set by theta_x)"),
+      std::string::npos);
   const nlohmann::json j = analysis_json(design, a, kContext);
   EXPECT_NEAR(j["steps"]["required_um"].get<double>(), a.steps.required_step / units::kUm, 1e-12);
   EXPECT_EQ(j["steps"]["limiting_axis"], "theta_x");

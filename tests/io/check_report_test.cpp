@@ -186,7 +186,8 @@ TEST(CheckReport, TextHasAHeaderALinePerRowAndEndsWithTheVerdict) {
     EXPECT_NE(text.find("requirements: " + kContext.requirements_origin + "\n"), std::string::npos);
     int headers = 0;
     for (const std::string& line : lines)
-      if (starts_with(line, "requirement ") && line.find("  result") != std::string::npos) ++headers;
+      if (starts_with(line, "requirement ") && line.find("  result") != std::string::npos)
+        ++headers;
     EXPECT_EQ(headers, 1);
     for (const CheckRow& row : r->rows) {
       SCOPED_TRACE(row.id);
@@ -209,7 +210,8 @@ TEST(CheckReport, TextHasAHeaderALinePerRowAndEndsWithTheVerdict) {
       }
       // The driver, wrapped onto the lines below, indented by 4.
       std::string driver;
-      for (std::size_t k = matching[0] + 1; k < lines.size() && starts_with(lines[k], "    "); ++k) {
+      for (std::size_t k = matching[0] + 1; k < lines.size() && starts_with(lines[k], "    ");
+           ++k) {
         EXPECT_LE(lines[k].size(), 100u) << lines[k];
         driver += (driver.empty() ? "" : " ") + lines[k].substr(4);
       }

@@ -178,6 +178,15 @@ TEST(HtmlReport, RightAlignsNumericCellsAndMarksPassAndFail) {
   EXPECT_EQ(body("PASS or FAIL\n"), "<p>PASS or FAIL</p>\n");
 }
 
+TEST(HtmlReport, MarksRowsNotEvaluated) {
+  const std::string html = body(
+      "| id | result |\n|---|---|\n| range.box | NOT EVALUATED |\n| load | NOT EVALUATEDX |\n");
+  EXPECT_TRUE(contains(html, "<td><span class=\"not-evaluated\">NOT EVALUATED</span></td>"))
+      << html;
+  EXPECT_TRUE(contains(html, "<td>NOT EVALUATEDX</td>")) << html;
+  EXPECT_TRUE(contains(markdown_to_html("# R\n", "t", "."), ".not-evaluated { color:"));
+}
+
 TEST(HtmlReport, EndsATableAtABlankLineOrAnotherBlock) {
   const std::string html = body("| a | b |\n|---|---|\n| 1 | 2 | 3 |\n| 4 |\n## Next\n");
   EXPECT_TRUE(contains(html,

@@ -119,8 +119,16 @@ TEST(OptimizeReport, VerdictNamesEachFailureInTheRequirementsUnits) {
   in.spec.metric_bounds = {{Metric::kFirstMode, 80.0, std::nullopt}};
   r.optimum.metrics.assign(metric_infos().size(), std::nullopt);
   r.optimum.metrics[metric_index(Metric::kFirstMode)] = 44.21;
-  r.optimum.check.rows.push_back({"load", {SourceKind::kAssumption, "rating"}, Sense::kAtMost,
-                                  25000, 30521, -5521, CheckStatus::kFail, std::nullopt, "N", 1,
+  r.optimum.check.rows.push_back({"load",
+                                  {SourceKind::kAssumption, "rating"},
+                                  Sense::kAtMost,
+                                  25000,
+                                  30521,
+                                  -5521,
+                                  CheckStatus::kFail,
+                                  std::nullopt,
+                                  "N",
+                                  1,
                                   LoadDetail{3, 0.6, Vec6<double>::Zero()}});
   r.optimum.check.verdict = CheckVerdict::kFail;
   const std::string shortfall = "actuator load is 30521 N, allowed <= 25000 N: exceeded";
@@ -133,15 +141,17 @@ TEST(OptimizeReport, VerdictNamesEachFailureInTheRequirementsUnits) {
                 "; first_mode 44.210 Hz, required >= 80.000 Hz; the solver stopped before "
                 "converging");
   r.converged = r.feasible = true;
-  EXPECT_EQ(optimize_verdict(in, r), "NOT OPTIMAL: best point found; fails the check: " + shortfall);
+  EXPECT_EQ(optimize_verdict(in, r),
+            "NOT OPTIMAL: best point found; fails the check: " + shortfall);
   r.check_pass = true;
   r.optimum.check.rows.clear();
   r.optimum.check.verdict = CheckVerdict::kPass;
   EXPECT_EQ(optimize_verdict(in, r),
             "OPTIMAL: the solver converged, the point meets every constraint, and the optimized "
             "design passes every requirement of the check");
-  EXPECT_EQ(optimized_design_line(in, r, "p.yaml"),
-            "Optimized by hexapod optimize p.yaml (optimal: converged, feasible, passes the check)");
+  EXPECT_EQ(
+      optimized_design_line(in, r, "p.yaml"),
+      "Optimized by hexapod optimize p.yaml (optimal: converged, feasible, passes the check)");
 }
 
 // Progress in the metric's name and unit; the start and the scaled values only when verbose.

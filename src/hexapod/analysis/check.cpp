@@ -47,9 +47,17 @@ CheckRow make_row(std::string id, const Provenance& provenance, Sense sense, dou
 CheckRow not_evaluated_row(std::string id, const Provenance& provenance, Sense sense,
                            double required, DisplayUnit unit, CheckDetail detail,
                            NotEvaluatedCause cause) {
-  return {std::move(id),  provenance, sense,   required,         std::nullopt,
-          std::nullopt,   CheckStatus::kNotEvaluated,       std::move(cause),
-          unit.name,      unit.si,    std::move(detail)};
+  return {std::move(id),
+          provenance,
+          sense,
+          required,
+          std::nullopt,
+          std::nullopt,
+          CheckStatus::kNotEvaluated,
+          std::move(cause),
+          unit.name,
+          unit.si,
+          std::move(detail)};
 }
 
 // The first of `needs` the design lacks.
@@ -283,10 +291,9 @@ void add_mode_row(const Requirements& req, const Design& design, const CheckResu
   if (!req.first_mode) return;
   if (const std::optional<DesignDatum> missing = first_missing(
           design, {DesignDatum::kLegs, DesignDatum::kPayloadMass, DesignDatum::kPayloadInertia})) {
-    rows->push_back(not_evaluated_row("first_mode", req.first_mode->provenance, Sense::kAtLeast,
-                                      req.first_mode->min_frequency, kHz,
-                                      FirstModeDetail{"", InertiaSource{}},
-                                      MissingDesignData{*missing}));
+    rows->push_back(not_evaluated_row(
+        "first_mode", req.first_mode->provenance, Sense::kAtLeast, req.first_mode->min_frequency,
+        kHz, FirstModeDetail{"", InertiaSource{}}, MissingDesignData{*missing}));
     return;
   }
   const ModalAnalysis& m = r.elastic.modal.value();

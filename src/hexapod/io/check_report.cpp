@@ -42,9 +42,9 @@ int row_decimals(const CheckRow& row, DisplayUnit unit) {
   const double b = std::abs(row.achieved.value_or(0)) / unit.si_per_unit;
   const double larger = std::max(a, b), smaller = std::min(a, b) > 0 ? std::min(a, b) : larger;
   if (!(larger > 0)) return kSignificant - 1;
-  return std::clamp(std::max(decimals_for(larger, kSignificant),
-                             decimals_for(smaller, kSmallestSignificant)),
-                    0, 6);
+  return std::clamp(
+      std::max(decimals_for(larger, kSignificant), decimals_for(smaller, kSmallestSignificant)), 0,
+      6);
 }
 
 }  // namespace
@@ -158,10 +158,8 @@ std::string check_verdict(const CheckResult& r) {
   const std::size_t failed = rows_with(r, CheckStatus::kFail).size();
   const std::vector<const CheckRow*> skipped = rows_with(r, CheckStatus::kNotEvaluated);
   const std::size_t passed = rows_with(r, CheckStatus::kPass).size();
-  const std::size_t after_failure =
-      std::count_if(skipped.begin(), skipped.end(), [](const CheckRow* row) {
-        return caused_by_failure(*row);
-      });
+  const std::size_t after_failure = std::count_if(
+      skipped.begin(), skipped.end(), [](const CheckRow* row) { return caused_by_failure(*row); });
   const std::size_t for_data = skipped.size() - after_failure;
   std::string text = std::string(verdict_word(r.verdict)) + ": ";
   if (r.verdict == CheckVerdict::kPass)
@@ -171,7 +169,8 @@ std::string check_verdict(const CheckResult& r) {
   if (after_failure)
     parts.push_back(std::to_string(after_failure) + " not evaluated because of " +
                     (failed == 1 ? "it" : "them"));
-  if (for_data) parts.push_back(std::to_string(for_data) + " not evaluated for missing design data");
+  if (for_data)
+    parts.push_back(std::to_string(for_data) + " not evaluated for missing design data");
   parts.push_back(std::to_string(passed) + " pass");
   for (std::size_t k = 0; k < parts.size(); ++k) text += (k ? ", " : "") + parts[k];
   return text;
@@ -250,20 +249,20 @@ nlohmann::json check_json(const CheckResult& r, const CheckContext& context) {
   nlohmann::json rows = nlohmann::json::array();
   for (const CheckRow& row : r.rows) {
     const bool evaluated = row.status != CheckStatus::kNotEvaluated;
-    rows.push_back({{"id", row.id},
-                    {"requirement", check_requirement_text(row)},
-                    {"source", source_text(row)},
-                    {"basis", row.provenance.basis},
-                    {"sense", row.sense == Sense::kAtMost ? "at_most" : "at_least"},
-                    {"required", row.required / row.unit_si},
-                    {"achieved", in_unit(row.achieved, row)},
-                    {"unit", row.unit},
-                    {"margin", in_unit(row.margin, row)},
-                    {"status", status_key(row.status)},
-                    {"not_evaluated_because", evaluated ? nlohmann::json(nullptr)
-                                                        : nlohmann::json(not_evaluated_text(row))},
-                    {"driver", evaluated ? nlohmann::json(check_driver_text(row))
-                                         : nlohmann::json(nullptr)}});
+    rows.push_back(
+        {{"id", row.id},
+         {"requirement", check_requirement_text(row)},
+         {"source", source_text(row)},
+         {"basis", row.provenance.basis},
+         {"sense", row.sense == Sense::kAtMost ? "at_most" : "at_least"},
+         {"required", row.required / row.unit_si},
+         {"achieved", in_unit(row.achieved, row)},
+         {"unit", row.unit},
+         {"margin", in_unit(row.margin, row)},
+         {"status", status_key(row.status)},
+         {"not_evaluated_because",
+          evaluated ? nlohmann::json(nullptr) : nlohmann::json(not_evaluated_text(row))},
+         {"driver", evaluated ? nlohmann::json(check_driver_text(row)) : nlohmann::json(nullptr)}});
   }
   nlohmann::json j = {
       {"verdict", verdict_key(r.verdict)},
@@ -297,8 +296,7 @@ std::string check_markdown(const CheckResult& r, const CheckContext& context,
       << "**" << check_verdict(r) << "**\n\n";
   for (const std::string& line : verdict_details(r)) out << "- " << line << "\n";
   if (r.verdict != CheckVerdict::kPass) out << "\n";
-  out
-      << "- Design: `" << context.design_origin << "`\n"
+  out << "- Design: `" << context.design_origin << "`\n"
       << "- Requirements: `" << context.requirements_origin << "`\n"
       << "- Plane: the " << reference_point_words(r.plane)
       << " (tolerances, range of motion and deflection are about it)\n";

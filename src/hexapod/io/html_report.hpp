@@ -9,9 +9,9 @@
 // always escaped, so nothing in the Markdown is ever taken as HTML; Unicode passes through as
 // UTF-8. A paragraph of images alone becomes one <figure> per image, its alt text the
 // <figcaption>. In table cells the words PASS, FAIL and NOT EVALUATED are marked (class "pass",
-// "fail", "not-evaluated"), and numeric cells are right-aligned. Links only keep an href that is relative, a #fragment, or
-// http:, https: or mailto: (others are written as their text), and the page's Content Security
-// Policy forbids scripts and every external resource.
+// "fail", "not-evaluated"), and numeric cells are right-aligned. Links only keep an href that is
+// relative, a #fragment, or http:, https: or mailto: (others are written as their text), and the
+// page's Content Security Policy forbids scripts and every external resource.
 #pragma once
 
 #include <filesystem>

@@ -252,15 +252,12 @@ std::string optimized_design_line(const OptimizationInput& input, const Optimiza
   if (r.success())
     return "Optimized by hexapod optimize " + problem_path +
            " (optimal: converged, feasible, passes the check)";
-  return "best point found by hexapod optimize " + problem_path + ", " +
-         optimize_outcome(input, r);
+  return "best point found by hexapod optimize " + problem_path + ", " + optimize_outcome(input, r);
 }
 
-std::string progress_line(const OptimizationInput& input, const DesignProgress& p,
-                          bool verbose) {
+std::string progress_line(const OptimizationInput& input, const DesignProgress& p, bool verbose) {
   std::ostringstream out;
-  if (verbose)
-    out << "start " << p.solver.start + 1 << "/" << p.solver.starts << "  ";
+  if (verbose) out << "start " << p.solver.start + 1 << "/" << p.solver.starts << "  ";
   out << "iteration " << p.solver.iteration << ": ";
   if (p.metric) {
     const MetricInfo& info = metric_info(input.spec.objective.terms.front().metric);
@@ -273,8 +270,9 @@ std::string progress_line(const OptimizationInput& input, const DesignProgress& 
   else
     out << ", constraints exceeded by up to " << fixed(100 * p.solver.max_violation, 2)
         << " % of their limits";
-  if (verbose) out << "  (objective " << p.solver.objective << ", max violation "
-                   << p.solver.max_violation << ")";
+  if (verbose)
+    out << "  (objective " << p.solver.objective << ", max violation " << p.solver.max_violation
+        << ")";
   return out.str();
 }
 
@@ -284,21 +282,19 @@ std::string optimize_text(const OptimizationInput& input, const OptimizationResu
   out << wrapped("hexapod optimize: " + context.problem_name + " (" + context.problem_origin + ")",
                  "")
       << wrapped("start: " + input.design.name + " (" + context.design_origin + ")", "")
-      << wrapped("requirements: " + input.requirements.name + " (" + context.requirements_origin +
-                     ")",
-                 "")
+      << wrapped(
+             "requirements: " + input.requirements.name + " (" + context.requirements_origin + ")",
+             "")
       << "objective: " << objective_words(input) << "\n"
       << wrapped("solver: " + solver_words(input, r, context.verbose), "") << "\n"
       << variable_table(input, r).text() << "\n"
       << metric_table(input, r).text() << "\n"
       << check_table(r).text() << "\n"
-      << wrapped(kNotes, "") << "check of the optimum: " << check_verdict(r.optimum.check)
-      << "\n\n"
+      << wrapped(kNotes, "") << "check of the optimum: " << check_verdict(r.optimum.check) << "\n\n"
       << wrapped(optimize_verdict(input, r), "", 100);
   if (context.verbose && !r.violations.worst.empty())
-    out << wrapped("solver's view of the violated constraints (scaled): " +
-                       violations_text(r.violations),
-                   "");
+    out << wrapped(
+        "solver's view of the violated constraints (scaled): " + violations_text(r.violations), "");
   return out.str();
 }
 

@@ -59,11 +59,11 @@ void write_pareto_results(OutputDirectory& dir, const LoadedProblem& problem,
   dir.write("pareto.txt", text);
   for (std::size_t k = 0; k < points.size(); ++k) {
     const std::string name = "pareto-" + std::to_string(k + 1);
-    dir.write(name + ".yaml",
-              optimized_design_yaml(problem, points[k].result.optimum,
-                                    "Pareto point " + std::to_string(k + 1) + ": " +
-                                        optimized_design_line(input, points[k].result,
-                                                              problem.path)));
+    dir.write(
+        name + ".yaml",
+        optimized_design_yaml(problem, points[k].result.optimum,
+                              "Pareto point " + std::to_string(k + 1) + ": " +
+                                  optimized_design_line(input, points[k].result, problem.path)));
     dir.write(name + ".txt", optimize_text(input, points[k].result, context));
   }
   dir.write("report.md", "# " + problem.spec.name + "\n\n```\n" + text + "```\n\n" +

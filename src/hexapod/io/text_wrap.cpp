@@ -13,8 +13,8 @@ bool is_number(const std::string& word) {
 }
 
 bool is_unit(std::string word) {
-  while (!word.empty() && (word.back() == ',' || word.back() == ';' || word.back() == ')' ||
-                           word.back() == '.'))
+  while (!word.empty() &&
+         (word.back() == ',' || word.back() == ';' || word.back() == ')' || word.back() == '.'))
     word.pop_back();
   for (const char* unit : {"um", "mm", "m", "arcsec", "deg", "Hz", "N", "kg", "%", "arcsec/um"})
     if (word == unit) return true;
