@@ -92,8 +92,12 @@ TEST(CheckCli, MissingDesignDataLeavesOnlyItsRowsUnevaluated) {
     const std::string id = row["id"];
     const bool elastic = id.starts_with("correction.") || id.starts_with("focus_move.") ||
                          id.starts_with("deflection.") || id == "first_mode";
-    EXPECT_EQ(row["status"] == "not_evaluated", elastic) << id;
-    if (elastic) EXPECT_EQ(row["not_evaluated_because"], "the design has no legs block") << id;
+    // The rest is evaluated, or not because of another row (the range, after the load).
+    const bool for_legs = row["not_evaluated_because"] == "the design has no legs block";
+    EXPECT_EQ(for_legs, elastic) << id;
+    if (elastic) {
+      EXPECT_EQ(row["status"], "not_evaluated") << id;
+    }
   }
 }
 

@@ -4,6 +4,7 @@
 // for a local solver exit 2 with nothing written; an existing output directory is kept.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -102,8 +103,10 @@ TEST(OptimizeCli, AnInfeasibleRequirementIsWordedInItsUnits) {
   const CommandResult r =
       run_hexapod("optimize " + problem.string() + " --quiet --out " + dir.string());
   EXPECT_EQ(r.status, 1) << r.err << r.out;
-  EXPECT_NE(r.out.find("NOT feasible: first eigenfrequency is "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find(" Hz, required >= 80.00 Hz: not reached"), std::string::npos) << r.out;
+  std::string verdict = r.out.substr(r.out.find("NOT OPTIMAL"));  // wrapped: joined again
+  std::replace(verdict.begin(), verdict.end(), '\n', ' ');
+  EXPECT_NE(verdict.find("NOT feasible: first eigenfrequency is "), std::string::npos) << verdict;
+  EXPECT_NE(verdict.find(" Hz, required >= 80.00 Hz: not reached"), std::string::npos) << verdict;
   for (const char* solver_words : {"first_mode[", " - t", "allowed [", "(optimum)"})
     EXPECT_EQ(r.out.find(solver_words), std::string::npos) << solver_words << "\n" << r.out;
   const std::string design = read_file(dir / "design.yaml");

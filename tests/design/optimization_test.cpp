@@ -83,7 +83,7 @@ TEST(Optimization, IpoptAndNloptAgreeOnTheDecamProblemsFromTheSameStart) {
     OptimizationInput in = problem(name);
     in.solver.algorithm = Algorithm::kSlsqp;
     const OptimizationResult nlopt = optimize(in);
-    ASSERT_TRUE(nlopt.success()) << name << ": " << io::optimize_verdict(nlopt);
+    ASSERT_TRUE(nlopt.success()) << name << ": " << io::optimize_verdict(in, nlopt);
     const DesignNlp nlp(in.spec, in.design, in.requirements,
                         kBackoffPerTolerance * in.solver.constraint_tolerance);
     SolverOptions ipopt_options = in.solver;
@@ -168,7 +168,7 @@ TEST(Optimization, ParetoSweepMovesAlongTheFront) {
   ASSERT_EQ(static_cast<int>(points.size()), in.spec.pareto->points);
   double previous = 0;
   for (const ParetoPoint& p : points) {
-    ASSERT_TRUE(p.result.success()) << p.bound << " Hz: " << io::optimize_verdict(p.result);
+    ASSERT_TRUE(p.result.success()) << p.bound << " Hz: " << io::optimize_verdict(in, p.result);
     const double mode = *p.result.optimum.metrics[metric_index(Metric::kFirstMode)];
     const double step = *p.result.optimum.metrics[metric_index(Metric::kAllowedStep)];
     EXPECT_GE(mode, p.bound * (1 - 1e-6));

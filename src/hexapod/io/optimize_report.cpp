@@ -63,7 +63,7 @@ std::string solver_words(const OptimizationInput& input, const OptimizationResul
         << " iterations (" << best.evaluations << " evaluations)";
   else
     out << "; the best " << (best.converged ? "converged" : "stopped before converging")
-        << " after " << best.iterations << " iterations";
+        << " after " << best.iterations << (best.iterations == 1 ? " iteration" : " iterations");
   return out.str();
 }
 
