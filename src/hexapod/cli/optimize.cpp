@@ -9,7 +9,6 @@
 // (io/optimize_results.hpp). Exit
 // status 0 when the optimum is converged, feasible and passes the check, 1 otherwise, 2 on bad
 // input.
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -40,15 +39,15 @@ struct OptimizeCliOptions {
   OutputOptions output;                // empty dir: results/<problem file stem>
   bool quiet = false;
   bool json = false;
+  bool verbose = false;
 };
 
 // Every iteration of the first five, then every tenth (NLopt counts evaluations as iterations).
-ProgressCallback progress_printer(bool quiet) {
+DesignProgressCallback progress_printer(const OptimizationInput& input, bool quiet, bool verbose) {
   if (quiet) return {};
-  return [](const Progress& p) {
-    if (p.iteration > 5 && p.iteration % 10 != 0) return;
-    std::fprintf(stderr, "start %d/%d  iteration %4d  objective %.9g  max violation %.3g\n",
-                 p.start + 1, p.starts, p.iteration, p.objective, p.max_violation);
+  return [&input, verbose](const DesignProgress& p) {
+    if (p.solver.iteration > 5 && p.solver.iteration % 10 != 0) return;
+    std::cerr << io::progress_line(input, p, verbose) << "\n";
   };
 }
 
@@ -74,14 +73,18 @@ int run_optimize(const OptimizeCliOptions& options) {
   if (options.starts) changes.push_back("--starts " + std::to_string(*options.starts));
   if (options.threads) changes.push_back("--threads " + std::to_string(*options.threads));
   if (options.seed) changes.push_back("--seed " + std::to_string(*options.seed));
-  const io::OptimizeContext context{problem.spec.name, problem.path, problem.design_path,
-                                    problem.requirements_path, this_run(problem.inputs, changes)};
+  const io::OptimizeContext context{problem.spec.name,
+                                    problem.path,
+                                    problem.design_path,
+                                    problem.requirements_path,
+                                    this_run(problem.inputs, changes),
+                                    options.verbose};
   const std::string out_dir =
       options.output.dir.empty()
           ? "results/" + std::filesystem::path(options.problem).stem().string()
           : options.output.dir;
   io::OutputDirectory dir(out_dir, options.output.force);  // before the search: refused early
-  const ProgressCallback progress = progress_printer(options.quiet);
+  const DesignProgressCallback progress = progress_printer(input, options.quiet, options.verbose);
   const auto finish = [&](const std::string& text, const std::string& json, bool success) {
     dir.commit();
     std::cout << (options.json ? json : text);
@@ -137,6 +140,9 @@ void setup_optimize(CLI::App& app, Command* command) {
                   "payload.mass=600kg (repeatable; as analyze's --set)");
   sub->add_flag("--quiet", options->quiet, "no progress on stderr");
   sub->add_flag("--json", options->json, "print the result as JSON instead of the table");
+  sub->add_flag("--verbose", options->verbose,
+                "add the solver's words: its status, the best start, the violated constraints in "
+                "its names and scaling, the start of each progress line");
   add_output_options(*sub, options->output,
                      "design.yaml, history.csv, optimize.txt, optimize.json, report.md and the "
                      "convergence figure (default: results/<problem file name>, made with its "

@@ -59,6 +59,7 @@ hexapod_layer(
           series_csv.cpp
           sha256.cpp
           simulation_json.cpp
+          text_wrap.cpp
           simulation_results.cpp
           yaml_document.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.cpp

@@ -3,25 +3,25 @@
 #include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/design_writer.hpp"
 #include "hexapod/io/figure_style.hpp"
+#include "hexapod/io/optimize_report.hpp"
 #include "hexapod/io/plot.hpp"
 
 namespace hexapod::io {
 namespace {
 
-// The optimized design's file: the starting design's text with the rings replaced.
+// The optimized design's file: the starting design's text with the rings replaced, headed by
+// what came of the run (optimize_report.hpp, optimized_design_line).
 std::string optimized_design_yaml(const LoadedProblem& problem, const DesignEvaluation& e,
-                                  const std::string& what, const OptimizeContext& context) {
+                                  const std::string& verdict_line, const OptimizeContext& context) {
   std::string start = problem.design_path;
   for (const Override& o : problem.design_overrides) start += " --set " + o.text;
-  return ring_design_yaml(
-      design_text_with_overrides(problem.design_text, problem.design_path,
-                                 problem.design_overrides),
-      e.design.name, "hexapod optimize " + problem.path, *e.design.rings,
-      with_provenance({"Optimized by hexapod optimize " + problem.path + " (" + what + ")",
-                       "from the starting design " + start,
-                       "against the requirements " + problem.requirements_path,
-                       "payload and legs as in the starting design"},
-                      context.provenance));
+  return ring_design_yaml(design_text_with_overrides(problem.design_text, problem.design_path,
+                                                     problem.design_overrides),
+                          e.design.name, "hexapod optimize " + problem.path, *e.design.rings,
+                          with_provenance({verdict_line, "from the starting design " + start,
+                                           "against the requirements " + problem.requirements_path,
+                                           "payload and legs as in the starting design"},
+                                          context.provenance));
 }
 
 // Renders the figure into the directory when gnuplot is installed and lists it for report.md.
@@ -45,7 +45,9 @@ void write_optimize_results(OutputDirectory& dir, const LoadedProblem& problem,
   render_optional(convergence_figure(result.solve, problem_figure_design(problem)), dir,
                   "Convergence: the objective and the largest constraint violation per iteration",
                   &figures);
-  dir.write("design.yaml", optimized_design_yaml(problem, result.optimum, "optimum", context));
+  dir.write("design.yaml",
+            optimized_design_yaml(problem, result.optimum,
+                                  optimized_design_line(input, result, problem.path), context));
   dir.write("history.csv",
             provenance_comment_block(context.provenance) + history_csv(result.solve));
   dir.write("optimize.txt", text);
@@ -62,9 +64,11 @@ void write_pareto_results(OutputDirectory& dir, const LoadedProblem& problem,
   dir.write("pareto.txt", text);
   for (std::size_t k = 0; k < points.size(); ++k) {
     const std::string name = "pareto-" + std::to_string(k + 1);
-    dir.write(name + ".yaml",
-              optimized_design_yaml(problem, points[k].result.optimum,
-                                    "Pareto point " + std::to_string(k + 1), context));
+    dir.write(name + ".yaml", optimized_design_yaml(
+                                  problem, points[k].result.optimum,
+                                  "Pareto point " + std::to_string(k + 1) + ": " +
+                                      optimized_design_line(input, points[k].result, problem.path),
+                                  context));
     dir.write(name + ".txt", optimize_text(input, points[k].result, context));
   }
   dir.write("report.md", "# " + problem.spec.name + "\n\n" +
