@@ -75,7 +75,7 @@ nlohmann::json result_entry(const LoadedProblem& problem, const OptimizationInpu
     worst.push_back(
         {{"constraint", v.constraint}, {"value", v.value}, {"lower", v.lower}, {"upper", v.upper}});
   const CheckContext check_context{"the optimum of " + problem.path, context.requirements_origin};
-  return {{"verdict", optimize_verdict(result)},
+  return {{"verdict", optimize_verdict(input, result)},
           {"success", result.success()},
           {"converged", result.converged},
           {"feasible", result.feasible},
