@@ -17,7 +17,7 @@
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/quantity.hpp"
-#include "hexapod/io/yaml_document.hpp"
+#include "hexapod/io/input_file.hpp"
 
 namespace hexapod::cli {
 namespace {
@@ -65,7 +65,7 @@ int run_calibrate(const CalibrateOptions& o) {
   const std::string json = io::calibration_json(loaded.design, data, run, context).dump(2) + "\n";
   if (!o.output.dir.empty()) {
     const std::string start_yaml =
-        o.design.empty() ? std::string(io::kDefaultDesignText) : io::read_file_text(o.design);
+        o.design.empty() ? std::string(io::kDefaultDesignText) : io::read_input_file(o.design, io::TextFormat::kYaml);
     io::OutputDirectory dir(o.output.dir, o.output.force);
     io::write_calibration_results(dir, start_yaml, loaded.design, data, run, context, text, json);
     dir.commit();

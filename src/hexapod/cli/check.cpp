@@ -14,6 +14,7 @@
 #include "hexapod/io/check_report.hpp"
 #include "hexapod/io/check_results.hpp"
 #include "hexapod/io/input_error.hpp"
+#include "hexapod/io/input_limits.hpp"
 
 namespace hexapod::cli {
 namespace {
@@ -71,7 +72,7 @@ void setup_check(CLI::App& app, Command* command) {
                      "figures");
   sub->add_option("--samples", options->samples,
                   "Sobol points inside the range-of-motion box (besides its corners and axes)")
-      ->check(CLI::Range(0, 1000000))
+      ->check(CLI::Range(0, io::kMaxSamples))
       ->capture_default_str();
   sub->callback(
       [options, command] { *command = [options] { return run_check_command(*options); }; });

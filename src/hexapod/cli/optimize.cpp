@@ -21,6 +21,7 @@
 #include "hexapod/io/optimize_results.hpp"
 #include "hexapod/io/output_dir.hpp"
 #include "hexapod/io/problem_loader.hpp"
+#include "hexapod/io/input_limits.hpp"
 
 namespace hexapod::cli {
 namespace {
@@ -107,10 +108,10 @@ void setup_optimize(CLI::App& app, Command* command) {
   sub->add_option("--solver", options->solver,
                   "override the problem's algorithm: ipopt, slsqp, mma, cobyla, bobyqa, isres");
   sub->add_option("--starts", options->starts, "override the number of starts (multistart)")
-      ->check(CLI::Range(1, 100000));
+      ->check(CLI::Range(1, io::kMaxStarts));
   sub->add_option("--seed", options->seed, "override the multistart seed");
   sub->add_option("--threads", options->threads, "threads for the starts (0: all cores)")
-      ->check(CLI::Range(0, 1024));
+      ->check(CLI::Range(0, io::kMaxThreads));
   sub->add_flag("--quiet", options->quiet, "no progress on stderr");
   add_output_options(*sub, options->output,
                      "design.yaml, history.csv, optimize.txt, report.md and the convergence "

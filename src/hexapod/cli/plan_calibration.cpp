@@ -14,6 +14,7 @@
 #include "hexapod/io/plan_report.hpp"
 #include "hexapod/io/plan_results.hpp"
 #include "hexapod/io/quantity.hpp"
+#include "hexapod/io/input_limits.hpp"
 
 namespace hexapod::cli {
 namespace {
@@ -88,11 +89,11 @@ void setup_plan_calibration(CLI::App& app, Command* command) {
       "results/plan");
   add_design_options(*sub, options->design);
   sub->add_option("--poses", options->poses, "number of poses to plan")
-      ->check(CLI::Range(1, 100000))
+      ->check(CLI::Range(1, io::kMaxPoses))
       ->capture_default_str();
   sub->add_option("--candidates", options->candidates,
                   "Sobol points of the box to choose from (besides its corners and axis ends)")
-      ->check(CLI::Range(0, 200000))
+      ->check(CLI::Range(0, io::kMaxCandidates))
       ->capture_default_str();
   sub->add_option("--translation", options->translation, "box +- on x, y, z")
       ->capture_default_str();

@@ -16,7 +16,8 @@
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/quantity.hpp"
 #include "hexapod/io/simulation_results.hpp"
-#include "hexapod/io/yaml_document.hpp"
+#include "hexapod/io/input_file.hpp"
+#include "hexapod/io/input_limits.hpp"
 
 namespace hexapod::cli {
 namespace {
@@ -67,7 +68,7 @@ int run_simulate(const SimulateOptions& o) {
   const io::SimulationContext context{
       loaded.origin,
       o.design.config.empty() ? std::string(io::kDefaultDesignText)
-                              : io::read_file_text(o.design.config),
+                              : io::read_input_file(o.design.config, io::TextFormat::kYaml),
       {o.seed, o.pose_seed, o.at, o.translation, o.rotation, s.about, o.joint_error, o.offset_error,
        o.gain_error, o.noise, o.position_noise, o.angle_noise}};
   io::OutputDirectory dir(o.output.dir, o.output.force);
@@ -89,7 +90,7 @@ void setup_simulate_metrology(CLI::App& app, Command* command) {
       "configs/decam-configuration-2.yaml --poses 200 --seed 7 --noise 1um --out results/sim");
   add_design_options(*sub, options->design);
   sub->add_option("--poses", options->poses, "number of measured poses")
-      ->check(CLI::Range(1, 1000000))
+      ->check(CLI::Range(1, io::kMaxPoses))
       ->capture_default_str();
   sub->add_option("--seed", options->seed, "random seed of the as-built errors (and the poses)")
       ->capture_default_str();

@@ -23,9 +23,11 @@ hexapod_layer(
           elastic_figures.cpp
           elastic_report.cpp
           figure_style.cpp
+          file_kinds.cpp
           force_figures.cpp
           format.cpp
           html_report.cpp
+          input_file.cpp
           kinematics_report.cpp
           metrology_csv.cpp
           null_direction_text.cpp
@@ -37,11 +39,13 @@ hexapod_layer(
           plot.cpp
           problem_loader.cpp
           quantity.cpp
+          quoted.cpp
           reproduction.cpp
           reproduction_results.cpp
           requirements_loader.cpp
           series_csv.cpp
           simulation_results.cpp
+          yaml_aliases.cpp
           yaml_document.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.cpp
   PUBLIC hexapod::design hexapod::calibration yaml-cpp nlohmann_json::nlohmann_json)

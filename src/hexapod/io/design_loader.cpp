@@ -15,14 +15,14 @@
 #include "hexapod/core/rotation.hpp"
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/format.hpp"
+#include "hexapod/io/input_file.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/quantity.hpp"
+#include "hexapod/io/quoted.hpp"
 
 namespace hexapod::io {
 namespace {
 
-constexpr std::string_view kDesignKeys[] = {"name",    "source", "geometry",
-                                            "payload", "legs",   "readings"};
 constexpr std::string_view kReadingKeys[] = {"offset", "gain"};
 constexpr std::string_view kPayloadKeys[] = {"mass", "inertia", "cylinder"};
 constexpr std::string_view kInertiaKeys[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
@@ -228,7 +228,7 @@ Design read_design(const Document& doc, const YAML::Node& root) {
     geometry.check_known(kJointKeys);
     design.geometry = read_joint_geometry(doc, geometry);
   } else {
-    doc.fail(type.place, "unknown geometry type '" + type_name + "' (types: rings, joints)");
+    doc.fail(type.place, "unknown geometry type " + quote_value(type_name) + " (types: rings, joints)");
   }
   if (const std::optional<Value> payload = design_map.optional("payload"))
     design.payload = read_payload(doc, *payload);
@@ -343,13 +343,13 @@ Override parse_override(const std::string& text) {
 
 Design load_design_text(const std::string& yaml_text, const std::string& display_name,
                         const std::vector<Override>& overrides) {
-  YAML::Node root = load_mapping_document(yaml_text, display_name, "design", kDesignKeys);
+  YAML::Node root = load_mapping_document(yaml_text, display_name, FileKind::kDesign);
   for (const Override& o : overrides) apply_override(root, o);
   return read_design(Document(display_name, overrides), root);
 }
 
 Design load_design_file(const std::string& path, const std::vector<Override>& overrides) {
-  return load_design_text(read_file_text(path), path, overrides);
+  return load_design_text(read_input_file(path, TextFormat::kYaml), path, overrides);
 }
 
 }  // namespace hexapod::io

@@ -15,6 +15,9 @@ std::string scientific(double value, int digits);
 // notation ("%.*g"); zero without a sign; "n/a" when not finite.
 std::string significant(double value, int digits);
 
+// True if `a` and `b` are the same but for the case of ASCII letters ("RFI" and "rfi").
+bool equal_ignoring_case(std::string_view a, std::string_view b);
+
 // `text` without its leading and trailing white space (space, tab, CR, LF, FF, VT).
 std::string_view trim(std::string_view text);
 

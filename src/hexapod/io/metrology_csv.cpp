@@ -15,7 +15,11 @@
 #include "hexapod/core/rotation.hpp"
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/format.hpp"
+#include "hexapod/io/file_kinds.hpp"
 #include "hexapod/io/input_error.hpp"
+#include "hexapod/io/input_file.hpp"
+#include "hexapod/io/input_limits.hpp"
+#include "hexapod/io/quoted.hpp"
 #include "hexapod/io/yaml_document.hpp"
 
 namespace hexapod::io {
@@ -125,6 +129,24 @@ constexpr std::string_view kKnownColumns =
     "known columns: pose_id; x_mm, y_mm, z_mm (or _m, _um); rx_deg, ry_deg, rz_deg (or _rad, "
     "_arcsec) or qw, qx, qy, qz; L1_mm to L6_mm (or _m, _um); weight";
 
+// ", did you mean 'L1_mm'?" for a likely slip in a column name: another case, a unit left out,
+// or a typo (io/yaml_document.hpp, did_you_mean); else "".
+std::string column_suggestion(std::string_view name) {
+  for (const std::string_view known : known_column_names())
+    if (equal_ignoring_case(name, known)) return ", did you mean '" + std::string(known) + "'?";
+  for (const GroupSpec& spec : group_specs()) {
+    if (spec.units == nullptr) continue;
+    for (const std::string_view member : spec.members) {
+      if (!equal_ignoring_case(name, member)) continue;
+      std::vector<std::string> names;
+      for (const ColumnUnit& unit : *spec.units) names.push_back(column_name(member, &unit));
+      return ", did you mean '" + names.front() + "'? (the name carries the unit: " +
+             names[0] + ", " + names[1] + " or " + names[2] + ")";
+    }
+  }
+  return did_you_mean(name, known_column_names());
+}
+
 // A file's text, line by line, with the place of every message.
 class Reader {
  public:
@@ -160,7 +182,8 @@ class Reader {
   }
   [[noreturn]] void fail_cell(int column, const std::string& name,
                               const std::string& message) const {
-    fail_line("column " + name + " (column " + std::to_string(column + 1) + "): " + message);
+    fail_line("column " + clipped(name) + " (column " + std::to_string(column + 1) + "): " +
+              message);
   }
 
   // The cells of `line`, trimmed and unquoted.
@@ -269,17 +292,15 @@ Layout read_header(const Reader& reader, std::string_view line) {
     const std::string& name = layout.names[k];
     if (name.empty()) reader.fail_line("column " + std::to_string(k + 1) + ": empty column name");
     const std::optional<ColumnKind> kind = column_kind(name);
-    if (!kind) {
-      reader.fail_cell(k, name,
-                       "unknown column" + did_you_mean(name, known_column_names()) + " (" +
-                           std::string(kKnownColumns) + ")");
-    }
+    if (!kind)
+      reader.fail_cell(k, name, "unknown column" + column_suggestion(name) + " (" +
+                                    std::string(kKnownColumns) + ")");
     const GroupSpec& spec = spec_of(kind->group);
     GroupColumns& group = found[static_cast<int>(kind->group)];
     if (const std::optional<int> earlier = group.columns[kind->member]) {
       reader.fail_cell(k, name,
                        "duplicate column: column " + std::to_string(*earlier + 1) + " (" +
-                           layout.names[*earlier] + ") already gives " +
+                           clipped(layout.names[*earlier]) + ") already gives " +
                            std::string(spec.members[kind->member]));
     }
     if (group.first && layout.kinds[*group.first].unit != kind->unit) {
@@ -334,14 +355,14 @@ double cell_number(const Reader& reader, int column, const std::string& name,
   const char* const last = digits.data() + digits.size();
   const auto [end, error] = std::from_chars(digits.data(), last, value);
   if (error == std::errc::invalid_argument || end != last)
-    reader.fail_cell(column, name, "'" + cell + "' is not a number");
+    reader.fail_cell(column, name, quote_value(cell) + " is not a number");
   if (error == std::errc::result_out_of_range) {
     // from_chars reports overflow and underflow alike; strtod tells them apart.
     if (std::isinf(std::strtod(cell.c_str(), nullptr)))
-      reader.fail_cell(column, name, "'" + cell + "' is not finite (it overflows a double)");
-    reader.fail_cell(column, name, "'" + cell + "' underflows a double (write 0)");
+      reader.fail_cell(column, name, quote_value(cell) + " is not finite (it overflows a double)");
+    reader.fail_cell(column, name, quote_value(cell) + " underflows a double (write 0)");
   }
-  if (!std::isfinite(value)) reader.fail_cell(column, name, "'" + cell + "' is not finite");
+  if (!std::isfinite(value)) reader.fail_cell(column, name, quote_value(cell) + " is not finite");
   return value;
 }
 
@@ -371,7 +392,7 @@ MetrologyRow read_row(const Reader& reader, const Layout& layout, std::string_vi
       const auto [earlier, added] = pose_id_lines->emplace(cells[k], row.line);
       if (!added) {
         reader.fail_cell(k, name,
-                         "pose_id '" + cells[k] + "' is already used on line " +
+                         "pose_id " + quote_value(cells[k]) + " is already used on line " +
                              std::to_string(earlier->second));
       }
       row.pose_id = cells[k];
@@ -380,7 +401,7 @@ MetrologyRow read_row(const Reader& reader, const Layout& layout, std::string_vi
     const double value = cell_number(reader, k, name, cells[k]);
     const double si = kind.unit != nullptr ? value * kind.unit->si : value;
     if (kind.group == Group::kWeight && !(si > 0))
-      reader.fail_cell(k, name, "the weight must be > 0, got " + cells[k]);
+      reader.fail_cell(k, name, "the weight must be > 0, got " + quote_value(cells[k]));
     const GroupSpec& spec = spec_of(kind.group);
     if (std::abs(si) > spec.max_si) {
       std::string limit = kind.unit != nullptr ? general(spec.max_si / kind.unit->si) + " " +
@@ -391,7 +412,7 @@ MetrologyRow read_row(const Reader& reader, const Layout& layout, std::string_vi
         if (kind.unit->si != 1.0) limit += " (" + general(spec.max_si) + " m)";
       }
       reader.fail_cell(k, name,
-                       "'" + cells[k] + "' is out of range: the magnitude may be at most " + limit);
+                       quote_value(cells[k]) + " is out of range: the magnitude may be at most " + limit);
     }
     switch (kind.group) {
       case Group::kPosition:
@@ -443,11 +464,16 @@ std::string pose_id_cell(const std::string& pose_id) {
 
 }  // namespace
 
-MetrologyData read_metrology_text(const std::string& text, const std::string& display_name) {
+MetrologyData read_metrology_text(const std::string& raw_text, const std::string& display_name) {
+  const std::string text = input_text(raw_text, display_name, TextFormat::kCsv);
   Reader reader(text, display_name);
   std::string_view line;
   if (!reader.next_line(&line)) {
     reader.fail_file("no header row (the file is empty or holds only blank and comment lines)");
+  }
+  if (line.find(',') == std::string_view::npos) {
+    if (const std::optional<FileKind> kind = yaml_kind_of(yaml_top_level_keys(text)))
+      reader.fail_line(wrong_kind_message(*kind, FileKind::kMetrology));
   }
   const Layout layout = read_header(reader, line);
   const int header_line = reader.line();
@@ -456,6 +482,9 @@ MetrologyData read_metrology_text(const std::string& text, const std::string& di
   data.orientation_columns = layout.orientation_columns;
   std::map<std::string, int> pose_id_lines;
   while (reader.next_line(&line)) {
+    if (data.rows.size() == static_cast<std::size_t>(kMaxPoses))
+      reader.fail_line("more than " + std::to_string(kMaxPoses) +
+                       " data rows, the most a metrology CSV may hold");
     data.rows.push_back(
         read_row(reader, layout, line, static_cast<int>(data.rows.size()) + 1, &pose_id_lines));
   }
@@ -463,8 +492,10 @@ MetrologyData read_metrology_text(const std::string& text, const std::string& di
   return data;
 }
 
+bool is_metrology_column(std::string_view name) { return column_kind(name).has_value(); }
+
 MetrologyData read_metrology_file(const std::string& path) {
-  return read_metrology_text(read_file_text(path), path);
+  return read_metrology_text(read_input_file(path, TextFormat::kCsv), path);
 }
 
 std::string metrology_csv(const MetrologyData& data,

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hexapod/calibration/measurement.hpp"
@@ -35,10 +36,15 @@ struct MetrologyData {
                                     // "qw,qx,qy,qz"
 };
 
+// Reads the file through io/input_file.hpp (a regular file of at most kMaxCsvBytes) and at most
+// kMaxPoses data rows (io/input_limits.hpp).
 MetrologyData read_metrology_file(const std::string& path);
 
 // `display_name` names the text in messages and becomes the data's source.
 MetrologyData read_metrology_text(const std::string& text, const std::string& display_name);
+
+// True if `name` is a column of the format ("x_mm", "qw", "L6_um", ...).
+bool is_metrology_column(std::string_view name);
 
 // The data in the canonical form: each of `header_comments` as a '#' line (a comment with several
 // lines gives several), then pose_id,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,L1_mm,...,L6_mm,weight

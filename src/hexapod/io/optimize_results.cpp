@@ -2,8 +2,8 @@
 
 #include "hexapod/io/design_writer.hpp"
 #include "hexapod/io/figure_style.hpp"
+#include "hexapod/io/input_file.hpp"
 #include "hexapod/io/plot.hpp"
-#include "hexapod/io/yaml_document.hpp"
 
 namespace hexapod::io {
 namespace {
@@ -11,7 +11,7 @@ namespace {
 // The optimized design's file: the starting design's text with the rings replaced.
 std::string optimized_design_yaml(const LoadedProblem& problem, const DesignEvaluation& e,
                                   const std::string& what) {
-  return ring_design_yaml(read_file_text(problem.design_path), e.design.name,
+  return ring_design_yaml(read_input_file(problem.design_path, TextFormat::kYaml), e.design.name,
                           "hexapod optimize " + problem.path, *e.design.rings,
                           {"Optimized by hexapod optimize " + problem.path + " (" + what + ")",
                            "from the starting design " + problem.design_path,

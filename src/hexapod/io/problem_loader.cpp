@@ -15,15 +15,15 @@
 #include "hexapod/design/term_family.hpp"
 #include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/format.hpp"
+#include "hexapod/io/input_file.hpp"
+#include "hexapod/io/input_limits.hpp"
+#include "hexapod/io/quoted.hpp"
 #include "hexapod/io/requirements_loader.hpp"
 #include "hexapod/io/yaml_document.hpp"
 
 namespace hexapod::io {
 namespace {
 
-constexpr std::string_view kProblemKeys[] = {
-    "name",      "description", "design",      "requirements", "parametrization",
-    "variables", "objective",   "constraints", "pareto",       "solver"};
 constexpr std::string_view kParametrizations[] = {"symmetric", "free"};  // Parametrization
 constexpr std::string_view kObjectiveKeys[] = {"minimize", "maximize"};
 constexpr std::string_view kTermKeys[] = {"metric", "weight"};
@@ -75,7 +75,7 @@ std::size_t read_name(const Document& doc, const Value& value, Keys names, std::
   const std::string text = read_text(doc, value);
   const auto found = std::find(names.begin(), names.end(), text);
   if (found != names.end()) return static_cast<std::size_t>(found - names.begin());
-  doc.fail(value.place, "unknown " + std::string(what) + " '" + text + "'" +
+  doc.fail(value.place, "unknown " + std::string(what) + " " + quote_value(text) +
                             did_you_mean(text, names) + " (" + std::string(list) + ": " +
                             join(names) + ")");
 }
@@ -106,8 +106,9 @@ std::int64_t read_integer(const Document& doc, const Value& value, std::int64_t 
   return n;
 }
 
-int read_int(const Document& doc, const Value& value, int min) {
-  return static_cast<int>(read_integer(doc, value, min, std::numeric_limits<int>::max()));
+// An integer in [min, max] that a CLI option may also give (io/input_limits.hpp).
+int read_int(const Document& doc, const Value& value, int min, int max) {
+  return static_cast<int>(read_integer(doc, value, min, max));
 }
 
 // The dimension of a metric's values in files, from its display unit.
@@ -176,7 +177,7 @@ std::vector<VariableBound> read_variables(const Document& doc, const Value& valu
         doc.fail(key_place, entry.key + " is a variable of the " + parametrization_name(other) +
                                 " parametrization (this problem's is " + parametrization_name(p) +
                                 ")");
-      doc.fail(key_place, "unknown variable '" + entry.key + "'" + did_you_mean(entry.key, names) +
+      doc.fail(key_place, "unknown variable " + quote_value(entry.key) + did_you_mean(entry.key, names) +
                               " (variables of the " + parametrization_name(p) +
                               " parametrization: " + join(names) + ")");
     }
@@ -303,7 +304,7 @@ void read_constraints(const Document& doc, const Value& value, const LoadedProbl
       if (std::find(metrics.begin(), metrics.end(), name) != metrics.end())
         doc.fail(item.place, name + " is a metric, not a constraint family: bound it as {metric: " +
                                  name + ", min: ..., max: ...}");
-      doc.fail(item.place, "unknown constraint family '" + name + "'" +
+      doc.fail(item.place, "unknown constraint family " + quote_value(name) +
                                did_you_mean(name, families) + " (families: " + join(families) +
                                "; or a metric bound {metric: NAME, min: ..., max: ...})");
     }
@@ -339,7 +340,7 @@ ParetoSweep read_pareto(const Document& doc, const Value& value, const LoadedPro
   const Value to = map.required("to");
   sweep.to = read_quantity(doc, to, dimension);
   if (sweep.from == sweep.to) doc.fail(to.place, "from and to are equal: a sweep needs a range");
-  sweep.points = read_int(doc, map.required("points"), 2);
+  sweep.points = read_int(doc, map.required("points"), 2, kMaxParetoPoints);
   return sweep;
 }
 
@@ -371,7 +372,7 @@ SolverOptions read_solver(const Document& doc, const Value& value, bool constrai
     check_constraints_allowed(doc, *polish, s.polish, constrained);
   }
   if (const std::optional<Value> starts = map.optional("starts")) {
-    s.starts = read_int(doc, *starts, 1);
+    s.starts = read_int(doc, *starts, 1, kMaxStarts);
     if (is_global(s.algorithm) && s.starts > 1)
       doc.fail(starts->place, std::string(algorithm_name(s.algorithm)) +
                                   " is global and runs once: give starts: 1 (or a local "
@@ -385,9 +386,9 @@ SolverOptions read_solver(const Document& doc, const Value& value, bool constrai
   if (const std::optional<Value> tolerance = map.optional("constraint_tolerance"))
     s.constraint_tolerance = read_positive(doc, *tolerance, Dimension::kDimensionless);
   if (const std::optional<Value> evaluations = map.optional("max_evaluations"))
-    s.max_evaluations = read_int(doc, *evaluations, 1);
+    s.max_evaluations = read_int(doc, *evaluations, 1, kMaxEvaluations);
   if (const std::optional<Value> threads = map.optional("threads"))
-    s.threads = read_int(doc, *threads, 0);
+    s.threads = read_int(doc, *threads, 0, kMaxThreads);
   return s;
 }
 
@@ -448,12 +449,12 @@ LoadedProblem read_problem(const Document& doc, const YAML::Node& root, const st
 
 LoadedProblem load_problem_text(const std::string& yaml_text, const std::string& display_name,
                                 const std::string& base_dir) {
-  const YAML::Node root = load_mapping_document(yaml_text, display_name, "problem", kProblemKeys);
+  const YAML::Node root = load_mapping_document(yaml_text, display_name, FileKind::kProblem);
   return read_problem(Document(display_name, kNoOverrides), root, display_name, base_dir);
 }
 
 LoadedProblem load_problem_file(const std::string& path) {
-  return load_problem_text(read_file_text(path), path,
+  return load_problem_text(read_input_file(path, TextFormat::kYaml), path,
                            std::filesystem::path(path).parent_path().string());
 }
 

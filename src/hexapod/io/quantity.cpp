@@ -8,6 +8,7 @@
 
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/format.hpp"
+#include "hexapod/io/quoted.hpp"
 
 namespace hexapod::io {
 namespace {
@@ -140,15 +141,15 @@ std::pair<double, std::string_view> parse_number(std::string_view text) {
   double value = 0;
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
   if (error == std::errc::invalid_argument)
-    throw QuantityError("'" + std::string(text) + "' is not a number");
+    throw QuantityError(quote_value(text) + " is not a number");
   const std::string number(digits.data(), end);
   if (error == std::errc::result_out_of_range) {
     // from_chars reports overflow and underflow alike; strtod tells them apart.
     if (std::isinf(std::strtod(number.c_str(), nullptr)))
-      throw QuantityError("value is not finite: '" + number + "' overflows a double");
-    throw QuantityError("'" + number + "' underflows a double (write 0)");
+      throw QuantityError("value is not finite: " + quote_value(number) + " overflows a double");
+    throw QuantityError(quote_value(number) + " underflows a double (write 0)");
   }
-  if (!std::isfinite(value)) throw QuantityError("value is not finite: '" + number + "'");
+  if (!std::isfinite(value)) throw QuantityError("value is not finite: " + quote_value(number));
   return {value, text.substr(static_cast<std::size_t>(end - text.data()))};
 }
 
@@ -187,22 +188,22 @@ double parse_quantity(std::string_view text, Dimension dimension) {
   const std::string_view symbol = trim(rest);
   if (dimension == kDimensionless) {
     if (!symbol.empty())
-      throw QuantityError("unexpected '" + std::string(symbol) +
-                          "' after the number: " + expectation(dimension));
+      throw QuantityError("unexpected " + quote_value(symbol) +
+                          " after the number: " + expectation(dimension));
     return number;
   }
   if (symbol.empty()) throw QuantityError("missing unit: " + expectation(dimension));
   const Unit* unit = find_unit(ascii_micro(symbol));
   if (unit == nullptr)
-    throw QuantityError("unknown unit '" + std::string(symbol) + "': " + expectation(dimension));
+    throw QuantityError("unknown unit " + quote_value(symbol) + ": " + expectation(dimension));
   if (unit->dimension != dimension)
-    throw QuantityError("unit '" + std::string(symbol) + "' is " +
+    throw QuantityError("unit " + quote_value(symbol) + " is " +
                         std::string(dimension_name(unit->dimension)) + ", not " +
                         std::string(dimension_name(dimension)) +
                         " (units: " + unit_list(dimension) + ")");
   const double value_si = number * unit->numerator / unit->denominator;
   if (!std::isfinite(value_si))
-    throw QuantityError("value is not finite: '" + std::string(trimmed) + "' overflows a double");
+    throw QuantityError("value is not finite: " + quote_value(trimmed) + " overflows a double");
   return value_si;
 }
 

@@ -8,15 +8,14 @@
 
 #include "hexapod/analysis/analysis.hpp"
 #include "hexapod/core/units.hpp"
+#include "hexapod/io/format.hpp"
+#include "hexapod/io/input_file.hpp"
+#include "hexapod/io/quoted.hpp"
 #include "hexapod/io/yaml_document.hpp"
 
 namespace hexapod::io {
 namespace {
 
-constexpr std::string_view kRequirementKeys[] = {
-    "name",         "source",          "plane",      "orientations", "tolerances",
-    "actuator",     "range_of_motion", "stroke",     "joint_cone",   "clearance",
-    "conditioning", "deflection",      "focus_move", "first_mode"};
 constexpr std::string_view kAxisKeys[] = {"source", "basis",   "x",       "y",
                                           "z",      "theta_x", "theta_y", "theta_z"};
 constexpr std::string_view kLimitKeys[] = {"x", "y", "z", "theta_x", "theta_y", "theta_z"};
@@ -43,13 +42,16 @@ bool any_axis(const Axes& axes) {
 
 Dimension axis_dimension(int axis) { return axis < 3 ? Dimension::kLength : Dimension::kAngle; }
 
-// One of `names`, as its index.
-int read_choice(const Document& doc, const Value& value, Keys names, std::string_view what) {
+// One of `names`, as its index; in any case of its letters when `any_case` (a source kind, which
+// the reports print as "RFI").
+int read_choice(const Document& doc, const Value& value, Keys names, std::string_view what,
+                bool any_case = false) {
   const std::string text = read_text(doc, value);
   for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i] == text) return static_cast<int>(i);
+    if (names[i] == text || (any_case && equal_ignoring_case(names[i], text)))
+      return static_cast<int>(i);
   }
-  doc.fail(value.place, "unknown " + std::string(what) + " '" + text + "' (" + join(names) + ")");
+  doc.fail(value.place, "unknown " + std::string(what) + " " + quote_value(text) + " (" + join(names) + ")");
 }
 
 bool read_bool(const Document& doc, const Value& value) {
@@ -65,14 +67,17 @@ double read_nonnegative(const Document& doc, const Value& value, Dimension dimen
   return si;
 }
 
-// The block's mapping, checked, with its provenance.
+// The block's mapping, checked, with its provenance: where the values come from and why.
 Mapping read_block(const Document& doc, const Value& value, Keys keys, Provenance* provenance) {
   Mapping block(doc, value);
   block.check_known(keys);
   const Value source = block.required("source");
-  provenance->kind = static_cast<SourceKind>(read_choice(doc, source, kSourceKinds, "source"));
-  if (const std::optional<Value> basis = block.optional("basis"))
-    provenance->basis = read_text(doc, *basis);
+  provenance->kind =
+      static_cast<SourceKind>(read_choice(doc, source, kSourceKinds, "source", true));
+  const Value basis = block.required("basis");
+  provenance->basis = read_text(doc, basis);
+  if (trim(provenance->basis).empty())
+    doc.fail(basis.place, "must not be empty: say where the values come from or why");
   return block;
 }
 
@@ -334,12 +339,12 @@ Requirements read_requirements(const Document& doc, const YAML::Node& root) {
 
 Requirements load_requirements_text(const std::string& yaml_text, const std::string& display_name) {
   const YAML::Node root =
-      load_mapping_document(yaml_text, display_name, "requirement set", kRequirementKeys);
+      load_mapping_document(yaml_text, display_name, FileKind::kRequirements);
   return read_requirements(Document(display_name, kNoOverrides), root);
 }
 
 Requirements load_requirements_file(const std::string& path) {
-  return load_requirements_text(read_file_text(path), path);
+  return load_requirements_text(read_input_file(path, TextFormat::kYaml), path);
 }
 
 }  // namespace hexapod::io

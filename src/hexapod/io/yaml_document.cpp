@@ -2,18 +2,24 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
+#include <limits>
 #include <numeric>
 #include <sstream>
+
+#include "hexapod/io/input_file.hpp"
+#include "hexapod/io/quoted.hpp"
+#include "hexapod/io/yaml_aliases.hpp"
 
 namespace hexapod::io {
 namespace {
 
-// An unknown key this close to a known one is reported as a likely typo.
+// An unknown key this close to a known one is reported as a likely typo: at most two edits, and
+// at most one per three characters of the longer name ("clearence" for "clearance", "rz_degg" for
+// "rz_deg", but not "qw" for "L1").
 constexpr std::size_t kTypoEditDistance = 2;
+constexpr std::size_t kTypoLengthPerEdit = 3;
+// No known name is this long.
+constexpr std::size_t kMaxTypoLength = 64;
 
 // The Levenshtein distance: single-character insertions, deletions and substitutions.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -55,11 +61,21 @@ std::string join(Keys words) {
 }
 
 std::string did_you_mean(std::string_view name, Keys known) {
-  const auto closest = std::min_element(known.begin(), known.end(), [&](auto a, auto b) {
-    return edit_distance(name, a) < edit_distance(name, b);
-  });
-  if (closest == known.end() || edit_distance(name, *closest) > kTypoEditDistance) return "";
-  return ", did you mean '" + std::string(*closest) + "'?";
+  // A name far longer than every known one is no typo of them (and its distances cost its length).
+  if (name.size() > kMaxTypoLength) return "";
+  std::size_t best = std::numeric_limits<std::size_t>::max();
+  std::string_view closest;
+  for (const std::string_view candidate : known) {
+    const std::size_t distance = edit_distance(name, candidate);
+    if (distance < best) {
+      best = distance;
+      closest = candidate;
+    }
+  }
+  // Two edits turn "L1" into "qw": a typo changes a small part of a name, not all of it.
+  const std::size_t length = std::max(name.size(), closest.size());
+  if (best > kTypoEditDistance || best * kTypoLengthPerEdit > length) return "";
+  return ", did you mean '" + std::string(closest) + "'?";
 }
 
 std::string unknown_key_message(std::string_view key, Keys known) {
@@ -70,7 +86,7 @@ std::string unknown_key_message(std::string_view key, Keys known) {
 std::string describe(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Scalar:
-      return "'" + node.Scalar() + "'";
+      return quote_value(node.Scalar());
     case YAML::NodeType::Sequence:
       return "a sequence";
     case YAML::NodeType::Map:
@@ -184,19 +200,6 @@ void read_name_and_source(const Document& doc, const Mapping& top, std::string* 
     *source = read_text(doc, *source_value);
 }
 
-std::string read_file_text(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error))
-    throw InputError(path + ": cannot open: " + std::strerror(EISDIR));
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read: " + std::strerror(errno));
-  return text.str();
-}
-
 namespace {
 
 // The lines of `text` that hold YAML content: not blank, not only a comment, not a document
@@ -227,10 +230,34 @@ std::vector<ContentLine> content_lines(const std::string& text, std::vector<int>
   return lines;
 }
 
+// A top level of another kind of file: reported at its first key that `kind` does not know.
+void check_kind(const YAML::Node& root, const std::string& display_name, FileKind kind) {
+  const Keys known = top_level_keys(kind);
+  std::vector<std::string> keys;
+  std::optional<YAML::Mark> first_foreign;
+  for (const auto& pair : root) {
+    if (!pair.first.IsScalar()) return;  // a Mapping error
+    keys.push_back(pair.first.Scalar());
+    if (!first_foreign && std::find(known.begin(), known.end(), keys.back()) == known.end())
+      first_foreign = pair.first.Mark();
+  }
+  if (!first_foreign) return;
+  const std::optional<FileKind> found = yaml_kind_of(keys);
+  if (found && *found != kind)
+    throw InputError(position(display_name, *first_foreign) + ": " +
+                     wrong_kind_message(*found, kind));
+}
+
 }  // namespace
 
-YAML::Node load_mapping_document(const std::string& text, const std::string& display_name,
-                                 std::string_view what, Keys keys) {
+YAML::Node load_mapping_document(const std::string& raw_text, const std::string& display_name,
+                                 FileKind kind) {
+  const std::string text = input_text(raw_text, display_name, TextFormat::kYaml);
+  const std::string what(file_kind_noun(kind));
+  const Keys keys = top_level_keys(kind);
+  if (const std::optional<int> header = metrology_header_line(text))
+    throw InputError(display_name + ":" + std::to_string(*header) + ": " +
+                     wrong_kind_message(FileKind::kMetrology, kind));
   // YAML::Load, not YAML::LoadAll: yaml-cpp 0.7's LoadAll never returns on a document that
   // starts with ',' (found by tests/fuzz; it yields empty documents forever, and memory grows).
   // A second document is found from the document markers instead.
@@ -238,6 +265,7 @@ YAML::Node load_mapping_document(const std::string& text, const std::string& dis
   const std::vector<ContentLine> content = content_lines(text, &markers);
   YAML::Node root;
   try {
+    check_aliases(text, display_name);  // before the document is built and walked
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(position(display_name, e.mark) + ": YAML syntax error: " + e.msg);
@@ -245,7 +273,7 @@ YAML::Node load_mapping_document(const std::string& text, const std::string& dis
   const std::string expected = "expected a mapping with the keys " + join(keys);
   if (root.IsNull()) {
     if (content.empty())
-      throw InputError(display_name + ": the " + std::string(what) + " is empty: " + expected);
+      throw InputError(display_name + ": the " + what + " is empty: " + expected);
     // Content that yaml-cpp reads as no node at all, such as a ',' outside a flow collection.
     throw InputError(display_name + ":" + std::to_string(content[0].line) + ":" +
                      std::to_string(content[0].column) + ": YAML syntax error: '" +
@@ -258,14 +286,15 @@ YAML::Node load_mapping_document(const std::string& text, const std::string& dis
     for (const ContentLine& c : content)
       if (c.line >= marker)
         throw InputError(display_name + ":" + std::to_string(c.line) + ":" +
-                         std::to_string(c.column) + ": a second YAML document: a " +
-                         std::string(what) + " file holds one");
+                         std::to_string(c.column) + ": a second YAML document: a " + what +
+                         " file holds one");
   }
   if (!root.IsMap())
     throw InputError(position(display_name, root.Mark()) + ": " + expected + ", got " +
                      describe(root));
+  check_kind(root, display_name, kind);
   if (const std::optional<DuplicateKey> duplicate = find_duplicate_key(root, ""))
-    throw InputError(position(display_name, duplicate->second) + ": " + duplicate->path +
+    throw InputError(position(display_name, duplicate->second) + ": " + clipped(duplicate->path) +
                      ": duplicate key (first given at line " +
                      std::to_string(duplicate->first.line + 1) + ")");
   return root;

@@ -15,8 +15,10 @@
 #include <vector>
 
 #include "hexapod/core/types.hpp"
+#include "hexapod/io/file_kinds.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/quantity.hpp"
+#include "hexapod/io/quoted.hpp"
 
 namespace hexapod::io {
 
@@ -112,7 +114,7 @@ class Document {
       return place.path == o->path ? set : set + ": " + place.path;
     }
     const std::string at = position(file_, place.mark);
-    return place.path.empty() ? at : at + ": " + place.path;
+    return place.path.empty() ? at : at + ": " + clipped(place.path);
   }
 
   std::string file_;
@@ -201,12 +203,10 @@ Vec3<double> read_point_m(const Document& doc, const Value& value);
 void read_name_and_source(const Document& doc, const Mapping& top, std::string* name,
                           std::string* source);
 
-// The text of the file at `path` (named as given in messages). Throws InputError.
-std::string read_file_text(const std::string& path);
-
-// The one YAML document in `text`, a mapping without duplicate keys; `what` names it in messages
-// ("design") and `keys` lists its top-level keys. Throws InputError.
+// The one YAML document of `kind` in `text`, checked by input_text (io/input_file.hpp) and
+// check_aliases (io/yaml_aliases.hpp): a mapping without duplicate keys, and not the top level of
+// another kind of file (io/file_kinds.hpp). Throws InputError.
 YAML::Node load_mapping_document(const std::string& text, const std::string& display_name,
-                                 std::string_view what, Keys keys);
+                                 FileKind kind);
 
 }  // namespace hexapod::io
