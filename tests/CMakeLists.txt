@@ -92,10 +92,12 @@ hexapod_add_tests(
           design_loader_test.cpp
           design_writer_test.cpp
           elastic_report_test.cpp
+          file_kinds_test.cpp
           force_figures_test.cpp
           format_test.cpp
           html_browser_test.cpp
           html_report_test.cpp
+          input_file_test.cpp
           kinematics_report_test.cpp
           metrology_csv_test.cpp
           null_direction_text_test.cpp
@@ -106,11 +108,13 @@ hexapod_add_tests(
           plot_test.cpp
           problem_loader_test.cpp
           quantity_test.cpp
+          quoted_test.cpp
           reproduction_doc_test.cpp
           reproduction_results_test.cpp
           requirements_loader_test.cpp
           simulation_results_test.cpp
           variations_test.cpp
+          yaml_aliases_test.cpp
           yaml_document_test.cpp
   LINK hexapod::io)
 hexapod_add_tests(

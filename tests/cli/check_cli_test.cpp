@@ -98,16 +98,16 @@ TEST(CheckCli, BadRequirementsExitTwoNamingThePlace) {
       fs::temp_directory_path() / ("hexapod-check-bad-" + std::to_string(getpid()));
   fs::create_directories(dir);
   const fs::path file = dir / "bad.yaml";
-  std::ofstream(file) << "name: bad\ntolerances:\n  source: rfi\n  x: 25\n";
+  std::ofstream(file) << "name: bad\ntolerances:\n  source: rfi\n  basis: b\n  x: 25\n";
   const CommandResult r = run_hexapod("check --requirements " + file.string());
   EXPECT_EQ(r.status, 2);
   EXPECT_TRUE(r.out.empty());
-  EXPECT_NE(r.err.find(file.string() + ":4:6: tolerances.x"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(file.string() + ":5:6: tolerances.x"), std::string::npos) << r.err;
   const CommandResult missing = run_hexapod("check --requirements " + (dir / "no.yaml").string());
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.err.find("cannot open"), std::string::npos);
   // A requirement that needs design data the design does not give.
-  std::ofstream(file) << "name: modes\nfirst_mode: {source: assumption, min_frequency: 10 Hz}\n";
+  std::ofstream(file) << "name: modes\nfirst_mode: {source: assumption, basis: b, min_frequency: 10 Hz}\n";
   const CommandResult no_legs = run_hexapod(
       "check " + kSource + "/configs/rubin-camera-hexapod.yaml --requirements " + file.string());
   EXPECT_EQ(no_legs.status, 2);

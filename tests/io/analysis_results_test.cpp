@@ -12,6 +12,7 @@
 #include "hexapod/analysis/note_values.hpp"
 #include "hexapod/io/yaml_document.hpp"
 #include "support/results_dir.hpp"
+#include "support/run_command.hpp"
 
 namespace hexapod::io::analysis_results_test {
 namespace {
@@ -26,11 +27,11 @@ std::set<std::string> written(const Design& design, const std::string& name, std
     write_analysis_results(out, design, r, {"design.yaml", "10 mm"}, "TEXT\n", "{}\n", notes);
     out.commit();
   }
-  EXPECT_EQ(read_file_text((dir / "analysis.txt").string()), "TEXT\n");
-  EXPECT_EQ(read_file_text((dir / "analysis.json").string()), "{}\n");
+  EXPECT_EQ(support::read_file((dir / "analysis.txt").string()), "TEXT\n");
+  EXPECT_EQ(support::read_file((dir / "analysis.json").string()), "{}\n");
   const std::set<std::string> files = support::file_names(dir);
   if (files.count("focus_move_vs_gamma.csv")) {
-    EXPECT_NE(read_file_text((dir / "focus_move_vs_gamma.csv").string())
+    EXPECT_NE(support::read_file((dir / "focus_move_vs_gamma.csv").string())
                   .find("when the camera moves 10 mm along its axis (note Figure 9)"),
               std::string::npos);
   }

@@ -12,6 +12,7 @@
 #include "hexapod/io/yaml_document.hpp"
 #include "support/requirement_fixtures.hpp"
 #include "support/results_dir.hpp"
+#include "support/run_command.hpp"
 
 namespace hexapod::io::check_results_test {
 namespace {
@@ -35,10 +36,10 @@ TEST(CheckResults, TheDirectoryHoldsTheReportsAndNotesMissingGnuplot) {
   }
   EXPECT_EQ(support::file_names(dir),
             (std::set<std::string>{"check.json", "check.txt", "report.html", "report.md"}));
-  EXPECT_EQ(read_file_text((dir / "check.txt").string()), "TEXT\n");
-  EXPECT_EQ(read_file_text((dir / "check.json").string()), "{}\n");
-  EXPECT_EQ(read_file_text((dir / "report.md").string()), check_markdown(result, context, {}));
-  EXPECT_NE(read_file_text((dir / "report.html").string()).find("<html"), std::string::npos);
+  EXPECT_EQ(support::read_file((dir / "check.txt").string()), "TEXT\n");
+  EXPECT_EQ(support::read_file((dir / "check.json").string()), "{}\n");
+  EXPECT_EQ(support::read_file((dir / "report.md").string()), check_markdown(result, context, {}));
+  EXPECT_NE(support::read_file((dir / "report.html").string()).find("<html"), std::string::npos);
   EXPECT_EQ(log.str(),
             "hexapod: gnuplot is not installed, so the report has no figures (install it with: "
             "apt-get install gnuplot-nox)\n");

@@ -282,7 +282,7 @@ TEST_F(DesignLoaderErrorTest, DirectoryIsNotADesign) {
     load_design_file(::testing::TempDir());
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_TRUE(Contains(e.what(), ": cannot open: Is a directory"));
+    EXPECT_TRUE(Contains(e.what(), ": not a regular file (a directory)"));
   }
 }
 

@@ -13,6 +13,8 @@
 #include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/yaml_document.hpp"
 
+#include "support/run_command.hpp"
+
 namespace hexapod::io::design_writer_test {
 namespace {
 
@@ -29,7 +31,7 @@ TEST(DesignWriter, RoundTripsThroughTheDesignLoader) {
   rings.alpha[2] += 0.0123456789;
   rings.beta[5] -= 0.0234567891;
   const std::string text =
-      ring_design_yaml(read_file_text(kConfig), "optimized", "hexapod optimize", rings,
+      ring_design_yaml(support::read_file(kConfig), "optimized", "hexapod optimize", rings,
                        {"from a test", "second line"});
   EXPECT_EQ(text.rfind("# from a test\n# second line\n", 0), 0u);
   const Design back = load_design_text(text, "optimized.yaml");
@@ -65,7 +67,7 @@ TEST(DesignWriter, JointsAndReadingsRoundTrip) {
   LegReadings readings;
   readings.offset = {0.001, -0.0005, 0.0000123456789, 0, 0.002, -0.003};
   readings.gain = {1, 1.0002, 0.9999, 1, 1.00001234567, 1};
-  const std::string text = ring_design_yaml(read_file_text(kConfig), "x", "y", *start.rings, {});
+  const std::string text = ring_design_yaml(support::read_file(kConfig), "x", "y", *start.rings, {});
   const std::string joints =
       joints_design_yaml(text, "calibrated", "hexapod calibrate", g, readings, {"from a test"});
   const Design back = load_design_text(joints, "calibrated.yaml");

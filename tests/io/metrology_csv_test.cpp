@@ -15,6 +15,7 @@
 #include "hexapod/core/rotation.hpp"
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/input_error.hpp"
+#include "hexapod/io/input_limits.hpp"
 
 namespace hexapod::io::metrology_csv_test {
 namespace {
@@ -413,7 +414,8 @@ TEST(MetrologyCsvTest, WeightMustBePositive) {
   for (const char* bad : {"0", "-0", "-1"}) {
     EXPECT_TRUE(Contains(
         error_of(kHeader + with_cell(kRow, 14, bad)),
-        "m.csv:2: column weight (column 14): the weight must be > 0, got " + std::string(bad)));
+        "m.csv:2: column weight (column 14): the weight must be > 0, got '" + std::string(bad) +
+            "'"));
   }
 }
 
@@ -457,6 +459,46 @@ TEST(MetrologyCsv, MeasurementsAndRowsConvertBothWays) {
   EXPECT_EQ(back[0].base_T_platform.translation, measured[0].base_T_platform.translation);
   EXPECT_EQ(back[0].readings, measured[0].readings);
   EXPECT_EQ(back[1].weight, 0.5);
+}
+
+TEST(MetrologyCsvTest, AColumnWithoutItsUnitDrawsTheUnitNotAnotherColumn) {
+  const std::string message = error_of("pose_id,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,L1,L2\n");
+  EXPECT_TRUE(Contains(message,
+                       "m.csv:1: column L1 (column 8): unknown column, did you mean 'L1_mm'? (the "
+                       "name carries the unit: L1_mm, L1_m or L1_um) (known columns:"));
+  EXPECT_FALSE(Contains(message, "'qw'"));
+  EXPECT_TRUE(Contains(error_of("pose_id,X_MM\n"), "did you mean 'x_mm'?"));
+  EXPECT_TRUE(Contains(error_of("pose_id,rx\n"), "did you mean 'rx_deg'? (the name carries the "
+                                                  "unit: rx_deg, rx_rad or rx_arcsec)"));
+}
+
+TEST(MetrologyCsvTest, AHugeCellIsCutInTheMessage) {
+  const std::string cell(1048576, '9');
+  const std::string bad = with_cell(kRow, 8, cell + "x");
+  EXPECT_EQ(error_of(kHeader + bad), "m.csv:2: column L1_mm (column 8): '" + std::string(60, '9') +
+                                         "\u2026' (1048577 characters) is not a number");
+  const std::string header = "pose_id," + std::string(100000, 'c') + "\n";
+  EXPECT_LT(error_of(header).size(), 600u);
+}
+
+TEST(MetrologyCsvTest, LineEndsOfEveryKind) {
+  for (const std::string& end : {"\n", "\r\n", "\r"}) {
+    std::string text = "# c" + end + kHeader.substr(0, kHeader.size() - 1) + end;
+    text += kRow.substr(0, kRow.size() - 1) + end + with_cell(kRow, 1, "p2");
+    const MetrologyData data = read(text);
+    ASSERT_EQ(data.rows.size(), 2u) << end.size();
+    EXPECT_EQ(data.rows[1].line, 4);
+    EXPECT_EQ(data.rows[1].pose_id, "p2");
+  }
+}
+
+TEST(MetrologyCsvTest, AtMostTheMaxPosesRows) {
+  std::string text = kHeader;
+  for (int i = 0; i < kMaxPoses; ++i) text += with_cell(kRow, 1, "p" + std::to_string(i));
+  EXPECT_EQ(read(text).rows.size(), static_cast<std::size_t>(kMaxPoses));
+  text += with_cell(kRow, 1, "one-more");
+  EXPECT_EQ(error_of(text), "m.csv:" + std::to_string(kMaxPoses + 2) +
+                                ": more than 100000 data rows, the most a metrology CSV may hold");
 }
 
 }  // namespace

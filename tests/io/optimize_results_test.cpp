@@ -11,6 +11,7 @@
 #include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/yaml_document.hpp"
 #include "support/results_dir.hpp"
+#include "support/run_command.hpp"
 
 namespace hexapod::io::optimize_results_test {
 namespace {
@@ -42,9 +43,9 @@ TEST(OptimizeResults, TheOptimumLoadsBackBesideItsHistoryAndReport) {
   }
   EXPECT_EQ(support::file_names(dir),
             (std::set<std::string>{"design.yaml", "history.csv", "optimize.txt", "report.md"}));
-  EXPECT_EQ(read_file_text((dir / "optimize.txt").string()), "TEXT\n");
-  EXPECT_EQ(read_file_text((dir / "history.csv").string()), history_csv(result.solve));
-  EXPECT_EQ(read_file_text((dir / "report.md").string()),
+  EXPECT_EQ(support::read_file((dir / "optimize.txt").string()), "TEXT\n");
+  EXPECT_EQ(support::read_file((dir / "history.csv").string()), history_csv(result.solve));
+  EXPECT_EQ(support::read_file((dir / "report.md").string()),
             optimize_markdown(run.input, result, run.context, {}));
   const Design optimum = load_design_file((dir / "design.yaml").string());
   EXPECT_EQ(optimum.name, result.optimum.design.name);
@@ -67,9 +68,9 @@ TEST(OptimizeResults, AParetoSweepWritesADesignAndATextPerPoint) {
   EXPECT_EQ(support::file_names(dir),
             (std::set<std::string>{"pareto-1.txt", "pareto-1.yaml", "pareto-2.txt", "pareto-2.yaml",
                                    "pareto.csv", "pareto.txt", "report.md"}));
-  EXPECT_EQ(read_file_text((dir / "report.md").string()),
+  EXPECT_EQ(support::read_file((dir / "report.md").string()),
             "# " + run.problem.spec.name + "\n\n```\nTEXT\n```\n\n");
-  EXPECT_EQ(read_file_text((dir / "pareto-2.txt").string()),
+  EXPECT_EQ(support::read_file((dir / "pareto-2.txt").string()),
             optimize_text(run.input, points[1].result, run.context));
   EXPECT_TRUE(load_design_file((dir / "pareto-1.yaml").string()).rings.has_value());
   std::filesystem::remove_all(dir);

@@ -12,6 +12,7 @@
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/yaml_document.hpp"
 #include "support/results_dir.hpp"
+#include "support/run_command.hpp"
 
 namespace hexapod::io::plan_results_test {
 namespace {
@@ -31,9 +32,9 @@ TEST(PlanResults, TheDirectoryHoldsThePosesAndTheReport) {
   }
   EXPECT_EQ(support::file_names(dir),
             (std::set<std::string>{"plan.json", "plan.txt", "poses.csv"}));
-  EXPECT_EQ(read_file_text((dir / "plan.txt").string()), "TEXT\n");
-  EXPECT_EQ(read_file_text((dir / "plan.json").string()), "{}\n");
-  EXPECT_EQ(read_file_text((dir / "poses.csv").string()),
+  EXPECT_EQ(support::read_file((dir / "plan.txt").string()), "TEXT\n");
+  EXPECT_EQ(support::read_file((dir / "plan.json").string()), "{}\n");
+  EXPECT_EQ(support::read_file((dir / "poses.csv").string()),
             plan_poses_csv(nominal, request, run, context));
   EXPECT_EQ(read_metrology_file((dir / "poses.csv").string()).rows.size(), 10u);
   std::filesystem::remove_all(dir);

@@ -12,6 +12,7 @@
 
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/input_error.hpp"
+#include "hexapod/io/input_limits.hpp"
 
 namespace hexapod::io::problem_loader_test {
 namespace {
@@ -747,8 +748,8 @@ class NeedsTest : public ::testing::Test {
   const std::string requirements_ = dir_.file("req.yaml");
 };
 
-const std::string kTolerances = "tolerances: {source: rfi, x: 25 um}\n";
-const std::string kRange = "range_of_motion: {source: rfi, x: 5 mm}\n";
+const std::string kTolerances = "tolerances: {source: rfi, basis: b, x: 25 um}\n";
+const std::string kRange = "range_of_motion: {source: rfi, basis: b, x: 5 mm}\n";
 const std::string kFullDesign = kPayload + kLegsBlock;
 
 TEST_F(NeedsTest, Resolution) {
@@ -762,11 +763,11 @@ TEST_F(NeedsTest, Resolution) {
 
 TEST_F(NeedsTest, Load) {
   EXPECT_EQ(
-      error_with(kFullDesign, "actuator: {source: rfi, step: 3 um}\n" + kTolerances,
+      error_with(kFullDesign, "actuator: {source: rfi, basis: b, step: 3 um}\n" + kTolerances,
                  "constraints: [load]\n"),
       "p.yaml:8:15: constraints[1]: the load constraint" + in_requirements("actuator.load_rating"));
   EXPECT_EQ(
-      error_with("", "actuator: {source: rfi, load_rating: 25 kN}\n", "constraints: [load]\n"),
+      error_with("", "actuator: {source: rfi, basis: b, load_rating: 25 kN}\n", "constraints: [load]\n"),
       "p.yaml:8:15: constraints[1]: the load constraint" + in_design("payload.mass"));
 }
 
@@ -784,7 +785,7 @@ TEST_F(NeedsTest, RangeFamilies) {
 }
 
 TEST_F(NeedsTest, FirstModeFamily) {
-  const std::string mode = "first_mode: {source: rfi, min_frequency: 20 Hz}\n";
+  const std::string mode = "first_mode: {source: rfi, basis: b, min_frequency: 20 Hz}\n";
   EXPECT_EQ(
       error_with(kFullDesign, "", "constraints: [first_mode]\n"),
       "p.yaml:8:15: constraints[1]: the first_mode constraint" + in_requirements("first_mode"));
@@ -825,6 +826,8 @@ TEST(ProblemLoaderErrorTest, BadPareto) {
                        "'first_mode'?"));
   EXPECT_EQ(with("  metric: first_mode\n  from: 20 Hz\n  to: 30 Hz\n  points: 1\n"),
             "p.yaml:12:11: pareto.points: must be at least 2, got '1'");
+  EXPECT_EQ(with("  metric: first_mode\n  from: 20 Hz\n  to: 30 Hz\n  points: 1001\n"),
+            "p.yaml:12:11: pareto.points: must be at most 1000, got '1001'");
   EXPECT_EQ(with("  metric: first_mode\n  from: 20 Hz\n  to: 30 Hz\n  points: 2.5\n"),
             "p.yaml:12:11: pareto.points: expected an integer, got '2.5'");
   EXPECT_EQ(with("  metric: first_mode\n  from: 20 Hz\n  to: 20 Hz\n  points: 3\n"),
@@ -892,8 +895,16 @@ TEST(ProblemLoaderErrorTest, BadSolverNumbers) {
   const auto with = [](const std::string& line) { return error_of(kBase + "solver:\n" + line); };
   EXPECT_EQ(with("  starts: 0\n"), "p.yaml:9:11: solver.starts: must be at least 1, got '0'");
   EXPECT_EQ(with("  starts: two\n"), "p.yaml:9:11: solver.starts: expected an integer, got 'two'");
+  // Every count is bounded as its CLI option is (io/input_limits.hpp).
   EXPECT_EQ(with("  starts: 99999999999\n"),
-            "p.yaml:9:11: solver.starts: must be at most 2147483647, got '99999999999'");
+            "p.yaml:9:11: solver.starts: must be at most 100000, got '99999999999'");
+  EXPECT_EQ(with("  starts: " + std::to_string(kMaxStarts + 1) + "\n"),
+            "p.yaml:9:11: solver.starts: must be at most 100000, got '100001'");
+  EXPECT_EQ(load(kBase + "solver: {starts: " + std::to_string(kMaxStarts) + "}\n").solver.starts,
+            kMaxStarts);
+  EXPECT_EQ(with("  threads: 1025\n"), "p.yaml:9:12: solver.threads: must be at most 1024, got '1025'");
+  EXPECT_EQ(with("  max_evaluations: 1000001\n"),
+            "p.yaml:9:20: solver.max_evaluations: must be at most 1000000, got '1000001'");
   EXPECT_EQ(with("  seed: -1\n"), "p.yaml:9:9: solver.seed: must be at least 0, got '-1'");
   EXPECT_EQ(with("  seed: 1.5\n"), "p.yaml:9:9: solver.seed: expected an integer, got '1.5'");
   EXPECT_EQ(with("  max_evaluations: 0\n"),

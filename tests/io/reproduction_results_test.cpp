@@ -10,6 +10,7 @@
 #include "hexapod/io/plot.hpp"
 #include "hexapod/io/yaml_document.hpp"
 #include "support/results_dir.hpp"
+#include "support/run_command.hpp"
 
 namespace hexapod::io::reproduction_results_test {
 namespace {
@@ -27,7 +28,7 @@ TEST(ReproductionResults, TheNotesFiguresBesideTheMarkdown) {
     for (const char* ext : {".gp", ".png", ".svg"})
       expected.insert("figure-" + std::to_string(figure) + ext);
   EXPECT_EQ(support::file_names(dir), expected);
-  EXPECT_EQ(read_file_text((dir / "reproduction.md").string()), "MARKDOWN\n");
+  EXPECT_EQ(support::read_file((dir / "reproduction.md").string()), "MARKDOWN\n");
   std::filesystem::remove_all(dir);
 }
 

@@ -46,7 +46,7 @@ std::string error_of(const std::string& yaml) {
 const std::string kWithRange =
     "name: t\n"
     "range_of_motion:\n"
-    "  source: assumption\n"
+    "  source: assumption\n  basis: b\n"
     "  x: 5 mm\n";
 
 void expect_axis(const std::optional<double>& actual, double expected, const char* axis) {
@@ -223,7 +223,7 @@ TEST(RequirementsLoaderTest, RangeAxisSymmetricAndAsymmetric) {
 
 TEST(RequirementsLoaderTest, EverySourceKind) {
   const auto kind = [](const std::string& source) {
-    return load("name: t\nfirst_mode:\n  source: " + source + "\n  min_frequency: 1 Hz\n")
+    return load("name: t\nfirst_mode:\n  source: " + source + "\n  basis: b\n  min_frequency: 1 Hz\n")
         .first_mode->provenance.kind;
   };
   EXPECT_EQ(kind("rfi"), SourceKind::kRfi);
@@ -232,17 +232,28 @@ TEST(RequirementsLoaderTest, EverySourceKind) {
   EXPECT_EQ(kind("assumption"), SourceKind::kAssumption);
 }
 
-TEST(RequirementsLoaderTest, BasisIsOptional) {
-  const Requirements r = load("name: t\nfirst_mode:\n  source: note\n  min_frequency: 12.5 Hz\n");
+TEST(RequirementsLoaderTest, SourceInAnyCaseAsTheReportsPrintIt) {
+  const Requirements r =
+      load("name: t\nfirst_mode:\n  source: RFI\n  basis: b\n  min_frequency: 12.5 Hz\n");
   ASSERT_TRUE(r.first_mode.has_value());
-  EXPECT_EQ(r.first_mode->provenance.kind, SourceKind::kNote);
-  EXPECT_EQ(r.first_mode->provenance.basis, "");
-  EXPECT_DOUBLE_EQ(r.first_mode->min_frequency, 12.5);
+  EXPECT_EQ(r.first_mode->provenance.kind, SourceKind::kRfi);
+  EXPECT_EQ(std::string(source_kind_name(r.first_mode->provenance.kind)), "RFI");
+  EXPECT_EQ(load("name: t\nfirst_mode:\n  source: Assumption\n  basis: b\n  min_frequency: 1 Hz\n")
+                .first_mode->provenance.kind,
+            SourceKind::kAssumption);
+}
+
+TEST(RequirementsErrorTest, EveryBlockSaysItsBasis) {
+  EXPECT_EQ(error_of("name: t\nfirst_mode:\n  source: note\n  min_frequency: 12.5 Hz\n"),
+            "req.yaml:2:1: first_mode: missing required key 'basis'");
+  EXPECT_EQ(error_of("name: t\nfirst_mode:\n  source: note\n  basis: \" \"\n  min_frequency: 1 Hz\n"),
+            "req.yaml:4:10: first_mode.basis: must not be empty: say where the values come from or "
+            "why");
 }
 
 TEST(RequirementsLoaderTest, StrokeAsAbsoluteLength) {
   const Requirements r =
-      load(kWithRange + "stroke:\n  source: assumption\n  length: [650 mm, 720 mm]\n");
+      load(kWithRange + "stroke:\n  source: assumption\n  basis: b\n  length: [650 mm, 720 mm]\n");
   ASSERT_TRUE(r.stroke.has_value());
   EXPECT_FALSE(r.stroke->relative_to_nominal);
   for (int i = 0; i < kLegs; ++i) {
@@ -254,7 +265,7 @@ TEST(RequirementsLoaderTest, StrokeAsAbsoluteLength) {
 TEST(RequirementsLoaderTest, StrokeAsSixPerLegPairs) {
   const Requirements change = load(kWithRange +
                                    "stroke:\n"
-                                   "  source: assumption\n"
+                                   "  source: assumption\n  basis: b\n"
                                    "  change: [[-1 mm, 1 mm], [-2 mm, 2 mm], [-3 mm, 3 mm],\n"
                                    "           [-4 mm, 4 mm], [-5 mm, 5 mm], [0 mm, 6 mm]]\n");
   ASSERT_TRUE(change.stroke.has_value());
@@ -268,7 +279,7 @@ TEST(RequirementsLoaderTest, StrokeAsSixPerLegPairs) {
 
   const Requirements length = load(kWithRange +
                                    "stroke:\n"
-                                   "  source: assumption\n"
+                                   "  source: assumption\n  basis: b\n"
                                    "  length:\n"
                                    "    - [650 mm, 720 mm]\n"
                                    "    - [651 mm, 721 mm]\n"
@@ -287,7 +298,7 @@ TEST(RequirementsLoaderTest, StrokeAsSixPerLegPairs) {
 TEST(RequirementsLoaderTest, ClearanceWithSixDiameters) {
   const Requirements r = load(kWithRange +
                               "clearance:\n"
-                              "  source: assumption\n"
+                              "  source: assumption\n  basis: b\n"
                               "  leg_diameter: [90 mm, 91 mm, 92 mm, 93 mm, 94 mm, 95 mm]\n"
                               "  min_gap: 0 mm\n");
   ASSERT_TRUE(r.clearance.has_value());
@@ -297,7 +308,7 @@ TEST(RequirementsLoaderTest, ClearanceWithSixDiameters) {
 }
 
 TEST(RequirementsLoaderTest, JointConeAxes) {
-  const std::string cone = kWithRange + "joint_cone:\n  source: assumption\n  half_angle: 89 deg\n";
+  const std::string cone = kWithRange + "joint_cone:\n  source: assumption\n  basis: b\n  half_angle: 89 deg\n";
   const Requirements by_default = load(cone);
   ASSERT_TRUE(by_default.joint_cone.has_value());
   EXPECT_DOUBLE_EQ(by_default.joint_cone->half_angle, 89 * kDeg);
@@ -308,7 +319,7 @@ TEST(RequirementsLoaderTest, JointConeAxes) {
 
 TEST(RequirementsLoaderTest, ConditioningLengthScale) {
   const Requirements r =
-      load("name: t\nconditioning:\n  source: note\n  max_condition: 1\n  length_scale: 900 mm\n");
+      load("name: t\nconditioning:\n  source: note\n  basis: b\n  max_condition: 1\n  length_scale: 900 mm\n");
   ASSERT_TRUE(r.conditioning.has_value());
   EXPECT_EQ(r.conditioning->max_condition, 1);
   expect_axis(r.conditioning->length_scale, 900 * kMm, "length_scale");
@@ -318,7 +329,7 @@ TEST(RequirementsLoaderTest, DeflectionWithMaxAndAlignment) {
   const Requirements r = load(
       "name: t\n"
       "deflection:\n"
-      "  source: rfi\n"
+      "  source: rfi\n  basis: b\n"
       "  max: {x: 25 um, theta_y: 2 arcsec}\n"
       "  aligned_at: [30 deg, 45 deg]\n");
   ASSERT_TRUE(r.deflection.has_value());
@@ -335,7 +346,7 @@ TEST(RequirementsLoaderTest, CorrectedDeflectionWithACorrectionRange) {
   const Requirements r = load(
       "name: t\n"
       "deflection:\n"
-      "  source: note\n"
+      "  source: note\n  basis: b\n"
       "  corrected: true\n"
       "  max:\n"
       "    z: 1 mm\n");
@@ -348,7 +359,7 @@ TEST(RequirementsLoaderTest, FocusMoveWithExplicitMaxNeedsNoTolerances) {
   const Requirements r = load(
       "name: t\n"
       "focus_move:\n"
-      "  source: note\n"
+      "  source: note\n  basis: b\n"
       "  max:\n"
       "    x: 30 um\n"
       "    theta_x: 1.5 arcsec\n");
@@ -358,14 +369,14 @@ TEST(RequirementsLoaderTest, FocusMoveWithExplicitMaxNeedsNoTolerances) {
   expect_axis(r.focus_move->limit[3], 1.5 * kArcsec, "theta_x");
   EXPECT_FALSE(r.focus_move->limit[2].has_value());
   const Requirements moved = load(
-      "name: t\ntolerances:\n  source: rfi\n  z: 5 um\n"
-      "focus_move:\n  source: note\n  distance: 2 mm\n");
+      "name: t\ntolerances:\n  source: rfi\n  basis: b\n  z: 5 um\n"
+      "focus_move:\n  source: note\n  basis: b\n  distance: 2 mm\n");
   EXPECT_DOUBLE_EQ(moved.focus_move->distance, 2 * kMm);
   EXPECT_TRUE(none_set(moved.focus_move->limit));
 }
 
 TEST(RequirementsLoaderTest, ActuatorLoadRatingAloneNeedsNoTolerances) {
-  const Requirements r = load("name: t\nactuator:\n  source: assumption\n  load_rating: 4 kN\n");
+  const Requirements r = load("name: t\nactuator:\n  source: assumption\n  basis: b\n  load_rating: 4 kN\n");
   ASSERT_TRUE(r.actuator.has_value());
   EXPECT_FALSE(r.actuator->step.has_value());
   expect_axis(r.actuator->load_rating, 4e3, "load_rating");
@@ -389,11 +400,11 @@ TEST(RequirementsLoaderTest, RestrictedOrientations) {
 
   // The limits themselves are allowed; one key alone keeps the other's default.
   const Requirements edge =
-      load("name: t\norientations:\n  source: note\n  zenith_angle: [0 deg, 180 deg]\n");
+      load("name: t\norientations:\n  source: note\n  basis: b\n  zenith_angle: [0 deg, 180 deg]\n");
   EXPECT_DOUBLE_EQ(edge.orientations.range.theta_max, 180 * kDeg);
   EXPECT_DOUBLE_EQ(edge.orientations.range.gamma_max, 360 * kDeg);
   const Requirements turn =
-      load("name: t\norientations:\n  source: note\n  rotation: [-180 deg, 180 deg]\n");
+      load("name: t\norientations:\n  source: note\n  basis: b\n  rotation: [-180 deg, 180 deg]\n");
   EXPECT_TRUE(turn.orientations.range.full_rotation());
   EXPECT_DOUBLE_EQ(turn.orientations.range.theta_max, 90 * kDeg);
 }
@@ -412,128 +423,128 @@ TEST(RequirementsErrorTest, MissingSource) {
 
 TEST(RequirementsErrorTest, UnknownSourceKind) {
   EXPECT_EQ(
-      error_of("name: t\ntolerances:\n  source: guess\n  x: 25 um\n"),
+      error_of("name: t\ntolerances:\n  source: guess\n  basis: b\n  x: 25 um\n"),
       "req.yaml:3:11: tolerances.source: unknown source 'guess' (rfi, spec, note, assumption)");
 }
 
 TEST(RequirementsErrorTest, UnknownTopLevelKeyWithDidYouMean) {
-  EXPECT_TRUE(Contains(error_of("name: t\ntolerance:\n  source: rfi\n  x: 25 um\n"),
+  EXPECT_TRUE(Contains(error_of("name: t\ntolerance:\n  source: rfi\n  basis: b\n  x: 25 um\n"),
                        "req.yaml:2:1: tolerance: unknown key, did you mean 'tolerances'? (known "
                        "keys: name, source, plane, orientations, tolerances, actuator, "));
 }
 
 TEST(RequirementsErrorTest, UnknownKeyInsideABlock) {
   EXPECT_TRUE(Contains(
-      error_of("name: t\nfirst_mode:\n  source: note\n  min_frequncy: 20 Hz\n"),
-      "req.yaml:4:3: first_mode.min_frequncy: unknown key, did you mean 'min_frequency'?"));
+      error_of("name: t\nfirst_mode:\n  source: note\n  basis: b\n  min_frequncy: 20 Hz\n"),
+      "req.yaml:5:3: first_mode.min_frequncy: unknown key, did you mean 'min_frequency'?"));
   const std::string far = error_of(kWithRange +
                                    "clearance:\n"
-                                   "  source: assumption\n"
+                                   "  source: assumption\n  basis: b\n"
                                    "  leg_diameter: 90 mm\n"
                                    "  min_gap: 10 mm\n"
                                    "  colour: red\n");
   EXPECT_EQ(far,
-            "req.yaml:9:3: clearance.colour: unknown key (known keys: source, basis, leg_diameter, "
+            "req.yaml:11:3: clearance.colour: unknown key (known keys: source, basis, leg_diameter, "
             "min_gap)");
   // The axis mappings of deflection and focus_move have no source or basis.
-  EXPECT_TRUE(Contains(error_of("name: t\ndeflection:\n  source: note\n  max:\n    source: rfi\n"),
-                       "req.yaml:5:5: deflection.max.source: unknown key (known keys: x, y, z, "));
+  EXPECT_TRUE(Contains(error_of("name: t\ndeflection:\n  source: note\n  basis: b\n  max:\n    source: rfi\n"),
+                       "req.yaml:6:5: deflection.max.source: unknown key (known keys: x, y, z, "));
 }
 
 TEST(RequirementsErrorTest, LengthWithoutUnit) {
-  EXPECT_TRUE(Contains(error_of("name: t\ntolerances:\n  source: rfi\n  x: 25\n"),
-                       "req.yaml:4:6: tolerances.x: missing unit: expected a length such as "));
+  EXPECT_TRUE(Contains(error_of("name: t\ntolerances:\n  source: rfi\n  basis: b\n  x: 25\n"),
+                       "req.yaml:5:6: tolerances.x: missing unit: expected a length such as "));
 }
 
 TEST(RequirementsErrorTest, WrongDimension) {
   EXPECT_TRUE(Contains(error_of("name: t\n"
                                 "tolerances:\n"
-                                "  source: rfi\n"
+                                "  source: rfi\n  basis: b\n"
                                 "  x: 25 um\n"
                                 "actuator:\n"
-                                "  source: assumption\n"
+                                "  source: assumption\n  basis: b\n"
                                 "  step: 3 deg\n"),
-                       "req.yaml:7:9: actuator.step: unit 'deg' is an angle, not a length"));
-  EXPECT_TRUE(Contains(error_of("name: t\ntolerances:\n  source: rfi\n  theta_x: 1 um\n"),
-                       "req.yaml:4:12: tolerances.theta_x: unit 'um' is a length, not an angle"));
+                       "req.yaml:9:9: actuator.step: unit 'deg' is an angle, not a length"));
+  EXPECT_TRUE(Contains(error_of("name: t\ntolerances:\n  source: rfi\n  basis: b\n  theta_x: 1 um\n"),
+                       "req.yaml:5:12: tolerances.theta_x: unit 'um' is a length, not an angle"));
   EXPECT_TRUE(
-      Contains(error_of("name: t\nconditioning:\n  source: note\n  max_condition: 50 mm\n"),
-               "req.yaml:4:18: conditioning.max_condition: unexpected 'mm' after the number"));
+      Contains(error_of("name: t\nconditioning:\n  source: note\n  basis: b\n  max_condition: 50 mm\n"),
+               "req.yaml:5:18: conditioning.max_condition: unexpected 'mm' after the number"));
 }
 
 TEST(RequirementsErrorTest, NotFinite) {
-  EXPECT_EQ(error_of("name: t\ntolerances:\n  source: rfi\n  x: nan um\n"),
-            "req.yaml:4:6: tolerances.x: value is not finite: 'nan'");
-  EXPECT_EQ(error_of("name: t\ntolerances:\n  source: rfi\n  theta_x: inf arcsec\n"),
-            "req.yaml:4:12: tolerances.theta_x: value is not finite: 'inf'");
-  EXPECT_TRUE(Contains(error_of("name: t\nconditioning:\n  source: note\n  max_condition: nan\n"),
-                       "req.yaml:4:18: conditioning.max_condition: value is not finite"));
-  EXPECT_TRUE(Contains(error_of("name: t\nfirst_mode:\n  source: note\n  min_frequency: .inf\n"),
-                       "req.yaml:4:18: first_mode.min_frequency: "));
+  EXPECT_EQ(error_of("name: t\ntolerances:\n  source: rfi\n  basis: b\n  x: nan um\n"),
+            "req.yaml:5:6: tolerances.x: value is not finite: 'nan'");
+  EXPECT_EQ(error_of("name: t\ntolerances:\n  source: rfi\n  basis: b\n  theta_x: inf arcsec\n"),
+            "req.yaml:5:12: tolerances.theta_x: value is not finite: 'inf'");
+  EXPECT_TRUE(Contains(error_of("name: t\nconditioning:\n  source: note\n  basis: b\n  max_condition: nan\n"),
+                       "req.yaml:5:18: conditioning.max_condition: value is not finite"));
+  EXPECT_TRUE(Contains(error_of("name: t\nfirst_mode:\n  source: note\n  basis: b\n  min_frequency: .inf\n"),
+                       "req.yaml:5:18: first_mode.min_frequency: "));
 }
 
 TEST(RequirementsErrorTest, NegativeOrZeroTolerance) {
-  EXPECT_EQ(error_of("name: t\ntolerances:\n  source: rfi\n  z: -5 um\n"),
-            "req.yaml:4:6: tolerances.z: must be positive, got '-5 um'");
-  EXPECT_EQ(error_of("name: t\ntolerances:\n  source: rfi\n  z: 0 um\n"),
-            "req.yaml:4:6: tolerances.z: must be positive, got '0 um'");
+  EXPECT_EQ(error_of("name: t\ntolerances:\n  source: rfi\n  basis: b\n  z: -5 um\n"),
+            "req.yaml:5:6: tolerances.z: must be positive, got '-5 um'");
+  EXPECT_EQ(error_of("name: t\ntolerances:\n  source: rfi\n  basis: b\n  z: 0 um\n"),
+            "req.yaml:5:6: tolerances.z: must be positive, got '0 um'");
 }
 
 TEST(RequirementsErrorTest, TolerancesWithoutAnAxis) {
   // Else the actuator step and a focus move without max would check nothing.
-  EXPECT_EQ(error_of("name: t\ntolerances:\n  source: rfi\n"),
+  EXPECT_EQ(error_of("name: t\ntolerances:\n  source: rfi\n  basis: b\n"),
             "req.yaml:2:1: tolerances: give the tolerance of at least one axis (x, y, z, theta_x, "
             "theta_y, theta_z)");
 }
 
 TEST(RequirementsErrorTest, RangeNotContainingZero) {
-  EXPECT_EQ(error_of("name: t\nrange_of_motion:\n  source: assumption\n  x: [5 mm, 10 mm]\n"),
-            "req.yaml:4:6: range_of_motion.x: the range must contain 0 (the nominal pose), got "
+  EXPECT_EQ(error_of("name: t\nrange_of_motion:\n  source: assumption\n  basis: b\n  x: [5 mm, 10 mm]\n"),
+            "req.yaml:5:6: range_of_motion.x: the range must contain 0 (the nominal pose), got "
             "'5 mm' to '10 mm'");
 }
 
 TEST(RequirementsErrorTest, RangeMinAboveMax) {
-  EXPECT_EQ(error_of("name: t\nrange_of_motion:\n  source: assumption\n  z: [5 mm, -5 mm]\n"),
-            "req.yaml:4:6: range_of_motion.z: expected min < max, got '5 mm' and '-5 mm'");
+  EXPECT_EQ(error_of("name: t\nrange_of_motion:\n  source: assumption\n  basis: b\n  z: [5 mm, -5 mm]\n"),
+            "req.yaml:5:6: range_of_motion.z: expected min < max, got '5 mm' and '-5 mm'");
 }
 
 TEST(RequirementsErrorTest, RangeWithoutAnAxis) {
-  EXPECT_TRUE(Contains(error_of("name: t\nrange_of_motion:\n  source: assumption\n"),
+  EXPECT_TRUE(Contains(error_of("name: t\nrange_of_motion:\n  source: assumption\n  basis: b\n"),
                        "req.yaml:2:1: range_of_motion: give the range of at least one axis"));
 }
 
 TEST(RequirementsErrorTest, RangeEntryOfTheWrongCount) {
-  EXPECT_EQ(error_of("name: t\nrange_of_motion:\n  source: assumption\n  y: [-1 mm, 0 mm, 1 mm]\n"),
-            "req.yaml:4:6: range_of_motion.y: expected 2 values [min, max], got 3");
+  EXPECT_EQ(error_of("name: t\nrange_of_motion:\n  source: assumption\n  basis: b\n  y: [-1 mm, 0 mm, 1 mm]\n"),
+            "req.yaml:5:6: range_of_motion.y: expected 2 values [min, max], got 3");
 }
 
 TEST(RequirementsErrorTest, StrokeWithChangeAndLength) {
   EXPECT_EQ(error_of(kWithRange + "stroke:\n"
-                                  "  source: assumption\n"
+                                  "  source: assumption\n  basis: b\n"
                                   "  change: [-15 mm, 15 mm]\n"
                                   "  length: [650 mm, 720 mm]\n"),
-            "req.yaml:8:11: stroke.length: give either change (about the nominal lengths) or "
+            "req.yaml:10:11: stroke.length: give either change (about the nominal lengths) or "
             "length, not both");
 }
 
 TEST(RequirementsErrorTest, StrokeWithNeitherChangeNorLength) {
-  EXPECT_EQ(error_of(kWithRange + "stroke:\n  source: assumption\n"),
-            "req.yaml:5:1: stroke: missing required key 'change' (or length)");
+  EXPECT_EQ(error_of(kWithRange + "stroke:\n  source: assumption\n  basis: b\n"),
+            "req.yaml:6:1: stroke: missing required key 'change' (or length)");
 }
 
 TEST(RequirementsErrorTest, StrokeChangeNotContainingZero) {
-  EXPECT_EQ(error_of(kWithRange + "stroke:\n  source: assumption\n  change: [1 mm, 5 mm]\n"),
-            "req.yaml:7:11: stroke.change: the change must contain 0 (the nominal length)");
+  EXPECT_EQ(error_of(kWithRange + "stroke:\n  source: assumption\n  basis: b\n  change: [1 mm, 5 mm]\n"),
+            "req.yaml:9:11: stroke.change: the change must contain 0 (the nominal length)");
 }
 
 TEST(RequirementsErrorTest, StrokeLengthNotPositive) {
-  EXPECT_EQ(error_of(kWithRange + "stroke:\n  source: assumption\n  length: [-1 mm, 5 mm]\n"),
-            "req.yaml:7:11: stroke.length: leg lengths must be positive");
+  EXPECT_EQ(error_of(kWithRange + "stroke:\n  source: assumption\n  basis: b\n  length: [-1 mm, 5 mm]\n"),
+            "req.yaml:9:11: stroke.length: leg lengths must be positive");
 }
 
 TEST(RequirementsErrorTest, StrokePerLegPairIsPlaced) {
   EXPECT_EQ(error_of(kWithRange + "stroke:\n"
-                                  "  source: assumption\n"
+                                  "  source: assumption\n  basis: b\n"
                                   "  change:\n"
                                   "    - [-1 mm, 1 mm]\n"
                                   "    - [-1 mm, 1 mm]\n"
@@ -541,38 +552,38 @@ TEST(RequirementsErrorTest, StrokePerLegPairIsPlaced) {
                                   "    - [-1 mm, 1 mm]\n"
                                   "    - [-1 mm, 1 mm]\n"
                                   "    - [2 mm, 1 mm]\n"),
-            "req.yaml:13:7: stroke.change[6]: expected min < max, got '2 mm' and '1 mm'");
+            "req.yaml:15:7: stroke.change[6]: expected min < max, got '2 mm' and '1 mm'");
 }
 
 TEST(RequirementsErrorTest, BlocksCheckedOverTheRangeNeedIt) {
-  EXPECT_EQ(error_of("name: t\nstroke:\n  source: assumption\n  change: [-15 mm, 15 mm]\n"),
+  EXPECT_EQ(error_of("name: t\nstroke:\n  source: assumption\n  basis: b\n  change: [-15 mm, 15 mm]\n"),
             "req.yaml:2:1: stroke: is checked over the range of motion: add a 'range_of_motion' "
             "block");
   EXPECT_TRUE(
-      Contains(error_of("name: t\njoint_cone:\n  source: assumption\n  half_angle: 3 deg\n"),
+      Contains(error_of("name: t\njoint_cone:\n  source: assumption\n  basis: b\n  half_angle: 3 deg\n"),
                "req.yaml:2:1: joint_cone: is checked over the range of motion"));
   EXPECT_TRUE(Contains(
       error_of(
-          "name: t\nclearance:\n  source: assumption\n  leg_diameter: 90 mm\n  min_gap: 1 mm\n"),
+          "name: t\nclearance:\n  source: assumption\n  basis: b\n  leg_diameter: 90 mm\n  min_gap: 1 mm\n"),
       "req.yaml:2:1: clearance: is checked over the range of motion"));
 }
 
 TEST(RequirementsErrorTest, JointConeOfNinetyDegrees) {
-  EXPECT_EQ(error_of(kWithRange + "joint_cone:\n  source: assumption\n  half_angle: 90 deg\n"),
-            "req.yaml:7:15: joint_cone.half_angle: a joint cone half-angle must be less than 90 "
+  EXPECT_EQ(error_of(kWithRange + "joint_cone:\n  source: assumption\n  basis: b\n  half_angle: 90 deg\n"),
+            "req.yaml:9:15: joint_cone.half_angle: a joint cone half-angle must be less than 90 "
             "deg");
 }
 
 TEST(RequirementsErrorTest, UnknownJointAxes) {
   EXPECT_EQ(error_of(kWithRange +
-                     "joint_cone:\n  source: assumption\n  half_angle: 3 deg\n  axes: normal\n"),
-            "req.yaml:8:9: joint_cone.axes: unknown joint axes 'normal' (nominal_leg, "
+                     "joint_cone:\n  source: assumption\n  basis: b\n  half_angle: 3 deg\n  axes: normal\n"),
+            "req.yaml:10:9: joint_cone.axes: unknown joint axes 'normal' (nominal_leg, "
             "plate_normal)");
 }
 
 TEST(RequirementsErrorTest, ConditionBelowOne) {
-  EXPECT_EQ(error_of("name: t\nconditioning:\n  source: assumption\n  max_condition: 0.5\n"),
-            "req.yaml:4:18: conditioning.max_condition: a condition number is at least 1, got "
+  EXPECT_EQ(error_of("name: t\nconditioning:\n  source: assumption\n  basis: b\n  max_condition: 0.5\n"),
+            "req.yaml:5:18: conditioning.max_condition: a condition number is at least 1, got "
             "'0.5'");
 }
 
@@ -580,59 +591,59 @@ TEST(RequirementsErrorTest, DeflectionWithoutMaxNotCorrected) {
   const std::string expected =
       "req.yaml:2:1: deflection: missing required key 'max' (or corrected: true, when an active "
       "loop corrects the deflection)";
-  EXPECT_EQ(error_of("name: t\ndeflection:\n  source: note\n"), expected);
-  EXPECT_EQ(error_of("name: t\ndeflection:\n  source: note\n  corrected: false\n"), expected);
+  EXPECT_EQ(error_of("name: t\ndeflection:\n  source: note\n  basis: b\n"), expected);
+  EXPECT_EQ(error_of("name: t\ndeflection:\n  source: note\n  basis: b\n  corrected: false\n"), expected);
 }
 
 TEST(RequirementsErrorTest, CorrectedDeflectionWithoutMaxNeedsTheRange) {
   // The correction is then checked within the range of motion: without it, nothing would be.
-  EXPECT_EQ(error_of("name: t\ndeflection:\n  source: note\n  corrected: true\n"),
+  EXPECT_EQ(error_of("name: t\ndeflection:\n  source: note\n  basis: b\n  corrected: true\n"),
             "req.yaml:2:1: deflection: a corrected deflection without 'max' is checked within the "
             "range of motion: add a 'range_of_motion' block (or 'max')");
-  EXPECT_NO_THROW(load(kWithRange + "deflection:\n  source: note\n  corrected: true\n"));
+  EXPECT_NO_THROW(load(kWithRange + "deflection:\n  source: note\n  basis: b\n  corrected: true\n"));
 }
 
 TEST(RequirementsErrorTest, DeflectionLimitMappingWithoutAnAxis) {
-  EXPECT_TRUE(Contains(error_of("name: t\ndeflection:\n  source: note\n  max: {}\n"),
-                       "req.yaml:4:3: deflection.max: give a limit for at least one axis"));
+  EXPECT_TRUE(Contains(error_of("name: t\ndeflection:\n  source: note\n  basis: b\n  max: {}\n"),
+                       "req.yaml:5:3: deflection.max: give a limit for at least one axis"));
 }
 
 TEST(RequirementsErrorTest, FocusMoveWithoutMaxOrTolerances) {
-  EXPECT_EQ(error_of("name: t\nfocus_move:\n  source: note\n  distance: 10 mm\n"),
+  EXPECT_EQ(error_of("name: t\nfocus_move:\n  source: note\n  basis: b\n  distance: 10 mm\n"),
             "req.yaml:2:1: focus_move: missing required key 'max' (there are no tolerances to "
             "default to)");
 }
 
 TEST(RequirementsErrorTest, ActuatorStepWithoutTolerances) {
-  EXPECT_EQ(error_of("name: t\nactuator:\n  source: assumption\n  step: 3 um\n"),
+  EXPECT_EQ(error_of("name: t\nactuator:\n  source: assumption\n  basis: b\n  step: 3 um\n"),
             "req.yaml:2:1: actuator: the actuator step is checked against the tolerances: add a "
             "'tolerances' block");
 }
 
 TEST(RequirementsErrorTest, ActuatorWithNeitherStepNorRating) {
-  EXPECT_EQ(error_of("name: t\nactuator:\n  source: assumption\n"),
+  EXPECT_EQ(error_of("name: t\nactuator:\n  source: assumption\n  basis: b\n"),
             "req.yaml:2:1: actuator: missing required key 'step' (or load_rating)");
 }
 
 TEST(RequirementsErrorTest, OrientationsWithNeitherRange) {
-  EXPECT_EQ(error_of("name: t\norientations:\n  source: note\n"),
+  EXPECT_EQ(error_of("name: t\norientations:\n  source: note\n  basis: b\n"),
             "req.yaml:2:1: orientations: give zenith_angle, rotation or both (or leave the block "
             "out)");
 }
 
 TEST(RequirementsErrorTest, AlignedAtOutOfBounds) {
-  EXPECT_EQ(error_of("name: t\ndeflection:\n  source: note\n  max: {x: 1 mm}\n"
+  EXPECT_EQ(error_of("name: t\ndeflection:\n  source: note\n  basis: b\n  max: {x: 1 mm}\n"
                      "  aligned_at: [190 deg, 0 deg]\n"),
-            "req.yaml:5:15: deflection.aligned_at: the zenith angle theta must lie in [0 deg, "
+            "req.yaml:6:15: deflection.aligned_at: the zenith angle theta must lie in [0 deg, "
             "180 deg]");
 }
 
 TEST(RequirementsErrorTest, OrientationsOutOfBounds) {
-  EXPECT_EQ(error_of("name: t\norientations:\n  source: note\n  zenith_angle: [0 deg, 200 deg]\n"),
-            "req.yaml:4:17: orientations.zenith_angle: the zenith angle must lie in [0 deg, 180 "
+  EXPECT_EQ(error_of("name: t\norientations:\n  source: note\n  basis: b\n  zenith_angle: [0 deg, 200 deg]\n"),
+            "req.yaml:5:17: orientations.zenith_angle: the zenith angle must lie in [0 deg, 180 "
             "deg]");
-  EXPECT_EQ(error_of("name: t\norientations:\n  source: note\n  rotation: [0 deg, 361 deg]\n"),
-            "req.yaml:4:13: orientations.rotation: the rotation range must not exceed 360 deg");
+  EXPECT_EQ(error_of("name: t\norientations:\n  source: note\n  basis: b\n  rotation: [0 deg, 361 deg]\n"),
+            "req.yaml:5:13: orientations.rotation: the rotation range must not exceed 360 deg");
 }
 
 TEST(RequirementsErrorTest, EmptyFile) {
@@ -650,13 +661,13 @@ TEST(RequirementsErrorTest, SecondDocument) {
 }
 
 TEST(RequirementsErrorTest, YamlSyntaxError) {
-  EXPECT_TRUE(Contains(error_of("name: t\ntolerances:\n  source: rfi\n  x: [25 um\n"),
-                       "req.yaml:5:1: YAML syntax error: "));
+  EXPECT_TRUE(Contains(error_of("name: t\ntolerances:\n  source: rfi\n  basis: b\n  x: [25 um\n"),
+                       "req.yaml:6:1: YAML syntax error: "));
 }
 
 TEST(RequirementsErrorTest, DuplicateKey) {
-  EXPECT_EQ(error_of("name: t\ntolerances:\n  source: rfi\n  x: 25 um\n  x: 30 um\n"),
-            "req.yaml:5:3: tolerances.x: duplicate key (first given at line 4)");
+  EXPECT_EQ(error_of("name: t\ntolerances:\n  source: rfi\n  basis: b\n  x: 25 um\n  x: 30 um\n"),
+            "req.yaml:6:3: tolerances.x: duplicate key (first given at line 5)");
 }
 
 TEST(RequirementsErrorTest, SequenceOrScalarWhereAMappingIsExpected) {
@@ -666,8 +677,8 @@ TEST(RequirementsErrorTest, SequenceOrScalarWhereAMappingIsExpected) {
             "req.yaml:2:13: deflection: expected a mapping, got 'corrected'");
   EXPECT_EQ(error_of("name: t\nfirst_mode:\n"),
             "req.yaml:2:1: first_mode: expected a mapping, got nothing");
-  EXPECT_EQ(error_of("name: t\nfocus_move:\n  source: note\n  max: [25 um]\n"),
-            "req.yaml:4:8: focus_move.max: expected a mapping, got a sequence");
+  EXPECT_EQ(error_of("name: t\nfocus_move:\n  source: note\n  basis: b\n  max: [25 um]\n"),
+            "req.yaml:5:8: focus_move.max: expected a mapping, got a sequence");
   EXPECT_EQ(error_of("- name: t\n"),
             "req.yaml:1:1: expected a mapping with the keys name, source, plane, orientations, "
             "tolerances, actuator, range_of_motion, stroke, joint_cone, clearance, conditioning, "
@@ -682,21 +693,21 @@ TEST(RequirementsErrorTest, UnknownPlane) {
 
 TEST(RequirementsErrorTest, FiveLegDiameters) {
   EXPECT_EQ(error_of(kWithRange + "clearance:\n"
-                                  "  source: assumption\n"
+                                  "  source: assumption\n  basis: b\n"
                                   "  leg_diameter: [90 mm, 90 mm, 90 mm, 90 mm, 90 mm]\n"
                                   "  min_gap: 10 mm\n"),
-            "req.yaml:7:17: clearance.leg_diameter: expected 6 diameters, one per leg, got 5");
+            "req.yaml:9:17: clearance.leg_diameter: expected 6 diameters, one per leg, got 5");
 }
 
 TEST(RequirementsErrorTest, NegativeGap) {
   EXPECT_EQ(error_of(kWithRange +
-                     "clearance:\n  source: assumption\n  leg_diameter: 90 mm\n  min_gap: -1 mm\n"),
-            "req.yaml:8:12: clearance.min_gap: must not be negative, got '-1 mm'");
+                     "clearance:\n  source: assumption\n  basis: b\n  leg_diameter: 90 mm\n  min_gap: -1 mm\n"),
+            "req.yaml:10:12: clearance.min_gap: must not be negative, got '-1 mm'");
 }
 
 TEST(RequirementsErrorTest, CorrectedThatIsNotABool) {
-  EXPECT_EQ(error_of("name: t\ndeflection:\n  source: note\n  corrected: maybe\n"),
-            "req.yaml:4:14: deflection.corrected: expected true or false, got 'maybe'");
+  EXPECT_EQ(error_of("name: t\ndeflection:\n  source: note\n  basis: b\n  corrected: maybe\n"),
+            "req.yaml:5:14: deflection.corrected: expected true or false, got 'maybe'");
 }
 
 // --- Files on disk ---------------------------------------------------------------------------
@@ -716,7 +727,7 @@ TEST(RequirementsFileTest, DirectoryIsNotARequirementSet) {
     load_requirements_file(kRequirementsDir);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), kRequirementsDir + ": cannot open: Is a directory");
+    EXPECT_EQ(std::string(e.what()), kRequirementsDir + ": not a regular file (a directory)");
   }
 }
 

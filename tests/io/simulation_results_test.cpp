@@ -13,6 +13,7 @@
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/yaml_document.hpp"
 #include "support/results_dir.hpp"
+#include "support/run_command.hpp"
 
 namespace hexapod::io::simulation_results_test {
 namespace {
@@ -52,7 +53,7 @@ TEST(SimulationResults, TheDirectoryHoldsTheDataAndTheTruth) {
     out.commit();
   }
   EXPECT_EQ(support::file_names(dir), (std::set<std::string>{"data.csv", "truth.yaml"}));
-  const std::string csv = read_file_text((dir / "data.csv").string());
+  const std::string csv = support::read_file((dir / "data.csv").string());
   const std::string header = "# Simulated by hexapod simulate-metrology from built-in default\n# " +
                              simulation_settings_text(context.settings) + "\n";
   EXPECT_EQ(csv.rfind(header, 0), 0u) << csv.substr(0, 300);

@@ -47,6 +47,19 @@ TEST(YamlDocumentTest, UnknownKeyDidYouMeanWithinTwoEdits) {
   EXPECT_EQ(unknown_key_message("zzz", kKnown), "unknown key (known keys: alpha, beta, gamma)");
 }
 
+TEST(YamlDocumentTest, DidYouMeanOnlyForAPlausibleTypo) {
+  constexpr std::string_view kColumns[] = {"qw", "qx", "x_mm", "L1_mm", "from", "min"};
+  // A swap of neighbours is one edit.
+  EXPECT_EQ(did_you_mean("form", kColumns), ", did you mean 'from'?");
+  EXPECT_EQ(did_you_mean("mn", kColumns), ", did you mean 'min'?");
+  EXPECT_EQ(did_you_mean("x_m", kColumns), ", did you mean 'x_mm'?");
+  // Two edits change all of "L1" into "qw": no likely typo of a two-letter name.
+  EXPECT_EQ(did_you_mean("L1", kColumns), "");
+  EXPECT_EQ(did_you_mean("zz", kColumns), "");
+  // A name far longer than any known one is not compared at all.
+  EXPECT_EQ(did_you_mean(std::string(100000, 'q'), kColumns), "");
+}
+
 TEST(YamlDocumentTest, Join) {
   EXPECT_EQ(join(kKnown), "alpha, beta, gamma");
   EXPECT_EQ(join({}), "");
@@ -108,25 +121,27 @@ TEST(YamlDocumentTest, DuplicateKeyNestedInASequence) {
   EXPECT_EQ(below->path, "p[1].x");
 }
 
-constexpr std::string_view kTopKeys[] = {"name", "size"};
-
 YAML::Node load_thing(const std::string& text) {
-  return load_mapping_document(text, "f.yaml", "thing", kTopKeys);
+  return load_mapping_document(text, "f.yaml", FileKind::kProblem);
 }
 
+const std::string kProblemKeyList =
+    "name, description, design, requirements, parametrization, variables, objective, "
+    "constraints, pareto, solver";
+
 TEST(YamlDocumentTest, LoadMappingDocument) {
-  const YAML::Node root = load_thing("name: x\nsize: 2\n");
+  const YAML::Node root = load_thing("name: x\nsolver: 2\n");
   EXPECT_EQ(root["name"].Scalar(), "x");
   EXPECT_EQ(error_of([] { load_thing(""); }),
-            "f.yaml: the thing is empty: expected a mapping with the keys name, size");
+            "f.yaml: the problem is empty: expected a mapping with the keys " + kProblemKeyList);
   EXPECT_EQ(error_of([] { load_thing("# a comment\n"); }),
-            "f.yaml: the thing is empty: expected a mapping with the keys name, size");
+            "f.yaml: the problem is empty: expected a mapping with the keys " + kProblemKeyList);
   EXPECT_EQ(error_of([] { load_thing("- 1\n- 2\n"); }),
-            "f.yaml:1:1: expected a mapping with the keys name, size, got a sequence");
+            "f.yaml:1:1: expected a mapping with the keys " + kProblemKeyList + ", got a sequence");
   EXPECT_EQ(error_of([] { load_thing("\nhello\n"); }),
-            "f.yaml:2:1: expected a mapping with the keys name, size, got 'hello'");
+            "f.yaml:2:1: expected a mapping with the keys " + kProblemKeyList + ", got 'hello'");
   EXPECT_EQ(error_of([] { load_thing("name: x\n---\nname: y\n"); }),
-            "f.yaml:3:1: a second YAML document: a thing file holds one");
+            "f.yaml:3:1: a second YAML document: a problem file holds one");
   EXPECT_EQ(error_of([] { load_thing("name: x\nname: y\n"); }),
             "f.yaml:2:1: name: duplicate key (first given at line 1)");
   EXPECT_TRUE(
@@ -140,10 +155,29 @@ TEST(YamlDocumentTest, DocumentsAndMarkersFoundByTheFuzzers) {
   EXPECT_EQ(error_of([] { load_thing("# c\n  , x\n"); }),
             "f.yaml:2:3: YAML syntax error: ',' does not start a YAML node");
   EXPECT_EQ(error_of([] { load_thing("name: x\n---\n,\n"); }),
-            "f.yaml:3:1: a second YAML document: a thing file holds one");
+            "f.yaml:3:1: a second YAML document: a problem file holds one");
   // Markers that open the only document, or close it with nothing after, are fine.
   EXPECT_EQ(load_thing("%YAML 1.2\n---\nname: x\n...\n")["name"].Scalar(), "x");
   EXPECT_EQ(load_thing("--- {name: x}\n---\n# nothing\n")["name"].Scalar(), "x");
+}
+
+TEST(YamlDocumentTest, LineEndsOfEveryKindAndAByteOrderMark) {
+  for (const std::string& text :
+       {std::string("name: x\nsolver: 2\n"), std::string("name: x\r\nsolver: 2\r\n"),
+        std::string("name: x\rsolver: 2\r"), std::string("\xEF\xBB\xBFname: x\nsolver: 2\n")}) {
+    const YAML::Node root = load_thing(text);
+    EXPECT_EQ(root["name"].Scalar(), "x");
+    EXPECT_EQ(root["solver"].Scalar(), "2");
+  }
+  // CR-only line ends count lines like any others.
+  EXPECT_EQ(error_of([] { load_thing("name: x\rname: y\r"); }),
+            "f.yaml:2:1: name: duplicate key (first given at line 1)");
+}
+
+TEST(YamlDocumentTest, AWholeFileReadAsOneScalarIsCutInTheMessage) {
+  const std::string message = error_of([] { load_thing(std::string(100000, 'a')); });
+  EXPECT_EQ(message, "f.yaml:1:1: expected a mapping with the keys " + kProblemKeyList + ", got '" +
+                         std::string(60, 'a') + "\u2026' (100000 characters)");
 }
 
 TEST(YamlDocumentTest, ReadItemsCounts) {
@@ -187,12 +221,6 @@ TEST(YamlDocumentTest, PlaceWrittenByAnOverride) {
   EXPECT_EQ(error_of([&] { doc.fail({"a.c", mark_at(3, 1)}, "bad"); }), "f.yaml:4:2: a.c: bad");
   EXPECT_EQ(doc.overrides_inside("a"), " (with --set a.b=[1, 2])");
   EXPECT_EQ(doc.overrides_inside("a.b"), "");
-}
-
-TEST(YamlDocumentTest, ReadFileTextOfAMissingFile) {
-  const std::string path = ::testing::TempDir() + "no-such-yaml-document.yaml";
-  EXPECT_EQ(error_of([&] { read_file_text(path); }),
-            path + ": cannot open: No such file or directory");
 }
 
 }  // namespace

@@ -471,7 +471,8 @@ MetrologyData read_metrology_text(const std::string& raw_text, const std::string
   if (!reader.next_line(&line)) {
     reader.fail_file("no header row (the file is empty or holds only blank and comment lines)");
   }
-  if (line.find(',') == std::string_view::npos) {
+  // A first line "key: ..." is YAML: say which kind of file it is, if its keys tell.
+  if (!yaml_top_level_keys(line).empty()) {
     if (const std::optional<FileKind> kind = yaml_kind_of(yaml_top_level_keys(text)))
       reader.fail_line(wrong_kind_message(*kind, FileKind::kMetrology));
   }
