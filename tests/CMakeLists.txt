@@ -121,6 +121,7 @@ hexapod_add_tests(
   cli
   SOURCES analyze_cli_test.cpp
           bad_input_cli_test.cpp
+          bad_input_files_cli_test.cpp
           bad_inputs_corpus_test.cpp
           calibrate_cli_test.cpp
           calibration_options_cli_test.cpp
