@@ -119,8 +119,8 @@ TEST(BadInputFilesCli, ABillionLaughsStopsAtOnceInEveryYamlLoader) {
 
 TEST(BadInputFilesCli, AHugeCellIsCutInTheMessage) {
   const std::string cell(1 << 20, 'a');
-  const fs::path csv = write("cell.csv", "pose_id,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg," + cell +
-                                             ",L1_mm\n");
+  const fs::path csv =
+      write("cell.csv", "pose_id,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg," + cell + ",L1_mm\n");
   expect_rejected(kAsMetrology, csv.string(), "\u2026 (1048576 characters) (column 8)");
   fs::remove(csv);
   // The YAML cap leaves room for a value of half a MiB.

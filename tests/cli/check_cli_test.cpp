@@ -107,7 +107,8 @@ TEST(CheckCli, BadRequirementsExitTwoNamingThePlace) {
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.err.find("cannot open"), std::string::npos);
   // A requirement that needs design data the design does not give.
-  std::ofstream(file) << "name: modes\nfirst_mode: {source: assumption, basis: b, min_frequency: 10 Hz}\n";
+  std::ofstream(file)
+      << "name: modes\nfirst_mode: {source: assumption, basis: b, min_frequency: 10 Hz}\n";
   const CommandResult no_legs = run_hexapod(
       "check " + kSource + "/configs/rubin-camera-hexapod.yaml --requirements " + file.string());
   EXPECT_EQ(no_legs.status, 2);

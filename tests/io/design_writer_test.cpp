@@ -12,7 +12,6 @@
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/yaml_document.hpp"
-
 #include "support/run_command.hpp"
 
 namespace hexapod::io::design_writer_test {
@@ -67,7 +66,8 @@ TEST(DesignWriter, JointsAndReadingsRoundTrip) {
   LegReadings readings;
   readings.offset = {0.001, -0.0005, 0.0000123456789, 0, 0.002, -0.003};
   readings.gain = {1, 1.0002, 0.9999, 1, 1.00001234567, 1};
-  const std::string text = ring_design_yaml(support::read_file(kConfig), "x", "y", *start.rings, {});
+  const std::string text =
+      ring_design_yaml(support::read_file(kConfig), "x", "y", *start.rings, {});
   const std::string joints =
       joints_design_yaml(text, "calibrated", "hexapod calibrate", g, readings, {"from a test"});
   const Design back = load_design_text(joints, "calibrated.yaml");

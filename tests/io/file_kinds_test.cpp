@@ -55,7 +55,8 @@ TEST(FileKindsTest, AmbiguousOrUnknownKeysAreOfNoKind) {
 TEST(FileKindsTest, TopLevelKeysAndTheMetrologyHeader) {
   EXPECT_EQ(yaml_top_level_keys("# c\nname: x\ngeometry:\n  type: rings\nlegs: {}\nnot a key\n"),
             (std::vector<std::string>{"name", "geometry", "legs"}));
-  EXPECT_EQ(metrology_header_line("\xEF\xBB\xBF# data\n\n\"pose_id\", x_mm ,y_mm,z_mm\n1,2,3,4\n"), 3);
+  EXPECT_EQ(metrology_header_line("\xEF\xBB\xBF# data\n\n\"pose_id\", x_mm ,y_mm,z_mm\n1,2,3,4\n"),
+            3);
   // Two known names are not yet a header; other CSV is not metrology.
   EXPECT_EQ(metrology_header_line("x_mm,y_mm\n"), std::nullopt);
   EXPECT_EQ(metrology_header_line("a,b,c,d\n"), std::nullopt);
@@ -91,7 +92,8 @@ TEST(FileKindsTest, EachLoaderNamesAFileOfAnotherKind) {
 
 TEST(FileKindsTest, AKeyOfNoOtherKindIsAnUnknownKey) {
   // A typo is not another kind of file: the usual message with its did-you-mean.
-  const std::string message = error_of([] { load_design_text("name: x\ngeometri: {}\n", "d.yaml"); });
+  const std::string message =
+      error_of([] { load_design_text("name: x\ngeometri: {}\n", "d.yaml"); });
   EXPECT_TRUE(message.starts_with("d.yaml:2:1: geometri: unknown key, did you mean 'geometry'?"))
       << message;
 }

@@ -29,7 +29,8 @@ std::string error_of(F f) {
 }
 
 fs::path scratch(const std::string& name) {
-  return fs::temp_directory_path() / ("hexapod-input-file-" + std::to_string(::getpid()) + "-" + name);
+  return fs::temp_directory_path() /
+         ("hexapod-input-file-" + std::to_string(::getpid()) + "-" + name);
 }
 
 fs::path write(const std::string& name, const std::string& text) {
@@ -84,21 +85,31 @@ TEST(InputFileTest, TheSizeCapIsEnforced) {
   // The CSV cap is larger.
   EXPECT_EQ(read_input_file(over.string(), TextFormat::kCsv).size(), kMaxYamlBytes + 1);
   fs::remove(over);
-  EXPECT_EQ(error_of([] { input_text(std::string(kMaxCsvBytes + 1, 'a'), "t.csv", TextFormat::kCsv); }),
-            "t.csv: too large: more than 64 MiB, the most a CSV input may hold");
+  EXPECT_EQ(
+      error_of([] { input_text(std::string(kMaxCsvBytes + 1, 'a'), "t.csv", TextFormat::kCsv); }),
+      "t.csv: too large: more than 64 MiB, the most a CSV input may hold");
 }
 
 TEST(InputFileTest, LineEndsBecomeLf) {
   EXPECT_EQ(input_text("a\r\nb\r\n", "t", TextFormat::kYaml), "a\nb\n");
   EXPECT_EQ(input_text("a\rb\r", "t", TextFormat::kYaml), "a\nb\n");
   EXPECT_EQ(input_text("a\r\rb\nc\r\n", "t", TextFormat::kCsv), "a\n\nb\nc\n");
-  EXPECT_EQ(input_text("\xEF\xBB\xBF" "a\tb\n", "t", TextFormat::kCsv), "\xEF\xBB\xBF" "a\tb\n");
+  EXPECT_EQ(input_text("\xEF\xBB\xBF"
+                       "a\tb\n",
+                       "t", TextFormat::kCsv),
+            "\xEF\xBB\xBF"
+            "a\tb\n");
 }
 
 TEST(InputFileTest, BinaryDataIsNotText) {
   EXPECT_EQ(error_of([] { input_text(std::string("a\nb\rc\0d", 7), "t.yaml", TextFormat::kYaml); }),
             "t.yaml:3: not a text file (it holds the control byte 0x00: binary data)");
-  EXPECT_EQ(error_of([] { input_text("\x7F" "ELF", "t.csv", TextFormat::kCsv); }),
+  EXPECT_EQ(error_of([] {
+              input_text(
+                  "\x7F"
+                  "ELF",
+                  "t.csv", TextFormat::kCsv);
+            }),
             "t.csv:1: not a text file (it holds the control byte 0x7F: binary data)");
 }
 

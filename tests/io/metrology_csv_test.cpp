@@ -412,10 +412,9 @@ TEST(MetrologyCsvTest, OutOfRangeMagnitudes) {
 
 TEST(MetrologyCsvTest, WeightMustBePositive) {
   for (const char* bad : {"0", "-0", "-1"}) {
-    EXPECT_TRUE(Contains(
-        error_of(kHeader + with_cell(kRow, 14, bad)),
-        "m.csv:2: column weight (column 14): the weight must be > 0, got '" + std::string(bad) +
-            "'"));
+    EXPECT_TRUE(Contains(error_of(kHeader + with_cell(kRow, 14, bad)),
+                         "m.csv:2: column weight (column 14): the weight must be > 0, got '" +
+                             std::string(bad) + "'"));
   }
 }
 
@@ -468,8 +467,9 @@ TEST(MetrologyCsvTest, AColumnWithoutItsUnitDrawsTheUnitNotAnotherColumn) {
                        "name carries the unit: L1_mm, L1_m or L1_um) (known columns:"));
   EXPECT_FALSE(Contains(message, "'qw'"));
   EXPECT_TRUE(Contains(error_of("pose_id,X_MM\n"), "did you mean 'x_mm'?"));
-  EXPECT_TRUE(Contains(error_of("pose_id,rx\n"), "did you mean 'rx_deg'? (the name carries the "
-                                                  "unit: rx_deg, rx_rad or rx_arcsec)"));
+  EXPECT_TRUE(Contains(error_of("pose_id,rx\n"),
+                       "did you mean 'rx_deg'? (the name carries the "
+                       "unit: rx_deg, rx_rad or rx_arcsec)"));
 }
 
 TEST(MetrologyCsvTest, AHugeCellIsCutInTheMessage) {

@@ -766,9 +766,9 @@ TEST_F(NeedsTest, Load) {
       error_with(kFullDesign, "actuator: {source: rfi, basis: b, step: 3 um}\n" + kTolerances,
                  "constraints: [load]\n"),
       "p.yaml:8:15: constraints[1]: the load constraint" + in_requirements("actuator.load_rating"));
-  EXPECT_EQ(
-      error_with("", "actuator: {source: rfi, basis: b, load_rating: 25 kN}\n", "constraints: [load]\n"),
-      "p.yaml:8:15: constraints[1]: the load constraint" + in_design("payload.mass"));
+  EXPECT_EQ(error_with("", "actuator: {source: rfi, basis: b, load_rating: 25 kN}\n",
+                       "constraints: [load]\n"),
+            "p.yaml:8:15: constraints[1]: the load constraint" + in_design("payload.mass"));
 }
 
 TEST_F(NeedsTest, RangeFamilies) {
@@ -902,7 +902,8 @@ TEST(ProblemLoaderErrorTest, BadSolverNumbers) {
             "p.yaml:9:11: solver.starts: must be at most 100000, got '100001'");
   EXPECT_EQ(load(kBase + "solver: {starts: " + std::to_string(kMaxStarts) + "}\n").solver.starts,
             kMaxStarts);
-  EXPECT_EQ(with("  threads: 1025\n"), "p.yaml:9:12: solver.threads: must be at most 1024, got '1025'");
+  EXPECT_EQ(with("  threads: 1025\n"),
+            "p.yaml:9:12: solver.threads: must be at most 1024, got '1025'");
   EXPECT_EQ(with("  max_evaluations: 1000001\n"),
             "p.yaml:9:20: solver.max_evaluations: must be at most 1000000, got '1000001'");
   EXPECT_EQ(with("  seed: -1\n"), "p.yaml:9:9: solver.seed: must be at least 0, got '-1'");

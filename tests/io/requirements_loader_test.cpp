@@ -223,7 +223,8 @@ TEST(RequirementsLoaderTest, RangeAxisSymmetricAndAsymmetric) {
 
 TEST(RequirementsLoaderTest, EverySourceKind) {
   const auto kind = [](const std::string& source) {
-    return load("name: t\nfirst_mode:\n  source: " + source + "\n  basis: b\n  min_frequency: 1 Hz\n")
+    return load("name: t\nfirst_mode:\n  source: " + source +
+                "\n  basis: b\n  min_frequency: 1 Hz\n")
         .first_mode->provenance.kind;
   };
   EXPECT_EQ(kind("rfi"), SourceKind::kRfi);
@@ -246,9 +247,10 @@ TEST(RequirementsLoaderTest, SourceInAnyCaseAsTheReportsPrintIt) {
 TEST(RequirementsErrorTest, EveryBlockSaysItsBasis) {
   EXPECT_EQ(error_of("name: t\nfirst_mode:\n  source: note\n  min_frequency: 12.5 Hz\n"),
             "req.yaml:2:1: first_mode: missing required key 'basis'");
-  EXPECT_EQ(error_of("name: t\nfirst_mode:\n  source: note\n  basis: \" \"\n  min_frequency: 1 Hz\n"),
-            "req.yaml:4:10: first_mode.basis: must not be empty: say where the values come from or "
-            "why");
+  EXPECT_EQ(
+      error_of("name: t\nfirst_mode:\n  source: note\n  basis: \" \"\n  min_frequency: 1 Hz\n"),
+      "req.yaml:4:10: first_mode.basis: must not be empty: say where the values come from or "
+      "why");
 }
 
 TEST(RequirementsLoaderTest, StrokeAsAbsoluteLength) {
@@ -308,7 +310,8 @@ TEST(RequirementsLoaderTest, ClearanceWithSixDiameters) {
 }
 
 TEST(RequirementsLoaderTest, JointConeAxes) {
-  const std::string cone = kWithRange + "joint_cone:\n  source: assumption\n  basis: b\n  half_angle: 89 deg\n";
+  const std::string cone =
+      kWithRange + "joint_cone:\n  source: assumption\n  basis: b\n  half_angle: 89 deg\n";
   const Requirements by_default = load(cone);
   ASSERT_TRUE(by_default.joint_cone.has_value());
   EXPECT_DOUBLE_EQ(by_default.joint_cone->half_angle, 89 * kDeg);
@@ -318,8 +321,9 @@ TEST(RequirementsLoaderTest, JointConeAxes) {
 }
 
 TEST(RequirementsLoaderTest, ConditioningLengthScale) {
-  const Requirements r =
-      load("name: t\nconditioning:\n  source: note\n  basis: b\n  max_condition: 1\n  length_scale: 900 mm\n");
+  const Requirements r = load(
+      "name: t\nconditioning:\n  source: note\n  basis: b\n  max_condition: 1\n  length_scale: 900 "
+      "mm\n");
   ASSERT_TRUE(r.conditioning.has_value());
   EXPECT_EQ(r.conditioning->max_condition, 1);
   expect_axis(r.conditioning->length_scale, 900 * kMm, "length_scale");
@@ -376,7 +380,8 @@ TEST(RequirementsLoaderTest, FocusMoveWithExplicitMaxNeedsNoTolerances) {
 }
 
 TEST(RequirementsLoaderTest, ActuatorLoadRatingAloneNeedsNoTolerances) {
-  const Requirements r = load("name: t\nactuator:\n  source: assumption\n  basis: b\n  load_rating: 4 kN\n");
+  const Requirements r =
+      load("name: t\nactuator:\n  source: assumption\n  basis: b\n  load_rating: 4 kN\n");
   ASSERT_TRUE(r.actuator.has_value());
   EXPECT_FALSE(r.actuator->step.has_value());
   expect_axis(r.actuator->load_rating, 4e3, "load_rating");
@@ -399,8 +404,8 @@ TEST(RequirementsLoaderTest, RestrictedOrientations) {
   EXPECT_FALSE(r.orientations.range.full_rotation());
 
   // The limits themselves are allowed; one key alone keeps the other's default.
-  const Requirements edge =
-      load("name: t\norientations:\n  source: note\n  basis: b\n  zenith_angle: [0 deg, 180 deg]\n");
+  const Requirements edge = load(
+      "name: t\norientations:\n  source: note\n  basis: b\n  zenith_angle: [0 deg, 180 deg]\n");
   EXPECT_DOUBLE_EQ(edge.orientations.range.theta_max, 180 * kDeg);
   EXPECT_DOUBLE_EQ(edge.orientations.range.gamma_max, 360 * kDeg);
   const Requirements turn =
@@ -443,12 +448,14 @@ TEST(RequirementsErrorTest, UnknownKeyInsideABlock) {
                                    "  leg_diameter: 90 mm\n"
                                    "  min_gap: 10 mm\n"
                                    "  colour: red\n");
-  EXPECT_EQ(far,
-            "req.yaml:11:3: clearance.colour: unknown key (known keys: source, basis, leg_diameter, "
-            "min_gap)");
+  EXPECT_EQ(
+      far,
+      "req.yaml:11:3: clearance.colour: unknown key (known keys: source, basis, leg_diameter, "
+      "min_gap)");
   // The axis mappings of deflection and focus_move have no source or basis.
-  EXPECT_TRUE(Contains(error_of("name: t\ndeflection:\n  source: note\n  basis: b\n  max:\n    source: rfi\n"),
-                       "req.yaml:6:5: deflection.max.source: unknown key (known keys: x, y, z, "));
+  EXPECT_TRUE(Contains(
+      error_of("name: t\ndeflection:\n  source: note\n  basis: b\n  max:\n    source: rfi\n"),
+      "req.yaml:6:5: deflection.max.source: unknown key (known keys: x, y, z, "));
 }
 
 TEST(RequirementsErrorTest, LengthWithoutUnit) {
@@ -465,11 +472,12 @@ TEST(RequirementsErrorTest, WrongDimension) {
                                 "  source: assumption\n  basis: b\n"
                                 "  step: 3 deg\n"),
                        "req.yaml:9:9: actuator.step: unit 'deg' is an angle, not a length"));
-  EXPECT_TRUE(Contains(error_of("name: t\ntolerances:\n  source: rfi\n  basis: b\n  theta_x: 1 um\n"),
-                       "req.yaml:5:12: tolerances.theta_x: unit 'um' is a length, not an angle"));
   EXPECT_TRUE(
-      Contains(error_of("name: t\nconditioning:\n  source: note\n  basis: b\n  max_condition: 50 mm\n"),
-               "req.yaml:5:18: conditioning.max_condition: unexpected 'mm' after the number"));
+      Contains(error_of("name: t\ntolerances:\n  source: rfi\n  basis: b\n  theta_x: 1 um\n"),
+               "req.yaml:5:12: tolerances.theta_x: unit 'um' is a length, not an angle"));
+  EXPECT_TRUE(Contains(
+      error_of("name: t\nconditioning:\n  source: note\n  basis: b\n  max_condition: 50 mm\n"),
+      "req.yaml:5:18: conditioning.max_condition: unexpected 'mm' after the number"));
 }
 
 TEST(RequirementsErrorTest, NotFinite) {
@@ -477,10 +485,12 @@ TEST(RequirementsErrorTest, NotFinite) {
             "req.yaml:5:6: tolerances.x: value is not finite: 'nan'");
   EXPECT_EQ(error_of("name: t\ntolerances:\n  source: rfi\n  basis: b\n  theta_x: inf arcsec\n"),
             "req.yaml:5:12: tolerances.theta_x: value is not finite: 'inf'");
-  EXPECT_TRUE(Contains(error_of("name: t\nconditioning:\n  source: note\n  basis: b\n  max_condition: nan\n"),
-                       "req.yaml:5:18: conditioning.max_condition: value is not finite"));
-  EXPECT_TRUE(Contains(error_of("name: t\nfirst_mode:\n  source: note\n  basis: b\n  min_frequency: .inf\n"),
-                       "req.yaml:5:18: first_mode.min_frequency: "));
+  EXPECT_TRUE(Contains(
+      error_of("name: t\nconditioning:\n  source: note\n  basis: b\n  max_condition: nan\n"),
+      "req.yaml:5:18: conditioning.max_condition: value is not finite"));
+  EXPECT_TRUE(Contains(
+      error_of("name: t\nfirst_mode:\n  source: note\n  basis: b\n  min_frequency: .inf\n"),
+      "req.yaml:5:18: first_mode.min_frequency: "));
 }
 
 TEST(RequirementsErrorTest, NegativeOrZeroTolerance) {
@@ -498,14 +508,16 @@ TEST(RequirementsErrorTest, TolerancesWithoutAnAxis) {
 }
 
 TEST(RequirementsErrorTest, RangeNotContainingZero) {
-  EXPECT_EQ(error_of("name: t\nrange_of_motion:\n  source: assumption\n  basis: b\n  x: [5 mm, 10 mm]\n"),
-            "req.yaml:5:6: range_of_motion.x: the range must contain 0 (the nominal pose), got "
-            "'5 mm' to '10 mm'");
+  EXPECT_EQ(
+      error_of("name: t\nrange_of_motion:\n  source: assumption\n  basis: b\n  x: [5 mm, 10 mm]\n"),
+      "req.yaml:5:6: range_of_motion.x: the range must contain 0 (the nominal pose), got "
+      "'5 mm' to '10 mm'");
 }
 
 TEST(RequirementsErrorTest, RangeMinAboveMax) {
-  EXPECT_EQ(error_of("name: t\nrange_of_motion:\n  source: assumption\n  basis: b\n  z: [5 mm, -5 mm]\n"),
-            "req.yaml:5:6: range_of_motion.z: expected min < max, got '5 mm' and '-5 mm'");
+  EXPECT_EQ(
+      error_of("name: t\nrange_of_motion:\n  source: assumption\n  basis: b\n  z: [5 mm, -5 mm]\n"),
+      "req.yaml:5:6: range_of_motion.z: expected min < max, got '5 mm' and '-5 mm'");
 }
 
 TEST(RequirementsErrorTest, RangeWithoutAnAxis) {
@@ -514,7 +526,8 @@ TEST(RequirementsErrorTest, RangeWithoutAnAxis) {
 }
 
 TEST(RequirementsErrorTest, RangeEntryOfTheWrongCount) {
-  EXPECT_EQ(error_of("name: t\nrange_of_motion:\n  source: assumption\n  basis: b\n  y: [-1 mm, 0 mm, 1 mm]\n"),
+  EXPECT_EQ(error_of("name: t\nrange_of_motion:\n  source: assumption\n  basis: b\n  y: [-1 mm, 0 "
+                     "mm, 1 mm]\n"),
             "req.yaml:5:6: range_of_motion.y: expected 2 values [min, max], got 3");
 }
 
@@ -533,13 +546,15 @@ TEST(RequirementsErrorTest, StrokeWithNeitherChangeNorLength) {
 }
 
 TEST(RequirementsErrorTest, StrokeChangeNotContainingZero) {
-  EXPECT_EQ(error_of(kWithRange + "stroke:\n  source: assumption\n  basis: b\n  change: [1 mm, 5 mm]\n"),
-            "req.yaml:9:11: stroke.change: the change must contain 0 (the nominal length)");
+  EXPECT_EQ(
+      error_of(kWithRange + "stroke:\n  source: assumption\n  basis: b\n  change: [1 mm, 5 mm]\n"),
+      "req.yaml:9:11: stroke.change: the change must contain 0 (the nominal length)");
 }
 
 TEST(RequirementsErrorTest, StrokeLengthNotPositive) {
-  EXPECT_EQ(error_of(kWithRange + "stroke:\n  source: assumption\n  basis: b\n  length: [-1 mm, 5 mm]\n"),
-            "req.yaml:9:11: stroke.length: leg lengths must be positive");
+  EXPECT_EQ(
+      error_of(kWithRange + "stroke:\n  source: assumption\n  basis: b\n  length: [-1 mm, 5 mm]\n"),
+      "req.yaml:9:11: stroke.length: leg lengths must be positive");
 }
 
 TEST(RequirementsErrorTest, StrokePerLegPairIsPlaced) {
@@ -556,35 +571,39 @@ TEST(RequirementsErrorTest, StrokePerLegPairIsPlaced) {
 }
 
 TEST(RequirementsErrorTest, BlocksCheckedOverTheRangeNeedIt) {
-  EXPECT_EQ(error_of("name: t\nstroke:\n  source: assumption\n  basis: b\n  change: [-15 mm, 15 mm]\n"),
-            "req.yaml:2:1: stroke: is checked over the range of motion: add a 'range_of_motion' "
-            "block");
-  EXPECT_TRUE(
-      Contains(error_of("name: t\njoint_cone:\n  source: assumption\n  basis: b\n  half_angle: 3 deg\n"),
-               "req.yaml:2:1: joint_cone: is checked over the range of motion"));
+  EXPECT_EQ(
+      error_of("name: t\nstroke:\n  source: assumption\n  basis: b\n  change: [-15 mm, 15 mm]\n"),
+      "req.yaml:2:1: stroke: is checked over the range of motion: add a 'range_of_motion' "
+      "block");
   EXPECT_TRUE(Contains(
-      error_of(
-          "name: t\nclearance:\n  source: assumption\n  basis: b\n  leg_diameter: 90 mm\n  min_gap: 1 mm\n"),
-      "req.yaml:2:1: clearance: is checked over the range of motion"));
+      error_of("name: t\njoint_cone:\n  source: assumption\n  basis: b\n  half_angle: 3 deg\n"),
+      "req.yaml:2:1: joint_cone: is checked over the range of motion"));
+  EXPECT_TRUE(Contains(error_of("name: t\nclearance:\n  source: assumption\n  basis: b\n  "
+                                "leg_diameter: 90 mm\n  min_gap: 1 mm\n"),
+                       "req.yaml:2:1: clearance: is checked over the range of motion"));
 }
 
 TEST(RequirementsErrorTest, JointConeOfNinetyDegrees) {
-  EXPECT_EQ(error_of(kWithRange + "joint_cone:\n  source: assumption\n  basis: b\n  half_angle: 90 deg\n"),
+  EXPECT_EQ(error_of(kWithRange +
+                     "joint_cone:\n  source: assumption\n  basis: b\n  half_angle: 90 deg\n"),
             "req.yaml:9:15: joint_cone.half_angle: a joint cone half-angle must be less than 90 "
             "deg");
 }
 
 TEST(RequirementsErrorTest, UnknownJointAxes) {
-  EXPECT_EQ(error_of(kWithRange +
-                     "joint_cone:\n  source: assumption\n  basis: b\n  half_angle: 3 deg\n  axes: normal\n"),
-            "req.yaml:10:9: joint_cone.axes: unknown joint axes 'normal' (nominal_leg, "
-            "plate_normal)");
+  EXPECT_EQ(
+      error_of(
+          kWithRange +
+          "joint_cone:\n  source: assumption\n  basis: b\n  half_angle: 3 deg\n  axes: normal\n"),
+      "req.yaml:10:9: joint_cone.axes: unknown joint axes 'normal' (nominal_leg, "
+      "plate_normal)");
 }
 
 TEST(RequirementsErrorTest, ConditionBelowOne) {
-  EXPECT_EQ(error_of("name: t\nconditioning:\n  source: assumption\n  basis: b\n  max_condition: 0.5\n"),
-            "req.yaml:5:18: conditioning.max_condition: a condition number is at least 1, got "
-            "'0.5'");
+  EXPECT_EQ(
+      error_of("name: t\nconditioning:\n  source: assumption\n  basis: b\n  max_condition: 0.5\n"),
+      "req.yaml:5:18: conditioning.max_condition: a condition number is at least 1, got "
+      "'0.5'");
 }
 
 TEST(RequirementsErrorTest, DeflectionWithoutMaxNotCorrected) {
@@ -592,7 +611,8 @@ TEST(RequirementsErrorTest, DeflectionWithoutMaxNotCorrected) {
       "req.yaml:2:1: deflection: missing required key 'max' (or corrected: true, when an active "
       "loop corrects the deflection)";
   EXPECT_EQ(error_of("name: t\ndeflection:\n  source: note\n  basis: b\n"), expected);
-  EXPECT_EQ(error_of("name: t\ndeflection:\n  source: note\n  basis: b\n  corrected: false\n"), expected);
+  EXPECT_EQ(error_of("name: t\ndeflection:\n  source: note\n  basis: b\n  corrected: false\n"),
+            expected);
 }
 
 TEST(RequirementsErrorTest, CorrectedDeflectionWithoutMaxNeedsTheRange) {
@@ -600,7 +620,8 @@ TEST(RequirementsErrorTest, CorrectedDeflectionWithoutMaxNeedsTheRange) {
   EXPECT_EQ(error_of("name: t\ndeflection:\n  source: note\n  basis: b\n  corrected: true\n"),
             "req.yaml:2:1: deflection: a corrected deflection without 'max' is checked within the "
             "range of motion: add a 'range_of_motion' block (or 'max')");
-  EXPECT_NO_THROW(load(kWithRange + "deflection:\n  source: note\n  basis: b\n  corrected: true\n"));
+  EXPECT_NO_THROW(
+      load(kWithRange + "deflection:\n  source: note\n  basis: b\n  corrected: true\n"));
 }
 
 TEST(RequirementsErrorTest, DeflectionLimitMappingWithoutAnAxis) {
@@ -639,11 +660,15 @@ TEST(RequirementsErrorTest, AlignedAtOutOfBounds) {
 }
 
 TEST(RequirementsErrorTest, OrientationsOutOfBounds) {
-  EXPECT_EQ(error_of("name: t\norientations:\n  source: note\n  basis: b\n  zenith_angle: [0 deg, 200 deg]\n"),
-            "req.yaml:5:17: orientations.zenith_angle: the zenith angle must lie in [0 deg, 180 "
-            "deg]");
-  EXPECT_EQ(error_of("name: t\norientations:\n  source: note\n  basis: b\n  rotation: [0 deg, 361 deg]\n"),
-            "req.yaml:5:13: orientations.rotation: the rotation range must not exceed 360 deg");
+  EXPECT_EQ(
+      error_of(
+          "name: t\norientations:\n  source: note\n  basis: b\n  zenith_angle: [0 deg, 200 deg]\n"),
+      "req.yaml:5:17: orientations.zenith_angle: the zenith angle must lie in [0 deg, 180 "
+      "deg]");
+  EXPECT_EQ(
+      error_of(
+          "name: t\norientations:\n  source: note\n  basis: b\n  rotation: [0 deg, 361 deg]\n"),
+      "req.yaml:5:13: orientations.rotation: the rotation range must not exceed 360 deg");
 }
 
 TEST(RequirementsErrorTest, EmptyFile) {
@@ -700,8 +725,8 @@ TEST(RequirementsErrorTest, FiveLegDiameters) {
 }
 
 TEST(RequirementsErrorTest, NegativeGap) {
-  EXPECT_EQ(error_of(kWithRange +
-                     "clearance:\n  source: assumption\n  basis: b\n  leg_diameter: 90 mm\n  min_gap: -1 mm\n"),
+  EXPECT_EQ(error_of(kWithRange + "clearance:\n  source: assumption\n  basis: b\n  leg_diameter: "
+                                  "90 mm\n  min_gap: -1 mm\n"),
             "req.yaml:10:12: clearance.min_gap: must not be negative, got '-1 mm'");
 }
 

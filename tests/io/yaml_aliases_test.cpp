@@ -75,20 +75,20 @@ TEST(YamlAliasesTest, ANodeThatContainsItselfIsAnError) {
 
 TEST(YamlAliasesTest, EveryLoaderIsProtected) {
   const std::string bomb = billion_laughs();
-  for (const std::string& message :
-       {error_of([&] { load_design_text(bomb, "d.yaml"); }),
-        error_of([&] { load_requirements_text(bomb, "r.yaml"); }),
-        error_of([&] { load_problem_text(bomb, "p.yaml", ""); })})
+  for (const std::string& message : {error_of([&] { load_design_text(bomb, "d.yaml"); }),
+                                     error_of([&] { load_requirements_text(bomb, "r.yaml"); }),
+                                     error_of([&] { load_problem_text(bomb, "p.yaml", ""); })})
     EXPECT_NE(message.find(":6:"), std::string::npos) << message;
   EXPECT_NE(error_of([&] { load_design_text(bomb, "d.yaml"); }).find("too many aliases"),
             std::string::npos);
 }
 
 TEST(YamlAliasesTest, ARequirementSetMayReuseAValueThroughAnAlias) {
-  std::string text = support::read_file(std::string(HEXAPOD_SOURCE_DIR) +
-                                        "/configs/requirements/decam-rfi.yaml");
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"  x: 25 um", "  x: &lateral 25 um"},
-                                 {"  y: 25 um", "  y: *lateral"}}) {
+  std::string text =
+      support::read_file(std::string(HEXAPOD_SOURCE_DIR) + "/configs/requirements/decam-rfi.yaml");
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"  x: 25 um", "  x: &lateral 25 um"},
+        {"  y: 25 um", "  y: *lateral"}}) {
     const std::size_t at = text.find(from);
     ASSERT_NE(at, std::string::npos) << from;
     text.replace(at, from.size(), to);

@@ -15,9 +15,9 @@
 #include "hexapod/io/calibration_report.hpp"
 #include "hexapod/io/calibration_results.hpp"
 #include "hexapod/io/input_error.hpp"
+#include "hexapod/io/input_file.hpp"
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/quantity.hpp"
-#include "hexapod/io/input_file.hpp"
 
 namespace hexapod::cli {
 namespace {
@@ -64,8 +64,9 @@ int run_calibrate(const CalibrateOptions& o) {
   const std::string text = io::calibration_text(loaded.design, data, run, context);
   const std::string json = io::calibration_json(loaded.design, data, run, context).dump(2) + "\n";
   if (!o.output.dir.empty()) {
-    const std::string start_yaml =
-        o.design.empty() ? std::string(io::kDefaultDesignText) : io::read_input_file(o.design, io::TextFormat::kYaml);
+    const std::string start_yaml = o.design.empty()
+                                       ? std::string(io::kDefaultDesignText)
+                                       : io::read_input_file(o.design, io::TextFormat::kYaml);
     io::OutputDirectory dir(o.output.dir, o.output.force);
     io::write_calibration_results(dir, start_yaml, loaded.design, data, run, context, text, json);
     dir.commit();

@@ -17,11 +17,11 @@
 #include "hexapod/cli/design_options.hpp"
 #include "hexapod/design/optimization.hpp"
 #include "hexapod/io/input_error.hpp"
+#include "hexapod/io/input_limits.hpp"
 #include "hexapod/io/optimize_report.hpp"
 #include "hexapod/io/optimize_results.hpp"
 #include "hexapod/io/output_dir.hpp"
 #include "hexapod/io/problem_loader.hpp"
-#include "hexapod/io/input_limits.hpp"
 
 namespace hexapod::cli {
 namespace {

@@ -11,10 +11,10 @@
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/design_options.hpp"
 #include "hexapod/io/input_error.hpp"
+#include "hexapod/io/input_limits.hpp"
 #include "hexapod/io/plan_report.hpp"
 #include "hexapod/io/plan_results.hpp"
 #include "hexapod/io/quantity.hpp"
-#include "hexapod/io/input_limits.hpp"
 
 namespace hexapod::cli {
 namespace {

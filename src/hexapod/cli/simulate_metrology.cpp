@@ -13,11 +13,11 @@
 #include "hexapod/cli/design_options.hpp"
 #include "hexapod/io/builtin_inputs.hpp"
 #include "hexapod/io/input_error.hpp"
+#include "hexapod/io/input_file.hpp"
+#include "hexapod/io/input_limits.hpp"
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/quantity.hpp"
 #include "hexapod/io/simulation_results.hpp"
-#include "hexapod/io/input_file.hpp"
-#include "hexapod/io/input_limits.hpp"
 
 namespace hexapod::cli {
 namespace {

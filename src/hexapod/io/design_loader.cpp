@@ -15,8 +15,8 @@
 #include "hexapod/core/rotation.hpp"
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/format.hpp"
-#include "hexapod/io/input_file.hpp"
 #include "hexapod/io/input_error.hpp"
+#include "hexapod/io/input_file.hpp"
 #include "hexapod/io/quantity.hpp"
 #include "hexapod/io/quoted.hpp"
 
@@ -228,7 +228,8 @@ Design read_design(const Document& doc, const YAML::Node& root) {
     geometry.check_known(kJointKeys);
     design.geometry = read_joint_geometry(doc, geometry);
   } else {
-    doc.fail(type.place, "unknown geometry type " + quote_value(type_name) + " (types: rings, joints)");
+    doc.fail(type.place,
+             "unknown geometry type " + quote_value(type_name) + " (types: rings, joints)");
   }
   if (const std::optional<Value> payload = design_map.optional("payload"))
     design.payload = read_payload(doc, *payload);

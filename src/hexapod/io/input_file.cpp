@@ -36,7 +36,9 @@ const char* file_type(mode_t mode) {
 }
 
 // A byte that no text file of these formats holds: a control character other than tab, LF and CR.
-bool binary_byte(unsigned char c) { return (c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F; }
+bool binary_byte(unsigned char c) {
+  return (c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F;
+}
 
 class Descriptor {
  public:
@@ -78,7 +80,8 @@ std::string read_input_file(const std::string& path, TextFormat format) {
     if (got < 0 && errno == EINTR) continue;
     if (got < 0) throw InputError(path + ": cannot read: " + std::strerror(errno));
     if (got == 0) break;
-    if (text.size() + static_cast<std::size_t>(got) > cap) throw InputError(too_large(path, format));
+    if (text.size() + static_cast<std::size_t>(got) > cap)
+      throw InputError(too_large(path, format));
     text.append(chunk, static_cast<std::size_t>(got));
   }
   return input_text(text, path, format);

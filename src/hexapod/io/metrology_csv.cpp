@@ -14,8 +14,8 @@
 
 #include "hexapod/core/rotation.hpp"
 #include "hexapod/core/units.hpp"
-#include "hexapod/io/format.hpp"
 #include "hexapod/io/file_kinds.hpp"
+#include "hexapod/io/format.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/input_file.hpp"
 #include "hexapod/io/input_limits.hpp"
@@ -140,8 +140,8 @@ std::string column_suggestion(std::string_view name) {
       if (!equal_ignoring_case(name, member)) continue;
       std::vector<std::string> names;
       for (const ColumnUnit& unit : *spec.units) names.push_back(column_name(member, &unit));
-      return ", did you mean '" + names.front() + "'? (the name carries the unit: " +
-             names[0] + ", " + names[1] + " or " + names[2] + ")";
+      return ", did you mean '" + names.front() + "'? (the name carries the unit: " + names[0] +
+             ", " + names[1] + " or " + names[2] + ")";
     }
   }
   return did_you_mean(name, known_column_names());
@@ -182,8 +182,8 @@ class Reader {
   }
   [[noreturn]] void fail_cell(int column, const std::string& name,
                               const std::string& message) const {
-    fail_line("column " + clipped(name) + " (column " + std::to_string(column + 1) + "): " +
-              message);
+    fail_line("column " + clipped(name) + " (column " + std::to_string(column + 1) +
+              "): " + message);
   }
 
   // The cells of `line`, trimmed and unquoted.
@@ -293,8 +293,9 @@ Layout read_header(const Reader& reader, std::string_view line) {
     if (name.empty()) reader.fail_line("column " + std::to_string(k + 1) + ": empty column name");
     const std::optional<ColumnKind> kind = column_kind(name);
     if (!kind)
-      reader.fail_cell(k, name, "unknown column" + column_suggestion(name) + " (" +
-                                    std::string(kKnownColumns) + ")");
+      reader.fail_cell(
+          k, name,
+          "unknown column" + column_suggestion(name) + " (" + std::string(kKnownColumns) + ")");
     const GroupSpec& spec = spec_of(kind->group);
     GroupColumns& group = found[static_cast<int>(kind->group)];
     if (const std::optional<int> earlier = group.columns[kind->member]) {
@@ -411,8 +412,9 @@ MetrologyRow read_row(const Reader& reader, const Layout& layout, std::string_vi
       if (kind.group == Group::kPosition || kind.group == Group::kReadings) {
         if (kind.unit->si != 1.0) limit += " (" + general(spec.max_si) + " m)";
       }
-      reader.fail_cell(k, name,
-                       quote_value(cells[k]) + " is out of range: the magnitude may be at most " + limit);
+      reader.fail_cell(
+          k, name,
+          quote_value(cells[k]) + " is out of range: the magnitude may be at most " + limit);
     }
     switch (kind.group) {
       case Group::kPosition:

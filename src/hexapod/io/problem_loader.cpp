@@ -177,9 +177,9 @@ std::vector<VariableBound> read_variables(const Document& doc, const Value& valu
         doc.fail(key_place, entry.key + " is a variable of the " + parametrization_name(other) +
                                 " parametrization (this problem's is " + parametrization_name(p) +
                                 ")");
-      doc.fail(key_place, "unknown variable " + quote_value(entry.key) + did_you_mean(entry.key, names) +
-                              " (variables of the " + parametrization_name(p) +
-                              " parametrization: " + join(names) + ")");
+      doc.fail(key_place, "unknown variable " + quote_value(entry.key) +
+                              did_you_mean(entry.key, names) + " (variables of the " +
+                              parametrization_name(p) + " parametrization: " + join(names) + ")");
     }
     const int index = static_cast<int>(found - names.begin());
     const bool angle = variables[index].angle;

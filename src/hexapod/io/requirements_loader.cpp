@@ -51,7 +51,8 @@ int read_choice(const Document& doc, const Value& value, Keys names, std::string
     if (names[i] == text || (any_case && equal_ignoring_case(names[i], text)))
       return static_cast<int>(i);
   }
-  doc.fail(value.place, "unknown " + std::string(what) + " " + quote_value(text) + " (" + join(names) + ")");
+  doc.fail(value.place,
+           "unknown " + std::string(what) + " " + quote_value(text) + " (" + join(names) + ")");
 }
 
 bool read_bool(const Document& doc, const Value& value) {
@@ -338,8 +339,7 @@ Requirements read_requirements(const Document& doc, const YAML::Node& root) {
 }  // namespace
 
 Requirements load_requirements_text(const std::string& yaml_text, const std::string& display_name) {
-  const YAML::Node root =
-      load_mapping_document(yaml_text, display_name, FileKind::kRequirements);
+  const YAML::Node root = load_mapping_document(yaml_text, display_name, FileKind::kRequirements);
   return read_requirements(Document(display_name, kNoOverrides), root);
 }
 
