@@ -1,6 +1,8 @@
 // What the libFuzzer targets share: an input the loaders reject must be rejected the
 // documented way, by io::InputError or DesignError (exit status 2 in the CLI); anything else
 // escaping (another exception, a crash, a sanitizer report) is a defect the fuzzer reports.
+// The text loaders the targets call apply the bounded reader's text checks (io::input_text:
+// the size cap, binary data, line ends) first, as they do to a file's text.
 #pragma once
 
 #include <cstddef>

@@ -2,7 +2,8 @@
 // the file and any --set overrides, so that every message points at its place,
 // "FILE:LINE:COLUMN: key.path: message" (1-based; key paths dotted, sequence entries as 1-based
 // [i]) or "--set TEXT: message"; a Mapping rejects unknown keys with a did-you-mean; quantities
-// carry units (io/quantity.hpp). Every error is an InputError.
+// carry units (io/quantity.hpp); a value or key path quoted in a message is cut (io/quoted.hpp).
+// Every error is an InputError.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
