@@ -13,6 +13,7 @@
 #include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/yaml_document.hpp"
 #include "support/results_dir.hpp"
+#include "support/run_command.hpp"
 
 namespace hexapod::io::calibration_results_test {
 namespace {
@@ -39,12 +40,12 @@ TEST(CalibrationResults, TheDirectoryHoldsALoadableCalibratedDesign) {
   EXPECT_EQ(support::file_names(dir),
             (std::set<std::string>{"calibrate.json", "calibrate.txt", "design.yaml", "report.html",
                                    "report.md"}));
-  EXPECT_EQ(read_file_text((dir / "calibrate.txt").string()), "TEXT\n");
-  EXPECT_EQ(read_file_text((dir / "calibrate.json").string()), "{}\n");
-  EXPECT_EQ(read_file_text((dir / "report.md").string()),
+  EXPECT_EQ(support::read_file((dir / "calibrate.txt").string()), "TEXT\n");
+  EXPECT_EQ(support::read_file((dir / "calibrate.json").string()), "{}\n");
+  EXPECT_EQ(support::read_file((dir / "report.md").string()),
             "# " + nominal.name + " calibrated from data.csv\n\n```\nTEXT\n```\n");
   // The same page as HTML.
-  const std::string html = read_file_text((dir / "report.html").string());
+  const std::string html = support::read_file((dir / "report.html").string());
   EXPECT_NE(html.find("<title>" + nominal.name + " calibrated from data.csv</title>"),
             std::string::npos);
   EXPECT_NE(html.find("<pre><code>TEXT\n</code></pre>"), std::string::npos) << html;

@@ -13,6 +13,7 @@
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/yaml_document.hpp"
 #include "support/results_dir.hpp"
+#include "support/run_command.hpp"
 
 namespace hexapod::io::simulation_results_test {
 namespace {
@@ -53,15 +54,15 @@ TEST(SimulationResults, TheDirectoryHoldsTheDataAndTheTruth) {
     out.commit();
   }
   EXPECT_EQ(support::file_names(dir), (std::set<std::string>{"data.csv", "truth.yaml"}));
-  const std::string csv = read_file_text((dir / "data.csv").string());
+  const std::string csv = support::read_file((dir / "data.csv").string());
   const std::string header = "# Simulated by hexapod simulate-metrology from built-in default\n# " +
                              simulation_settings_text(context.settings) + "\n";
   EXPECT_EQ(csv.rfind(header, 0), 0u) << csv.substr(0, 300);
   // Then the provenance, in data.csv and in truth.yaml.
   EXPECT_EQ(csv.find("# command: hexapod simulate-metrology\n"), header.size()) << csv;
-  EXPECT_NE(
-      read_file_text((dir / "truth.yaml").string()).find("# command: hexapod simulate-metrology\n"),
-      std::string::npos);
+  EXPECT_NE(support::read_file((dir / "truth.yaml").string())
+                .find("# command: hexapod simulate-metrology\n"),
+            std::string::npos);
   const MetrologyData data = read_metrology_text(csv, "data.csv");
   ASSERT_EQ(data.rows.size(), 12u);
   for (std::size_t n = 0; n < data.rows.size(); ++n) {

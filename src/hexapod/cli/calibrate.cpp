@@ -15,9 +15,9 @@
 #include "hexapod/io/calibration_report.hpp"
 #include "hexapod/io/calibration_results.hpp"
 #include "hexapod/io/input_error.hpp"
+#include "hexapod/io/input_file.hpp"
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/quantity.hpp"
-#include "hexapod/io/yaml_document.hpp"
 
 namespace hexapod::cli {
 namespace {
@@ -46,7 +46,7 @@ int run_calibrate(const CalibrateOptions& o) {
   options.loss = loss_option(o.loss);
   options.loss_scale =
       option_quantity("--loss-scale", o.loss_scale, static_cast<int>(io::Dimension::kLength));
-  const std::string data_text = io::read_file_text(o.data);
+  const std::string data_text = io::read_input_bytes(o.data, io::TextFormat::kCsv);
   const io::MetrologyData data = io::read_metrology_text(data_text, o.data);
   std::vector<io::InputRecord> inputs = {loaded.input, io::file_input("data", o.data, data_text)};
   const std::vector<Measurement> measured = io::metrology_measurements(data);
@@ -55,7 +55,7 @@ int run_calibrate(const CalibrateOptions& o) {
   try {
     check_calibration_input(measured, options);  // before the validation data is read
     if (!o.validate.empty()) {
-      const std::string text = io::read_file_text(o.validate);
+      const std::string text = io::read_input_bytes(o.validate, io::TextFormat::kCsv);
       validation = io::metrology_measurements(io::read_metrology_text(text, o.validate));
       inputs.push_back(io::file_input("validation", o.validate, text));
     }

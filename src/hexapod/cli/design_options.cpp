@@ -3,6 +3,7 @@
 #include "hexapod/io/builtin_inputs.hpp"
 #include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/input_error.hpp"
+#include "hexapod/io/input_file.hpp"
 #include "hexapod/io/quantity.hpp"
 #include "hexapod/io/requirements_loader.hpp"
 #include "hexapod/io/yaml_document.hpp"
@@ -27,9 +28,11 @@ LoadedDesign load_design(const DesignOptions& options) {
             io::kDefaultDesignText,
             io::built_in_input("design", io::kDefaultDesignName, io::kDefaultDesignText, "")};
   }
-  std::string text = io::read_file_text(options.config);
+  // The bytes are hashed as read; the text a derived design starts from has LF line ends.
+  const std::string bytes = io::read_input_bytes(options.config, io::TextFormat::kYaml);
+  std::string text = io::input_text(bytes, options.config, io::TextFormat::kYaml);
   Design design = io::load_design_text(text, options.config, overrides);
-  io::InputRecord input = io::file_input("design", options.config, text);
+  io::InputRecord input = io::file_input("design", options.config, bytes);
   return {std::move(design), options.config, std::move(text), std::move(input)};
 }
 
@@ -44,7 +47,7 @@ LoadedRequirements load_requirements(const std::string& path) {
             std::string("built-in default (") + io::kDefaultRequirementsName + ")",
             io::built_in_input("requirements", io::kDefaultRequirementsName,
                                io::kDefaultRequirementsText, "--requirements")};
-  const std::string text = io::read_file_text(path);
+  const std::string text = io::read_input_bytes(path, io::TextFormat::kYaml);
   return {io::load_requirements_text(text, path), path, io::file_input("requirements", path, text)};
 }
 

@@ -21,6 +21,7 @@
 #include "hexapod/design/optimization.hpp"
 #include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/input_error.hpp"
+#include "hexapod/io/input_limits.hpp"
 #include "hexapod/io/optimize_json.hpp"
 #include "hexapod/io/optimize_report.hpp"
 #include "hexapod/io/optimize_results.hpp"
@@ -131,10 +132,10 @@ void setup_optimize(CLI::App& app, Command* command) {
   sub->add_option("--solver", options->solver,
                   "override the problem's algorithm: ipopt, slsqp, mma, cobyla, bobyqa, isres");
   sub->add_option("--starts", options->starts, "override the number of starts (multistart)")
-      ->check(CLI::Range(1, 100000));
+      ->check(CLI::Range(1, io::kMaxStarts));
   sub->add_option("--seed", options->seed, "override the multistart seed");
   sub->add_option("--threads", options->threads, "threads for the starts (0: all cores)")
-      ->check(CLI::Range(0, 1024));
+      ->check(CLI::Range(0, io::kMaxThreads));
   sub->add_option("--set", options->overrides,
                   "override a value of the starting design the problem names, e.g. --set "
                   "payload.mass=600kg (repeatable; as analyze's --set)");

@@ -14,11 +14,12 @@
 #include "hexapod/cli/design_options.hpp"
 #include "hexapod/cli/run_record.hpp"
 #include "hexapod/io/input_error.hpp"
+#include "hexapod/io/input_file.hpp"
+#include "hexapod/io/input_limits.hpp"
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/quantity.hpp"
 #include "hexapod/io/simulation_json.hpp"
 #include "hexapod/io/simulation_results.hpp"
-#include "hexapod/io/yaml_document.hpp"
 
 namespace hexapod::cli {
 namespace {
@@ -63,7 +64,7 @@ int run_simulate(const SimulateOptions& o) {
   s.about = reference_point(o.reference);
   std::vector<io::InputRecord> inputs = {loaded.input};
   if (!o.at.empty()) {
-    const std::string text = io::read_file_text(o.at);
+    const std::string text = io::read_input_bytes(o.at, io::TextFormat::kCsv);
     for (const io::MetrologyRow& row : io::read_metrology_text(text, o.at).rows)
       s.at.push_back(row.base_T_platform);
     inputs.push_back(io::file_input("poses", o.at, text));
@@ -99,7 +100,7 @@ void setup_simulate_metrology(CLI::App& app, Command* command) {
       "configs/decam-configuration-2.yaml --poses 200 --seed 7 --noise 1um --out results/sim");
   add_design_options(*sub, options->design);
   sub->add_option("--poses", options->poses, "number of measured poses")
-      ->check(CLI::Range(1, 1000000))
+      ->check(CLI::Range(1, io::kMaxPoses))
       ->capture_default_str();
   sub->add_option("--seed", options->seed, "random seed of the as-built errors (and the poses)")
       ->capture_default_str();

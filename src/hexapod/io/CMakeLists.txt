@@ -37,9 +37,11 @@ hexapod_layer(
           elastic_figures.cpp
           elastic_report.cpp
           figure_style.cpp
+          file_kinds.cpp
           force_figures.cpp
           format.cpp
           html_report.cpp
+          input_file.cpp
           kinematics_report.cpp
           metrology_csv.cpp
           null_direction_text.cpp
@@ -52,6 +54,7 @@ hexapod_layer(
           plot.cpp
           problem_loader.cpp
           quantity.cpp
+          quoted.cpp
           reproduction.cpp
           reproduction_results.cpp
           requirements_loader.cpp
@@ -61,6 +64,7 @@ hexapod_layer(
           simulation_json.cpp
           text_wrap.cpp
           simulation_results.cpp
+          yaml_aliases.cpp
           yaml_document.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.cpp
           ${build_revision_cpp}

@@ -2,7 +2,8 @@
 // the file and any --set overrides, so that every message points at its place,
 // "FILE:LINE:COLUMN: key.path: message" (1-based; key paths dotted, sequence entries as 1-based
 // [i]) or "--set TEXT: message"; a Mapping rejects unknown keys with a did-you-mean; quantities
-// carry units (io/quantity.hpp). Every error is an InputError.
+// carry units (io/quantity.hpp); a value or key path quoted in a message is cut (io/quoted.hpp).
+// Every error is an InputError.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -15,8 +16,10 @@
 #include <vector>
 
 #include "hexapod/core/types.hpp"
+#include "hexapod/io/file_kinds.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/quantity.hpp"
+#include "hexapod/io/quoted.hpp"
 
 namespace hexapod::io {
 
@@ -116,7 +119,7 @@ class Document {
       return place.path == o->path ? set : set + ": " + place.path;
     }
     const std::string at = position(file_, place.mark);
-    return place.path.empty() ? at : at + ": " + place.path;
+    return place.path.empty() ? at : at + ": " + clipped(place.path);
   }
 
   std::string file_;
@@ -205,12 +208,10 @@ Vec3<double> read_point_m(const Document& doc, const Value& value);
 void read_name_and_source(const Document& doc, const Mapping& top, std::string* name,
                           std::string* source);
 
-// The text of the file at `path` (named as given in messages). Throws InputError.
-std::string read_file_text(const std::string& path);
-
-// The one YAML document in `text`, a mapping without duplicate keys; `what` names it in messages
-// ("design") and `keys` lists its top-level keys. Throws InputError.
+// The one YAML document of `kind` in `text`, checked by input_text (io/input_file.hpp) and
+// check_aliases (io/yaml_aliases.hpp): a mapping without duplicate keys, and not the top level of
+// another kind of file (io/file_kinds.hpp). Throws InputError.
 YAML::Node load_mapping_document(const std::string& text, const std::string& display_name,
-                                 std::string_view what, Keys keys);
+                                 FileKind kind);
 
 }  // namespace hexapod::io
