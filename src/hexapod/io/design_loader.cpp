@@ -353,7 +353,7 @@ std::string design_text_with_overrides(const std::string& yaml_text,
                                        const std::string& display_name,
                                        const std::vector<Override>& overrides) {
   if (overrides.empty()) return yaml_text;
-  YAML::Node root = load_mapping_document(yaml_text, display_name, "design", kDesignKeys);
+  YAML::Node root = load_mapping_document(yaml_text, display_name, FileKind::kDesign);
   for (const Override& o : overrides) apply_override(root, o);
   YAML::Emitter out;
   out << root;
