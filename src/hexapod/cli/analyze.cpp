@@ -74,7 +74,8 @@ int run_analyze(const AnalyzeOptions& o) {
   const std::string json = report.dump(2) + "\n";
   if (!o.output.dir.empty()) {
     io::OutputDirectory dir(o.output.dir, o.output.force);
-    io::write_analysis_results(dir, loaded.design, r, {loaded.origin, o.focus_move}, text, json,
+    io::write_analysis_results(dir, loaded.design, r,
+                               {loaded.origin, o.focus_move, context.tolerance_source}, text, json,
                                std::cerr);
     dir.commit();
     std::cerr << "hexapod: wrote " << o.output.dir << "/\n";

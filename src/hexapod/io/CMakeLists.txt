@@ -11,6 +11,7 @@ configure_file(builtin_inputs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.
 hexapod_layer(
   io
   SOURCES analysis_report.cpp
+          analysis_markdown.cpp
           analysis_results.cpp
           calibration_report.cpp
           calibration_results.cpp
@@ -20,6 +21,7 @@ hexapod_layer(
           check_row_text.cpp
           design_loader.cpp
           design_writer.cpp
+          display_columns.cpp
           display_units.cpp
           elastic_figures.cpp
           elastic_report.cpp
@@ -43,6 +45,7 @@ hexapod_layer(
           requirements_loader.cpp
           series_csv.cpp
           simulation_results.cpp
+          text_wrap.cpp
           yaml_document.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.cpp
   PUBLIC hexapod::design hexapod::calibration yaml-cpp nlohmann_json::nlohmann_json)

@@ -2,14 +2,21 @@
 
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "hexapod/core/units.hpp"
+#include "hexapod/io/display_columns.hpp"
+#include "hexapod/io/display_units.hpp"
 #include "hexapod/io/format.hpp"
+#include "hexapod/io/text_wrap.hpp"
 
 namespace hexapod::io {
 namespace {
 
 using nlohmann::json;
+
+// Tolerances and the required step with 3 significant digits: "+-25.0 um", "3.30 um".
+constexpr int kStepDigits = 3;
 
 constexpr const char* kJacobianUnits =
     "dL [um] per (dx, dy, dz [um], dtheta_x, dtheta_y, dtheta_z [arcsec]); rows legs 1..6";
@@ -64,20 +71,21 @@ void print_matrix(std::ostream& out, const Mat6<double>& m, const char* row_labe
 void print_plane(std::ostream& out, const Geometry<double>& g, const PlaneAnalysis& p,
                  const char* jacobian_eqs, const char* inverse_eqs, const char* resolution_eqs) {
   const std::string name = std::string(reference_point_words(p.plane));
-  const double z_mm = (g.base_T_platform_nominal * g.reference(p.plane)).z() / units::kMm;
-  out << "\nJacobian at the " << name << " (z = " << fixed(z_mm, 1) << " mm; note " << jacobian_eqs
+  const double z = (g.base_T_platform_nominal * g.reference(p.plane)).z();
+  out << "\nJacobian at the " << name << " (z = " << length_text(z) << "; note " << jacobian_eqs
       << ")\n  dL [um] per dx, dy, dz [um] and dtheta_x, dtheta_y, dtheta_z [arcsec]\n";
   print_matrix(out, p.jacobian, "leg", true);
   out << "\nInverse at the " << name << " (note " << inverse_eqs
       << ")\n  dx, dy, dz [um] and dtheta_x, dtheta_y, dtheta_z [arcsec] per dL [um]\n";
   print_matrix(out, p.inverse, "axis", false);
   out << "\nResolution at the " << name << " (note " << resolution_eqs
-      << "): rms error sigma and full error interval h per actuator step\n"
+      << ")\n  rms error sigma and full error interval h of the motion per actuator step\n"
       << "  " << pad_right("axis", 8) << pad_left("sigma/sigma_L", 15) << pad_left("h/S_L", 9)
-      << "   (um per um of leg for x, y, z; arcsec per um for rotations)\n";
+      << "  unit\n";
   for (int k = 0; k < 6; ++k)
     out << "  " << pad_right(kAxisNames[k], 8) << pad_left(fixed(p.sigma_per_sigma_L[k], 4), 15)
-        << pad_left(fixed(p.h_per_S_L[k], 4), 9) << '\n';
+        << pad_left(fixed(p.h_per_S_L[k], 4), 9) << "  "
+        << (k < 3 ? "um per um of leg" : "arcsec per um of leg") << '\n';
 }
 
 }  // namespace
@@ -140,8 +148,9 @@ json analysis_json(const Design& design, const Analysis& a, const ReportContext&
 std::string analysis_text(const Design& design, const Analysis& a, const ReportContext& context) {
   const Geometry<double>& g = design.geometry;
   std::ostringstream out;
-  out << "hexapod analyze: " << design.name << "\n  design: " << context.design_origin << '\n';
-  if (!design.source.empty()) out << "  source: " << design.source << '\n';
+  out << "hexapod analyze: " << design.name << '\n'
+      << wrap_text("design: " + context.design_origin, "  ", "    ");
+  if (!design.source.empty()) out << wrap_text("source: " + design.source, "  ", "    ");
 
   out << "\nLeg lengths at the nominal pose [mm]\n  " << pad_right("leg", 8);
   for (int i = 0; i < kLegs; ++i) out << pad_left(std::to_string(i + 1), 11);
@@ -154,10 +163,12 @@ std::string analysis_text(const Design& design, const Analysis& a, const ReportC
 
   const ForceAnalysis& f = a.forces;
   out << "\nActuator force per unit payload weight F/w (note Section 3; + = compression)\n"
-      << "  orientations: zenith angle theta " << fixed(degrees(f.range.theta_min), 1) << ".."
-      << fixed(degrees(f.range.theta_max), 1) << " deg, rotation gamma "
-      << fixed(degrees(f.range.gamma_min), 1) << ".." << fixed(degrees(f.range.gamma_max), 1)
-      << " deg (exact extremes, closed form)\n  " << pad_right("leg", 16);
+      << wrap_text("orientations: zenith angle theta " + fixed(degrees(f.range.theta_min), 1) +
+                       ".." + fixed(degrees(f.range.theta_max), 1) + " deg, rotation gamma " +
+                       fixed(degrees(f.range.gamma_min), 1) + ".." +
+                       fixed(degrees(f.range.gamma_max), 1) + " deg",
+                   "  ", "    ")
+      << "  (the extremes over them are exact, in closed form)\n  " << pad_right("leg", 16);
   for (int i = 0; i < kLegs; ++i) out << pad_left(std::to_string(i + 1), 12);
   out << "\n  " << pad_right("zenith F/w", 16);
   for (int i = 0; i < kLegs; ++i) out << pad_left(fixed(f.zenith_per_weight[i], 4), 12);
@@ -176,23 +187,26 @@ std::string analysis_text(const Design& design, const Analysis& a, const ReportC
 
   const StepAnalysis& s = a.steps;
   out << "\nAllowed actuator step S_L at the " << reference_point_words(s.tolerances.plane)
-      << " (note Section 4: S_L <= full tolerance width / (h/S_L))\n  tolerances: "
-      << context.tolerance_source << '\n';
+      << "\n  (note Section 4: S_L <= full tolerance width / (h/S_L))\n"
+      << wrap_text("tolerances: " + context.tolerance_source, "  ", "    ");
   if (s.limiting_axis < 0) {
     out << "  no axis has a tolerance: no actuator step is required\n";
     return out.str();
   }
+  std::vector<double> allowed;
+  for (int k = 0; k < 6; ++k)
+    if (s.tolerances.half_width[k]) allowed.push_back(*s.allowed_step[k]);
+  const DisplayColumn step = length_column(allowed);
   out << "  " << pad_right("axis", 10) << pad_left("tolerance", 16) << pad_left("h/S_L", 9)
-      << pad_left("allowed step", 16) << '\n';
+      << pad_left("allowed step [" + std::string(step.unit.name) + "]", 21) << '\n';
   for (int k = 0; k < 6; ++k) {
     if (!s.tolerances.half_width[k]) continue;
-    const std::string unit = k < 3 ? " um" : " arcsec";
     out << "  " << pad_right(kAxisNames[k], 10)
-        << pad_left("+-" + fixed(motion_display(k, *s.tolerances.half_width[k]), 1) + unit, 16)
-        << pad_left(fixed(s.h_per_S_L[k], 4), 9)
-        << pad_left(fixed(*s.allowed_step[k] / units::kUm, 2) + " um", 16) << '\n';
+        << pad_left("+-" + motion_text(k, *s.tolerances.half_width[k], kStepDigits), 16)
+        << pad_left(fixed(s.h_per_S_L[k], 4), 9) << pad_left(step.text(*s.allowed_step[k]), 21)
+        << '\n';
   }
-  out << "  required actuator step: " << fixed(s.required_step / units::kUm, 2) << " um (set by "
+  out << "  required actuator step: " << length_text(s.required_step, kStepDigits) << " (set by "
       << kAxisNames[s.limiting_axis] << ")\n";
   return out.str();
 }

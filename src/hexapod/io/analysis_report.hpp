@@ -1,6 +1,9 @@
-// The report of `hexapod analyze`: a readable text table and the same content as JSON. Units are
-// in every key or header: lengths in mm or um, angles in deg or arcsec, forces per unit payload
-// weight (F/w, positive = compression), Jacobians in the note's units (um/um, um/arcsec).
+// The report of `hexapod analyze`: readable text tables, at most 100 columns wide (long lines
+// wrapped onto indented ones: io/text_wrap.hpp), and the same content as JSON. Units are in every
+// key or header: in the text lengths and angles in the unit that reads well (io/display_units.hpp;
+// leg lengths in mm), in the JSON the documented fixed units (mm, um, deg, arcsec); forces per
+// unit payload weight (F/w, positive = compression), Jacobians in the note's units (um/um,
+// um/arcsec).
 #pragma once
 
 #include <nlohmann/json.hpp>

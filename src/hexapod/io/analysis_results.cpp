@@ -1,11 +1,14 @@
 #include "hexapod/io/analysis_results.hpp"
 
+#include <utility>
 #include <vector>
 
 #include "hexapod/analysis/series.hpp"
 #include "hexapod/core/units.hpp"
+#include "hexapod/io/analysis_markdown.hpp"
 #include "hexapod/io/elastic_figures.hpp"
 #include "hexapod/io/force_figures.hpp"
+#include "hexapod/io/html_report.hpp"
 #include "hexapod/io/plot.hpp"
 #include "hexapod/io/series_csv.hpp"
 
@@ -42,17 +45,31 @@ void write_series(OutputDirectory& dir, const Design& design, const DesignAnalys
   if (e.modal) dir.write("modes.csv", modes_csv(design, origin, *e.modal));
 }
 
-std::vector<Figure> analysis_figures(const Design& design, const DesignAnalysis& r,
-                                     const AnalysisResultsContext& context) {
+// Each figure with its caption in report.md.
+std::vector<std::pair<Figure, std::string>> analysis_figures(
+    const Design& design, const DesignAnalysis& r, const AnalysisResultsContext& context) {
   const FigureDesign figure_design{design.name, context.design_origin};
   const ElasticAnalysis& e = r.elastic;
-  std::vector<Figure> figures = {figure_3(r.nominal.forces, figure_design),
-                                 figure_4(r.nominal.forces, figure_design),
-                                 figure_7(design.geometry, figure_design)};
-  if (e.gravity) figures.push_back(figure_8(*e.gravity, figure_design));
+  std::vector<std::pair<Figure, std::string>> figures;
+  figures.emplace_back(figure_3(r.nominal.forces, figure_design),
+                       "Actuator force per unit weight at theta = 90 deg over the rotation gamma "
+                       "(note Figure 3)");
+  figures.emplace_back(figure_4(r.nominal.forces, figure_design),
+                       "Actuator force per unit weight of legs 1 and 6 over gamma for theta = 0, "
+                       "30, 45, 60, 90 deg (note Figure 4)");
+  figures.emplace_back(figure_7(design.geometry, figure_design),
+                       "Full error interval h/S_L at the focal plane over the ring rotation delta0 "
+                       "(note Figure 7)");
+  if (e.gravity)
+    figures.emplace_back(figure_8(*e.gravity, figure_design),
+                         "Gravity deflection of the plane over the orientations (note Figure 8)");
   if (e.focus_move)
-    figures.push_back(figure_9(*e.focus_move, e.focus_move_distance, figure_design));
-  if (e.modal) figures.push_back(mode_summary(*e.modal, figure_design));
+    figures.emplace_back(
+        figure_9(*e.focus_move, e.focus_move_distance, figure_design),
+        "Change of the deflection for a focus move of " + context.focus_move + " (note Figure 9)");
+  if (e.modal)
+    figures.emplace_back(mode_summary(*e.modal, figure_design),
+                         "The vibration modes: frequencies and shapes");
   return figures;
 }
 
@@ -64,13 +81,21 @@ void write_analysis_results(OutputDirectory& dir, const Design& design,
   dir.write("analysis.txt", text);
   dir.write("analysis.json", json);
   write_series(dir, design, result, context);
+  std::vector<ReportFigure> report_figures;
   if (gnuplot_available()) {
-    for (const Figure& figure : analysis_figures(design, result, context))
+    for (auto& [figure, caption] : analysis_figures(design, result, context)) {
       render_figure(figure, dir.staging_path());
+      report_figures.push_back({figure.file_stem + ".png", caption});
+    }
   } else {
-    log << "hexapod: gnuplot is not installed, so no figures were rendered; the CSV series "
-           "are written (install it with: apt-get install gnuplot-nox)\n";
+    log << "hexapod: gnuplot is not installed, so no figures were rendered and the report has "
+           "none; the CSV series are written (install it with: apt-get install gnuplot-nox)\n";
   }
+  const std::string markdown = analysis_markdown(
+      design, result, {context.design_origin, context.tolerance_source}, report_figures);
+  dir.write("report.md", markdown);
+  dir.write("report.html",
+            markdown_to_html(markdown, design.name + ": analysis", dir.staging_path()));
 }
 
 }  // namespace hexapod::io

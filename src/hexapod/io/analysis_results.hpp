@@ -1,6 +1,7 @@
 // The results directory of `hexapod analyze` (filled into an io/output_dir.hpp directory, which
-// the caller commits): analysis.txt and analysis.json
-// (the report as given), the CSV series (io/series_csv.hpp: forces against gamma, resolution
+// the caller commits): analysis.txt and analysis.json (the report as given), report.md
+// (io/analysis_markdown.hpp) and report.html (self-contained, the figures embedded:
+// io/html_report.hpp), the CSV series (io/series_csv.hpp: forces against gamma, resolution
 // against delta0, and where the design gives them the deflection and focus-move series and the
 // modes, in 1 deg steps) and, when gnuplot is installed, the note's Figures 3, 4, 7, 8, 9 and the
 // mode summary.
@@ -16,8 +17,9 @@
 namespace hexapod::io {
 
 struct AnalysisResultsContext {
-  std::string design_origin;  // the design file, or "built-in default (...)"
-  std::string focus_move;     // the focus move as the user gave it: "10 mm"
+  std::string design_origin;     // the design file, or "built-in default (...)"
+  std::string focus_move;        // the focus move as the user gave it: "10 mm"
+  std::string tolerance_source;  // io/analysis_report.hpp's ReportContext::tolerance_source
 };
 
 // Notes on `log` when gnuplot is missing. Throws InputError (a file that cannot be written,

@@ -4,23 +4,21 @@
 #include <vector>
 
 #include "hexapod/core/units.hpp"
+#include "hexapod/io/display_columns.hpp"
+#include "hexapod/io/display_units.hpp"
 #include "hexapod/io/figure_style.hpp"
 #include "hexapod/io/format.hpp"
 #include "hexapod/io/null_direction_text.hpp"
+#include "hexapod/io/text_wrap.hpp"
 
 namespace hexapod::io {
 namespace {
 
 constexpr double kUm = units::kUm;
 
-std::string um_text(double m) { return fixed(m / kUm, 2) + " um"; }
-std::string arcsec_text(double rad) { return fixed(rad / units::kArcsec, 3) + " arcsec"; }
-
-// A parameter's value in its unit: um for lengths, ppm for the gain.
-std::string parameter_text(int p, double value) {
-  if (p == kGain) return fixed(value * 1e6, 2) + " ppm";
-  return um_text(value);
-}
+constexpr DisplayUnit kPpm{"ppm", 1e-6};
+constexpr int kResidualWidth = 18;   // the residual table's columns: "  rms before [um]"
+constexpr int kParameterWidth = 10;  // the parameter tables' columns
 
 const char* loss_name(Loss loss) {
   switch (loss) {
@@ -38,7 +36,7 @@ const char* loss_name(Loss loss) {
 std::string down_weighted_text(const MetrologyData& data, const DownWeightedPose& d) {
   const MetrologyRow& row = data.rows[d.pose];
   return "pose " + row.pose_id + " (line " + std::to_string(row.line) + "), leg " +
-         std::to_string(d.leg + 1) + ": residual " + um_text(d.residual) + ", weight " +
+         std::to_string(d.leg + 1) + ": residual " + length_text(d.residual) + ", weight " +
          fixed(d.weight, 3);
 }
 
@@ -70,53 +68,124 @@ std::array<double, kLegParameters> parameter_changes(const Design& nominal,
           leg.gain - nominal.readings.gain[i]};
 }
 
+// The residual table, a column per statistic (each in the unit its values read well in); a leg
+// whose fit stopped short is named below it.
 void residual_table(const CalibrationRun& run, std::ostream& out) {
-  out << "leg  rms before    max before    rms after     max after  converged\n";
-  for (int i = 0; i < kLegs; ++i) {
-    const LegCalibration& leg = run.fit.legs[i];
-    out << "  " << i + 1 << "  " << pad_left(um_text(leg.rms_before), 11) << "  "
-        << pad_left(um_text(leg.max_before), 12) << "  " << pad_left(um_text(leg.rms_after), 11)
-        << "  " << pad_left(um_text(leg.max_after), 12) << "  " << (leg.converged ? "yes" : "no")
-        << "\n";
+  std::array<std::vector<double>, 4> columns;
+  for (const LegCalibration& leg : run.fit.legs) {
+    columns[0].push_back(leg.rms_before);
+    columns[1].push_back(leg.max_before);
+    columns[2].push_back(leg.rms_after);
+    columns[3].push_back(leg.max_after);
   }
-  out << "all  " << pad_left(um_text(run.rms_before), 11) << "                "
-      << pad_left(um_text(run.rms_after), 11) << "\n\n";
-}
-
-void change_lines(const Design& nominal, const CalibrationRun& run, std::ostream& out) {
+  columns[0].push_back(run.rms_before);
+  columns[2].push_back(run.rms_after);
+  std::array<DisplayColumn, 4> unit;
+  for (int c = 0; c < 4; ++c) unit[c] = length_column(columns[c]);
+  const char* names[] = {"rms before", "max before", "rms after", "max after"};
+  out << "leg-length residuals (measured minus model):\nleg";
+  for (int c = 0; c < 4; ++c)
+    out << pad_left(std::string(names[c]) + " [" + unit[c].unit.name + "]", kResidualWidth);
+  out << "\n";
   for (int i = 0; i < kLegs; ++i) {
-    const LegCalibration& leg = run.fit.legs[i];
-    const std::array<double, kLegParameters> change = parameter_changes(nominal, leg, i);
-    out << "  leg " << i + 1 << ":";
-    for (int p = 0; p < kLegParameters; ++p) {
-      if (!leg.free[p]) continue;
-      out << "  " << leg_parameter_name(p) << " " << parameter_text(p, change[p]) << " +- "
-          << parameter_text(p, leg.sigma[p]);
-    }
+    out << "  " << i + 1;
+    for (int c = 0; c < 4; ++c) out << pad_left(unit[c].text(columns[c][i]), kResidualWidth);
     out << "\n";
   }
+  out << "all" << pad_left(unit[0].text(run.rms_before), kResidualWidth)
+      << std::string(kResidualWidth, ' ') << pad_left(unit[2].text(run.rms_after), kResidualWidth)
+      << "\n";
+  for (int i = 0; i < kLegs; ++i)
+    if (!run.fit.legs[i].converged)
+      out << wrap_text("leg " + std::to_string(i + 1) +
+                           ": the fit stopped before it converged; its values are not reliable",
+                       "  ", "    ");
   out << "\n";
 }
 
-std::string pose_error_text(const PoseErrorSummary& e) {
-  return um_text(e.position_rms) + ", " + um_text(e.position_max) + "; " +
-         arcsec_text(e.angle_rms) + ", " + arcsec_text(e.angle_max);
+// The free parameters' changes from nominal and their 1 sigma, two tables with the same columns:
+// one unit per parameter (um or mm; ppm for the gain), "held" where a leg holds it.
+void change_tables(const Design& nominal, const CalibrationRun& run,
+                   const CalibrationContext& context, std::ostream& out) {
+  std::vector<int> parameters;
+  for (int p = 0; p < kLegParameters; ++p) {
+    bool free = false;
+    for (const LegCalibration& leg : run.fit.legs) free = free || leg.free[p];
+    if (free) parameters.push_back(p);
+  }
+  std::array<std::array<double, kLegParameters>, kLegs> change;
+  for (int i = 0; i < kLegs; ++i) change[i] = parameter_changes(nominal, run.fit.legs[i], i);
+  std::vector<DisplayColumn> unit;
+  for (const int p : parameters) {
+    std::vector<double> values;
+    for (int i = 0; i < kLegs; ++i) {
+      values.push_back(change[i][p]);
+      values.push_back(run.fit.legs[i].sigma[p]);
+    }
+    unit.push_back(p == kGain ? fixed_unit_column(kPpm, values) : length_column(values));
+  }
+  const auto header = [&] {
+    out << "leg ";
+    for (const int p : parameters) out << pad_left(leg_parameter_name(p), kParameterWidth);
+    out << "\n    ";
+    for (const DisplayColumn& u : unit) out << pad_left(u.unit.name, kParameterWidth);
+    out << "\n";
+  };
+  const auto rows = [&](const auto& value) {
+    for (int i = 0; i < kLegs; ++i) {
+      const LegCalibration& leg = run.fit.legs[i];
+      out << "  " << i + 1 << " ";
+      for (std::size_t c = 0; c < parameters.size(); ++c)
+        out << pad_left(leg.free[parameters[c]] ? unit[c].text(value(i, parameters[c])) : "held",
+                        kParameterWidth);
+      out << "\n";
+    }
+  };
+  out << "parameter changes from nominal:\n";
+  header();
+  rows([&](int i, int p) { return change[i][p]; });
+  out << "\n"
+      << wrap_text("their 1 sigma uncertainties (a priori, for " + context.noise + " noise):", "",
+                   "  ");
+  header();
+  rows([&](int i, int p) { return run.fit.legs[i].sigma[p]; });
+  out << "\n";
 }
 
 void validation_lines(const CalibrationValidation& v, const CalibrationContext& context,
                       std::ostream& out) {
-  out << "validation on " << context.validation << " (" << v.poses << " poses):\n"
-      << "leg  rms nominal   rms calibrated\n";
+  std::vector<double> nominal, calibrated;
+  for (int i = 0; i < kLegs; ++i) {
+    nominal.push_back(v.nominal[i].rms);
+    calibrated.push_back(v.calibrated[i].rms);
+  }
+  const DisplayColumn nominal_unit = length_column(nominal),
+                      calibrated_unit = length_column(calibrated);
+  out << wrap_text(
+             "validation on " + context.validation + " (" + std::to_string(v.poses) + " poses):",
+             "", "  ")
+      << "leg" << pad_left("rms nominal [" + std::string(nominal_unit.unit.name) + "]", 20)
+      << pad_left("rms calibrated [" + std::string(calibrated_unit.unit.name) + "]", 22) << "\n";
   for (int i = 0; i < kLegs; ++i)
-    out << "  " << i + 1 << "  " << pad_left(um_text(v.nominal[i].rms), 11) << "  "
-        << pad_left(um_text(v.calibrated[i].rms), 14) << "\n";
-  out << "pose error at the focal plane through forward kinematics (rms, max):\n"
-      << "  nominal model     " << pose_error_text(v.pose_nominal) << "\n"
-      << "  calibrated model  " << pose_error_text(v.pose_calibrated) << "\n";
-  if (v.pose_nominal.failed || v.pose_calibrated.failed)
-    out << "  forward kinematics did not converge for " << v.pose_nominal.failed
-        << " (nominal) and " << v.pose_calibrated.failed
-        << " (calibrated) poses; they are left out\n";
+    out << "  " << i + 1 << pad_left(nominal_unit.text(nominal[i]), 20)
+        << pad_left(calibrated_unit.text(calibrated[i]), 22) << "\n";
+  // Each model's column in the units its own errors read well in: they differ a thousandfold.
+  const PoseErrorSummary& n = v.pose_nominal;
+  const PoseErrorSummary& c = v.pose_calibrated;
+  out << "pose error at the focal plane through forward kinematics:\n"
+      << "  " << pad_right("", 14) << pad_left("nominal", 16) << pad_left("calibrated", 16) << "\n";
+  const auto row = [&](const char* name, const std::string& a, const std::string& b) {
+    out << "  " << pad_right(name, 14) << pad_left(a, 16) << pad_left(b, 16) << "\n";
+  };
+  row("position rms", length_text(n.position_rms), length_text(c.position_rms));
+  row("position max", length_text(n.position_max), length_text(c.position_max));
+  row("angle rms", angle_text(n.angle_rms), angle_text(c.angle_rms));
+  row("angle max", angle_text(n.angle_max), angle_text(c.angle_max));
+  if (n.failed || c.failed)
+    out << wrap_text("forward kinematics did not converge for " + std::to_string(n.failed) +
+                         " (nominal) and " + std::to_string(c.failed) +
+                         " (calibrated) poses; they are left out",
+                     "  ", "    ");
   out << "\n";
 }
 
@@ -137,28 +206,32 @@ nlohmann::json pose_error_json(const PoseErrorSummary& e) {
 std::string calibration_text(const Design& nominal, const MetrologyData& data,
                              const CalibrationRun& run, const CalibrationContext& context) {
   std::ostringstream out;
-  out << "hexapod calibrate: " << nominal.name << " (" << context.design_origin << ") from "
-      << data.source << " (" << run.poses << " poses)\n"
-      << "model: |t + R b_i - a_i| = offset_i + gain_i reading_i; " << context.model << "; loss "
-      << loss_name(context.loss) << (context.loss == Loss::kNone ? "" : " at " + context.loss_scale)
-      << "\n\n";
+  out << wrap_text("hexapod calibrate: " + nominal.name + " (" + context.design_origin + ") from " +
+                       data.source + " (" + std::to_string(run.poses) + " poses)",
+                   "", "  ")
+      << wrap_text("model: |t + R b_i - a_i| = offset_i + gain_i reading_i; " + context.model +
+                       "; loss " + loss_name(context.loss) +
+                       (context.loss == Loss::kNone ? "" : " at " + context.loss_scale),
+                   "", "  ")
+      << "\n";
   residual_table(run, out);
-  out << "parameter changes from nominal (1 sigma a priori, for " << context.noise << " noise):\n";
-  change_lines(nominal, run, out);
+  change_tables(nominal, run, context, out);
   const std::vector<std::string> outliers = down_weighted_lines(data, run);
   if (!outliers.empty()) {
     out << "down-weighted by the " << loss_name(context.loss) << " loss (weight < "
         << kOutlierWeight << "):\n";
-    for (const std::string& s : outliers) out << "  " << s << "\n";
+    for (const std::string& s : outliers) out << wrap_text(s, "  ", "    ");
     out << "\n";
   }
   const std::vector<std::string> warnings = undetermined_lines(run);
   if (!warnings.empty()) {
-    out << "WARNING: the data cannot determine every parameter (singular values below "
-        << kIdentifiableRatio << " of the largest):\n";
-    for (const std::string& s : warnings) out << "  " << s << "\n";
-    out << "  add poses over a wider range, or priors (--joint-prior, --offset-prior), or hold "
-           "parameters (--hold)\n\n";
+    out << "WARNING: the data cannot determine every parameter:\n";
+    for (const std::string& s : warnings) out << wrap_text(s, "  ", "    ");
+    out << wrap_text(
+               "add poses over a wider range, or priors (--joint-prior, --offset-prior), or "
+               "hold parameters (--hold)",
+               "  ", "    ")
+        << "\n";
   }
   if (run.validation) validation_lines(*run.validation, context, out);
   return out.str();

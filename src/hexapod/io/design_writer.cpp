@@ -13,20 +13,20 @@
 namespace hexapod::io {
 namespace {
 
-std::string length_text(double m) {
+std::string yaml_length_text(double m) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.6f mm", m / units::kMm);
   return buffer;
 }
 
 // Joint coordinates and offsets: 9 decimals in mm (1 pm), below any calibration's uncertainty.
-std::string fine_length_text(double m) {
+std::string fine_yaml_length_text(double m) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.9f mm", m / units::kMm);
   return buffer;
 }
 
-std::string angle_text(double rad) {
+std::string yaml_angle_text(double rad) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.9f deg", rad / units::kDeg);
   return buffer;
@@ -34,7 +34,7 @@ std::string angle_text(double rad) {
 
 YAML::Node angle_list(const std::array<double, kLegs>& angles) {
   YAML::Node list(YAML::NodeType::Sequence);
-  for (double a : angles) list.push_back(angle_text(a));
+  for (double a : angles) list.push_back(yaml_angle_text(a));
   list.SetStyle(YAML::EmitterStyle::Flow);
   return list;
 }
@@ -73,7 +73,7 @@ std::string design_yaml(const std::string& start_yaml, const std::string& name,
 
 YAML::Node point_mm(const Vec3<double>& p) {
   YAML::Node list(YAML::NodeType::Sequence);
-  for (int k = 0; k < 3; ++k) list.push_back(fine_length_text(p[k]));
+  for (int k = 0; k < 3; ++k) list.push_back(fine_yaml_length_text(p[k]));
   list.SetStyle(YAML::EmitterStyle::Flow);
   return list;
 }
@@ -85,15 +85,15 @@ std::string ring_design_yaml(const std::string& start_yaml, const std::string& n
                              const std::vector<std::string>& header) {
   YAML::Node geometry(YAML::NodeType::Map);
   geometry["type"] = "rings";
-  geometry["motion_ring_radius"] = length_text(rings.motion_radius);
-  geometry["fixed_ring_radius"] = length_text(rings.fixed_radius);
-  geometry["plate_separation"] = length_text(rings.plate_separation);
-  geometry["joint_plane_separation"] = length_text(rings.joint_separation);
+  geometry["motion_ring_radius"] = yaml_length_text(rings.motion_radius);
+  geometry["fixed_ring_radius"] = yaml_length_text(rings.fixed_radius);
+  geometry["plate_separation"] = yaml_length_text(rings.plate_separation);
+  geometry["joint_plane_separation"] = yaml_length_text(rings.joint_separation);
   geometry["motion_ring_angles"] = angle_list(rings.alpha);
   geometry["fixed_ring_angles"] = angle_list(rings.beta);
-  geometry["ring_rotation"] = angle_text(rings.delta0);
-  geometry["cm_above_motion_plate"] = length_text(rings.cm_above_plate);
-  geometry["focal_plane_above_cm"] = length_text(rings.focal_above_cm);
+  geometry["ring_rotation"] = yaml_angle_text(rings.delta0);
+  geometry["cm_above_motion_plate"] = yaml_length_text(rings.cm_above_plate);
+  geometry["focal_plane_above_cm"] = yaml_length_text(rings.focal_above_cm);
   return design_yaml(start_yaml, name, source, geometry, {}, header);
 }
 
@@ -115,7 +115,7 @@ std::string joints_design_yaml(const std::string& start_yaml, const std::string&
   const Vec3<double> angles = tip_tilt_twist_angles(g.base_T_platform_nominal.rotation);
   std::array<double, 3> rotation = {angles[0], angles[1], angles[2]};
   YAML::Node rotation_node(YAML::NodeType::Sequence);
-  for (double a : rotation) rotation_node.push_back(angle_text(a));
+  for (double a : rotation) rotation_node.push_back(yaml_angle_text(a));
   rotation_node.SetStyle(YAML::EmitterStyle::Flow);
   pose["rotation"] = rotation_node;
   geometry["platform_pose"] = pose;
@@ -127,7 +127,7 @@ std::string joints_design_yaml(const std::string& start_yaml, const std::string&
 
   YAML::Node offsets(YAML::NodeType::Sequence), gains(YAML::NodeType::Sequence);
   for (int i = 0; i < kLegs; ++i) {
-    offsets.push_back(fine_length_text(readings.offset[i]));
+    offsets.push_back(fine_yaml_length_text(readings.offset[i]));
     char buffer[64];
     std::snprintf(buffer, sizeof buffer, "%.12g", readings.gain[i]);
     gains.push_back(std::string(buffer));

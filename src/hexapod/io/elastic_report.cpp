@@ -5,7 +5,10 @@
 
 #include "hexapod/analysis/analysis.hpp"
 #include "hexapod/core/units.hpp"
+#include "hexapod/io/display_columns.hpp"
+#include "hexapod/io/display_units.hpp"
 #include "hexapod/io/format.hpp"
+#include "hexapod/io/text_wrap.hpp"
 
 namespace hexapod::io {
 namespace {
@@ -47,10 +50,11 @@ json deflection_json(const DeflectionAnalysis& d) {
           {"extremes_at", where}};
 }
 
-std::string axis_label(int k) { return std::string(kAxisNames[k]) + " [" + motion_unit(k) + "]"; }
+// Deflections to 0.1 nm and 0.0001 arcsec at the finest: below that is rounding noise.
+constexpr int kDeflectionMaxDecimals = 4;
 
-void print_extremes(std::ostream& out, const DeflectionAnalysis& d, bool with_zenith,
-                    int decimals) {
+// One row of a deflection table, in the unit its largest value reads well in ("x [mm]").
+void print_extremes(std::ostream& out, const DeflectionAnalysis& d, bool with_zenith) {
   out << "  " << pad_right("axis", 18);
   if (with_zenith) out << pad_left("zenith", 10);
   out << pad_left("min", 10) << pad_left("max", 10) << pad_left("range", 10)
@@ -58,14 +62,15 @@ void print_extremes(std::ostream& out, const DeflectionAnalysis& d, bool with_ze
   if (with_zenith) out << pad_left("from aligned", 14);
   out << '\n';
   for (int k = 0; k < 6; ++k) {
-    out << "  " << pad_right(axis_label(k), 18);
-    if (with_zenith) out << pad_left(fixed(motion_display(k, d.zenith[k]), decimals), 10);
-    out << pad_left(fixed(motion_display(k, d.absolute[k].min.value), decimals), 10)
-        << pad_left(fixed(motion_display(k, d.absolute[k].max.value), decimals), 10)
-        << pad_left(fixed(motion_display(k, d.absolute[k].range), decimals), 10)
-        << pad_left(fixed(motion_display(k, d.absolute[k].max_abs), decimals), 10);
-    if (with_zenith)
-      out << pad_left(fixed(motion_display(k, d.from_alignment[k].max_abs), decimals), 14);
+    const AxisExtremes<double>& e = d.absolute[k];
+    const double row[] = {d.zenith[k], e.min.value, e.max.value,
+                          e.range,     e.max_abs,   d.from_alignment[k].max_abs};
+    const DisplayColumn unit = motion_column(k, row, 4, kDeflectionMaxDecimals);
+    out << "  " << pad_right(std::string(kAxisNames[k]) + " [" + unit.unit.name + "]", 18);
+    if (with_zenith) out << pad_left(unit.text(d.zenith[k]), 10);
+    out << pad_left(unit.text(e.min.value), 10) << pad_left(unit.text(e.max.value), 10)
+        << pad_left(unit.text(e.range), 10) << pad_left(unit.text(e.max_abs), 10);
+    if (with_zenith) out << pad_left(unit.text(d.from_alignment[k].max_abs), 14);
     out << '\n';
   }
 }
@@ -131,32 +136,33 @@ std::string elastic_text(const ElasticAnalysis& e) {
     const DeflectionAnalysis& d = *e.gravity;
     out << "\nGravity deflection of the " << reference_point_words(d.plane) << ", payload "
         << fixed(d.weight / units::kStandardGravity, 0)
-        << " kg (note Section 5, Figure 8; exact extremes over the orientations)\n";
-    print_extremes(out, d, true, 2);
-    out << "  (\"from aligned\": the largest change from where the camera is aligned, theta = "
+        << " kg\n  (note Section 5, Figure 8; exact extremes over the orientations)\n";
+    print_extremes(out, d, true);
+    out << "  from aligned: the largest change from where the camera is aligned,\n  at theta = "
         << fixed(degrees(d.aligned_theta), 1)
-        << " deg, gamma = " << fixed(turn_degrees(d.aligned_gamma), 1) << " deg)\n";
+        << " deg, gamma = " << fixed(turn_degrees(d.aligned_gamma), 1) << " deg\n";
   }
   if (e.focus_move) {
-    out << "\nFocus move of " << fixed(e.focus_move_distance / units::kMm, 1)
-        << " mm along the camera axis: change of the deflection (note Section 5, Figure 9)\n";
-    print_extremes(out, *e.focus_move, false, 3);
+    out << "\nFocus move of " << length_text(e.focus_move_distance)
+        << " along the camera axis: change of the deflection\n  (note Section 5, Figure 9)\n";
+    print_extremes(out, *e.focus_move, false);
   }
   if (e.modal) {
     const ModalAnalysis& m = *e.modal;
     out << "\nVibration modes (note Appendix C: K v = omega^2 M v about the centre of mass)\n"
-        << "  inertia: " << inertia_source_text(m.inertia_source) << "\n  " << pad_right("mode", 6)
-        << pad_left("frequency [Hz]", 15) << "   shape (kinetic-energy shares)\n";
+        << wrap_text("inertia: " + inertia_source_text(m.inertia_source), "  ", "    ") << "  "
+        << pad_right("mode", 6) << pad_left("frequency [Hz]", 15)
+        << "   shape (kinetic-energy shares)\n";
     for (int j = 0; j < 6; ++j)
       out << "  " << pad_right(std::to_string(j + 1), 6)
           << pad_left(fixed(m.modes.frequencies_hz[j], 2), 15) << "   " << m.descriptions[j].name
           << '\n';
-    out << "  neglected: " << kNeglected << '\n';
+    out << wrap_text(std::string("neglected: ") + kNeglected, "  ", "    ");
   }
   if (!e.missing.empty()) {
-    out << "\nNot computed, the design does not give:";
-    for (const std::string& item : e.missing) out << ' ' << item << ';';
-    out << " (see docs/formats.md)\n";
+    std::string missing = "Not computed, the design does not give:";
+    for (const std::string& item : e.missing) missing += " " + item + ";";
+    out << '\n' << wrap_text(missing + " (see docs/formats.md)", "", "  ");
   }
   return out.str();
 }

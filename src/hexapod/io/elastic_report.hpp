@@ -1,7 +1,8 @@
 // The elastic sections of `hexapod analyze` (note Section 5, Appendix C): leg stiffness, gravity
 // deflection of the focal plane (Figure 8), the focus-move change (Figure 9) and the vibration
-// modes, as text and as JSON. Deflections in um (x, y, z) and arcsec (rotations), frequencies in
-// Hz, stiffness in N/um, compliance in um/kN.
+// modes, as text and as JSON. In the text each deflection row is in the unit its values read well
+// in (io/display_columns.hpp: um, mm; arcsec, deg), in the JSON in um (x, y, z) and arcsec
+// (rotations); frequencies in Hz, stiffness in N/um, compliance in um/kN.
 #pragma once
 
 #include <nlohmann/json.hpp>

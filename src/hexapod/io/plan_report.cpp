@@ -1,16 +1,22 @@
 #include "hexapod/io/plan_report.hpp"
 
+#include <array>
 #include <sstream>
 #include <utility>
 #include <vector>
 
 #include "hexapod/core/units.hpp"
+#include "hexapod/io/display_columns.hpp"
 #include "hexapod/io/format.hpp"
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/null_direction_text.hpp"
+#include "hexapod/io/text_wrap.hpp"
 
 namespace hexapod::io {
 namespace {
+
+constexpr int kSigmaWidth = 9;  // the sigma table's parameter columns
+constexpr int kPoseWidth = 13;  // the planned poses' columns: "  rx [arcsec]"
 
 // A sigma in its unit: um for lengths, ppm for the gain.
 double sigma_display(int p, double sigma) { return p == kGain ? sigma * 1e6 : sigma / units::kUm; }
@@ -67,22 +73,41 @@ std::array<std::pair<const char*, const LegUncertainty*>, 2> leg_rows(const Cali
   return {{{"planned", &run.plan.predicted[i]}, {"random", &run.baseline[i]}}};
 }
 
+// The predicted sigmas, a column per parameter in one unit (um or mm; ppm for the gain) for the
+// planned and the random rows alike, and the conditioning of each leg's problem, explained below.
 void sigma_table(const CalibrationPlanRun& run, const PlanContext& context, std::ostream& out) {
   const std::vector<int> columns = sigma_columns(run);
-  out << "predicted 1 sigma for " << context.noise << " noise (um; gain in ppm):\n"
+  std::vector<DisplayColumn> unit;
+  for (const int p : columns) {
+    std::vector<double> values;
+    for (int i = 0; i < kLegs; ++i)
+      for (const auto& [name, u] : leg_rows(run, i))
+        if (u->free[p]) values.push_back(u->sigma[p]);
+    unit.push_back(p == kGain ? fixed_unit_column({"ppm", 1e-6}, values) : length_column(values));
+  }
+  out << wrap_text("predicted 1 sigma of each parameter for " + context.noise + " noise:", "", "  ")
       << "leg  poses   ";
-  for (const int p : columns) out << pad_left(leg_parameter_name(p), 10);
-  out << "  smallest/largest singular value\n";
+  for (const int p : columns) out << pad_left(leg_parameter_name(p), kSigmaWidth);
+  out << pad_left("sv ratio", 10) << "\n" << std::string(13, ' ');
+  for (const DisplayColumn& u : unit) out << pad_left(u.unit.name, kSigmaWidth);
+  out << pad_left("(1)", 10) << "\n";
   for (int i = 0; i < kLegs; ++i) {
     for (const auto& [name, u] : leg_rows(run, i)) {
       out << (name[0] == 'p' ? "  " + std::to_string(i + 1) + "  " : std::string(5, ' '))
           << pad_right(name, 8);
-      for (const int p : columns)
-        out << pad_left(u->free[p] ? fixed(sigma_display(p, u->sigma[p]), 2) : "held", 10);
-      out << "  " << scientific(singular_value_ratio(*u), 2) << "\n";
+      for (std::size_t c = 0; c < columns.size(); ++c)
+        out << pad_left(u->free[columns[c]] ? unit[c].text(u->sigma[columns[c]]) : "held",
+                        kSigmaWidth);
+      out << pad_left(scientific(singular_value_ratio(*u), 2), 10) << "\n";
     }
   }
-  out << "\n";
+  out << wrap_text(
+             "(1) the smallest over the largest singular value of the leg's weighted "
+             "Jacobian: how well its least determined combination of parameters is seen; "
+             "below " +
+                 significant(kIdentifiableRatio, 3) + " it counts as undetermined",
+             "", "    ")
+      << "\n";
 }
 
 std::vector<std::string> plan_undetermined_lines(const CalibrationPlanRun& run) {
@@ -97,33 +122,45 @@ std::vector<std::string> plan_undetermined_lines(const CalibrationPlanRun& run) 
 std::string plan_text(const Design& nominal, const CalibrationPlanRequest& request,
                       const CalibrationPlanRun& run, const PlanContext& context) {
   std::ostringstream out;
-  out << "hexapod plan-calibration: " << request.poses << " poses for " << nominal.name << " ("
-      << context.design_origin << ")\n"
-      << "model: " << context.model << "\n"
-      << candidates_line(request, run, context) << "\n"
-      << "plan: D-optimal (the largest sum over the legs of log det of the information), greedy "
-         "then "
-      << run.plan.exchanges << (run.plan.exchanges == 1 ? " exchange" : " exchanges")
-      << (run.plan.converged ? " (no swap improves it)" : "") << "\n"
-      << "baseline: " << request.poses << " of the same candidates at random (--seed "
-      << request.seed << ")\n\n";
+  out << wrap_text("hexapod plan-calibration: " + std::to_string(request.poses) + " poses for " +
+                       nominal.name + " (" + context.design_origin + ")",
+                   "", "  ")
+      << wrap_text("model: " + context.model, "", "  ")
+      << wrap_text(candidates_line(request, run, context), "", "  ")
+      << wrap_text("plan: the " + std::to_string(request.poses) +
+                       " candidates that together determine the parameters best (D-optimality: "
+                       "the largest log det of the Fisher information, summed over the legs)",
+                   "", "  ")
+      << wrap_text("baseline: " + std::to_string(request.poses) +
+                       " of the same candidates at random (--seed " + std::to_string(request.seed) +
+                       "), for comparison",
+                   "", "  ")
+      << "\n";
   sigma_table(run, context, out);
   const std::vector<std::string> warnings = plan_undetermined_lines(run);
   if (!warnings.empty()) {
-    out << "WARNING: even the planned poses cannot determine every parameter (singular values "
-           "below "
-        << kIdentifiableRatio << " of the largest):\n";
-    for (const std::string& s : warnings) out << "  " << s << "\n";
-    out << "  widen the box (--translation, --rotation), or add priors (--joint-prior, "
-           "--offset-prior), or hold parameters (--hold)\n\n";
+    out << "WARNING: even the planned poses cannot determine every parameter:\n";
+    for (const std::string& s : warnings) out << wrap_text(s, "  ", "    ");
+    out << wrap_text(
+               "widen the box (--translation, --rotation), or add priors (--joint-prior, "
+               "--offset-prior), or hold parameters (--hold)",
+               "  ", "    ")
+        << "\n";
   }
-  out << "planned poses (displacements about the " << reference_point_words(request.about) << "):\n"
-      << "pose     x (mm)     y (mm)     z (mm)   rx (deg)   ry (deg)   rz (deg)\n";
+  std::array<std::vector<double>, 6> displacement;
+  for (const int chosen : run.plan.chosen)
+    for (int c = 0; c < 6; ++c) displacement[c].push_back(run.candidates.displacements[chosen][c]);
+  std::array<DisplayColumn, 6> unit;
+  for (int c = 0; c < 6; ++c) unit[c] = motion_column(c, displacement[c]);
+  const char* names[] = {"x", "y", "z", "rx", "ry", "rz"};
+  out << "planned poses (displacements about the " << reference_point_words(request.about)
+      << "):\npose ";
+  for (int c = 0; c < 6; ++c)
+    out << pad_left(std::string(names[c]) + " [" + unit[c].unit.name + "]", kPoseWidth);
+  out << "\n";
   for (std::size_t k = 0; k < run.plan.chosen.size(); ++k) {
-    const Vec6<double>& d = run.candidates.displacements[run.plan.chosen[k]];
     out << pad_right(generated_pose_id(k), 5);
-    for (int c = 0; c < 6; ++c)
-      out << pad_left(c < 3 ? fixed(d[c] / units::kMm, 3) : fixed(d[c] / units::kDeg, 4), 11);
+    for (int c = 0; c < 6; ++c) out << pad_left(unit[c].text(displacement[c][k]), kPoseWidth);
     out << "\n";
   }
   out << "\n";

@@ -4,6 +4,7 @@
 
 #include "hexapod/io/design_writer.hpp"
 #include "hexapod/io/metrology_csv.hpp"
+#include "hexapod/io/text_wrap.hpp"
 
 namespace hexapod::io {
 namespace {
@@ -42,10 +43,13 @@ void write_simulation_results(OutputDirectory& dir, const Design& nominal,
 
 std::string simulation_summary(const Design& nominal, const SimulatedMetrology& simulation,
                                const SimulationContext& context, const std::string& dir) {
-  return "hexapod simulate-metrology: " + std::to_string(simulation.measurements.size()) +
-         " poses of " + nominal.name + " as built (simulated), " +
-         simulation_settings_text(context.settings) + "\n" + "wrote " + dir +
-         "/data.csv (the measurements) and " + dir + "/truth.yaml (the as-built design)\n";
+  return wrap_text("hexapod simulate-metrology: " + std::to_string(simulation.measurements.size()) +
+                       " poses of " + nominal.name + " as built (simulated), " +
+                       simulation_settings_text(context.settings),
+                   "", "  ") +
+         wrap_text("wrote " + dir + "/data.csv (the measurements) and " + dir +
+                       "/truth.yaml (the as-built design)",
+                   "", "  ");
 }
 
 }  // namespace hexapod::io

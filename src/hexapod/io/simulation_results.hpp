@@ -44,7 +44,7 @@ void write_simulation_results(OutputDirectory& dir, const Design& nominal,
                               const SimulationContext& context);
 
 // "hexapod simulate-metrology: N poses of NAME as built (simulated), SETTINGS" and the files
-// written under `dir`, two lines.
+// written under `dir`, each wrapped to the terminal width (io/text_wrap.hpp).
 std::string simulation_summary(const Design& nominal, const SimulatedMetrology& simulation,
                                const SimulationContext& context, const std::string& dir);
 
