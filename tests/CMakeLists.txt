@@ -79,7 +79,9 @@ hexapod_add_tests(
   LINK hexapod::calibration)
 hexapod_add_tests(
   io
-  SOURCES analysis_report_test.cpp
+  SOURCES analysis_markdown_test.cpp
+          analysis_page_browser_test.cpp
+          analysis_report_test.cpp
           analysis_results_test.cpp
           builtin_inputs_test.cpp
           calibration_report_test.cpp
@@ -91,6 +93,7 @@ hexapod_add_tests(
           design_elastic_loader_test.cpp
           design_loader_test.cpp
           design_writer_test.cpp
+          display_columns_test.cpp
           display_units_test.cpp
           elastic_report_test.cpp
           force_figures_test.cpp
@@ -111,6 +114,7 @@ hexapod_add_tests(
           reproduction_results_test.cpp
           requirements_loader_test.cpp
           simulation_results_test.cpp
+          text_wrap_test.cpp
           variations_test.cpp
           yaml_document_test.cpp
   LINK hexapod::io)
@@ -132,6 +136,7 @@ hexapod_add_tests(
           optimize_cli_test.cpp
           plan_calibration_cli_test.cpp
           simulate_metrology_cli_test.cpp
+          terminal_width_cli_test.cpp
   LINK hexapod::io)
 add_dependencies(hexapod_cli_tests hexapod)
 # The layering itself: every #include under src/hexapod against the layer table of

@@ -8,6 +8,7 @@
 #include "hexapod/analysis/analysis.hpp"
 #include "hexapod/analysis/note_values.hpp"
 #include "hexapod/core/units.hpp"
+#include "support/text_lines.hpp"
 
 namespace hexapod::io::analysis_report_test {
 namespace {
@@ -42,6 +43,33 @@ TEST(AnalysisReport, NoToleranceMeansNoRequiredStep) {
   EXPECT_TRUE(j["steps"]["limiting_axis"].is_null());
   EXPECT_TRUE(j["steps"]["allowed_um"].empty());
   EXPECT_EQ(j.dump().find("inf"), std::string::npos);
+}
+
+TEST(AnalysisReport, TextFitsOneHundredColumnsInUnitsThatReadWell) {
+  Design design = note::design(2);
+  design.source = "a source long enough to need wrapping: " + std::string(80, 'x') + " and more";
+  std::string many_words = "a tolerance source of many words:";
+  for (int k = 0; k < 30; ++k) many_words += " word";
+  const ReportContext context{"test design file", many_words};
+  const Analysis a = analyze(design.geometry);
+  const std::string text = analysis_text(design, a, context);
+  EXPECT_EQ(support::line_wider_than(text, 100), "");
+  const std::vector<std::string> lines = support::lines_of(text);
+  // The long source continues on an indented line.
+  const int source = support::find_line(lines, "  source: a source long enough");
+  ASSERT_GT(source, 0);
+  EXPECT_EQ(lines[source + 1].rfind("    x", 0), 0u) << lines[source + 1];
+  // The focal plane is 1375 mm above the base: in m; the motion plate's 697 mm stays in mm.
+  EXPECT_NE(text.find("Jacobian at the focal plane (z = 1.375 m; note Eq. 16)"), std::string::npos);
+  EXPECT_NE(text.find("Jacobian at the motion plate (z = 697.0 mm; note Eqs. 8, 12)"),
+            std::string::npos);
+  // One unit for the allowed steps, in the header; each tolerance with its own.
+  EXPECT_NE(text.find("  axis             tolerance    h/S_L    allowed step [um]\n"
+                      "  x                +-25.0 um   3.2477                15.40\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("  theta_x      +-1.00 arcsec   0.6052                 3.30\n"),
+            std::string::npos);
 }
 
 }  // namespace

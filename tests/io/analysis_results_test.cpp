@@ -1,6 +1,6 @@
 // Tests of io/analysis_results.hpp: the results directory of an analysis holds the report and the
-// JSON as given and the CSV series the design allows (the elastic ones only with payload and
-// legs); without gnuplot it renders no figure and says so.
+// JSON as given, report.md and report.html, and the CSV series the design allows (the elastic
+// ones only with payload and legs); without gnuplot it renders no figure and says so.
 #include "hexapod/io/analysis_results.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include <string>
 
 #include "hexapod/analysis/note_values.hpp"
+#include "hexapod/io/analysis_markdown.hpp"
 #include "hexapod/io/yaml_document.hpp"
 #include "support/results_dir.hpp"
 
@@ -23,11 +24,17 @@ std::set<std::string> written(const Design& design, const std::string& name, std
   {
     const support::WithoutGnuplot no_figures;
     OutputDirectory out(dir, false);
-    write_analysis_results(out, design, r, {"design.yaml", "10 mm"}, "TEXT\n", "{}\n", notes);
+    write_analysis_results(out, design, r, {"design.yaml", "10 mm", "the RFI"}, "TEXT\n", "{}\n",
+                           notes);
     out.commit();
   }
   EXPECT_EQ(read_file_text((dir / "analysis.txt").string()), "TEXT\n");
   EXPECT_EQ(read_file_text((dir / "analysis.json").string()), "{}\n");
+  EXPECT_EQ(read_file_text((dir / "report.md").string()),
+            analysis_markdown(design, r, {"design.yaml", "the RFI"}, {}));
+  const std::string html = read_file_text((dir / "report.html").string());
+  EXPECT_NE(html.find("<title>" + design.name + ": analysis</title>"), std::string::npos);
+  EXPECT_NE(html.find("Required actuator step"), std::string::npos);
   const std::set<std::string> files = support::file_names(dir);
   if (files.count("focus_move_vs_gamma.csv")) {
     EXPECT_NE(read_file_text((dir / "focus_move_vs_gamma.csv").string())
@@ -46,14 +53,14 @@ TEST(AnalysisResults, EverySeriesTheDesignAllowsAndNoFiguresWithoutGnuplot) {
   EXPECT_EQ(written(d, "analysis-results", &log),
             (std::set<std::string>{"analysis.json", "analysis.txt", "deflection_vs_gamma.csv",
                                    "focus_move_vs_gamma.csv", "forces_vs_gamma.csv", "modes.csv",
-                                   "resolution_vs_delta0.csv"}));
+                                   "report.html", "report.md", "resolution_vs_delta0.csv"}));
   EXPECT_EQ(log,
-            "hexapod: gnuplot is not installed, so no figures were rendered; the CSV series are "
-            "written (install it with: apt-get install gnuplot-nox)\n");
+            "hexapod: gnuplot is not installed, so no figures were rendered and the report has "
+            "none; the CSV series are written (install it with: apt-get install gnuplot-nox)\n");
   d.legs.reset();
   EXPECT_EQ(written(d, "analysis-results-rigid", &log),
             (std::set<std::string>{"analysis.json", "analysis.txt", "forces_vs_gamma.csv",
-                                   "resolution_vs_delta0.csv"}));
+                                   "report.html", "report.md", "resolution_vs_delta0.csv"}));
 }
 
 }  // namespace

@@ -18,6 +18,8 @@
 namespace hexapod::io::calibration_report_test {
 namespace {
 
+using support::find_line;
+using support::line_wider_than;
 using support::lines_of;
 
 using units::kMm;
@@ -57,45 +59,52 @@ const Fixture& fixture() {
   return f;
 }
 
-// The index of the first line that starts with `prefix`, or -1.
-int find_line(const std::vector<std::string>& lines, const std::string& prefix) {
-  for (std::size_t k = 0; k < lines.size(); ++k)
-    if (lines[k].rfind(prefix, 0) == 0) return static_cast<int>(k);
-  return -1;
-}
-
 TEST(CalibrationReport, TextHasTheSectionsInOrder) {
   const Fixture& f = fixture();
   const std::string text = calibration_text(f.nominal, f.data, f.run, f.context);
   const std::vector<std::string> lines = lines_of(text);
   ASSERT_GT(lines.size(), 20u);
+  EXPECT_EQ(line_wider_than(text, 100), "");
   EXPECT_EQ(lines[0], "hexapod calibrate: " + f.nominal.name +
                           " (built-in default) from data.csv (60 poses)");
-  EXPECT_EQ(
-      lines[1],
-      "model: |t + R b_i - a_i| = offset_i + gain_i reading_i; free: joints, offsets; noise 1 "
-      "um; loss huber at 10 um");
-  const int table = find_line(lines, "leg  rms before");
+  // The model line continues on an indented one.
+  EXPECT_EQ(lines[1],
+            "model: |t + R b_i - a_i| = offset_i + gain_i reading_i; free: joints, offsets; noise "
+            "1 um; loss");
+  EXPECT_EQ(lines[2], "  huber at 10 um");
+  const int table = find_line(lines, "leg   rms before [");
   const int all = find_line(lines, "all  ");
-  const int changes =
-      find_line(lines, "parameter changes from nominal (1 sigma a priori, for 1 um");
+  const int changes = find_line(lines, "parameter changes from nominal:");
+  const int sigmas = find_line(lines, "their 1 sigma uncertainties (a priori, for 1 um noise):");
   const int down = find_line(lines, "down-weighted by the huber loss (weight < 0.5):");
   const int validation = find_line(lines, "validation on fresh.csv (30 poses):");
   const int pose = find_line(lines, "pose error at the focal plane");
-  EXPECT_EQ(table, 3);
+  EXPECT_EQ(table, 5);
   EXPECT_EQ(all, table + 7);
-  EXPECT_LT(all, changes);
-  EXPECT_LT(changes, down);
+  EXPECT_EQ(changes, all + 2);
+  EXPECT_EQ(sigmas, changes + 10);
+  EXPECT_LT(sigmas, down);
   EXPECT_LT(down, validation);
   EXPECT_EQ(pose, validation + 8);
+  // Residuals: the as-built errors make the before columns mm, the fit brings the rms to um;
+  // the 1 mm gross error the robust loss leaves keeps the max after in mm.
+  EXPECT_EQ(lines[table],
+            "leg   rms before [mm]   max before [mm]    rms after [um]    max after [mm]");
+  EXPECT_EQ(lines[changes + 1],
+            "leg        a_x       a_y       a_z       b_x       b_y       b_z    offset")
+      << "the gains are held: no column";
   for (int i = 0; i < kLegs; ++i) {
     EXPECT_EQ(lines[table + 1 + i].rfind("  " + std::to_string(i + 1) + "  ", 0), 0u);
-    EXPECT_EQ(lines[changes + 1 + i].rfind("  leg " + std::to_string(i + 1) + ":  a_x ", 0), 0u)
-        << lines[changes + 1 + i];
+    EXPECT_EQ(lines[changes + 3 + i].rfind("  " + std::to_string(i + 1) + " ", 0), 0u)
+        << lines[changes + 3 + i];
+    EXPECT_EQ(lines[sigmas + 3 + i].rfind("  " + std::to_string(i + 1) + " ", 0), 0u)
+        << lines[sigmas + 3 + i];
   }
+  EXPECT_EQ(lines[changes + 2], lines[sigmas + 2]) << "one unit per parameter for both tables";
   EXPECT_NE(text.find("  pose P18 (line 0), leg 3: residual "), std::string::npos) << text;
   EXPECT_EQ(text.find("WARNING"), std::string::npos);
-  EXPECT_EQ(text.find("gain "), std::string::npos) << "gains held";
+  EXPECT_EQ(text.find("converged"), std::string::npos) << "every leg converged: no solver words";
+  EXPECT_EQ(lines[pose + 1].find_first_not_of(' '), lines[pose + 1].find("nominal"));
   EXPECT_EQ(text.substr(text.size() - 2), "\n\n");
 }
 

@@ -16,6 +16,8 @@
 namespace hexapod::io::plan_report_test {
 namespace {
 
+using support::find_line;
+using support::line_wider_than;
 using support::lines_of;
 
 // poses.csv holds 15 significant digits: readings of ~0.7 m to 1e-12 m.
@@ -50,6 +52,7 @@ TEST(PlanReport, TextHasTheHeaderTheSigmaTableAndThePoses) {
   const std::string text = plan_text(f.nominal, f.request, f.run, f.context);
   const std::vector<std::string> lines = lines_of(text);
   ASSERT_GT(lines.size(), 30u);
+  EXPECT_EQ(line_wider_than(text, 100), "");
   EXPECT_EQ(lines[0],
             "hexapod plan-calibration: 12 poses for " + f.nominal.name + " (built-in default)");
   EXPECT_EQ(lines[1], "model: free: joints, offsets; held: 1 parameters");
@@ -58,25 +61,38 @@ TEST(PlanReport, TextHasTheHeaderTheSigmaTableAndThePoses) {
                            0),
             0u)
       << lines[2];
-  EXPECT_NE(lines[2].find("(corners, axis ends and 100 Sobol points); all kept (--no-limits)"),
-            std::string::npos)
-      << lines[2];
-  EXPECT_EQ(lines[3].rfind("plan: D-optimal", 0), 0u);
-  EXPECT_EQ(lines[4], "baseline: 12 of the same candidates at random (--seed 1)");
-  EXPECT_EQ(lines[6], "predicted 1 sigma for 1 um noise (um; gain in ppm):");
-  EXPECT_EQ(lines[7],
-            "leg  poses          a_x       a_y       a_z       b_x       b_y       b_z    offset  "
-            "smallest/largest singular value");
+  EXPECT_EQ(lines[3], "  points); all kept (--no-limits)") << "wrapped onto an indented line";
+  const int plan = find_line(lines, "plan: D-optimal, the 12 candidates that together determine");
+  ASSERT_EQ(plan, 4);
+  EXPECT_EQ(lines[plan + 1],
+            "  (the largest log det of the Fisher information, summed over the legs)");
+  EXPECT_EQ(lines[plan + 2],
+            "baseline: 12 of the same candidates at random (--seed 1), for comparison");
+  const int table = find_line(lines, "predicted 1 sigma of each parameter for 1 um noise:");
+  ASSERT_EQ(table, plan + 4);
+  EXPECT_EQ(
+      lines[table + 1],
+      "leg  poses         a_x      a_y      a_z      b_x      b_y      b_z   offset  sv ratio");
+  // One unit per column: from 12 poses the base joints' and the offsets' sigmas pass 1 mm.
+  EXPECT_EQ(
+      lines[table + 2],
+      "                    mm       mm       mm       um       um       um       mm       (1)");
   for (int i = 0; i < kLegs; ++i) {
-    EXPECT_EQ(lines[8 + 2 * i].rfind("  " + std::to_string(i + 1) + "  planned ", 0), 0u);
-    EXPECT_EQ(lines[9 + 2 * i].rfind("     random  ", 0), 0u);
+    EXPECT_EQ(lines[table + 3 + 2 * i].rfind("  " + std::to_string(i + 1) + "  planned ", 0), 0u);
+    EXPECT_EQ(lines[table + 4 + 2 * i].rfind("     random  ", 0), 0u);
   }
-  EXPECT_NE(lines[12].find("      held  "), std::string::npos) << lines[12];
-  EXPECT_EQ(lines[21], "planned poses (displacements about the motion plate):");
-  EXPECT_EQ(lines[22], "pose     x (mm)     y (mm)     z (mm)   rx (deg)   ry (deg)   rz (deg)");
-  EXPECT_EQ(lines[23].rfind("P1   ", 0), 0u);
-  EXPECT_EQ(lines.size(), 23u + 12u + 1u);  // and the blank line at the end
+  EXPECT_NE(lines[table + 7].find("     held  "), std::string::npos) << lines[table + 7];
+  EXPECT_EQ(lines[table + 15].rfind("(1) the smallest over the largest singular value", 0), 0u);
+  const int poses = find_line(lines, "planned poses (displacements about the motion plate):");
+  ASSERT_GT(poses, table + 15);
+  // Translations within +-20 mm in mm; the box's corners turn 1 deg = 3600 arcsec: deg.
+  EXPECT_EQ(lines[poses + 1],
+            "pose        x [mm]       y [mm]       z [mm]     rx [deg]     ry [deg]     rz [deg]");
+  EXPECT_EQ(lines[poses + 2].rfind("P1   ", 0), 0u);
+  EXPECT_EQ(lines.size(), static_cast<std::size_t>(poses) + 2u + 12u + 1u);  // and a blank line
   EXPECT_EQ(text.substr(text.size() - 2), "\n\n");
+  for (const char* solver_word : {"exchange", "greedy", "swap", "converged"})
+    EXPECT_EQ(text.find(solver_word), std::string::npos) << solver_word;
 }
 
 TEST(PlanReport, TheLimitsAreNamedWhenGiven) {

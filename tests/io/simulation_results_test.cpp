@@ -67,11 +67,15 @@ TEST(SimulationResults, TheDirectoryHoldsTheDataAndTheTruth) {
   EXPECT_EQ(truth.name, nominal.name + " as built (simulated)");
   for (int i = 0; i < kLegs; ++i)
     EXPECT_LT((truth.geometry.a_base[i] - sim.truth.a_base[i]).norm(), kWrittenJoint);
+  // The settings continue on indented lines: the summary fits 100 columns.
   EXPECT_EQ(simulation_summary(nominal, sim, context, "out"),
-            "hexapod simulate-metrology: 12 poses of " + nominal.name + " as built (simulated), " +
-                simulation_settings_text(context.settings) +
-                "\nwrote out/data.csv (the measurements) and out/truth.yaml (the as-built "
-                "design)\n");
+            "hexapod simulate-metrology: 12 poses of " + nominal.name +
+                " as built (simulated), seed 3, pose\n"
+                "  seed 4; poses in +-20 mm and +-1 deg about the motion plate; joint errors 0.5 "
+                "mm, offset errors 1\n"
+                "  mm, gain errors 0 (1 sigma); noise 1 um on readings, 0 um and 0 arcsec on "
+                "poses\n"
+                "wrote out/data.csv (the measurements) and out/truth.yaml (the as-built design)\n");
   std::filesystem::remove_all(dir);
 }
 

@@ -30,6 +30,7 @@ hexapod_layer(
           format.cpp
           html_report.cpp
           kinematics_report.cpp
+          markdown_width.cpp
           metrology_csv.cpp
           null_direction_text.cpp
           optimize_report.cpp

@@ -127,10 +127,10 @@ std::string plan_text(const Design& nominal, const CalibrationPlanRequest& reque
                    "", "  ")
       << wrap_text("model: " + context.model, "", "  ")
       << wrap_text(candidates_line(request, run, context), "", "  ")
-      << wrap_text("plan: the " + std::to_string(request.poses) +
-                       " candidates that together determine the parameters best (D-optimality: "
-                       "the largest log det of the Fisher information, summed over the legs)",
+      << wrap_text("plan: D-optimal, the " + std::to_string(request.poses) +
+                       " candidates that together determine the parameters best",
                    "", "  ")
+      << "  (the largest log det of the Fisher information, summed over the legs)\n"
       << wrap_text("baseline: " + std::to_string(request.poses) +
                        " of the same candidates at random (--seed " + std::to_string(request.seed) +
                        "), for comparison",

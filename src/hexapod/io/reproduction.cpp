@@ -15,6 +15,8 @@
 #include "hexapod/core/resolution.hpp"
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/format.hpp"
+#include "hexapod/io/markdown_width.hpp"
+#include "hexapod/io/text_wrap.hpp"
 
 namespace hexapod::io {
 namespace {
@@ -172,19 +174,19 @@ void forces_section(std::ostringstream& out) {
         << " | all six legs, compression |\n";
     out << "| maximum \\|F/w\\|, configuration " << c << " | "
         << (c == 1 ? "about " + fixed(note::kMaxForcePerWeight, 1) + " (Figure 4)"
-                   : std::string("\"very little change\" from configuration 1 (Figure 6.1)"))
+                   : std::string("\"very little change\" (Figure 6.1)"))
         << " | " << fixed(a.forces.max_abs_per_weight, 4) << " | leg " << a.forces.worst_leg + 1
         << ", " << (w.compression ? "compression" : "tension")
         << ", θ = " << fixed(w.theta / units::kDeg, 2) << "° |\n";
     double on_curves = 0;
     for (const ForceSeriesPoint& p : force_series(a.forces, note_series_thetas(), units::kDeg))
       on_curves = std::max(on_curves, p.per_weight.cwiseAbs().maxCoeff());
-    out << "| largest \\|F/w\\| on the note's curves (θ = 0, 30, 45, 60, 90°; γ every 1°), "
-           "configuration "
-        << c << " | | " << fixed(on_curves, 4) << " | |\n";
+    out << "| largest \\|F/w\\| on the note's five curves, configuration " << c << " | | "
+        << fixed(on_curves, 4) << " | |\n";
   }
   out << "| rule of thumb: maximum force / camera weight | about 2/3 | see above | |\n\n"
-      << "The note reads its maximum off curves at θ = 0, 30, 45, 60 and 90°; the exact maximum "
+      << "The note reads its maximum off curves at θ = 0, 30, 45, 60 and 90° (ours on them: γ "
+         "every 1°); the exact maximum "
          "lies between them (θ ≈ 67°), and is 0.60 as the note says. The vertical forces are "
          "the z row of the inverse Jacobian (Eq. 44), so they equal the printed z rows of "
          "Eqs. 9 and 13 to their rounding; all six legs carry the same load because the "
@@ -223,31 +225,32 @@ void text_numbers_section(std::ostringstream& out) {
   const PlaneAnalysis fp2 = analyze_plane(g2, ReferencePoint::kFocalPlane);
   out << "## Numbers quoted in the text\n\n| quantity | note | ours |\n|---|---|---|\n";
   // After Eq. 8: dx = 10 um.
-  out << "| dL for dx = 10 um, configuration 1 (after Eq. 8) [um] |";
+  out << "| dL for dx = 10 um, config. 1 (after Eq. 8) [um] |";
   for (int i = 0; i < 6; ++i) out << ' ' << fixed(note::kEq8ExampleDlUm[i], 2);
   out << " |";
   for (int i = 0; i < 6; ++i) out << ' ' << fixed(10 * mp1.jacobian(i, 0), 2);
   out << " |\n";
   // After Eq. 9: dL_1 = 10 um.
-  out << "| motion for dL₁ = 10 um, configuration 1 (after Eq. 9) [um, arcsec] |";
+  out << "| motion for dL₁ = 10 um, config. 1 (after Eq. 9) [um, arcsec] |";
   for (int k = 0; k < 6; ++k) out << ' ' << fixed(note::kEq9ExampleMotion[k], 1);
   out << " |";
   for (int k = 0; k < 6; ++k) out << ' ' << fixed(10 * mp1.inverse(k, 0), 1);
   out << " |\n";
   // Section 5: focusing moves the focal plane by dz = 1.37 dL.
-  out << "| focal-plane dz per equal dL of all legs, configuration 2 (Section 5) | "
+  out << "| focal-plane dz per dL of all legs, config. 2 (Section 5) | "
       << fixed(note::kFocusDzPerDL, 2) << " | " << fixed(fp2.inverse.row(2).sum(), 4) << " |\n";
   // Eq. 20.
   const double area = units::kPi * std::pow(units::kInch / 2, 2);
   const double compliance = bar_compliance(0.68, area, 200e9);  // m/N
   const double um_per_kgf = compliance * units::kStandardGravity / units::kUm;
-  out << "| Eq. 20: dL per load, 0.68 m steel bar (E = 200 GPa), one inch diameter [um/kgf] | "
-      << fixed(note::kEq20UmPerKgf, 3) << " | " << fixed(um_per_kgf, 4) << " (area "
-      << fixed(area * 1e4, 3) << " cm², " << fixed(compliance * 1e9, 3) << " nm/N) |\n";
+  out << "| Eq. 20: dL per load, 0.68 m one-inch steel bar ¹ [um/kgf] | "
+      << fixed(note::kEq20UmPerKgf, 3) << " | " << fixed(um_per_kgf, 4) << " |\n";
   out << "| Section 5: 2000 kg on that bar [um] | 130 | " << fixed(2000 * um_per_kgf, 1) << " |\n";
   out << "| Appendix A.1: 1 arcsec [urad] | 4.85 | " << fixed(units::kArcsec * 1e6, 3) << " |\n";
   out << "| Appendix A.1: largest angle with θ² < 1 arcsec [arcsec] | 454 | "
       << fixed(std::sqrt(units::kArcsec) / units::kArcsec, 1) << " |\n\n"
+      << "¹ E = 200 GPa, area " << fixed(area * 1e4, 3) << " cm², " << fixed(compliance * 1e9, 3)
+      << " nm/N.\n\n"
       << "The focusing factor is the sum of the z row of Eq. 17; the printed row sums to 1.363 "
          "(0.229 + 0.226 + 0.225 + 0.226 + 0.228 + 0.229), so the note's 1.37 is slightly high. "
          "The 130 um for 2000 kg is 2000 × 0.066 rounded.\n";
@@ -409,13 +412,16 @@ std::string reproduction_markdown() {
       << "Tolerance " << fixed(kMatrixTolerance, 3)
       << " (three printed decimals: rounding plus one unit in the last place).\n\n";
   for (const note::Matrix& m : note::matrices()) matrix_section(out, m);
-  vector_section(out);
-  forces_section(out);
-  steps_section(out);
-  text_numbers_section(out);
-  elastic_section(out);
-  figures_section(out);
-  return out.str();
+  // The resolution table's rows are named by its first four columns.
+  std::ostringstream vectors, rest;
+  vector_section(vectors);
+  forces_section(rest);
+  steps_section(rest);
+  text_numbers_section(rest);
+  elastic_section(rest);
+  figures_section(rest);
+  return fit_markdown(out.str(), kTerminalWidth) + fit_markdown(vectors.str(), kTerminalWidth, 4) +
+         fit_markdown(rest.str(), kTerminalWidth);
 }
 
 }  // namespace hexapod::io

@@ -22,9 +22,18 @@ std::string wrap_text(std::string_view text, const std::string& first_indent,
     words.push_back(text.substr(start, end - start));
     at = end;
   }
+  // "theta = 0.0" stays on one line: an "=" joins the words on either side.
+  std::vector<std::string> joined;
+  for (std::size_t k = 0; k < words.size(); ++k) {
+    const bool equals = words[k] == "=";
+    if ((equals || (k > 0 && words[k - 1] == "=")) && !joined.empty())
+      joined.back().append(" ").append(words[k]);
+    else
+      joined.emplace_back(words[k]);
+  }
   std::string out, line = first_indent;
   bool line_has_word = false;
-  for (const std::string_view word : words) {
+  for (const std::string& word : joined) {
     if (line_has_word && text_columns(line) + 1 + text_columns(word) > width) {
       out += line + '\n';
       line = next_indent;

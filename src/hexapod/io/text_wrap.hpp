@@ -1,5 +1,6 @@
 // Terminal text that fits a width. `wrap_text` breaks a paragraph at spaces into lines of at most
-// `width` columns (a word longer than the line stays whole on a line of its own): the first line
+// `width` columns (a word longer than the line stays whole on a line of its own; "a = b" counts as
+// one word, so an equation is not broken at its "="): the first line
 // starts with `first_indent`, the others with `next_indent`; every line ends in '\n'. Columns are
 // counted as UTF-8 characters, not bytes.
 #pragma once
