@@ -101,6 +101,7 @@ hexapod_add_tests(
           html_browser_test.cpp
           html_report_test.cpp
           kinematics_report_test.cpp
+          markdown_width_test.cpp
           metrology_csv_test.cpp
           null_direction_text_test.cpp
           optimize_report_test.cpp

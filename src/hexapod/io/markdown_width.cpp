@@ -83,9 +83,14 @@ std::vector<std::string> row_cells(const std::string& row) {
   return cells;
 }
 
-std::string row_text(const std::vector<std::string>& cells, const std::vector<std::size_t>& use) {
+// The delimiter row is written as the tables are: "|---|---:|".
+std::string row_text(const std::vector<std::string>& cells, const std::vector<std::size_t>& use,
+                     bool delimiter) {
   std::string out = "|";
-  for (const std::size_t c : use) out += " " + (c < cells.size() ? cells[c] : "") + " |";
+  for (const std::size_t c : use) {
+    const std::string cell = c < cells.size() ? cells[c] : "";
+    out += delimiter ? cell + "|" : " " + cell + " |";
+  }
   return out;
 }
 
@@ -112,10 +117,26 @@ std::string fit_table(const std::vector<std::string>& rows, int width, int key_c
     parts.back().push_back(c);
     part_width += column_width[c];
   }
+  // As many parts, with the columns shared out evenly (4 + 2 of six reads worse than 3 + 3), when
+  // those fit too.
+  const std::size_t values = columns - keys, count = parts.size();
+  std::vector<std::vector<std::size_t>> even(count);
+  bool even_fits = true;
+  for (std::size_t p = 0, c = keys; p < count; ++p) {
+    for (std::size_t k = 0; k < keys; ++k) even[p].push_back(k);
+    int part = key_width;
+    for (std::size_t n = 0; n < (values + p) / count; ++n, ++c) {
+      even[p].push_back(c);
+      part += column_width[c];
+    }
+    even_fits = even_fits && part <= width;
+  }
+  if (even_fits) parts = even;
   std::string out;
   for (std::size_t p = 0; p < parts.size(); ++p) {
     if (p > 0) out += '\n';
-    for (const std::vector<std::string>& r : cells) out += row_text(r, parts[p]) + '\n';
+    for (std::size_t r = 0; r < cells.size(); ++r)
+      out += row_text(cells[r], parts[p], r == 1) + '\n';
   }
   return out;
 }
