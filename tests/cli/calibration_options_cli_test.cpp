@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
 
 #include "support/run_command.hpp"
 
@@ -17,8 +18,13 @@ TEST(CalibrationOptionsCli, HeldParametersAndPriorsReachTheModel) {
       "plan-calibration " + kDesign +
       " --poses 20 --hold 3.offset --hold 3.b_z --fit-gains --joint-prior 0.5mm --gain-prior 1e-3");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("free: joints, offsets, gains; noise 1 um; priors: joints 0.5mm, offsets "
-                       "0 mm, gains 1e-3; held: 2 parameters"),
+  // The model line may continue on an indented line (the output fits 100 columns).
+  std::string unwrapped = r.out;
+  for (std::size_t at = unwrapped.find("\n  "); at != std::string::npos;
+       at = unwrapped.find("\n  ", at))
+    unwrapped.replace(at, 3, " ");
+  EXPECT_NE(unwrapped.find("free: joints, offsets, gains; noise 1 um; priors: joints 0.5mm, "
+                           "offsets 0 mm, gains 1e-3; held: 2 parameters"),
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("held"), std::string::npos);
