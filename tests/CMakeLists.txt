@@ -80,7 +80,9 @@ hexapod_add_tests(
   LINK hexapod::calibration)
 hexapod_add_tests(
   io
-  SOURCES analysis_report_test.cpp
+  SOURCES analysis_markdown_test.cpp
+          analysis_page_browser_test.cpp
+          analysis_report_test.cpp
           analysis_results_test.cpp
           builtin_inputs_test.cpp
           calibration_report_test.cpp
@@ -92,6 +94,7 @@ hexapod_add_tests(
           design_elastic_loader_test.cpp
           design_loader_test.cpp
           design_writer_test.cpp
+          display_columns_test.cpp
           display_units_test.cpp
           elastic_figures_test.cpp
           elastic_report_test.cpp
@@ -102,6 +105,7 @@ hexapod_add_tests(
           html_report_test.cpp
           input_file_test.cpp
           kinematics_report_test.cpp
+          markdown_width_test.cpp
           metrology_csv_test.cpp
           null_direction_text_test.cpp
           optimize_report_test.cpp
@@ -118,6 +122,7 @@ hexapod_add_tests(
           run_provenance_test.cpp
           sha256_test.cpp
           simulation_results_test.cpp
+          text_wrap_test.cpp
           variations_test.cpp
           yaml_aliases_test.cpp
           yaml_document_test.cpp
@@ -142,6 +147,7 @@ hexapod_add_tests(
           plan_calibration_cli_test.cpp
           provenance_cli_test.cpp
           simulate_metrology_cli_test.cpp
+          terminal_width_cli_test.cpp
   LINK hexapod::io)
 add_dependencies(hexapod_cli_tests hexapod)
 # The layering itself: every #include under src/hexapod against the layer table of

@@ -6,7 +6,9 @@
 // placeholder here.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -60,8 +62,15 @@ void expect_documented(const std::string& doc_name, const std::string& arguments
   ASSERT_FALSE(revision.empty()) << "hexapod --version names no revision";
   std::string out = replaced(r.out, "revision " + revision + "\n", "revision <rev>\n");
   for (const auto& [from, to] : renames) out = replaced(out, from, to);
+  if (block != out && std::getenv("HEXAPOD_REGENERATE_DOCS")) {
+    // Writes the example as the command prints it now (a maintainer's step: the diff is reviewed).
+    std::string updated = doc;
+    updated.replace(doc.find("```\n" + first_line) + 4, block.size(), out);
+    std::ofstream(kSource + "/" + doc_name, std::ios::binary) << updated;
+    return;
+  }
   EXPECT_EQ(block, out) << doc_name << " is out of date: regenerate the example of `hexapod "
-                        << arguments << "`";
+                        << arguments << "` (HEXAPOD_REGENERATE_DOCS=1 rewrites it)";
 }
 
 constexpr const char* kRubinArguments =

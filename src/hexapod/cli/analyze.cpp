@@ -64,7 +64,7 @@ int run_analyze(const AnalyzeOptions& o) {
     if (q.tolerances) analysis.tolerances.half_width = q.tolerances->half_width;
     context.tolerance_source = io::tolerance_source_text(q, req.origin);
     context.provenance.inputs.push_back(req.input);
-    if (q.tolerances) results.tolerance_source = source_kind_name(q.tolerances->provenance.kind);
+    if (q.tolerances) results.band_source = source_kind_name(q.tolerances->provenance.kind);
   }
   DesignAnalysis r;
   try {
@@ -80,6 +80,7 @@ int run_analyze(const AnalyzeOptions& o) {
   if (!o.output.dir.empty()) {
     io::OutputDirectory dir(o.output.dir, o.output.force);
     results.provenance = context.provenance;
+    results.tolerance_source = context.tolerance_source;
     io::write_analysis_results(dir, loaded.design, r, results, text, json, std::cerr);
     dir.commit();
     std::cerr << "hexapod: wrote " << o.output.dir << "/\n";

@@ -23,6 +23,7 @@ set_source_files_properties(${build_revision_cpp} PROPERTIES SKIP_UNITY_BUILD_IN
 hexapod_layer(
   io
   SOURCES analysis_report.cpp
+          analysis_markdown.cpp
           analysis_results.cpp
           calibration_figures.cpp
           calibration_report.cpp
@@ -33,6 +34,7 @@ hexapod_layer(
           check_row_text.cpp
           design_loader.cpp
           design_writer.cpp
+          display_columns.cpp
           display_units.cpp
           elastic_figures.cpp
           elastic_report.cpp
@@ -43,6 +45,7 @@ hexapod_layer(
           html_report.cpp
           input_file.cpp
           kinematics_report.cpp
+          markdown_width.cpp
           metrology_csv.cpp
           null_direction_text.cpp
           optimize_json.cpp
@@ -65,6 +68,7 @@ hexapod_layer(
           text_wrap.cpp
           simulation_results.cpp
           yaml_aliases.cpp
+          text_wrap.cpp
           yaml_document.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.cpp
           ${build_revision_cpp}

@@ -20,7 +20,7 @@ std::string yaml_length_text(double m) {
 }
 
 // Joint coordinates and offsets: 9 decimals in mm (1 pm), below any calibration's uncertainty.
-std::string fine_length_text(double m) {
+std::string fine_yaml_length_text(double m) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.9f mm", m / units::kMm);
   return buffer;
@@ -73,7 +73,7 @@ std::string design_yaml(const std::string& start_yaml, const std::string& name,
 
 YAML::Node point_mm(const Vec3<double>& p) {
   YAML::Node list(YAML::NodeType::Sequence);
-  for (int k = 0; k < 3; ++k) list.push_back(fine_length_text(p[k]));
+  for (int k = 0; k < 3; ++k) list.push_back(fine_yaml_length_text(p[k]));
   list.SetStyle(YAML::EmitterStyle::Flow);
   return list;
 }
@@ -127,7 +127,7 @@ std::string joints_design_yaml(const std::string& start_yaml, const std::string&
 
   YAML::Node offsets(YAML::NodeType::Sequence), gains(YAML::NodeType::Sequence);
   for (int i = 0; i < kLegs; ++i) {
-    offsets.push_back(fine_length_text(readings.offset[i]));
+    offsets.push_back(fine_yaml_length_text(readings.offset[i]));
     char buffer[64];
     std::snprintf(buffer, sizeof buffer, "%.12g", readings.gain[i]);
     gains.push_back(std::string(buffer));
