@@ -140,9 +140,14 @@ TEST(BadInputFilesCli, CrOnlyLineEndsReadLikeAnyOthers) {
   const CommandResult cr = run_hexapod("analyze " + file.string());
   fs::remove(file);
   EXPECT_EQ(cr.status, 0) << cr.err;
-  // The same report but for the file's name.
+  // The same report but for the file's name and the hash of its bytes, which differ.
   std::string expected = lf.out;
   expected.replace(expected.find(kDesign), kDesign.size(), file.string());
+  const std::string hash_lead = "(sha256 ";
+  const std::size_t at = expected.find(hash_lead) + hash_lead.size();
+  ASSERT_EQ(cr.out.size(), expected.size());
+  EXPECT_NE(cr.out.substr(at, 12), expected.substr(at, 12));
+  expected.replace(at, 12, cr.out.substr(at, 12));
   EXPECT_EQ(cr.out, expected);
 }
 

@@ -27,7 +27,10 @@ TEST(AnalysisPageInBrowser, ShowsTheReportAndEveryFigure) {
   std::ostringstream log;
   {
     OutputDirectory out(dir, false);
-    write_analysis_results(out, d, r, {"design.yaml", "10 mm", "the RFI"}, "TEXT\n", "{}\n", log);
+    write_analysis_results(
+        out, d, r,
+        {.design_origin = "design.yaml", .focus_move = "10 mm", .tolerance_source = "the RFI"},
+        "TEXT\n", "{}\n", log);
     out.commit();
   }
   const support::BrowserResult page = support::open_in_browser(dir / "report.html");

@@ -25,8 +25,10 @@ std::set<std::string> written(const Design& design, const std::string& name, std
   {
     const support::WithoutGnuplot no_figures;
     OutputDirectory out(dir, false);
-    write_analysis_results(out, design, r, {"design.yaml", "10 mm", "the RFI"}, "TEXT\n", "{}\n",
-                           notes);
+    write_analysis_results(
+        out, design, r,
+        {.design_origin = "design.yaml", .focus_move = "10 mm", .tolerance_source = "the RFI"},
+        "TEXT\n", "{}\n", notes);
     out.commit();
   }
   EXPECT_EQ(support::read_file((dir / "analysis.txt").string()), "TEXT\n");

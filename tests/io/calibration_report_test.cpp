@@ -67,8 +67,7 @@ TEST(CalibrationReport, TextHasTheSectionsInOrder) {
   const std::vector<std::string> lines = lines_of(text);
   ASSERT_GT(lines.size(), 20u);
   EXPECT_EQ(line_wider_than(text, 100), "");
-  EXPECT_EQ(lines[0], "hexapod calibrate: " + f.nominal.name +
-                          " (built-in default) from data.csv (60 poses)");
+  EXPECT_EQ(lines[0], "hexapod calibrate: " + f.nominal.name + " from data.csv (60 poses)");
   // The model line continues on an indented one.
   EXPECT_EQ(lines[1],
             "model: |t + R b_i - a_i| = offset_i + gain_i reading_i; free: joints, offsets; noise "

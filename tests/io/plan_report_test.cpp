@@ -53,8 +53,7 @@ TEST(PlanReport, TextHasTheHeaderTheSigmaTableAndThePoses) {
   const std::vector<std::string> lines = lines_of(text);
   ASSERT_GT(lines.size(), 30u);
   EXPECT_EQ(line_wider_than(text, 100), "");
-  EXPECT_EQ(lines[0],
-            "hexapod plan-calibration: 12 poses for " + f.nominal.name + " (built-in default)");
+  EXPECT_EQ(lines[0], "hexapod plan-calibration: 12 poses for " + f.nominal.name);
   EXPECT_EQ(lines[1], "model: free: joints, offsets; held: 1 parameters");
   EXPECT_EQ(lines[2].rfind("candidates: " + std::to_string(f.run.candidates.generated) +
                                " poses in +-20 mm, +-1 deg about the ",

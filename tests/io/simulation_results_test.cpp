@@ -79,9 +79,9 @@ TEST(SimulationResults, TheDirectoryHoldsTheDataAndTheTruth) {
             "hexapod simulate-metrology: 12 poses of " + nominal.name +
                 " as built (simulated), seed 3, pose\n"
                 "  seed 4; poses in +-20 mm and +-1 deg about the motion plate; joint errors 0.5 "
-                "mm, offset errors 1\n"
-                "  mm, gain errors 0 (1 sigma); noise 1 um on readings, 0 um and 0 arcsec on "
-                "poses\n"
+                "mm, offset\n"
+                "  errors 1 mm, gain errors 0 (1 sigma); noise 1 um on readings, 0 um and 0 arcsec "
+                "on poses\n"
                 "wrote out/data.csv (the measurements) and out/truth.yaml (the as-built design)\n");
   std::filesystem::remove_all(dir);
 }

@@ -24,7 +24,13 @@ TEST(TextWrap, ALongWordStaysWholeOnItsOwnLine) {
 TEST(TextWrap, AnEquationIsNotBrokenAtItsEqualsSign) {
   EXPECT_EQ(wrap_text("tolerances theta_x = theta_y = +-1 arcsec", "", "  ", 33),
             "tolerances\n  theta_x = theta_y = +-1 arcsec\n");
-  EXPECT_EQ(wrap_text("at theta = 0.0 deg", "", "", 12), "at\ntheta = 0.0\ndeg\n");
+  EXPECT_EQ(wrap_text("at theta = 0.0 deg", "", "", 12), "at\ntheta = 0.0 deg\n");
+}
+
+TEST(TextWrap, ANumberStaysWithTheWordBeforeItAndWithItsUnit) {
+  EXPECT_EQ(wrapped("offset errors 1 mm, gain errors 0", "  ", 16),
+            "  offset\n  errors 1 mm,\n  gain errors 0\n");
+  EXPECT_EQ(wrapped("   ", "  "), "");
 }
 
 TEST(TextWrap, RunsOfSpacesCollapseAndNothingIsLost) {
