@@ -43,7 +43,8 @@ TEST(AnalysisMarkdown, SummaryAndSectionsInOrder) {
   EXPECT_EQ(lines[0], "# " + d.name + ": analysis");
   EXPECT_EQ(lines[2], "- Design: `design.yaml`");
   EXPECT_NE(md.find("- Tolerances: the RFI\n"), std::string::npos);
-  EXPECT_NE(md.find("- Required actuator step: **3.30 um**, set by theta_x at the focal plane.\n"),
+  EXPECT_NE(md.find("- Allowed actuator step: **3.30 um** at the nominal pose, focal plane, set by "
+                    "theta_x.\n"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("- Largest actuator force: **0.5825** of the payload weight (leg 1, "),
@@ -69,7 +70,9 @@ TEST(AnalysisMarkdown, SummaryAndSectionsInOrder) {
   EXPECT_NE(md.find("| theta_x | arcsec | 0.00 | -20.03 | 20.03 | 40.05 | 20.03 | 20.03 |"),
             std::string::npos);
   EXPECT_NE(md.find("| x | +-25.0 um | 3.2477 | 15.40 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("Required actuator step: 3.30 um (set by theta_x)."), std::string::npos);
+  EXPECT_NE(
+      md.find("Allowed actuator step: 3.30 um at the nominal pose, focal plane (set by theta_x)."),
+      std::string::npos);
 }
 
 TEST(AnalysisMarkdown, EveryTableRowHasTheHeadersCells) {

@@ -37,7 +37,7 @@ TEST(AnalysisPageInBrowser, ShowsTheReportAndEveryFigure) {
   ASSERT_TRUE(page.loaded) << page.error;
   EXPECT_EQ(page.title, d.name + ": analysis");
   for (const char* words :
-       {"Summary", "Required actuator step: 3.30 um", "Leg lengths", "Jacobians", "Actuator forces",
+       {"Summary", "Allowed actuator step: 3.30 um", "Leg lengths", "Jacobians", "Actuator forces",
         "Allowed actuator step", "Gravity deflection of the focal plane", "Vibration modes"})
     EXPECT_NE(page.text.find(words), std::string::npos) << words << "\n" << page.text;
   if (gnuplot_available()) {

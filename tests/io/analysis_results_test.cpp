@@ -37,7 +37,7 @@ std::set<std::string> written(const Design& design, const std::string& name, std
             analysis_markdown(design, r, {"design.yaml", "the RFI"}, {}));
   const std::string html = support::read_file((dir / "report.html").string());
   EXPECT_NE(html.find("<title>" + design.name + ": analysis</title>"), std::string::npos);
-  EXPECT_NE(html.find("Required actuator step"), std::string::npos);
+  EXPECT_NE(html.find("Allowed actuator step"), std::string::npos);
   const std::set<std::string> files = support::file_names(dir);
   if (files.count("focus_move_vs_gamma.csv")) {
     EXPECT_NE(support::read_file((dir / "focus_move_vs_gamma.csv").string())

@@ -12,20 +12,11 @@
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/problem_loader.hpp"
 #include "hexapod/io/requirements_loader.hpp"
+#include "support/input_errors.hpp"
 #include "support/run_command.hpp"
 
 namespace hexapod::io::file_kinds_test {
 namespace {
-
-template <typename F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 std::string shipped(const std::string& path) {
   return support::read_file(std::string(HEXAPOD_SOURCE_DIR) + "/" + path);
@@ -65,27 +56,27 @@ TEST(FileKindsTest, TopLevelKeysAndTheMetrologyHeader) {
 TEST(FileKindsTest, EachLoaderNamesAFileOfAnotherKind) {
   const std::string design = shipped(kDesign), requirements = shipped(kRequirements),
                     problem = shipped(kProblem), metrology = shipped(kMetrology);
-  EXPECT_EQ(error_of([&] { load_design_text(metrology, "m.csv"); }),
+  EXPECT_EQ(support::input_error_of([&] { load_design_text(metrology, "m.csv"); }),
             "m.csv:1: this looks like a metrology CSV, not a design: give it to `calibrate` as "
             "DATA");
-  EXPECT_EQ(error_of([&] { load_design_text(requirements, "r.yaml"); }),
+  EXPECT_EQ(support::input_error_of([&] { load_design_text(requirements, "r.yaml"); }),
             "r.yaml:8:1: this looks like a requirement set, not a design: give it to `check "
             "--requirements` (or as `requirements:` in a problem)");
-  EXPECT_EQ(error_of([&] { load_design_text(problem, "p.yaml"); }),
+  EXPECT_EQ(support::input_error_of([&] { load_design_text(problem, "p.yaml"); }),
             "p.yaml:8:1: this looks like a problem, not a design: give it to `optimize`");
-  EXPECT_EQ(error_of([&] { load_requirements_text(design, "d.yaml"); }),
+  EXPECT_EQ(support::input_error_of([&] { load_requirements_text(design, "d.yaml"); }),
             "d.yaml:6:1: this looks like a design, not a requirement set: give it as the CONFIG "
             "of `analyze`, `check` or `calibrate` (or as `design:` in a problem)");
-  EXPECT_EQ(error_of([&] { load_requirements_text(metrology, "m.csv"); }),
+  EXPECT_EQ(support::input_error_of([&] { load_requirements_text(metrology, "m.csv"); }),
             "m.csv:1: this looks like a metrology CSV, not a requirement set: give it to "
             "`calibrate` as DATA");
-  EXPECT_EQ(error_of([&] { load_problem_text(design, "d.yaml", ""); }),
+  EXPECT_EQ(support::input_error_of([&] { load_problem_text(design, "d.yaml", ""); }),
             "d.yaml:5:1: this looks like a design, not a problem: give it as the CONFIG of "
             "`analyze`, `check` or `calibrate` (or as `design:` in a problem)");
-  EXPECT_EQ(error_of([&] { read_metrology_text(design, "d.yaml"); }),
+  EXPECT_EQ(support::input_error_of([&] { read_metrology_text(design, "d.yaml"); }),
             "d.yaml:4: this looks like a design, not a metrology CSV: give it as the CONFIG of "
             "`analyze`, `check` or `calibrate` (or as `design:` in a problem)");
-  EXPECT_EQ(error_of([&] { read_metrology_text(requirements, "r.yaml"); }),
+  EXPECT_EQ(support::input_error_of([&] { read_metrology_text(requirements, "r.yaml"); }),
             "r.yaml:6: this looks like a requirement set, not a metrology CSV: give it to `check "
             "--requirements` (or as `requirements:` in a problem)");
 }
@@ -93,7 +84,7 @@ TEST(FileKindsTest, EachLoaderNamesAFileOfAnotherKind) {
 TEST(FileKindsTest, AKeyOfNoOtherKindIsAnUnknownKey) {
   // A typo is not another kind of file: the usual message with its did-you-mean.
   const std::string message =
-      error_of([] { load_design_text("name: x\ngeometri: {}\n", "d.yaml"); });
+      support::input_error_of([] { load_design_text("name: x\ngeometri: {}\n", "d.yaml"); });
   EXPECT_TRUE(message.starts_with("d.yaml:2:1: geometri: unknown key, did you mean 'geometry'?"))
       << message;
 }

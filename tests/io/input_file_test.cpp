@@ -12,21 +12,12 @@
 #include <string>
 
 #include "hexapod/io/input_error.hpp"
+#include "support/input_errors.hpp"
 
 namespace hexapod::io::input_file_test {
 namespace {
 
 namespace fs = std::filesystem;
-
-template <typename F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 fs::path scratch(const std::string& name) {
   return fs::temp_directory_path() /
@@ -47,24 +38,24 @@ TEST(InputFileTest, ReadsARegularFile) {
 
 TEST(InputFileTest, AMissingFileIsNamed) {
   const std::string path = scratch("no-such-file.yaml").string();
-  EXPECT_EQ(error_of([&] { read_input_file(path, TextFormat::kYaml); }),
+  EXPECT_EQ(support::input_error_of([&] { read_input_file(path, TextFormat::kYaml); }),
             path + ": cannot open: No such file or directory");
 }
 
 TEST(InputFileTest, DevicesDirectoriesAndFifosAreNotRegularFiles) {
-  EXPECT_EQ(error_of([] { read_input_file("/dev/zero", TextFormat::kYaml); }),
+  EXPECT_EQ(support::input_error_of([] { read_input_file("/dev/zero", TextFormat::kYaml); }),
             "/dev/zero: not a regular file (a character device)");
-  EXPECT_EQ(error_of([] { read_input_file("/dev/urandom", TextFormat::kCsv); }),
+  EXPECT_EQ(support::input_error_of([] { read_input_file("/dev/urandom", TextFormat::kCsv); }),
             "/dev/urandom: not a regular file (a character device)");
   const fs::path dir = scratch("dir");
   fs::create_directory(dir);
-  EXPECT_EQ(error_of([&] { read_input_file(dir.string(), TextFormat::kYaml); }),
+  EXPECT_EQ(support::input_error_of([&] { read_input_file(dir.string(), TextFormat::kYaml); }),
             dir.string() + ": not a regular file (a directory)");
   fs::remove(dir);
   // A FIFO without a writer: refused at once, not waited on.
   const fs::path fifo = scratch("fifo");
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  EXPECT_EQ(error_of([&] { read_input_file(fifo.string(), TextFormat::kCsv); }),
+  EXPECT_EQ(support::input_error_of([&] { read_input_file(fifo.string(), TextFormat::kCsv); }),
             fifo.string() + ": not a regular file (a FIFO)");
   fs::remove(fifo);
 }
@@ -80,14 +71,14 @@ TEST(InputFileTest, TheSizeCapIsEnforced) {
   EXPECT_EQ(read_input_file(at_cap.string(), TextFormat::kYaml).size(), kMaxYamlBytes);
   fs::remove(at_cap);
   const fs::path over = write("over-cap.yaml", std::string(kMaxYamlBytes + 1, 'a'));
-  EXPECT_EQ(error_of([&] { read_input_file(over.string(), TextFormat::kYaml); }),
+  EXPECT_EQ(support::input_error_of([&] { read_input_file(over.string(), TextFormat::kYaml); }),
             over.string() + ": too large: more than 1 MiB, the most a YAML input may hold");
   // The CSV cap is larger.
   EXPECT_EQ(read_input_file(over.string(), TextFormat::kCsv).size(), kMaxYamlBytes + 1);
   fs::remove(over);
-  EXPECT_EQ(
-      error_of([] { input_text(std::string(kMaxCsvBytes + 1, 'a'), "t.csv", TextFormat::kCsv); }),
-      "t.csv: too large: more than 64 MiB, the most a CSV input may hold");
+  EXPECT_EQ(support::input_error_of(
+                [] { input_text(std::string(kMaxCsvBytes + 1, 'a'), "t.csv", TextFormat::kCsv); }),
+            "t.csv: too large: more than 64 MiB, the most a CSV input may hold");
 }
 
 TEST(InputFileTest, LineEndsBecomeLf) {
@@ -102,9 +93,10 @@ TEST(InputFileTest, LineEndsBecomeLf) {
 }
 
 TEST(InputFileTest, BinaryDataIsNotText) {
-  EXPECT_EQ(error_of([] { input_text(std::string("a\nb\rc\0d", 7), "t.yaml", TextFormat::kYaml); }),
+  EXPECT_EQ(support::input_error_of(
+                [] { input_text(std::string("a\nb\rc\0d", 7), "t.yaml", TextFormat::kYaml); }),
             "t.yaml:3: not a text file (it holds the control byte 0x00: binary data)");
-  EXPECT_EQ(error_of([] {
+  EXPECT_EQ(support::input_error_of([] {
               input_text(
                   "\x7F"
                   "ELF",

@@ -10,20 +10,11 @@
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/problem_loader.hpp"
 #include "hexapod/io/requirements_loader.hpp"
+#include "support/input_errors.hpp"
 #include "support/run_command.hpp"
 
 namespace hexapod::io::yaml_aliases_test {
 namespace {
-
-template <typename F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 // "a: &a [x, ..., x]" (`items` scalars: the anchor stands for items + 1 nodes) and
 // "b: [*a, ..., *a]" (`aliases` of it).
@@ -50,7 +41,7 @@ TEST(YamlAliasesTest, RepeatingUpToTheLimitIsAccepted) {
   // 100 aliases of a 100-node anchor repeat exactly kMaxAliasNodes nodes.
   static_assert(kMaxAliasNodes == 100 * 100);
   EXPECT_NO_THROW(check_aliases(repeated(99, 100), "f.yaml"));
-  EXPECT_EQ(error_of([] { check_aliases(repeated(99, 101), "f.yaml"); }),
+  EXPECT_EQ(support::input_error_of([] { check_aliases(repeated(99, 101), "f.yaml"); }),
             "f.yaml:2:" + std::to_string(5 + 100 * 4) +
                 ": too many aliases: with *a here they repeat more than 10000 nodes, the most a "
                 "YAML input may repeat");
@@ -58,7 +49,8 @@ TEST(YamlAliasesTest, RepeatingUpToTheLimitIsAccepted) {
 
 TEST(YamlAliasesTest, ABillionLaughsStopsAtOnceAtItsLine) {
   const auto start = std::chrono::steady_clock::now();
-  const std::string message = error_of([] { check_aliases(billion_laughs(), "bomb.yaml"); });
+  const std::string message =
+      support::input_error_of([] { check_aliases(billion_laughs(), "bomb.yaml"); });
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_TRUE(message.starts_with("bomb.yaml:6:")) << message;
@@ -67,20 +59,22 @@ TEST(YamlAliasesTest, ABillionLaughsStopsAtOnceAtItsLine) {
 }
 
 TEST(YamlAliasesTest, ANodeThatContainsItselfIsAnError) {
-  EXPECT_EQ(error_of([] { check_aliases("a: &a [1, *a]\n", "f.yaml"); }),
+  EXPECT_EQ(support::input_error_of([] { check_aliases("a: &a [1, *a]\n", "f.yaml"); }),
             "f.yaml:1:11: *a is inside the node of its own anchor: a node cannot contain itself");
-  EXPECT_EQ(error_of([] { check_aliases("a: &m\n  b: *m\n", "f.yaml"); }),
+  EXPECT_EQ(support::input_error_of([] { check_aliases("a: &m\n  b: *m\n", "f.yaml"); }),
             "f.yaml:2:6: *m is inside the node of its own anchor: a node cannot contain itself");
 }
 
 TEST(YamlAliasesTest, EveryLoaderIsProtected) {
   const std::string bomb = billion_laughs();
-  for (const std::string& message : {error_of([&] { load_design_text(bomb, "d.yaml"); }),
-                                     error_of([&] { load_requirements_text(bomb, "r.yaml"); }),
-                                     error_of([&] { load_problem_text(bomb, "p.yaml", ""); })})
+  for (const std::string& message :
+       {support::input_error_of([&] { load_design_text(bomb, "d.yaml"); }),
+        support::input_error_of([&] { load_requirements_text(bomb, "r.yaml"); }),
+        support::input_error_of([&] { load_problem_text(bomb, "p.yaml", ""); })})
     EXPECT_NE(message.find(":6:"), std::string::npos) << message;
-  EXPECT_NE(error_of([&] { load_design_text(bomb, "d.yaml"); }).find("too many aliases"),
-            std::string::npos);
+  EXPECT_NE(
+      support::input_error_of([&] { load_design_text(bomb, "d.yaml"); }).find("too many aliases"),
+      std::string::npos);
 }
 
 TEST(YamlAliasesTest, ARequirementSetMayReuseAValueThroughAnAlias) {

@@ -9,23 +9,12 @@
 #include <vector>
 
 #include "hexapod/io/input_error.hpp"
+#include "support/input_errors.hpp"
 
 namespace hexapod::io::yaml_document_test {
 namespace {
 
 constexpr std::string_view kKnown[] = {"alpha", "beta", "gamma"};
-
-// The message of the InputError `f` throws.
-template <typename F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no error";
-  return "";
-}
 
 YAML::Mark mark_at(int line, int column) {
   YAML::Mark mark;
@@ -132,29 +121,30 @@ const std::string kProblemKeyList =
 TEST(YamlDocumentTest, LoadMappingDocument) {
   const YAML::Node root = load_thing("name: x\nsolver: 2\n");
   EXPECT_EQ(root["name"].Scalar(), "x");
-  EXPECT_EQ(error_of([] { load_thing(""); }),
+  EXPECT_EQ(support::input_error_of([] { load_thing(""); }),
             "f.yaml: the problem is empty: expected a mapping with the keys " + kProblemKeyList);
-  EXPECT_EQ(error_of([] { load_thing("# a comment\n"); }),
+  EXPECT_EQ(support::input_error_of([] { load_thing("# a comment\n"); }),
             "f.yaml: the problem is empty: expected a mapping with the keys " + kProblemKeyList);
-  EXPECT_EQ(error_of([] { load_thing("- 1\n- 2\n"); }),
+  EXPECT_EQ(support::input_error_of([] { load_thing("- 1\n- 2\n"); }),
             "f.yaml:1:1: expected a mapping with the keys " + kProblemKeyList + ", got a sequence");
-  EXPECT_EQ(error_of([] { load_thing("\nhello\n"); }),
+  EXPECT_EQ(support::input_error_of([] { load_thing("\nhello\n"); }),
             "f.yaml:2:1: expected a mapping with the keys " + kProblemKeyList + ", got 'hello'");
-  EXPECT_EQ(error_of([] { load_thing("name: x\n---\nname: y\n"); }),
+  EXPECT_EQ(support::input_error_of([] { load_thing("name: x\n---\nname: y\n"); }),
             "f.yaml:3:1: a second YAML document: a problem file holds one");
-  EXPECT_EQ(error_of([] { load_thing("name: x\nname: y\n"); }),
+  EXPECT_EQ(support::input_error_of([] { load_thing("name: x\nname: y\n"); }),
             "f.yaml:2:1: name: duplicate key (first given at line 1)");
-  EXPECT_TRUE(
-      error_of([] { load_thing("name: [x\n"); }).starts_with("f.yaml:2:1: YAML syntax error: "));
+  EXPECT_TRUE(support::input_error_of([] {
+                load_thing("name: [x\n");
+              }).starts_with("f.yaml:2:1: YAML syntax error: "));
 }
 
 TEST(YamlDocumentTest, DocumentsAndMarkersFoundByTheFuzzers) {
   // yaml-cpp 0.7's LoadAll never returned on a document starting with ',' (tests/fuzz found it).
-  EXPECT_EQ(error_of([] { load_thing(","); }),
+  EXPECT_EQ(support::input_error_of([] { load_thing(","); }),
             "f.yaml:1:1: YAML syntax error: ',' does not start a YAML node");
-  EXPECT_EQ(error_of([] { load_thing("# c\n  , x\n"); }),
+  EXPECT_EQ(support::input_error_of([] { load_thing("# c\n  , x\n"); }),
             "f.yaml:2:3: YAML syntax error: ',' does not start a YAML node");
-  EXPECT_EQ(error_of([] { load_thing("name: x\n---\n,\n"); }),
+  EXPECT_EQ(support::input_error_of([] { load_thing("name: x\n---\n,\n"); }),
             "f.yaml:3:1: a second YAML document: a problem file holds one");
   // Markers that open the only document, or close it with nothing after, are fine.
   EXPECT_EQ(load_thing("%YAML 1.2\n---\nname: x\n...\n")["name"].Scalar(), "x");
@@ -170,12 +160,12 @@ TEST(YamlDocumentTest, LineEndsOfEveryKindAndAByteOrderMark) {
     EXPECT_EQ(root["solver"].Scalar(), "2");
   }
   // CR-only line ends count lines like any others.
-  EXPECT_EQ(error_of([] { load_thing("name: x\rname: y\r"); }),
+  EXPECT_EQ(support::input_error_of([] { load_thing("name: x\rname: y\r"); }),
             "f.yaml:2:1: name: duplicate key (first given at line 1)");
 }
 
 TEST(YamlDocumentTest, AWholeFileReadAsOneScalarIsCutInTheMessage) {
-  const std::string message = error_of([] { load_thing(std::string(100000, 'a')); });
+  const std::string message = support::input_error_of([] { load_thing(std::string(100000, 'a')); });
   EXPECT_EQ(message, "f.yaml:1:1: expected a mapping with the keys " + kProblemKeyList + ", got '" +
                          std::string(60, 'a') + "\u2026' (100000 characters)");
 }
@@ -185,10 +175,10 @@ TEST(YamlDocumentTest, ReadItemsCounts) {
   const Document doc("f.yaml", none);
   const YAML::Node three = YAML::Load("k: [1 deg, 2 deg, 3 deg]")["k"];
   const Value value{three, {"k", three.Mark()}};
-  EXPECT_EQ(error_of([&] { read_items(doc, value, 2, "angles"); }),
+  EXPECT_EQ(support::input_error_of([&] { read_items(doc, value, 2, "angles"); }),
             "f.yaml:1:4: k: expected 2 angles, got 3");
   const YAML::Node scalar = YAML::Load("k: 5 deg")["k"];
-  EXPECT_EQ(error_of([&] {
+  EXPECT_EQ(support::input_error_of([&] {
               read_items(doc, {scalar, {"k", scalar.Mark()}}, 2, "angles");
             }),
             "f.yaml:1:4: k: expected 2 angles in a sequence, got '5 deg'");
@@ -204,7 +194,7 @@ TEST(YamlDocumentTest, EmptySequenceEntryIsPlacedAtTheSequence) {
   const Document doc("f.yaml", none);
   const YAML::Node list = YAML::Load("k:\n  - 1 mm\n  -\n  - 3 mm\n")["k"];
   const std::vector<Value> items = read_items(doc, {list, {"k", list.Mark()}}, 3, "lengths");
-  EXPECT_EQ(error_of([&] { read_quantity(doc, items[1], Dimension::kLength); }),
+  EXPECT_EQ(support::input_error_of([&] { read_quantity(doc, items[1], Dimension::kLength); }),
             position("f.yaml", list.Mark()) +
                 ": k[2]: missing value: expected a length such as "
                 "'612.5 mm' (units: m, cm, mm, um, nm, in)");
@@ -213,12 +203,18 @@ TEST(YamlDocumentTest, EmptySequenceEntryIsPlacedAtTheSequence) {
 TEST(YamlDocumentTest, PlaceWrittenByAnOverride) {
   const std::vector<Override> sets = {{"a.b", "[1, 2]", "a.b=[1, 2]"}};
   const Document doc("f.yaml", sets);
-  EXPECT_EQ(error_of([&] { doc.fail({"a.b", mark_at(0, 0)}, "bad"); }), "--set a.b=[1, 2]: bad");
-  EXPECT_EQ(error_of([&] {
+  EXPECT_EQ(support::input_error_of([&] {
+              doc.fail({"a.b", mark_at(0, 0)}, "bad");
+            }),
+            "--set a.b=[1, 2]: bad");
+  EXPECT_EQ(support::input_error_of([&] {
               doc.fail({"a.b[2]", mark_at(0, 0)}, "bad");
             }),
             "--set a.b=[1, 2]: a.b[2]: bad");
-  EXPECT_EQ(error_of([&] { doc.fail({"a.c", mark_at(3, 1)}, "bad"); }), "f.yaml:4:2: a.c: bad");
+  EXPECT_EQ(support::input_error_of([&] {
+              doc.fail({"a.c", mark_at(3, 1)}, "bad");
+            }),
+            "f.yaml:4:2: a.c: bad");
   EXPECT_EQ(doc.overrides_inside("a"), " (with --set a.b=[1, 2])");
   EXPECT_EQ(doc.overrides_inside("a.b"), "");
 }

@@ -114,8 +114,9 @@ void analysis_steps_section(std::ostream& out, const StepAnalysis& s, const std:
     if (s.tolerances.half_width[k])
       markdown_row(out, {kAxisNames[k], "+-" + motion_text(k, *s.tolerances.half_width[k], 3),
                          fixed(s.h_per_S_L[k], 4), step.text(*s.allowed_step[k])});
-  out << "\nRequired actuator step: " << length_text(s.required_step, 3) << " (set by "
-      << kAxisNames[s.limiting_axis] << ").\n\n";
+  out << "\nAllowed actuator step: " << length_text(s.required_step, 3) << " at the nominal pose, "
+      << reference_point_words(s.tolerances.plane) << " (set by " << kAxisNames[s.limiting_axis]
+      << ").\n\n";
 }
 
 void deflection_table(std::ostream& out, const DeflectionAnalysis& d, bool with_zenith) {
@@ -190,9 +191,9 @@ void analysis_summary(std::ostream& out, const DesignAnalysis& r) {
   const LegForceExtremum& worst = f.by_leg[f.worst_leg];
   out << "## Summary\n\n";
   if (s.limiting_axis >= 0)
-    out << "- Required actuator step: **" << length_text(s.required_step, 3) << "**, set by "
-        << kAxisNames[s.limiting_axis] << " at the " << reference_point_words(s.tolerances.plane)
-        << ".\n";
+    out << "- Allowed actuator step: **" << length_text(s.required_step, 3) << "** at the nominal "
+        << "pose, " << reference_point_words(s.tolerances.plane) << ", set by "
+        << kAxisNames[s.limiting_axis] << ".\n";
   out << "- Largest actuator force: **" << fixed(f.max_abs_per_weight, 4)
       << "** of the payload weight (leg " << f.worst_leg + 1 << ", "
       << force_sense(worst.compression) << ", theta = " << fixed(degrees(worst.theta), 2)
