@@ -31,7 +31,7 @@ struct LoadedProblem {
   // Every file read, with its SHA-256: the problem (load_problem_file only), the design and the
   // requirement set.
   std::vector<InputRecord> inputs;
-  std::vector<Override> design_overrides;      // --set KEY=VALUE on the starting design
+  std::vector<Override> design_overrides;  // --set KEY=VALUE on the starting design
   // values_from_rings(spec.parametrization, *design.rings): the start, with a free variable's
   // value moved onto its bound when it misses it by rounding only (kBoundRounding).
   std::vector<double> start_values;

@@ -62,8 +62,8 @@ std::vector<std::string> with_provenance(std::vector<std::string> header,
 // provenance_comment_lines as "# " lines: the first lines of a CSV file.
 std::string provenance_comment_block(const RunProvenance& provenance);
 
-// "## Computed from", a blank line, a bullet list and a blank line: a bullet list of the comment lines' content, for report.md (and through
-// it report.html).
+// "## Computed from", a blank line, a bullet list of the comment lines' content and a blank line,
+// for report.md (and through it report.html).
 std::string provenance_markdown(const RunProvenance& provenance);
 
 // {"command": [...], "inputs": [{"role", "path", "sha256", "built_in"}...], "overrides": [...],
