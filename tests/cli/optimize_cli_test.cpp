@@ -186,6 +186,7 @@ TEST(OptimizeCli, BadProblemsExitTwoAndWriteNothing) {
       // A start that violates a bound on a metric (35.6 Hz at the start) for a local solver.
       {head + "variables:\n  motion_ring_radius: [450 mm, 700 mm]\n" + objective +
            "constraints:\n  - {metric: first_mode, min: 60 Hz}\nsolver:\n  algorithm: slsqp\n",
+       "(first_mode 35.588 Hz, required >= 60.000 Hz), and a local solver (slsqp) from one start "
        "needs a feasible one"},
   };
   for (const auto& [text, fragment] : cases) {

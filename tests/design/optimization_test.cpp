@@ -125,9 +125,12 @@ TEST(Optimization, LocalSolverRefusesAnInfeasibleStart) {
     optimize(in);
     FAIL() << "expected InfeasibleStart";
   } catch (const InfeasibleStart& e) {
+    // The start and what it violates, as data; what() is the solver's view.
+    ASSERT_EQ(e.violations.metric_bounds.size(), 1u);
+    EXPECT_EQ(in.spec.metric_bounds[e.violations.metric_bounds[0]].metric, Metric::kFirstMode);
+    EXPECT_NEAR(*e.start.metrics[metric_index(Metric::kFirstMode)], 35.6, 0.1);
     EXPECT_NE(std::string(e.what()).find("first_mode[mode 1] (bound)"), std::string::npos)
         << e.what();
-    EXPECT_NE(std::string(e.what()).find("solver.starts > 1"), std::string::npos);
   }
 }
 

@@ -109,6 +109,8 @@ int run_optimize(const OptimizeCliOptions& options) {
     io::write_optimize_results(dir, problem, input, result, context, text);
     dir.write("optimize.json", json);
     return finish(text, json, result.success());
+  } catch (const InfeasibleStart& e) {
+    throw io::InputError(problem.path + ": " + io::infeasible_start_text(input, e));
   } catch (const std::invalid_argument& e) {
     throw io::InputError(problem.path + ": " + e.what());
   } catch (const DesignError& e) {

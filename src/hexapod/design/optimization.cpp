@@ -19,12 +19,8 @@ OptimizationResult optimize_from(const OptimizationInput& input, bool require_fe
     if (!nlp.evaluate(x0.data(), false, &e))
       throw DesignError("the starting design cannot be evaluated");
     if (max_violation(nlp, e.constraints) > input.solver.constraint_tolerance)
-      throw InfeasibleStart(
-          std::string("the starting design violates the problem's constraints, and a local "
-                      "solver (") +
-          algorithm_name(input.solver.algorithm) + ") from one start needs a feasible one: " +
-          violations_text(worst_violations(nlp, e.constraints, kReportedViolations)) +
-          ". Start from a design that meets them, or search with solver.starts > 1 or isres");
+      throw InfeasibleStart(evaluate_design(input, nlp.design_values(x0.data()), input.design.name),
+                            design_violations(nlp, e.constraints, kReportedViolations));
   }
   OptimizationResult r;
   ProgressCallback solver_progress;

@@ -17,6 +17,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hexapod/analysis/check.hpp"
@@ -32,11 +33,6 @@ namespace hexapod {
 // The constraints are imposed this many constraint tolerances inside the requirements
 // (DesignNlp's back-off): a point the solver accepts within its tolerance then meets them.
 inline constexpr double kBackoffPerTolerance = 10;
-
-class InfeasibleStart : public DesignError {
- public:
-  using DesignError::DesignError;
-};
 
 struct OptimizationInput {
   ProblemSpec spec;
@@ -91,6 +87,20 @@ struct OptimizationResult {
   bool check_pass = false;  // the optimized design passes every requirement (verdict pass)
   bool success() const { return converged && feasible && check_pass; }
   Violations violations;  // the best point's, when it is not feasible
+};
+
+// The starting design violates the problem's constraints and a local solver from one start needs
+// a feasible one: the start (evaluated exactly, with its check) and what it violates, as data for
+// io to word; what() is the solver's view (violations_text).
+class InfeasibleStart : public DesignError {
+ public:
+  InfeasibleStart(DesignEvaluation start_design, Violations start_violations)
+      : DesignError("the starting design violates the problem's constraints: " +
+                    violations_text(start_violations)),
+        start(std::move(start_design)),
+        violations(std::move(start_violations)) {}
+  DesignEvaluation start;
+  Violations violations;
 };
 
 // A progress report in the user's terms: the solver's, with the objective's metric at the

@@ -120,8 +120,8 @@ std::string violation_text(const PlacementCheck& check, MotionConstraint c) {
           << io::length_text(e.min_gap)
           << " apart (surface gap), required >= " << io::length_text(limits.min_gap);
       break;
-    default:  // conditioning and load are not placement limits
-      out << "margin " << e.margin[static_cast<int>(c)].value_or(0);
+    default:  // conditioning and load are not placement limits: check_placement never lists them
+      out << "outside its limit";
       break;
   }
   return out.str();

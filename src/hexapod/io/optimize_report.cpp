@@ -247,6 +247,18 @@ std::string optimize_verdict(const OptimizationInput& input, const OptimizationR
   return "NOT OPTIMAL: best point found; " + optimize_outcome(input, r);
 }
 
+std::string infeasible_start_text(const OptimizationInput& input, const InfeasibleStart& refusal) {
+  OptimizationResult at_start;
+  at_start.optimum = refusal.start;
+  at_start.violations = refusal.violations;
+  const std::vector<std::string> worded = violation_words(input, at_start);
+  return "the starting design violates the problem's constraints" +
+         (worded.empty() ? std::string() : " (" + joined(worded, "; ") + ")") +
+         ", and a local solver (" + algorithm_name(input.solver.algorithm) +
+         ") from one start needs a feasible one: start from a design that meets them, or search "
+         "with solver.starts > 1 or isres";
+}
+
 std::string optimized_design_line(const OptimizationInput& input, const OptimizationResult& r,
                                   const std::string& problem_path) {
   if (r.success())
@@ -391,13 +403,17 @@ std::string pareto_csv(const OptimizationInput& input, const std::vector<ParetoP
   out.precision(12);
   out << "bound_" << column(swept) << "," << column(objective) << "," << column(swept)
       << ",converged,feasible,check\n";
+  // A metric the point's design cannot give is an empty cell, never a number.
+  const auto cell = [&out](const std::optional<double>& value, const MetricInfo& info) {
+    if (value) out << *value / info.unit_si;
+  };
   for (const ParetoPoint& p : points) {
-    const std::optional<double>& o = p.result.optimum.metrics[metric_index(objective.metric)];
-    const std::optional<double>& s = p.result.optimum.metrics[metric_index(swept.metric)];
-    out << p.bound / swept.unit_si << "," << (o ? *o / objective.unit_si : 0) << ","
-        << (s ? *s / swept.unit_si : 0) << "," << (p.result.converged ? "yes" : "no") << ","
-        << (p.result.feasible ? "yes" : "no") << "," << (p.result.check_pass ? "pass" : "fail")
-        << "\n";
+    out << p.bound / swept.unit_si << ",";
+    cell(p.result.optimum.metrics[metric_index(objective.metric)], objective);
+    out << ",";
+    cell(p.result.optimum.metrics[metric_index(swept.metric)], swept);
+    out << "," << (p.result.converged ? "yes" : "no") << "," << (p.result.feasible ? "yes" : "no")
+        << "," << (p.result.check_pass ? "pass" : "fail") << "\n";
   }
   return out.str();
 }

@@ -37,6 +37,11 @@ std::string optimize_outcome(const OptimizationInput& input, const OptimizationR
 // One line: "OPTIMAL: " or "NOT OPTIMAL: best point found; " and the outcome, or "FAILED: no
 // start could be evaluated by the solver".
 std::string optimize_verdict(const OptimizationInput& input, const OptimizationResult& result);
+// Why a local solver refused the start, in the requirements' units, and what to do: "the starting
+// design violates the problem's constraints (first_mode 35.59 Hz, required >= 60.00 Hz), and a
+// local solver (slsqp) from one start needs a feasible one: start from a design that meets them,
+// or search with solver.starts > 1 or isres".
+std::string infeasible_start_text(const OptimizationInput& input, const InfeasibleStart& refusal);
 // The first line of the optimized design's file: "Optimized by hexapod optimize P (optimal: ...)"
 // or "best point found by hexapod optimize P, NOT feasible: ...".
 std::string optimized_design_line(const OptimizationInput& input, const OptimizationResult& result,
