@@ -227,7 +227,9 @@ TEST(CheckReport, TextHasAHeaderALinePerRowAndEndsWithTheVerdict) {
     }
     const auto verdict = std::find(lines.begin(), lines.end(), check_verdict(*r));
     ASSERT_NE(verdict, lines.end());
-    if (r->verdict == CheckVerdict::kPass) EXPECT_EQ(lines.back(), check_verdict(*r));
+    if (r->verdict == CheckVerdict::kPass) {
+      EXPECT_EQ(lines.back(), check_verdict(*r));
+    }
     EXPECT_EQ(text.back(), '\n');
     expect_only_finite_numbers(text);
   }

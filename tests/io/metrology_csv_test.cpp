@@ -482,7 +482,7 @@ TEST(MetrologyCsvTest, AHugeCellIsCutInTheMessage) {
 }
 
 TEST(MetrologyCsvTest, LineEndsOfEveryKind) {
-  for (const std::string& end : {"\n", "\r\n", "\r"}) {
+  for (const std::string end : {"\n", "\r\n", "\r"}) {
     std::string text = "# c" + end + kHeader.substr(0, kHeader.size() - 1) + end;
     text += kRow.substr(0, kRow.size() - 1) + end + with_cell(kRow, 1, "p2");
     const MetrologyData data = read(text);

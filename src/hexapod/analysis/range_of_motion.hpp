@@ -103,10 +103,11 @@ struct MotionExtreme {
 };
 
 struct ScaleResult {
-  double scale;                   // the largest s for which s * box fits, <= cap
-  bool capped;                    // nothing binds up to the cap
-  MotionConstraint binding;       // what limits it (when !capped)
-  Vec6<double> displacement;      // where: the first violating pose, within scale_tolerance beyond
+  double scale;              // the largest s for which s * box fits, <= cap
+  bool capped;               // nothing binds up to the cap
+  MotionConstraint binding;  // what limits it (when !capped)
+  // Where: the first violating pose, within scale_tolerance beyond.
+  Vec6<double> displacement = Vec6<double>::Zero();
   int leg;                        // the leg or first leg of the pair involved, 0-based
   bool fails_at_nominal = false;  // the nominal pose itself violates `binding` (scale 0)
 };

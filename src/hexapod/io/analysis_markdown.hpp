@@ -20,7 +20,7 @@ namespace hexapod::io {
 struct AnalysisMarkdownContext {
   std::string design_origin;     // the design file, or "built-in default (...)"
   std::string tolerance_source;  // io/analysis_report.hpp's tolerance source
-  RunProvenance provenance;      // the inputs read, the overrides, the command, version, revision
+  RunProvenance provenance{};    // the inputs read, the overrides, the command, version, revision
 };
 
 // `figures` (ReportFigure: file beside report.md, caption) are listed in the Figures section.

@@ -19,7 +19,7 @@ namespace hexapod::io {
 struct ReportContext {
   std::string design_origin;  // the file it came from, or "built-in default (...)"
   std::string tolerance_source;
-  RunProvenance provenance;  // the inputs read, the overrides, the command, version, revision
+  RunProvenance provenance{};  // the inputs read, the overrides, the command, version, revision
 };
 
 // The tolerance source when no requirement set is given: the note's RFI (note_rfi_tolerances).

@@ -18,10 +18,10 @@
 namespace hexapod::io {
 
 struct AnalysisResultsContext {
-  std::string design_origin;     // the design file, or "built-in default (...)"
-  std::string focus_move;        // the focus move as the user gave it: "10 mm"
-  RunProvenance provenance;      // the inputs read, the overrides, the command, version, revision
-  std::string tolerance_source;  // io/analysis_report.hpp's ReportContext::tolerance_source
+  std::string design_origin;       // the design file, or "built-in default (...)"
+  std::string focus_move;          // the focus move as the user gave it: "10 mm"
+  RunProvenance provenance{};      // the inputs read, the overrides, the command, version, revision
+  std::string tolerance_source{};  // io/analysis_report.hpp's ReportContext::tolerance_source
   // Where the tolerances come from, in Figure 8's key (the band of each axis with one).
   std::string band_source = "RFI, as the note quotes it";
 };

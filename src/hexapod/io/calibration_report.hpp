@@ -25,9 +25,9 @@ struct CalibrationContext {
   std::string model;          // the model options in words: "free: joints, offsets; noise ..."
   std::string noise;          // the 1-sigma noise as the user gave it: "1 um"
   Loss loss = Loss::kNone;
-  std::string loss_scale;    // as the user gave it: "100 um"
-  std::string validation;    // the validation data's file; empty: none
-  RunProvenance provenance;  // the inputs read, the overrides, the command, version, revision
+  std::string loss_scale;      // as the user gave it: "100 um"
+  std::string validation;      // the validation data's file; empty: none
+  RunProvenance provenance{};  // the inputs read, the overrides, the command, version, revision
 };
 
 std::string calibration_text(const Design& nominal, const MetrologyData& data,

@@ -18,7 +18,7 @@ namespace hexapod::io {
 struct CheckContext {
   std::string design_origin;        // the design file, or "built-in default (...)"
   std::string requirements_origin;  // the requirements file, or "built-in default (...)"
-  RunProvenance provenance;  // the inputs read, the overrides, the command, version, revision
+  RunProvenance provenance{};  // the inputs read, the overrides, the command, version, revision
 };
 
 // One row's numbers in a unit that reads well (display_units.hpp: chosen by the row's largest

@@ -27,7 +27,7 @@ struct KinematicsLimits {
 struct KinematicsContext {
   std::string design_origin;  // the design file, or "built-in default (...)"
   ReferencePoint about = ReferencePoint::kMotionPlate;
-  RunProvenance provenance;  // the inputs read, the overrides, the command, version, revision
+  RunProvenance provenance{};  // the inputs read, the overrides, the command, version, revision
   std::optional<KinematicsLimits> limits;  // checked only when a requirement set was given
 };
 

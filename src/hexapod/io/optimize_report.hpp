@@ -21,9 +21,9 @@ struct OptimizeContext {
   std::string problem_origin;       // the problem file as given
   std::string design_origin;        // the starting design's file
   std::string requirements_origin;  // the requirement set's file
-  RunProvenance provenance;  // the inputs read, the overrides, the command, version, revision
-  bool verbose = false;      // add the solver's words: its status, the best start, the
-                             // violated constraints in its names and scaling
+  RunProvenance provenance{};  // the inputs read, the overrides, the command, version, revision
+  bool verbose = false;        // add the solver's words: its status, the best start, the
+                               // violated constraints in its names and scaling
 };
 
 // A failing check row from its requirement, in its units: "first eigenfrequency is 44.21 Hz,

@@ -25,8 +25,8 @@ struct PlanContext {
   std::string model;          // the model options in words: "free: joints, offsets; noise ..."
   // As the user gave them: "1 um", "20 mm", "1 deg".
   std::string noise, translation, rotation;
-  std::string limits_origin;  // the requirement set whose limits the poses respect; empty: none
-  RunProvenance provenance;   // the inputs read, the overrides, the command, version, revision
+  std::string limits_origin;   // the requirement set whose limits the poses respect; empty: none
+  RunProvenance provenance{};  // the inputs read, the overrides, the command, version, revision
 };
 
 std::string plan_text(const Design& nominal, const CalibrationPlanRequest& request,

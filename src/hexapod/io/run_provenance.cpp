@@ -21,14 +21,19 @@ std::string shell_word(const std::string& word) {
 
 std::string command_line(const std::vector<std::string>& words) {
   std::string line;
-  for (const std::string& w : words) line += (line.empty() ? "" : " ") + shell_word(w);
+  for (const std::string& w : words) {
+    if (!line.empty()) line += ' ';
+    line += shell_word(w);
+  }
   return line;
 }
 
 std::string overrides_line(const std::vector<std::string>& overrides) {
   std::string line;
-  for (const std::string& o : overrides)
-    line += (line.empty() ? "" : " ") + ("--set " + shell_word(o));
+  for (const std::string& o : overrides) {
+    if (!line.empty()) line += ' ';
+    line += "--set " + shell_word(o);
+  }
   return line;
 }
 

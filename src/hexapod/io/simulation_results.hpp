@@ -37,7 +37,7 @@ struct SimulationContext {
   // those are not carried over; the geometry and readings are the simulated ones).
   std::string start_yaml;
   SimulationSettings settings;
-  RunProvenance provenance;  // the inputs read, the overrides, the command, version, revision
+  RunProvenance provenance{};  // the inputs read, the overrides, the command, version, revision
 };
 
 // Throws InputError when a file cannot be written.
