@@ -131,6 +131,28 @@ TEST(CheckFigures, LegsFigureWithoutAStrokeHasOnlyTheLegs) {
   expect_script_is_finite(figure);
 }
 
+TEST(CheckFigures, AScaleThatFailsAtTheNominalPoseIsNotEvaluated) {
+  RangeOfMotionAnalysis failing = range();
+  ASSERT_TRUE(failing.axis_scale[0].has_value());
+  failing.axis_scale[0]->scale = 0;
+  failing.axis_scale[0]->fails_at_nominal = true;
+  failing.axis_scale[0]->binding = MotionConstraint::kLoad;
+  const Figure figure = check_scales_figure(failing, kDesign);
+  const Curve& bar = figure.panels[0].curves[0];
+  EXPECT_EQ(bar.style, CurveStyle::kHatchedBars);
+  EXPECT_EQ(bar.label, "x: not evaluated");
+  EXPECT_NE(bar.color, kRed);
+  // The footnote says why, once per cause, with the slots it concerns.
+  EXPECT_NE(figure.footnote.find("\nNot evaluated, " +
+                                 std::string(motion_constraint_name(MotionConstraint::kLoad)) +
+                                 " fails at the nominal pose: x"),
+            std::string::npos)
+      << figure.footnote;
+  EXPECT_NE(figure.footnote.find("\nNot evaluated, no range required: y, theta_x, theta_z"),
+            std::string::npos)
+      << figure.footnote;
+}
+
 TEST(CheckFigures, ScalesFigureHasABarPerSlotColouredByVerdict) {
   const Figure figure = check_scales_figure(range(), kDesign);
   EXPECT_EQ(figure.file_stem, "check-scales");
@@ -139,11 +161,11 @@ TEST(CheckFigures, ScalesFigureHasABarPerSlotColouredByVerdict) {
   // Six axes, all axes together, required: no slot is empty.
   ASSERT_EQ(panel.curves.size(), 8u);
   EXPECT_EQ(panel.x_tic_labels.size(), 7u);
-  EXPECT_EQ(panel.x_tic_labels[6], "all axes");
+  EXPECT_EQ(panel.x_tic_labels[6], "all");
   for (int k = 0; k < 6; ++k) {
     const Curve& bar = panel.curves[k];
     SCOPED_TRACE(bar.label);
-    EXPECT_EQ(bar.label.rfind(std::string(kAxisNames[k]) + " alone: ", 0), 0u);
+    EXPECT_EQ(bar.label.rfind(std::string(kAxisNames[k]) + ": ", 0), 0u);
     EXPECT_EQ(bar.x, (std::vector<double>{k + 1.0}));
     if (range().axis_scale[k]) {
       const double scale = range().axis_scale[k]->scale;

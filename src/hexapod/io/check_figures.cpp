@@ -4,6 +4,8 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "hexapod/analysis/analysis.hpp"
 #include "hexapod/core/units.hpp"
@@ -74,15 +76,15 @@ Figure check_legs_figure(const RangeOfMotionAnalysis& range,
 Figure check_scales_figure(const RangeOfMotionAnalysis& range, const FigureDesign& design) {
   constexpr int kSlots = 7;  // the six axes alone, then all of them together
   Panel panel{"The largest scale of the required range that fits (1 = exactly the range)",
-              "the range scaled",
+              "the range scaled: each axis alone, then all axes together",
               "scale",
               {},
               std::array<double, 2>{0.5, kSlots + 0.5},
               {1, 2, 3, 4, 5, 6, 7},
               {},
               {}};
-  for (int k = 0; k < 6; ++k) panel.x_tic_labels.push_back(std::string(kAxisLabels[k]) + " alone");
-  panel.x_tic_labels.push_back("all axes");
+  for (int k = 0; k < 6; ++k) panel.x_tic_labels.push_back(kAxisLabels[k]);
+  panel.x_tic_labels.push_back("all");
   std::array<std::optional<ScaleResult>, kSlots> scales;
   for (int k = 0; k < 6; ++k) scales[k] = range.axis_scale[k];
   scales[6] = range.box_scale;
@@ -90,17 +92,25 @@ Figure check_scales_figure(const RangeOfMotionAnalysis& range, const FigureDesig
   for (const auto& scale : scales)
     if (scale) top = std::max(top, scale->scale);
   top *= kHeadroom;
+  // Why a slot is not evaluated, with its slots, for the footnote (the key stays short).
+  std::vector<std::pair<std::string, std::string>> not_evaluated;
   for (int k = 0; k < kSlots; ++k) {
-    const std::string name = k < 6 ? std::string(kAxisNames[k]) + " alone" : "all axes";
+    const std::string name = k < 6 ? std::string(kAxisNames[k]) : "all axes";
     const double x = k + 1.0;
-    if (!scales[k]) {
-      // No range required on the axis: nothing to evaluate, the slot hatched to the top.
-      panel.curves.push_back({name + ": not evaluated (no range required)",
-                              kGrey,
-                              {x},
-                              {top},
-                              CurveStyle::kHatchedBars,
-                              kScaleBarWidth});
+    if (!scales[k] || scales[k]->fails_at_nominal) {
+      // No range required on the axis, or a limit that the nominal pose itself violates: nothing
+      // to scale, the slot hatched to the top.
+      const std::string why = scales[k] ? std::string(motion_constraint_name(scales[k]->binding)) +
+                                              " fails at the nominal pose"
+                                        : std::string("no range required");
+      const auto same = std::find_if(not_evaluated.begin(), not_evaluated.end(),
+                                     [&](const auto& entry) { return entry.first == why; });
+      if (same == not_evaluated.end())
+        not_evaluated.emplace_back(why, name);
+      else
+        same->second += ", " + name;
+      panel.curves.push_back(
+          {name + ": not evaluated", kGrey, {x}, {top}, CurveStyle::kHatchedBars, kScaleBarWidth});
       continue;
     }
     const bool pass = scales[k]->scale >= 1;
@@ -115,13 +125,13 @@ Figure check_scales_figure(const RangeOfMotionAnalysis& range, const FigureDesig
   }
   panel.curves.push_back({"required", kBlack, {0.5, kSlots + 0.5}, {1, 1}});
   panel.y_range = std::array<double, 2>{0, top};
-  return Figure{"check-scales",
-                "Range of motion: how far each range could grow",
-                1,
-                {panel},
-                named(design) +
-                    "\nGreen: the range fits (scale at least 1); red: it does not; "
-                    "grey, hatched: not evaluated"};
+  std::string footnote = named(design) +
+                         "\nGreen: the range fits (scale at least 1); red: it does not; grey, "
+                         "hatched: not evaluated";
+  for (const auto& [why, slots] : not_evaluated)
+    footnote += "\nNot evaluated, " + why + ": " + slots;
+  return Figure{
+      "check-scales", "Range of motion: how far each range could grow", 1, {panel}, footnote};
 }
 
 }  // namespace hexapod::io
