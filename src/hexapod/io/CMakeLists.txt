@@ -45,6 +45,7 @@ hexapod_layer(
           html_report.cpp
           input_file.cpp
           kinematics_report.cpp
+          markdown_table.cpp
           markdown_width.cpp
           metrology_csv.cpp
           null_direction_text.cpp

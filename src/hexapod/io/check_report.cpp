@@ -9,6 +9,7 @@
 #include "hexapod/io/check_row_text.hpp"
 #include "hexapod/io/display_units.hpp"
 #include "hexapod/io/format.hpp"
+#include "hexapod/io/markdown_table.hpp"
 #include "hexapod/io/text_wrap.hpp"
 
 namespace hexapod::io {
@@ -72,16 +73,6 @@ std::string check_margin_text(const CheckRow& row) {
 namespace {
 
 std::string source_text(const CheckRow& row) { return source_kind_name(row.provenance.kind); }
-
-// A Markdown table cell: '|' escaped, as in "|F/w|".
-std::string cell(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '|') out += '\\';
-    out += c;
-  }
-  return out;
-}
 
 std::vector<const CheckRow*> rows_with(const CheckResult& r, CheckStatus status) {
   std::vector<const CheckRow*> rows;
@@ -305,18 +296,19 @@ std::string check_markdown(const CheckResult& r, const CheckContext& context,
       << "| requirement | source | required | achieved | margin | result | driven by |\n"
       << "|---|---|---:|---:|---:|---|---|\n";
   for (const CheckRow& row : r.rows) {
-    out << "| `" << row.id << "` " << cell(check_requirement_text(row)) << " | " << source_text(row)
-        << " | " << check_required_text(row) << " | " << check_value_text(row.achieved, row)
-        << " | " << check_margin_text(row) << " | " << check_status_text(row.status) << " | "
-        << cell(check_driver_text(row)) << " |\n";
+    out << "| `" << row.id << "` " << markdown_cell(check_requirement_text(row)) << " | "
+        << source_text(row) << " | " << check_required_text(row) << " | "
+        << check_value_text(row.achieved, row) << " | " << check_margin_text(row) << " | "
+        << check_status_text(row.status) << " | " << markdown_cell(check_driver_text(row))
+        << " |\n";
   }
   out << "\nRanges: the largest scale s for which s times the required range fits (>= 1 meets "
          "it). Margins are in the requirement's unit; positive is met.\n\n"
       << "## Where each requirement comes from\n\n"
       << "| requirement | source | basis |\n|---|---|---|\n";
   for (const CheckRow& row : r.rows)
-    out << "| `" << row.id << "` | " << source_text(row) << " | " << cell(row.provenance.basis)
-        << " |\n";
+    out << "| `" << row.id << "` | " << source_text(row) << " | "
+        << markdown_cell(row.provenance.basis) << " |\n";
   if (!figures.empty()) {
     out << "\n## Figures\n\n";
     for (const ReportFigure& f : figures) out << "![" << f.caption << "](" << f.file << ")\n\n";
