@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "hexapod/core/units.hpp"
+#include "hexapod/io/format.hpp"
 
 namespace hexapod::io {
 namespace {
@@ -58,13 +58,7 @@ std::string number_in(double value_si, DisplayUnit unit, int significant, int ma
   const double value = value_si / unit.si_per_unit;
   if (value == 0) return "0";
   const int magnitude = static_cast<int>(std::floor(std::log10(std::abs(value))));
-  const int decimals = std::clamp(significant - 1 - magnitude, 0, max_decimals);
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  std::string text = buffer;
-  // A value that rounds to zero prints without its sign.
-  if (text[0] == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
-  return text;
+  return fixed(value, std::clamp(significant - 1 - magnitude, 0, max_decimals));
 }
 
 std::string length_text(double value_m, int significant) {

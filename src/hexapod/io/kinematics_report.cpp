@@ -26,26 +26,19 @@ nlohmann::json arcsec_triple(const Vec3<double>& rad) {
   return {rad.x() / units::kArcsec, rad.y() / units::kArcsec, rad.z() / units::kArcsec};
 }
 
-nlohmann::json mm_six(const Vec6<double>& m) {
+// The six per-leg values of `si` (a Vec6 or an array), each in `unit` (m per mm, ...; 1 for a
+// plain number).
+template <typename PerLeg>
+nlohmann::json six_in(const PerLeg& si, double unit) {
   nlohmann::json out = nlohmann::json::array();
-  for (int i = 0; i < kLegs; ++i) out.push_back(m[i] / units::kMm);
-  return out;
-}
-
-nlohmann::json um_six(const Vec6<double>& m) {
-  nlohmann::json out = nlohmann::json::array();
-  for (int i = 0; i < kLegs; ++i) out.push_back(m[i] / units::kUm);
+  for (int i = 0; i < kLegs; ++i) out.push_back(si[i] / unit);
   return out;
 }
 
 nlohmann::json readings_entry(const Design& design, const Vec6<double>& readings) {
-  nlohmann::json offsets = nlohmann::json::array(), gains = nlohmann::json::array();
-  for (int i = 0; i < kLegs; ++i) {
-    offsets.push_back(design.readings.offset[i] / units::kMm);
-    gains.push_back(design.readings.gain[i]);
-  }
-  return {
-      {"readings_mm", mm_six(readings)}, {"reading_offsets_mm", offsets}, {"reading_gains", gains}};
+  return {{"readings_mm", six_in(readings, units::kMm)},
+          {"reading_offsets_mm", six_in(design.readings.offset, units::kMm)},
+          {"reading_gains", six_in(design.readings.gain, 1)}};
 }
 
 // Fixed decimals for a column of lengths in `unit`: 0.1 nm in um, 1 nm in mm and m.
@@ -192,8 +185,8 @@ nlohmann::json ik_json(const Design& design, const LegLengthsForDisplacement& ik
                                   : "exact Rx Ry Rz (note Eq. 33)"},
       {"translation_um", um_triple(ik.translation)},
       {"rotation_arcsec", arcsec_triple(ik.angles)},
-      {"leg_lengths_mm", mm_six(ik.lengths)},
-      {"length_changes_um", um_six(ik.lengths - ik.nominal_lengths)}};
+      {"leg_lengths_mm", six_in(ik.lengths, units::kMm)},
+      {"length_changes_um", six_in(ik.lengths - ik.nominal_lengths, units::kUm)}};
   out.update(readings_entry(design, ik.readings));
   out["limits"] = limits_json(context.limits);
   return out;
@@ -228,8 +221,8 @@ nlohmann::json fk_json(const Design& design, const DisplacementForLengths& fk,
       {"translation_um", um_triple(fk.translation)},
       {"rotation_arcsec", arcsec_triple(fk.angles)},
       {"rotation_convention", "R = Rx(theta_x) Ry(theta_y) Rz(theta_z) (note Eq. 33)"},
-      {"leg_lengths_mm", mm_six(fk.lengths)},
-      {"length_changes_um", um_six(fk.lengths - fk.nominal_lengths)},
+      {"leg_lengths_mm", six_in(fk.lengths, units::kMm)},
+      {"length_changes_um", six_in(fk.lengths - fk.nominal_lengths, units::kUm)},
       {"iterations", fk.fk.iterations},
       {"max_residual_nm", fk.fk.max_residual / 1e-9}};
   out.update(readings_entry(design, fk.readings));
