@@ -36,6 +36,7 @@ hexapod_add_tests(
           pose_kinematics_test.cpp
           properties_test.cpp
           resolution_test.cpp
+          rigid_fit_test.cpp
           rotation_test.cpp
           scalar_value_test.cpp
           segment_distance_test.cpp

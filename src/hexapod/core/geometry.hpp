@@ -27,6 +27,15 @@ struct Pose {
   Vec3<T> translation = Vec3<T>::Zero();
 
   Vec3<T> operator*(const Vec3<T>& x_platform) const { return rotation * x_platform + translation; }
+  // Composition: (a_T_b * b_T_c) maps c coordinates to a.
+  Pose operator*(const Pose& b_T_c) const {
+    return {rotation * b_T_c.rotation, rotation * b_T_c.translation + translation};
+  }
+  // b_T_a for a_T_b.
+  Pose inverse() const {
+    const Mat3<T> r_inv = rotation.transpose();
+    return {r_inv, -(r_inv * translation)};
+  }
 
   template <typename U>
   Pose<U> cast() const {
