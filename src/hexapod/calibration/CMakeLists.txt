@@ -8,6 +8,8 @@ hexapod_layer(
           null_direction.cpp
           plan.cpp
           plan_run.cpp
+          plausibility.cpp
           simulated_metrology.cpp
+          truth_comparison.cpp
   PUBLIC hexapod::analysis
   PRIVATE Ceres::ceres)

@@ -37,6 +37,7 @@ PoseErrorSummary pose_errors(const Geometry<double>& g, const std::array<double,
                              const std::vector<Measurement>& data) {
   PoseErrorSummary e;
   int n = 0;
+  double position2 = 0, angle2 = 0, position_max = 0, angle_max = 0;
   const Vec3<double> p = g.reference(ReferencePoint::kFocalPlane);
   for (const Measurement& m : data) {
     const FkResult<double> fk = forward_kinematics(
@@ -49,22 +50,32 @@ PoseErrorSummary pose_errors(const Geometry<double>& g, const std::array<double,
     const Eigen::AngleAxisd turn(
         Mat3<double>(fk.pose.rotation * m.base_T_platform.rotation.transpose()));
     const double da = std::abs(turn.angle());
-    e.position_rms += dp * dp;
-    e.angle_rms += da * da;
-    e.position_max = std::max(e.position_max, dp);
-    e.angle_max = std::max(e.angle_max, da);
+    position2 += dp * dp;
+    angle2 += da * da;
+    position_max = std::max(position_max, dp);
+    angle_max = std::max(angle_max, da);
     ++n;
   }
   if (n > 0) {
-    e.position_rms = std::sqrt(e.position_rms / n);
-    e.angle_rms = std::sqrt(e.angle_rms / n);
+    e.position_rms = std::sqrt(position2 / n);
+    e.angle_rms = std::sqrt(angle2 / n);
+    e.position_max = position_max;
+    e.angle_max = angle_max;
   }
   return e;
 }
 
+double reported_sigma(const LegCalibration& leg, int parameter) { return leg.sigma[parameter]; }
+
+bool has_undetermined(const CalibrationRun& run) {
+  return std::any_of(run.undetermined.begin(), run.undetermined.end(),
+                     [](const std::vector<NullDirection>& leg) { return !leg.empty(); });
+}
+
 CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurement>& data,
                                const CalibrationOptions& options,
-                               const std::optional<std::vector<Measurement>>& validation) {
+                               const std::optional<std::vector<Measurement>>& validation,
+                               const CalibrationChecks& checks) {
   const Geometry<double>& g = nominal.geometry;
   const LegReadings& readings = nominal.readings;
   CalibrationRun run;
@@ -89,14 +100,24 @@ CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurem
       if (run.fit.legs[i].robust_weights[n] < kOutlierWeight)
         run.down_weighted.push_back(
             {n, i, run.fit.legs[i].residuals_after[n], run.fit.legs[i].robust_weights[n]});
+  run.plausibility = assess_plausibility(nominal, run.fit, run.rms_before, checks.change_bound,
+                                         checks.alternatives);
+  if (checks.truth) run.truth = compare_with_truth(run.fit, *checks.truth);
   if (validation) {
     CalibrationValidation v;
     v.poses = static_cast<int>(validation->size());
+    double nominal2 = 0, calibrated2 = 0;
     for (int i = 0; i < kLegs; ++i) {
       v.nominal[i] = leg_residuals(g, readings.offset[i], readings.gain[i], i, *validation);
       v.calibrated[i] =
           leg_residuals(run.fit.geometry, run.fit.offsets[i], run.fit.gains[i], i, *validation);
+      nominal2 += v.nominal[i].rms * v.nominal[i].rms;
+      calibrated2 += v.calibrated[i].rms * v.calibrated[i].rms;
+      v.all_nominal.max = std::max(v.all_nominal.max, v.nominal[i].max);
+      v.all_calibrated.max = std::max(v.all_calibrated.max, v.calibrated[i].max);
     }
+    v.all_nominal.rms = std::sqrt(nominal2 / kLegs);
+    v.all_calibrated.rms = std::sqrt(calibrated2 / kLegs);
     v.pose_nominal = pose_errors(g, readings.offset, readings.gain, *validation);
     v.pose_calibrated = pose_errors(run.fit.geometry, run.fit.offsets, run.fit.gains, *validation);
     run.validation = v;

@@ -1,14 +1,18 @@
 // `hexapod calibrate` from the data to its result: the fit of calibration/fit.hpp, the poses
-// the robust loss down-weights, the near-null directions classified (null_direction.hpp) and,
-// on validation data the fit did not see, the nominal model against the calibrated one:
+// the robust loss down-weights, the near-null directions classified (null_direction.hpp), the
+// plausibility of the nominal residual and of the changes (plausibility.hpp), the fit against a
+// known truth (truth_comparison.hpp) and, on validation data the fit did not see, the nominal
+// model against the calibrated one:
 //
 //   e_ik      = |t_k + R_k b_i - a_i| - o_i - g_i reading_ik           leg-length residual, m
 //   position  = |T_fk p - T_k p|                                       m, p the focal-plane point
 //   angle     = angle of R_fk R_k^T                                    rad
 //
 // with T_k = (R_k, t_k) the measured pose and T_fk the pose forward kinematics gives for the
-// lengths o_i + g_i reading_ik, started at T_k (core/forward_kinematics.hpp). SI units; legs and
-// poses 0-based.
+// lengths o_i + g_i reading_ik, started at T_k (core/forward_kinematics.hpp); p is the platform
+// frame's origin when the design gives no reference points (Design::reference_points_given, the
+// focal plane then defaults to it). Over all legs the residual RMS is sqrt(mean_i rms_i^2) and the
+// maximum max_i max_i. SI units; legs and poses 0-based.
 #pragma once
 
 #include <array>
@@ -18,6 +22,8 @@
 #include "hexapod/calibration/fit.hpp"
 #include "hexapod/calibration/measurement.hpp"
 #include "hexapod/calibration/null_direction.hpp"
+#include "hexapod/calibration/plausibility.hpp"
+#include "hexapod/calibration/truth_comparison.hpp"
 #include "hexapod/core/design.hpp"
 
 namespace hexapod {
@@ -29,10 +35,11 @@ struct ResidualSummary {
   double rms = 0, max = 0;  // m, of |e_ik| over the poses
 };
 
+// Over the poses forward kinematics converged at; none when it converged at no pose.
 struct PoseErrorSummary {
-  double position_rms = 0, position_max = 0;  // m, at the focal plane
-  double angle_rms = 0, angle_max = 0;        // rad
-  int failed = 0;                             // poses left out: forward kinematics did not converge
+  std::optional<double> position_rms, position_max;  // m, at the focal plane
+  std::optional<double> angle_rms, angle_max;        // rad
+  int failed = 0;  // poses left out: forward kinematics did not converge
 };
 
 struct DownWeightedPose {
@@ -44,6 +51,7 @@ struct DownWeightedPose {
 struct CalibrationValidation {
   int poses = 0;                                           // measurements validated on
   std::array<ResidualSummary, kLegs> nominal, calibrated;  // per leg
+  ResidualSummary all_nominal, all_calibrated;             // over all legs
   PoseErrorSummary pose_nominal, pose_calibrated;
 };
 
@@ -57,8 +65,25 @@ struct CalibrationRun {
   std::vector<DownWeightedPose> down_weighted;  // by pose, then leg
   std::array<std::vector<NullDirection>, kLegs> undetermined;
   std::optional<CalibrationValidation> validation;
-  bool converged = false;  // every leg's fit converged
+  Plausibility plausibility;
+  std::optional<TruthComparison> truth;  // with CalibrationChecks::truth
+  bool converged = false;                // every leg's fit converged
 };
+
+// What run_calibration checks the fit against besides the data.
+struct CalibrationChecks {
+  double change_bound = kDefaultChangeBound;  // m: plausibility.hpp's change_bound
+  // The data read under other pose conventions (io/orientation_conventions.hpp lists them), each
+  // the same poses and readings as the data: plausibility.alternative_rms in this order.
+  std::vector<std::vector<Measurement>> alternatives;
+  std::optional<Design> truth;  // the as-built design to compare the fit with (truth_comparison)
+};
+
+// The 1 sigma of a parameter (LegParameter) the report shows and the truth comparison divides by.
+double reported_sigma(const LegCalibration& leg, int parameter);
+
+// True when some leg has a direction the data cannot determine (run.undetermined).
+bool has_undetermined(const CalibrationRun& run);
 
 // Summaries of e_ik over `data` for leg `leg` under offset o and gain g.
 ResidualSummary leg_residuals(const Geometry<double>& geometry, double offset, double gain, int leg,
@@ -71,10 +96,12 @@ PoseErrorSummary pose_errors(const Geometry<double>& geometry,
                              const std::vector<Measurement>& data);
 
 // Fits `nominal` (its geometry and readings, where the fit starts) to `data`; validates on
-// `validation` when given.
-// @throws std::invalid_argument as calibrate() does (check_calibration_input).
+// `validation` when given; assesses the plausibility under `checks`.
+// @throws std::invalid_argument as calibrate() does (check_calibration_input), and as
+// assess_plausibility does.
 CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurement>& data,
                                const CalibrationOptions& options,
-                               const std::optional<std::vector<Measurement>>& validation);
+                               const std::optional<std::vector<Measurement>>& validation,
+                               const CalibrationChecks& checks = {});
 
 }  // namespace hexapod

@@ -1,8 +1,10 @@
 // hexapod calibrate DESIGN DATA.csv: the built hexapod's joints, reading offsets (and gains) from
 // metrology data (calibration/calibration_run.hpp), reported by io/calibration_report.hpp; with
-// --validate OTHER.csv also the nominal and the calibrated model on other data. --json for
-// machines; --out DIR writes the calibrated design, calibrate.txt, calibrate.json, report.md and
-// the residual figure. Exit status 0 when every leg's fit converged, 1 otherwise, 2 on bad input.
+// --validate OTHER.csv also the nominal and the calibrated model on other data, with --truth
+// DESIGN the errors against a known as-built design; the plausibility bound --plausible-change.
+// --json for machines; --out DIR writes the calibrated design, calibrate.txt, calibrate.json,
+// report.md and the residual figure. Exit status 0 when every leg's fit converged and the data
+// determines every parameter (or --accept-undetermined), 1 otherwise, 2 on bad input.
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -26,7 +28,10 @@ struct CalibrateOptions {
   std::string design;
   std::string data;
   std::string validate;
+  std::string truth;
   CalibrationModelOptions model;
+  std::string plausible_change = "5 mm";
+  bool accept_undetermined = false;
   std::string loss = "none";
   std::string loss_scale = "100 um";
   bool json = false;
@@ -50,6 +55,12 @@ int run_calibrate(const CalibrateOptions& o) {
   const io::MetrologyData data = io::read_metrology_text(data_text, o.data);
   std::vector<io::InputRecord> inputs = {loaded.input, io::file_input("data", o.data, data_text)};
   const std::vector<Measurement> measured = io::metrology_measurements(data);
+  CalibrationChecks checks;
+  checks.change_bound = option_quantity("--plausible-change", o.plausible_change,
+                                        static_cast<int>(io::Dimension::kLength));
+  if (!(checks.change_bound > 0))
+    throw io::InputError("--plausible-change " + o.plausible_change + ": must be positive");
+  checks.alternatives = io::alternative_measurements(data);
   std::optional<std::vector<Measurement>> validation;
   CalibrationRun run;
   try {
@@ -59,14 +70,26 @@ int run_calibrate(const CalibrateOptions& o) {
       validation = io::metrology_measurements(io::read_metrology_text(text, o.validate));
       inputs.push_back(io::file_input("validation", o.validate, text));
     }
-    run = run_calibration(loaded.design, measured, options, validation);
+    if (!o.truth.empty()) {
+      LoadedDesign truth = load_design({o.truth, {}});
+      truth.input.role = "truth";
+      inputs.push_back(truth.input);
+      checks.truth = truth.design;
+    }
+    run = run_calibration(loaded.design, measured, options, validation, checks);
   } catch (const std::invalid_argument& e) {
     throw io::InputError(o.data + ": " + e.what());
   }
-  const io::CalibrationContext context{loaded.origin,   calibration_model_text(o.model),
-                                       o.model.noise,   options.loss,
-                                       o.loss_scale,    o.validate,
-                                       this_run(inputs)};
+  const io::CalibrationContext context{.design_origin = loaded.origin,
+                                       .model = calibration_model_text(o.model),
+                                       .noise = o.model.noise,
+                                       .loss = options.loss,
+                                       .loss_scale = o.loss_scale,
+                                       .validation = o.validate,
+                                       .provenance = this_run(inputs),
+                                       .plausible_change = o.plausible_change,
+                                       .accept_undetermined = o.accept_undetermined,
+                                       .truth = o.truth};
   const std::string text = io::calibration_text(loaded.design, data, run, context);
   const std::string json = io::calibration_json(loaded.design, data, run, context).dump(2) + "\n";
   if (!o.output.dir.empty()) {
@@ -76,7 +99,7 @@ int run_calibrate(const CalibrateOptions& o) {
     std::cerr << "hexapod: wrote " << o.output.dir << "/\n";
   }
   std::cout << (o.json ? json : text);
-  return run.converged ? 0 : 1;
+  return run.converged && (o.accept_undetermined || !has_undetermined(run)) ? 0 : 1;
 }
 
 }  // namespace
@@ -87,12 +110,21 @@ void setup_calibrate(CLI::App& app, Command* command) {
       "calibrate",
       "Estimate a built hexapod's joints and reading offsets (and gains) from metrology data "
       "(CSV: measured poses and leg readings), with uncertainties, the directions the data "
-      "cannot see, outliers and, on validation data, the pose error removed. Exit status 0 when "
-      "every leg's fit converged, 1 otherwise, 2 on bad input.\nExample: hexapod calibrate "
+      "cannot see, outliers, what is implausible and, on validation data, the pose error "
+      "removed. Exit status 0 when every leg's fit converged and the data determines every "
+      "parameter, 1 otherwise, 2 on bad input.\nExample: hexapod calibrate "
       "configs/decam-configuration-2.yaml results/sim/data.csv --validate results/sim2/data.csv");
   sub->add_option("design", options->design, "the nominal design (YAML)")->required();
   sub->add_option("data", options->data, "metrology data (CSV)")->required();
   sub->add_option("--validate", options->validate, "other metrology data to validate on (CSV)");
+  sub->add_option(
+      "--truth", options->truth,
+      "the as-built design to compare with (YAML, e.g. simulate-metrology's truth.yaml)");
+  sub->add_option("--plausible-change", options->plausible_change,
+                  "the largest plausible change of a joint coordinate or an offset")
+      ->capture_default_str();
+  sub->add_flag("--accept-undetermined", options->accept_undetermined,
+                "exit 0 even when the data cannot determine every parameter");
   add_calibration_model_options(*sub, options->model);
   sub->add_option("--loss", options->loss, "none, huber or cauchy")->capture_default_str();
   sub->add_option("--loss-scale", options->loss_scale, "where the robust loss bends")

@@ -41,7 +41,8 @@ int run_check_command(const CheckCliOptions& options) {
     throw io::InputError(design.origin + " against " + req.origin + ": " + e.what());
   }
   const io::CheckContext context{design.origin, req.origin,
-                                 this_run({design.input, req.input}, options.design.overrides)};
+                                 this_run({design.input, req.input}, options.design.overrides),
+                                 design.design.reference_points_given};
   const std::string text = io::check_text(result, context);
   const std::string json = io::check_json(result, context).dump(2) + "\n";
   if (!options.output.dir.empty()) {

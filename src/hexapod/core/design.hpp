@@ -34,6 +34,9 @@ struct Design {
   std::string source;
   std::optional<RingParameters<double>> rings;  // set when the design is given as rings
   Geometry<double> geometry;                    // always set
+  // False when a joints design gives no reference_points: each is then the platform frame's
+  // origin.
+  bool reference_points_given = true;
   Payload payload;
   std::optional<std::array<LegCompliance<double>, kLegs>> legs;  // set when `legs` is given
   LegReadings readings;

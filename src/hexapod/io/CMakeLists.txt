@@ -28,6 +28,7 @@ hexapod_layer(
           calibration_figures.cpp
           calibration_report.cpp
           calibration_results.cpp
+          calibration_warnings.cpp
           check_figures.cpp
           check_report.cpp
           check_results.cpp
@@ -52,6 +53,7 @@ hexapod_layer(
           optimize_json.cpp
           optimize_report.cpp
           optimize_results.cpp
+          orientation_conventions.cpp
           output_dir.cpp
           plan_report.cpp
           plan_results.cpp
@@ -68,6 +70,7 @@ hexapod_layer(
           simulation_json.cpp
           text_wrap.cpp
           simulation_results.cpp
+          truth_report.cpp
           yaml_aliases.cpp
           text_wrap.cpp
           yaml_document.cpp

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "hexapod/core/units.hpp"
+#include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/display_columns.hpp"
 #include "hexapod/io/display_units.hpp"
 #include "hexapod/io/format.hpp"
@@ -151,6 +152,7 @@ std::string analysis_text(const Design& design, const Analysis& a, const ReportC
   std::ostringstream out;
   out << "hexapod analyze: " << design.name << '\n' << provenance_text(context.provenance, "  ");
   if (!design.source.empty()) out << wrap_text("source: " + design.source, "  ", "    ");
+  if (!design.reference_points_given) out << wrap_text(kDefaultReferencePointsNote, "  ", "    ");
 
   out << "\nLeg lengths at the nominal pose [mm]\n  " << pad_right("leg", 8);
   for (int i = 0; i < kLegs; ++i) out << pad_left(std::to_string(i + 1), 11);

@@ -10,6 +10,7 @@
 #include "hexapod/io/format.hpp"
 #include "hexapod/io/null_direction_text.hpp"
 #include "hexapod/io/text_wrap.hpp"
+#include "hexapod/io/truth_report.hpp"
 
 namespace hexapod::io {
 namespace {
@@ -120,7 +121,7 @@ void change_tables(const Design& nominal, const CalibrationRun& run,
     std::vector<double> values;
     for (int i = 0; i < kLegs; ++i) {
       values.push_back(change[i][p]);
-      values.push_back(run.fit.legs[i].sigma[p]);
+      values.push_back(reported_sigma(run.fit.legs[i], p));
     }
     unit.push_back(p == kGain ? fixed_unit_column(kPpm, values) : length_column(values));
   }
@@ -148,44 +149,75 @@ void change_tables(const Design& nominal, const CalibrationRun& run,
       << wrap_text("their 1 sigma uncertainties (a priori, for " + context.noise + " noise):", "",
                    "  ");
   header();
-  rows([&](int i, int p) { return run.fit.legs[i].sigma[p]; });
+  rows([&](int i, int p) { return reported_sigma(run.fit.legs[i], p); });
   out << "\n";
 }
 
-void validation_lines(const CalibrationValidation& v, const CalibrationContext& context,
-                      std::ostream& out) {
-  std::vector<double> nominal, calibrated;
-  for (int i = 0; i < kLegs; ++i) {
-    nominal.push_back(v.nominal[i].rms);
-    calibrated.push_back(v.calibrated[i].rms);
+// "n/a" for a pose error forward kinematics could not give.
+std::string optional_text(const std::optional<double>& value, std::string (*text)(double, int)) {
+  return value ? text(*value, 4) : "n/a";
+}
+
+// The validation residuals, per leg and over all legs: RMS and max of each model, a column each
+// in the unit its values read well in.
+void validation_residual_table(const CalibrationValidation& v, std::ostream& out) {
+  std::array<std::vector<double>, 4> columns;
+  for (int i = 0; i <= kLegs; ++i) {
+    const ResidualSummary& n = i < kLegs ? v.nominal[i] : v.all_nominal;
+    const ResidualSummary& c = i < kLegs ? v.calibrated[i] : v.all_calibrated;
+    columns[0].push_back(n.rms);
+    columns[1].push_back(n.max);
+    columns[2].push_back(c.rms);
+    columns[3].push_back(c.max);
   }
-  const DisplayColumn nominal_unit = length_column(nominal),
-                      calibrated_unit = length_column(calibrated);
+  const char* names[] = {"rms nominal", "max nominal", "rms calibrated", "max calibrated"};
+  constexpr int kWidths[] = {20, 20, 22, 22};
+  std::array<DisplayColumn, 4> unit;
+  out << "leg";
+  for (int c = 0; c < 4; ++c) {
+    unit[c] = length_column(columns[c]);
+    out << pad_left(std::string(names[c]) + " [" + unit[c].unit.name + "]", kWidths[c]);
+  }
+  out << "\n";
+  for (int i = 0; i <= kLegs; ++i) {
+    out << (i < kLegs ? "  " + std::to_string(i + 1) : std::string("all"));
+    for (int c = 0; c < 4; ++c) out << pad_left(unit[c].text(columns[c][i]), kWidths[c]);
+    out << "\n";
+  }
+}
+
+void validation_lines(const Design& nominal, const CalibrationValidation& v,
+                      const CalibrationContext& context, std::ostream& out) {
   out << wrap_text(
-             "validation on " + context.validation + " (" + std::to_string(v.poses) + " poses):",
-             "", "  ")
-      << "leg" << pad_left("rms nominal [" + std::string(nominal_unit.unit.name) + "]", 20)
-      << pad_left("rms calibrated [" + std::string(calibrated_unit.unit.name) + "]", 22) << "\n";
-  for (int i = 0; i < kLegs; ++i)
-    out << "  " << i + 1 << pad_left(nominal_unit.text(nominal[i]), 20)
-        << pad_left(calibrated_unit.text(calibrated[i]), 22) << "\n";
+      "validation on " + context.validation + " (" + std::to_string(v.poses) + " poses):", "",
+      "  ");
+  validation_residual_table(v, out);
   // Each model's column in the units its own errors read well in: they differ a thousandfold.
   const PoseErrorSummary& n = v.pose_nominal;
   const PoseErrorSummary& c = v.pose_calibrated;
-  out << "pose error at the focal plane through forward kinematics:\n"
+  out << (nominal.reference_points_given
+              ? std::string("pose error at the focal plane through forward kinematics:\n")
+              : wrap_text("pose error at the platform frame's origin through forward kinematics "
+                          "(the design gives no reference points):",
+                          "", "  "))
       << "  " << pad_right("", 14) << pad_left("nominal", 16) << pad_left("calibrated", 16) << "\n";
   const auto row = [&](const char* name, const std::string& a, const std::string& b) {
     out << "  " << pad_right(name, 14) << pad_left(a, 16) << pad_left(b, 16) << "\n";
   };
-  row("position rms", length_text(n.position_rms), length_text(c.position_rms));
-  row("position max", length_text(n.position_max), length_text(c.position_max));
-  row("angle rms", angle_text(n.angle_rms), angle_text(c.angle_rms));
-  row("angle max", angle_text(n.angle_max), angle_text(c.angle_max));
-  if (n.failed || c.failed)
+  row("position rms", optional_text(n.position_rms, length_text),
+      optional_text(c.position_rms, length_text));
+  row("position max", optional_text(n.position_max, length_text),
+      optional_text(c.position_max, length_text));
+  row("angle rms", optional_text(n.angle_rms, angle_text), optional_text(c.angle_rms, angle_text));
+  row("angle max", optional_text(n.angle_max, angle_text), optional_text(c.angle_max, angle_text));
+  if (n.failed || c.failed) {
+    const bool none = n.failed == v.poses || c.failed == v.poses;
     out << wrap_text("forward kinematics did not converge for " + std::to_string(n.failed) +
-                         " (nominal) and " + std::to_string(c.failed) +
-                         " (calibrated) poses; they are left out",
+                         " (nominal) and " + std::to_string(c.failed) + " (calibrated) of the " +
+                         std::to_string(v.poses) + " poses; they are left out" +
+                         (none ? " (n/a: it converged at none)" : ""),
                      "  ", "    ");
+  }
   out << "\n";
 }
 
@@ -193,15 +225,26 @@ nlohmann::json mm_triple(const Vec3<double>& v) {
   return {v[0] / units::kMm, v[1] / units::kMm, v[2] / units::kMm};
 }
 
+// In `unit`, null for none.
+nlohmann::json optional_in(const std::optional<double>& si, double unit) {
+  return si ? nlohmann::json(*si / unit) : nlohmann::json(nullptr);
+}
+
 nlohmann::json pose_error_json(const PoseErrorSummary& e) {
-  return {{"position_rms_um", e.position_rms / kUm},
-          {"position_max_um", e.position_max / kUm},
-          {"angle_rms_arcsec", e.angle_rms / units::kArcsec},
-          {"angle_max_arcsec", e.angle_max / units::kArcsec},
+  return {{"position_rms_um", optional_in(e.position_rms, kUm)},
+          {"position_max_um", optional_in(e.position_max, kUm)},
+          {"angle_rms_arcsec", optional_in(e.angle_rms, units::kArcsec)},
+          {"angle_max_arcsec", optional_in(e.angle_max, units::kArcsec)},
           {"fk_failures", e.failed}};
 }
 
 }  // namespace
+
+std::vector<CalibrationWarning> calibration_report_warnings(const MetrologyData& data,
+                                                            const CalibrationRun& run,
+                                                            const CalibrationContext& context) {
+  return calibration_warnings(data, run, context.plausible_change, context.accept_undetermined);
+}
 
 std::string calibration_text(const Design& nominal, const MetrologyData& data,
                              const CalibrationRun& run, const CalibrationContext& context) {
@@ -215,8 +258,11 @@ std::string calibration_text(const Design& nominal, const MetrologyData& data,
                        (context.loss == Loss::kNone ? "" : " at " + context.loss_scale),
                    "", "  ")
       << "\n";
+  for (const CalibrationWarning& w : calibration_report_warnings(data, run, context))
+    out << warning_text(w, kTerminalWidth) << "\n";
   residual_table(run, out);
   change_tables(nominal, run, context, out);
+  if (run.truth) out << truth_text(run.fit, *run.truth, context.truth) << "\n";
   const std::vector<std::string> outliers = down_weighted_lines(data, run);
   if (!outliers.empty()) {
     out << "down-weighted by the " << loss_name(context.loss) << " loss (weight < "
@@ -224,17 +270,7 @@ std::string calibration_text(const Design& nominal, const MetrologyData& data,
     for (const std::string& s : outliers) out << wrap_text(s, "  ", "    ");
     out << "\n";
   }
-  const std::vector<std::string> warnings = undetermined_lines(run);
-  if (!warnings.empty()) {
-    out << "WARNING: the data cannot determine every parameter:\n";
-    for (const std::string& s : warnings) out << wrap_text(s, "  ", "    ");
-    out << wrap_text(
-               "add poses over a wider range, or priors (--joint-prior, --offset-prior), or "
-               "hold parameters (--hold)",
-               "  ", "    ")
-        << "\n";
-  }
-  if (run.validation) validation_lines(*run.validation, context, out);
+  if (run.validation) validation_lines(nominal, *run.validation, context, out);
   return out.str();
 }
 
@@ -256,11 +292,11 @@ nlohmann::json calibration_json(const Design& nominal, const MetrologyData& data
     platform.push_back(mm_triple(leg.b_platform));
     offsets.push_back(leg.offset / units::kMm);
     gains.push_back(leg.gain);
-    sigma_base.push_back(mm_triple(Vec3<double>(leg.sigma[kAx], leg.sigma[kAy], leg.sigma[kAz])));
-    sigma_platform.push_back(
-        mm_triple(Vec3<double>(leg.sigma[kBx], leg.sigma[kBy], leg.sigma[kBz])));
-    sigma_offsets.push_back(leg.sigma[kOffset] / units::kMm);
-    sigma_gains.push_back(leg.sigma[kGain]);
+    const auto sigma = [&](int p) { return reported_sigma(leg, p); };
+    sigma_base.push_back(mm_triple(Vec3<double>(sigma(kAx), sigma(kAy), sigma(kAz))));
+    sigma_platform.push_back(mm_triple(Vec3<double>(sigma(kBx), sigma(kBy), sigma(kBz))));
+    sigma_offsets.push_back(sigma(kOffset) / units::kMm);
+    sigma_gains.push_back(sigma(kGain));
   }
   json["base_joints_mm"] = base;
   json["platform_joints_mm"] = platform;
@@ -270,15 +306,30 @@ nlohmann::json calibration_json(const Design& nominal, const MetrologyData& data
                    {"platform_joints_mm", sigma_platform},
                    {"offsets_mm", sigma_offsets},
                    {"gains", sigma_gains}};
+  nlohmann::json warnings = nlohmann::json::array();
+  for (const CalibrationWarning& w : calibration_report_warnings(data, run, context))
+    warnings.push_back(warning_line(w));
+  json["warnings"] = warnings;
+  json["plausibility"] = plausibility_json(data, run.plausibility);
+  json["accepted_undetermined"] = context.accept_undetermined && has_undetermined(run);
   json["undetermined"] = undetermined_lines(run);
   json["outliers"] = down_weighted_lines(data, run);
+  if (run.truth) json["truth"] = truth_json(*run.truth, context.truth);
   if (run.validation) {
     const CalibrationValidation& v = *run.validation;
     nlohmann::json legs = nlohmann::json::array();
     for (int i = 0; i < kLegs; ++i)
       legs.push_back({{"rms_nominal_mm", v.nominal[i].rms / units::kMm},
-                      {"rms_calibrated_mm", v.calibrated[i].rms / units::kMm}});
+                      {"max_nominal_mm", v.nominal[i].max / units::kMm},
+                      {"rms_calibrated_mm", v.calibrated[i].rms / units::kMm},
+                      {"max_calibrated_mm", v.calibrated[i].max / units::kMm}});
     json["validation"] = {{"data", context.validation},
+                          {"residual_rms_mm",
+                           {{"nominal", v.all_nominal.rms / units::kMm},
+                            {"calibrated", v.all_calibrated.rms / units::kMm}}},
+                          {"residual_max_mm",
+                           {{"nominal", v.all_nominal.max / units::kMm},
+                            {"calibrated", v.all_calibrated.max / units::kMm}}},
                           {"legs", legs},
                           {"pose_error",
                            {{"nominal", pose_error_json(v.pose_nominal)},

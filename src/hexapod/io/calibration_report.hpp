@@ -1,20 +1,28 @@
-// The report of `hexapod calibrate` (calibration/calibration_run.hpp): per leg the residual RMS
-// and max before and after, every free parameter's change from nominal and its a priori 1-sigma
-// (two tables, one unit per parameter column: um or mm, the gain in ppm), the poses the robust
-// loss down-weights, the directions the data cannot determine and, with validation data, the leg
-// residuals and the focal-plane pose error of both models; as text at most 100 columns wide
-// (lengths and angles in units that read well, io/display_columns.hpp), as JSON (lengths in mm,
-// pose errors in um and arcsec)
+// The report of `hexapod calibrate` (calibration/calibration_run.hpp): the warnings first
+// (io/calibration_warnings.hpp: an implausible nominal residual or change, a better pose
+// convention, undetermined directions), then per leg the residual RMS and max before and after,
+// every free parameter's change from nominal and its 1-sigma (two tables, one unit per parameter
+// column: um or mm, the gain in ppm), with --truth the errors against the truth
+// (io/truth_report.hpp), the poses the robust loss down-weights and, with validation data, the
+// leg residuals (RMS and max per leg and over all legs) and the pose error of both models at the
+// focal plane (the platform frame's origin when the design gives no reference points), "n/a"
+// where forward kinematics converged at no pose; as text at most 100 columns wide (lengths and
+// angles in units that read well, io/display_columns.hpp), as JSON (lengths in mm, pose errors in
+// um and arcsec, null where they cannot be computed)
 //   {design, data, poses, residual_rms_mm: {before, after}, base_joints_mm, platform_joints_mm,
-//    offsets_mm, gains, sigma: {...}, undetermined, outliers, validation: {data, legs, pose_error}}
+//    offsets_mm, gains, sigma: {...}, warnings, plausibility, accepted_undetermined,
+//    undetermined, outliers, truth, validation: {data, residual_rms_mm: {nominal, calibrated},
+//    residual_max_mm: {nominal, calibrated}, legs, pose_error}}
 // (io/calibration_results.hpp writes them, with the figure of io/calibration_figures.hpp).
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "hexapod/calibration/calibration_run.hpp"
 #include "hexapod/core/design.hpp"
+#include "hexapod/io/calibration_warnings.hpp"
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/run_provenance.hpp"
 
@@ -28,7 +36,15 @@ struct CalibrationContext {
   std::string loss_scale;      // as the user gave it: "100 um"
   std::string validation;      // the validation data's file; empty: none
   RunProvenance provenance{};  // the inputs read, the overrides, the command, version, revision
+  std::string plausible_change = "5 mm";  // the change bound as the user gave it
+  bool accept_undetermined = false;       // --accept-undetermined
+  std::string truth;                      // the truth design's file; empty: none
 };
+
+// The warnings of the report (io/calibration_warnings.hpp) under the context's options.
+std::vector<CalibrationWarning> calibration_report_warnings(const MetrologyData& data,
+                                                            const CalibrationRun& run,
+                                                            const CalibrationContext& context);
 
 std::string calibration_text(const Design& nominal, const MetrologyData& data,
                              const CalibrationRun& run, const CalibrationContext& context);

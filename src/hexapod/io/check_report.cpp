@@ -7,6 +7,7 @@
 
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/check_row_text.hpp"
+#include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/display_units.hpp"
 #include "hexapod/io/format.hpp"
 #include "hexapod/io/markdown_table.hpp"
@@ -171,7 +172,8 @@ std::string check_text(const CheckResult& r, const CheckContext& context) {
   std::ostringstream out;
   out << wrapped("hexapod check: " + r.design_name + " against " + r.requirements_name, "")
       << provenance_text(context.provenance, "") << "plane: " << reference_point_words(r.plane)
-      << " (tolerances, range of motion and deflection are about it)\n\n";
+      << " (tolerances, range of motion and deflection are about it)\n"
+      << (context.reference_points_given ? "" : wrapped(kDefaultReferencePointsNote, "")) << "\n";
   std::size_t id_width = 11, required_width = 8, achieved_width = 8, margin_width = 6;
   for (const CheckRow& row : r.rows) {
     id_width = std::max(id_width, row.id.size());

@@ -19,6 +19,7 @@ struct CheckContext {
   std::string design_origin;        // the design file, or "built-in default (...)"
   std::string requirements_origin;  // the requirements file, or "built-in default (...)"
   RunProvenance provenance{};  // the inputs read, the overrides, the command, version, revision
+  bool reference_points_given = true;  // false: the text says they default to the origin
 };
 
 // One row's numbers in a unit that reads well (display_units.hpp: chosen by the row's largest

@@ -12,6 +12,7 @@
 
 #include "hexapod/analysis/errors.hpp"
 #include "hexapod/analysis/geometry_checks.hpp"
+#include "hexapod/core/kinematics.hpp"
 #include "hexapod/core/rotation.hpp"
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/format.hpp"
@@ -86,17 +87,46 @@ Pose<double> read_pose(const Document& doc, const Value& value) {
   return pose;
 }
 
-Geometry<double> read_joint_geometry(const Document& doc, const Mapping& geometry) {
+// The joints, the nominal pose (the identity when not given) and the reference points (each the
+// platform frame's origin when `reference_points` is not given: *references_given false).
+Geometry<double> read_joint_geometry(const Document& doc, const Mapping& geometry,
+                                     bool* references_given) {
   Geometry<double> g;
   g.a_base = read_joints_m(doc, geometry.required("base_joints"));
   g.b_platform = read_joints_m(doc, geometry.required("platform_joints"));
   if (const std::optional<Value> pose = geometry.optional("platform_pose"))
     g.base_T_platform_nominal = read_pose(doc, *pose);
-  const Mapping references(doc, geometry.required("reference_points"));
+  g.reference_platform.fill(Vec3<double>::Zero());
+  const std::optional<Value> references_value = geometry.optional("reference_points");
+  *references_given = references_value.has_value();
+  if (!references_value) return g;
+  const Mapping references(doc, *references_value);
   references.check_known(kReferenceKeys);
   for (int k = 0; k < kReferencePoints; ++k)
     g.reference_platform[k] = read_point_m(doc, references.required(kReferenceKeys[k]));
   return g;
+}
+
+// Whether check_geometry's failure of joints at the identity pose is one a platform pose can
+// cure (a singular Jacobian or a leg of zero length there), not finite joints whose lengths
+// overflow or two legs on the same two joints.
+bool pose_can_cure(const Geometry<double>& g) {
+  if (!leg_lengths(g, g.base_T_platform_nominal).allFinite()) return false;
+  for (int i = 0; i < kLegs; ++i)
+    for (int j = i + 1; j < kLegs; ++j)
+      if (g.a_base[i] == g.a_base[j] && g.b_platform[i] == g.b_platform[j]) return false;
+  return true;
+}
+
+// A joints design without platform_pose whose joints fail check_geometry at the identity pose:
+// the pose is what is missing (the joints are given in frames that are apart).
+[[noreturn]] void missing_platform_pose(const Document& doc, const Value& geometry) {
+  doc.fail(geometry.place,
+           "no platform_pose: at the identity pose, which stands in for it, these joints do not "
+           "make a hexapod that holds its platform; give geometry.platform_pose, the nominal "
+           "pose of the platform frame in the base frame (translation: [x, y, z] and, if it is "
+           "turned, rotation: [theta_x, theta_y, theta_z])" +
+               doc.overrides_inside(geometry.place.path));
 }
 
 // A quantity for every leg, positive unless `signed_values`: one value for all six, or a sequence
@@ -226,7 +256,7 @@ Design read_design(const Document& doc, const YAML::Node& root) {
     design.geometry = ring_geometry(*design.rings);
   } else if (type_name == "joints") {
     geometry.check_known(kJointKeys);
-    design.geometry = read_joint_geometry(doc, geometry);
+    design.geometry = read_joint_geometry(doc, geometry, &design.reference_points_given);
   } else {
     doc.fail(type.place,
              "unknown geometry type " + quote_value(type_name) + " (types: rings, joints)");
@@ -240,6 +270,9 @@ Design read_design(const Document& doc, const YAML::Node& root) {
   try {
     check_geometry(design.geometry);
   } catch (const DesignError& e) {
+    if (type_name == "joints" && !geometry.optional("platform_pose") &&
+        pose_can_cure(design.geometry))
+      missing_platform_pose(doc, geometry_value);
     doc.fail(geometry_value.place, e.what() + doc.overrides_inside(geometry_value.place.path));
   }
   return design;

@@ -14,6 +14,12 @@
 
 namespace hexapod::io {
 
+// What analyze and check say once about a joints design without reference_points
+// (Design::reference_points_given false).
+inline constexpr const char* kDefaultReferencePointsNote =
+    "reference points: the design gives none, so the motion plate, the centre of mass and the "
+    "focal plane are all the platform frame's origin";
+
 // Splits "path=value" at the first '='. Throws InputError if there is no '=' or the path is empty.
 Override parse_override(const std::string& text);
 

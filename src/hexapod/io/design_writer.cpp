@@ -99,8 +99,8 @@ std::string ring_design_yaml(const std::string& start_yaml, const std::string& n
 
 std::string joints_design_yaml(const std::string& start_yaml, const std::string& name,
                                const std::string& source, const Geometry<double>& g,
-                               const LegReadings& readings,
-                               const std::vector<std::string>& header) {
+                               const LegReadings& readings, const std::vector<std::string>& header,
+                               bool with_reference_points) {
   YAML::Node geometry(YAML::NodeType::Map);
   geometry["type"] = "joints";
   YAML::Node base(YAML::NodeType::Sequence), platform(YAML::NodeType::Sequence);
@@ -119,11 +119,13 @@ std::string joints_design_yaml(const std::string& start_yaml, const std::string&
   rotation_node.SetStyle(YAML::EmitterStyle::Flow);
   pose["rotation"] = rotation_node;
   geometry["platform_pose"] = pose;
-  YAML::Node references(YAML::NodeType::Map);
-  for (int k = 0; k < kReferencePoints; ++k)
-    references[std::string(reference_point_name(static_cast<ReferencePoint>(k)))] =
-        point_mm(g.reference_platform[k]);
-  geometry["reference_points"] = references;
+  if (with_reference_points) {
+    YAML::Node references(YAML::NodeType::Map);
+    for (int k = 0; k < kReferencePoints; ++k)
+      references[std::string(reference_point_name(static_cast<ReferencePoint>(k)))] =
+          point_mm(g.reference_platform[k]);
+    geometry["reference_points"] = references;
+  }
 
   YAML::Node offsets(YAML::NodeType::Sequence), gains(YAML::NodeType::Sequence);
   for (int i = 0; i < kLegs; ++i) {

@@ -22,9 +22,11 @@ std::string ring_design_yaml(const std::string& start_yaml, const std::string& n
                              const std::vector<std::string>& header);
 
 // The same with explicit joints (geometry.type: joints: base and platform joints, the nominal
-// platform pose as translation and Rx Ry Rz angles, the reference points) and a readings block.
+// platform pose as translation and Rx Ry Rz angles, the reference points unless
+// `with_reference_points` is false: a design that gave none) and a readings block.
 std::string joints_design_yaml(const std::string& start_yaml, const std::string& name,
                                const std::string& source, const Geometry<double>& geometry,
-                               const LegReadings& readings, const std::vector<std::string>& header);
+                               const LegReadings& readings, const std::vector<std::string>& header,
+                               bool with_reference_points = true);
 
 }  // namespace hexapod::io

@@ -1,6 +1,5 @@
 #include "hexapod/io/metrology_csv.hpp"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -10,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string_view>
 
 #include "hexapod/core/rotation.hpp"
@@ -437,7 +437,9 @@ MetrologyRow read_row(const Reader& reader, const Layout& layout, std::string_vi
     }
   }
   if (layout.orientation == Group::kAngles) {
-    row.base_T_platform.rotation = tip_tilt_twist(angles_rad[0], angles_rad[1], angles_rad[2]);
+    row.orientation_values << angles_rad, 0;
+    row.base_T_platform.rotation =
+        rotation_under(OrientationConvention::kAnglesXyz, row.orientation_values);
     return row;
   }
   const double norm = quaternion.stableNorm();
@@ -447,10 +449,9 @@ MetrologyRow read_row(const Reader& reader, const Layout& layout, std::string_vi
                   norm, kUnitQuaternionTolerance);
     reader.fail_line(text);
   }
+  row.orientation_values = quaternion;
   row.base_T_platform.rotation =
-      Eigen::Quaterniond(quaternion[0], quaternion[1], quaternion[2], quaternion[3])
-          .normalized()
-          .toRotationMatrix();
+      rotation_under(OrientationConvention::kQuaternionWxyz, row.orientation_values);
   return row;
 }
 
@@ -483,6 +484,8 @@ MetrologyData read_metrology_text(const std::string& raw_text, const std::string
   MetrologyData data;
   data.source = display_name;
   data.orientation_columns = layout.orientation_columns;
+  data.orientation_form = layout.orientation == Group::kAngles ? OrientationForm::kAngles
+                                                               : OrientationForm::kQuaternion;
   std::map<std::string, int> pose_id_lines;
   while (reader.next_line(&line)) {
     if (data.rows.size() == static_cast<std::size_t>(kMaxPoses))
@@ -533,6 +536,27 @@ std::vector<Measurement> metrology_measurements(const MetrologyData& data) {
   return measured;
 }
 
+std::vector<Measurement> measurements_under(const MetrologyData& data,
+                                            OrientationConvention convention) {
+  const std::vector<OrientationConvention> others = alternative_conventions(data.orientation_form);
+  if (convention != documented_convention(data.orientation_form) &&
+      std::find(others.begin(), others.end(), convention) == others.end())
+    throw std::invalid_argument("measurements_under: " + convention_name(convention) +
+                                " is not a convention of the data's orientation columns");
+  std::vector<Measurement> measured = metrology_measurements(data);
+  for (std::size_t k = 0; k < measured.size(); ++k)
+    measured[k].base_T_platform.rotation =
+        rotation_under(convention, data.rows[k].orientation_values);
+  return measured;
+}
+
+std::vector<std::vector<Measurement>> alternative_measurements(const MetrologyData& data) {
+  std::vector<std::vector<Measurement>> out;
+  for (const OrientationConvention c : alternative_conventions(data.orientation_form))
+    out.push_back(measurements_under(data, c));
+  return out;
+}
+
 std::string generated_pose_id(std::size_t index) {
   return std::string("P").append(std::to_string(index + 1));
 }
@@ -545,6 +569,7 @@ MetrologyData metrology_data(const std::string& source, const std::vector<Measur
     row.pose_id = generated_pose_id(n);
     row.line = 0;
     row.base_T_platform = measured[n].base_T_platform;
+    row.orientation_values << tip_tilt_twist_angles(row.base_T_platform.rotation), 0;
     row.readings = measured[n].readings;
     row.weight = measured[n].weight;
     data.rows.push_back(row);

@@ -14,6 +14,7 @@
 #include "hexapod/calibration/measurement.hpp"
 #include "hexapod/core/geometry.hpp"
 #include "hexapod/core/types.hpp"
+#include "hexapod/io/orientation_conventions.hpp"
 
 namespace hexapod::io {
 
@@ -23,8 +24,10 @@ inline constexpr double kUnitQuaternionTolerance = 1e-6;
 
 struct MetrologyRow {
   std::string pose_id;
-  int line = 0;                                  // 1-based line in the file
-  Pose<double> base_T_platform;                  // SI (m); R from the angles or the quaternion
+  int line = 0;                  // 1-based line in the file
+  Pose<double> base_T_platform;  // SI (m); R from the angles or the quaternion
+  // The orientation columns as read, SI: (rx, ry, rz, 0) in rad or (qw, qx, qy, qz) by name.
+  Eigen::Vector4d orientation_values = Eigen::Vector4d::Zero();
   Vec6<double> readings = Vec6<double>::Zero();  // leg readings in m, as the instrument reports
   double weight = 1;
 };
@@ -34,6 +37,7 @@ struct MetrologyData {
   std::vector<MetrologyRow> rows;
   std::string orientation_columns;  // as found: "rx_deg,ry_deg,rz_deg" (or _rad, _arcsec) or
                                     // "qw,qx,qy,qz"
+  OrientationForm orientation_form = OrientationForm::kAngles;
 };
 
 // Reads the file through io/input_file.hpp (a regular file of at most kMaxCsvBytes) and at most
@@ -58,10 +62,20 @@ std::string metrology_csv(const MetrologyData& data,
 // The rows as the fit takes them: pose, readings and weight.
 std::vector<Measurement> metrology_measurements(const MetrologyData& data);
 
+// The same with each row's rotation read from its orientation columns under `convention` (one of
+// the data's form: io/orientation_conventions.hpp). @throws std::invalid_argument for a
+// convention of the other form.
+std::vector<Measurement> measurements_under(const MetrologyData& data,
+                                            OrientationConvention convention);
+
+// The data under each of alternative_conventions(data.orientation_form), in that order.
+std::vector<std::vector<Measurement>> alternative_measurements(const MetrologyData& data);
+
 // "P1" for index 0, "P2", ...: the pose ids of the data the tool writes.
 std::string generated_pose_id(std::size_t index);
 
-// Measurements as rows named by generated_pose_id (line 0: not read from a file).
+// Measurements as rows named by generated_pose_id (line 0: not read from a file), their
+// orientation values the angles of tip_tilt_twist_angles.
 MetrologyData metrology_data(const std::string& source, const std::vector<Measurement>& measured);
 
 }  // namespace hexapod::io

@@ -39,7 +39,7 @@ void write_simulation_results(OutputDirectory& dir, const Design& nominal,
   dir.write("truth.yaml",
             joints_design_yaml(context.start_yaml, nominal.name + " as built (simulated)",
                                "hexapod simulate-metrology", simulation.truth,
-                               simulation.truth_readings, header));
+                               simulation.truth_readings, header, nominal.reference_points_given));
 }
 
 std::string simulation_summary(const Design& nominal, const SimulatedMetrology& simulation,

@@ -1,0 +1,72 @@
+#include "hexapod/calibration/plausibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "hexapod/core/kinematics.hpp"
+
+namespace hexapod {
+
+double nominal_residual_rms(const Design& nominal, const std::vector<Measurement>& data) {
+  if (data.empty()) throw std::invalid_argument("nominal_residual_rms: no measurements");
+  const Geometry<double>& g = nominal.geometry;
+  double sum2 = 0;
+  for (const Measurement& m : data) {
+    for (int i = 0; i < kLegs; ++i) {
+      const double e = leg_length(m.base_T_platform, g.a_base[i], g.b_platform[i]) -
+                       nominal.readings.offset[i] - nominal.readings.gain[i] * m.readings[i];
+      sum2 += e * e;
+    }
+  }
+  return std::sqrt(sum2 / (static_cast<double>(data.size()) * kLegs));
+}
+
+Plausibility assess_plausibility(const Design& nominal, const Calibration& fit, double residual_rms,
+                                 double change_bound,
+                                 const std::vector<std::vector<Measurement>>& alternatives) {
+  if (!(change_bound > 0) || !std::isfinite(change_bound))
+    throw std::invalid_argument("assess_plausibility: the change bound must be positive (m)");
+  const Geometry<double>& g = nominal.geometry;
+  Plausibility out;
+  out.change_bound = change_bound;
+  const Vec6<double> lengths = leg_lengths(g, g.base_T_platform_nominal);
+  for (int i = 0; i < kLegs; ++i)
+    out.length_bound[i] = std::min(change_bound, kRelativeLengthBound * lengths[i]);
+  out.residual_bound = *std::min_element(out.length_bound.begin(), out.length_bound.end());
+  out.residual_rms = residual_rms;
+  out.residual_implausible = residual_rms > out.residual_bound;
+
+  for (int i = 0; i < kLegs; ++i) {
+    const LegCalibration& leg = fit.legs[i];
+    const Vec3<double> da = leg.a_base - g.a_base[i], db = leg.b_platform - g.b_platform[i];
+    const std::array<double, kLegParameters> change = {da[0],
+                                                       da[1],
+                                                       da[2],
+                                                       db[0],
+                                                       db[1],
+                                                       db[2],
+                                                       leg.offset - nominal.readings.offset[i],
+                                                       leg.gain / nominal.readings.gain[i] - 1};
+    for (int p = 0; p < kLegParameters; ++p) {
+      const double bound = p == kGain ? out.gain_bound : out.length_bound[i];
+      if (leg.free[p] && !(std::abs(change[p]) <= bound))
+        out.changes.push_back({i, p, change[p], bound});
+    }
+  }
+
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < alternatives.size(); ++k) {
+    if (alternatives[k].empty())
+      throw std::invalid_argument("assess_plausibility: an alternative reading has no poses");
+    out.alternative_rms.push_back(nominal_residual_rms(nominal, alternatives[k]));
+    if (out.alternative_rms[k] < best) {
+      best = out.alternative_rms[k];
+      if (best < kConventionRatio * residual_rms) out.better_alternative = static_cast<int>(k);
+    }
+  }
+  return out;
+}
+
+}  // namespace hexapod

@@ -1,0 +1,40 @@
+// A calibration against the as-built design it should have found (simulate-metrology's
+// truth.yaml), over every free parameter j of every leg i:
+//
+//   error_ij       = p_ij(fit) - p_ij(truth)        m; the gain unitless
+//   normalized_ij  = error_ij / sigma_ij            sigma the report's (reported_sigma)
+//
+// summarised by the RMS of the normalized errors, the largest in magnitude and how many lie
+// beyond kTruthSigmas: of order 1, the largest a few, and about 0.3 % beyond 3 when the reported
+// sigmas are right. Legs 0-based.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "hexapod/calibration/fit.hpp"
+#include "hexapod/core/design.hpp"
+
+namespace hexapod {
+
+inline constexpr double kTruthSigmas = 3;
+
+struct TruthError {
+  int leg = 0;        // 0-based
+  int parameter = 0;  // LegParameter
+  double error = 0;   // fitted - truth: m, the gain unitless
+  // error / sigma; none when the sigma is not positive and finite.
+  std::optional<double> normalized;
+};
+
+struct TruthComparison {
+  std::vector<TruthError> errors;        // the free parameters, by leg, then LegParameter
+  int normalized_count = 0;              // errors with a normalized value
+  std::optional<double> normalized_rms;  // none when no error has a normalized value
+  std::optional<TruthError> largest;     // the largest |normalized|
+  int beyond = 0;                        // |normalized| > kTruthSigmas
+};
+
+TruthComparison compare_with_truth(const Calibration& fit, const Design& truth);
+
+}  // namespace hexapod
