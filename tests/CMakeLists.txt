@@ -77,7 +77,9 @@ hexapod_add_tests(
           null_direction_test.cpp
           plan_run_test.cpp
           plan_test.cpp
+          plausibility_test.cpp
           simulated_metrology_test.cpp
+          truth_comparison_test.cpp
   LINK hexapod::calibration)
 hexapod_add_tests(
   io

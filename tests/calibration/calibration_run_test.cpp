@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -71,9 +72,25 @@ TEST(CalibrationRunTest, SummariesAgreeWithTheFitAndTheCalibratedModelValidates)
   for (int i = 0; i < kLegs; ++i) EXPECT_LT(v.calibrated[i].rms, 0.1 * v.nominal[i].rms) << i;
   EXPECT_EQ(v.pose_nominal.failed, 0);
   EXPECT_EQ(v.pose_calibrated.failed, 0);
-  EXPECT_LT(v.pose_calibrated.position_rms, 0.1 * v.pose_nominal.position_rms);
-  EXPECT_LE(v.pose_calibrated.position_rms, v.pose_calibrated.position_max);
-  EXPECT_LE(v.pose_calibrated.angle_rms, v.pose_calibrated.angle_max);
+  ASSERT_TRUE(v.pose_nominal.position_rms && v.pose_calibrated.position_rms);
+  EXPECT_LT(*v.pose_calibrated.position_rms, 0.1 * *v.pose_nominal.position_rms);
+  EXPECT_LE(*v.pose_calibrated.position_rms, *v.pose_calibrated.position_max);
+  EXPECT_LE(*v.pose_calibrated.angle_rms, *v.pose_calibrated.angle_max);
+  // Over all legs: the RMS of the legs' RMS, the largest of their maxima.
+  double nominal2 = 0, calibrated2 = 0, nominal_max = 0, calibrated_max = 0;
+  for (int i = 0; i < kLegs; ++i) {
+    nominal2 += v.nominal[i].rms * v.nominal[i].rms;
+    calibrated2 += v.calibrated[i].rms * v.calibrated[i].rms;
+    nominal_max = std::max(nominal_max, v.nominal[i].max);
+    calibrated_max = std::max(calibrated_max, v.calibrated[i].max);
+  }
+  EXPECT_DOUBLE_EQ(v.all_nominal.rms, std::sqrt(nominal2 / kLegs));
+  EXPECT_DOUBLE_EQ(v.all_calibrated.rms, std::sqrt(calibrated2 / kLegs));
+  EXPECT_EQ(v.all_nominal.max, nominal_max);
+  EXPECT_EQ(v.all_calibrated.max, calibrated_max);
+  EXPECT_LE(v.all_calibrated.rms, v.all_calibrated.max);
+  EXPECT_FALSE(has_undetermined(run));
+  EXPECT_FALSE(run.truth) << "no truth given";
 
   EXPECT_FALSE(run_calibration(support::note_design(2), data, {}, std::nullopt).validation);
 }
@@ -105,6 +122,13 @@ TEST(CalibrationRunTest, ASmallRangeLeavesUndeterminedDirections) {
     for (const NullDirection& d : run.undetermined[i]) EXPECT_EQ(d.leg, i);
   }
   EXPECT_FALSE(run.undetermined[0].empty());
+  EXPECT_TRUE(has_undetermined(run));
+  // Priors on every parameter determine every direction.
+  CalibrationOptions priors;
+  priors.joint_prior_sigma = 1 * kMm;
+  priors.offset_prior_sigma = 2 * kMm;
+  EXPECT_FALSE(
+      has_undetermined(run_calibration(support::note_design(2), data, priors, std::nullopt)));
 }
 
 TEST(CalibrationRunTest, ResidualsAndPoseErrorsVanishAtTheTruth) {
@@ -118,8 +142,43 @@ TEST(CalibrationRunTest, ResidualsAndPoseErrorsVanishAtTheTruth) {
   const PoseErrorSummary e =
       pose_errors(sim.truth, sim.truth_readings.offset, sim.truth_readings.gain, sim.measurements);
   EXPECT_EQ(e.failed, 0);
-  EXPECT_LT(e.position_max, kExactPose);
-  EXPECT_LT(e.angle_max, kExactPose);
+  ASSERT_TRUE(e.position_max && e.angle_max);
+  EXPECT_LT(*e.position_max, kExactPose);
+  EXPECT_LT(*e.angle_max, kExactPose);
+}
+
+TEST(CalibrationRunTest, APoseErrorForwardKinematicsCannotGiveIsNone) {
+  // Readings of zero with offset 0 and gain 1: legs of zero length, which no pose has.
+  std::vector<Measurement> impossible = simulate(5, 3).measurements;
+  for (Measurement& m : impossible) m.readings.setZero();
+  const Design nominal = support::note_design(2);
+  const PoseErrorSummary e =
+      pose_errors(nominal.geometry, nominal.readings.offset, nominal.readings.gain, impossible);
+  EXPECT_EQ(e.failed, 5);
+  EXPECT_FALSE(e.position_rms || e.position_max || e.angle_rms || e.angle_max)
+      << "none, not 0: forward kinematics converged at no pose";
+  const CalibrationRun run = run_calibration(nominal, simulate(60, 3).measurements, {}, impossible);
+  EXPECT_FALSE(run.validation->pose_nominal.position_rms);
+  EXPECT_FALSE(run.validation->pose_calibrated.angle_max);
+}
+
+TEST(CalibrationRunTest, ChecksReachThePlausibilityAndTheTruth) {
+  const SimulatedMetrology sim = simulate(60, 3);
+  CalibrationChecks checks;
+  checks.change_bound = 1 * kMm;
+  checks.alternatives = {sim.measurements};
+  checks.truth = Design{};
+  checks.truth->geometry = sim.truth;
+  checks.truth->readings = sim.truth_readings;
+  const CalibrationRun run =
+      run_calibration(support::note_design(2), sim.measurements, {}, std::nullopt, checks);
+  EXPECT_EQ(run.plausibility.change_bound, 1 * kMm);
+  EXPECT_EQ(run.plausibility.residual_rms, run.rms_before);
+  ASSERT_EQ(run.plausibility.alternative_rms.size(), 1u);
+  EXPECT_NEAR(run.plausibility.alternative_rms[0], run.rms_before, kSameSum * run.rms_before)
+      << "the same data: the same nominal residual";
+  ASSERT_TRUE(run.truth.has_value());
+  EXPECT_EQ(run.truth->errors.size(), 42u);
 }
 
 TEST(CalibrationRunTest, BadDataIsAnArgumentError) {
