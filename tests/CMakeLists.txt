@@ -113,6 +113,7 @@ hexapod_add_tests(
           null_direction_text_test.cpp
           optimize_report_test.cpp
           optimize_results_test.cpp
+          orientation_conventions_test.cpp
           plan_report_test.cpp
           plan_results_test.cpp
           plot_test.cpp

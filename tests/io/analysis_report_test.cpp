@@ -38,6 +38,20 @@ TEST(AnalysisReport, TextAndJsonOfConfigurationTwo) {
   EXPECT_EQ(j["steps"]["allowed_um"].size(), 5u);  // x, y, z, theta_x, theta_y have tolerances
 }
 
+TEST(AnalysisReport, ADesignWithoutReferencePointsIsSaidOnce) {
+  Design design = note::design(2);
+  const Analysis a = analyze(design.geometry);
+  EXPECT_EQ(analysis_text(design, a, kContext).find("reference points:"), std::string::npos);
+  design.reference_points_given = false;
+  const std::string text = analysis_text(design, a, kContext);
+  const std::size_t at = text.find(
+      "\n  reference points: the design gives none, so the motion "
+      "plate, the centre of mass and the focal\n    plane are all the "
+      "platform frame's origin\n");
+  EXPECT_NE(at, std::string::npos) << text;
+  EXPECT_EQ(text.find("reference points:", at + 4), std::string::npos) << "once";
+}
+
 TEST(AnalysisReport, NoToleranceMeansNoRequiredStep) {
   const Design design = note::design(2);
   AnalysisOptions options;

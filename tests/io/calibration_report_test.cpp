@@ -1,7 +1,10 @@
 // Tests of io/calibration_report.hpp on a calibration of simulated metrology of configuration 2
 // with a gross reading error, a robust loss and validation data: the text's header, tables,
-// down-weighted poses and validation in order; the JSON in mm, um and arcsec; the residual
-// figure of io/calibration_figures.hpp (points against the extension, histograms).
+// down-weighted poses and validation (per leg and over all legs) in order; the JSON in mm, um and
+// arcsec; n/a and null for a pose error that cannot be computed; the warnings (an implausible
+// residual and changes from configuration 1's design, a better pose convention, undetermined
+// directions) before the tables; the truth comparison; the residual figure of
+// io/calibration_figures.hpp (points against the extension, histograms).
 #include "hexapod/io/calibration_report.hpp"
 
 #include <gtest/gtest.h>
@@ -11,6 +14,7 @@
 
 #include "hexapod/calibration/simulated_metrology.hpp"
 #include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/rotation.hpp"
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/builtin_inputs.hpp"
 #include "hexapod/io/calibration_figures.hpp"
@@ -61,6 +65,20 @@ const Fixture& fixture() {
   return f;
 }
 
+// The text with its wrapped lines joined: a phrase reads whole wherever the lines break.
+std::string unwrapped(const std::string& text) {
+  std::string out;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    if (text[k] == '\n' && k + 1 < text.size() && text[k + 1] == ' ') {
+      out += ' ';
+      while (k + 1 < text.size() && text[k + 1] == ' ') ++k;
+    } else {
+      out += text[k];
+    }
+  }
+  return out;
+}
+
 TEST(CalibrationReport, TextHasTheSectionsInOrder) {
   const Fixture& f = fixture();
   const std::string text = calibration_text(f.nominal, f.data, f.run, f.context);
@@ -86,7 +104,7 @@ TEST(CalibrationReport, TextHasTheSectionsInOrder) {
   EXPECT_EQ(sigmas, changes + 10);
   EXPECT_LT(sigmas, down);
   EXPECT_LT(down, validation);
-  EXPECT_EQ(pose, validation + 8);
+  EXPECT_EQ(pose, validation + 9) << "a row per leg and one for all";
   // Residuals: the as-built errors make the before columns mm, the fit brings the rms to um;
   // the 1 mm gross error the robust loss leaves keeps the max after in mm.
   EXPECT_EQ(lines[table],
@@ -106,6 +124,12 @@ TEST(CalibrationReport, TextHasTheSectionsInOrder) {
   EXPECT_EQ(text.find("WARNING"), std::string::npos);
   EXPECT_EQ(text.find("converged"), std::string::npos) << "every leg converged: no solver words";
   EXPECT_EQ(lines[pose + 1].find_first_not_of(' '), lines[pose + 1].find("nominal"));
+  // The validation residuals: RMS and max of both models, per leg and over all legs.
+  EXPECT_EQ(lines[validation + 1],
+            "leg    rms nominal [mm]    max nominal [mm]   rms calibrated [um]   max calibrated "
+            "[um]");
+  EXPECT_EQ(lines[validation + 8].rfind("all ", 0), 0u) << lines[validation + 8];
+  EXPECT_EQ(lines[pose], "pose error at the focal plane through forward kinematics:");
   EXPECT_EQ(text.substr(text.size() - 2), "\n\n");
 }
 
@@ -141,8 +165,197 @@ TEST(CalibrationReport, JsonHasTheFitInMillimetres) {
   EXPECT_EQ(j.at("validation").at("legs").size(), 6u);
   const nlohmann::json& calibrated = j.at("validation").at("pose_error").at("calibrated");
   EXPECT_EQ(calibrated.at("position_rms_um").get<double>(),
-            f.run.validation->pose_calibrated.position_rms / kUm);
+            *f.run.validation->pose_calibrated.position_rms / kUm);
   EXPECT_EQ(calibrated.at("fk_failures"), 0);
+  const CalibrationValidation& v = *f.run.validation;
+  const nlohmann::json& validation = j.at("validation");
+  EXPECT_EQ(validation.at("residual_rms_mm").at("nominal").get<double>(), v.all_nominal.rms / kMm);
+  EXPECT_EQ(validation.at("residual_rms_mm").at("calibrated").get<double>(),
+            v.all_calibrated.rms / kMm);
+  EXPECT_EQ(validation.at("residual_max_mm").at("nominal").get<double>(), v.all_nominal.max / kMm);
+  EXPECT_EQ(validation.at("residual_max_mm").at("calibrated").get<double>(),
+            v.all_calibrated.max / kMm);
+  EXPECT_EQ(validation.at("legs")[3].at("max_calibrated_mm").get<double>(),
+            v.calibrated[3].max / kMm);
+  EXPECT_EQ(validation.at("legs")[3].at("max_nominal_mm").get<double>(), v.nominal[3].max / kMm);
+  // Nothing implausible about configuration 2 calibrated from its own data.
+  EXPECT_TRUE(j.at("warnings").empty());
+  EXPECT_EQ(j.at("accepted_undetermined"), false);
+  const nlohmann::json& plausibility = j.at("plausibility");
+  EXPECT_EQ(plausibility.at("change_bound_mm").get<double>(), 5.0);
+  EXPECT_EQ(plausibility.at("nominal_residual").at("plausible"), true);
+  EXPECT_TRUE(plausibility.at("changes").empty());
+  EXPECT_EQ(plausibility.at("pose_convention").at("given"), "angles_xyz");
+  EXPECT_TRUE(plausibility.at("pose_convention").at("better").is_null());
+  EXPECT_FALSE(j.contains("truth"));
+}
+
+TEST(CalibrationReport, APoseErrorForwardKinematicsCannotGiveIsNotApplicable) {
+  const Fixture& f = fixture();
+  CalibrationRun run = f.run;
+  run.validation->pose_nominal = PoseErrorSummary{};
+  run.validation->pose_nominal.failed = run.validation->poses;
+  const std::string text = calibration_text(f.nominal, f.data, run, f.context);
+  const std::vector<std::string> lines = lines_of(text);
+  const int pose = find_line(lines, "pose error at the focal plane");
+  ASSERT_GE(pose, 0);
+  for (int k = 2; k <= 5; ++k) {
+    EXPECT_NE(lines[pose + k].find(" n/a "), std::string::npos) << lines[pose + k];
+    EXPECT_EQ(lines[pose + k].find(" 0 "), std::string::npos) << lines[pose + k];
+  }
+  EXPECT_NE(text.find("forward kinematics did not converge for 30 (nominal) and 0 (calibrated) "
+                      "of the 30 poses"),
+            std::string::npos)
+      << text;
+  const nlohmann::json j = calibration_json(f.nominal, f.data, run, f.context);
+  const nlohmann::json& nominal = j.at("validation").at("pose_error").at("nominal");
+  for (const char* key :
+       {"position_rms_um", "position_max_um", "angle_rms_arcsec", "angle_max_arcsec"})
+    EXPECT_TRUE(nominal.at(key).is_null()) << key;
+  EXPECT_EQ(nominal.at("fk_failures"), 30);
+}
+
+TEST(CalibrationReport, WithoutReferencePointsThePoseErrorIsAtThePlatformOrigin) {
+  const Fixture& f = fixture();
+  Design nominal = f.nominal;
+  nominal.reference_points_given = false;
+  const std::string text = calibration_text(nominal, f.data, f.run, f.context);
+  EXPECT_EQ(text.find("at the focal plane"), std::string::npos);
+  EXPECT_NE(unwrapped(text).find("pose error at the platform frame's origin through forward "
+                                 "kinematics (the design gives no reference points):"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(line_wider_than(text, 100), "");
+}
+
+// Configuration 2's data calibrated from configuration 1's design: every warning of plausibility,
+// before the tables.
+TEST(CalibrationReport, ImplausibleResultsAreWarnedOfBeforeTheTables) {
+  const Fixture& f = fixture();
+  const Design wrong =
+      load_design_file(std::string(HEXAPOD_SOURCE_DIR) + "/configs/decam-configuration-1.yaml");
+  const std::vector<Measurement> measured = metrology_measurements(f.data);
+  const CalibrationRun run = run_calibration(
+      wrong, measured, {}, std::nullopt, {kDefaultChangeBound, alternative_measurements(f.data)});
+  const std::string text = calibration_text(wrong, f.data, run, f.context);
+  const std::vector<std::string> lines = lines_of(text);
+  EXPECT_EQ(line_wider_than(text, 100), "");
+  const int residual = find_line(lines, "WARNING: the nominal model misses the data by ");
+  const int changes = find_line(lines, "WARNING: 3");
+  const int table = find_line(lines, "leg-length residuals");
+  ASSERT_GE(residual, 0) << text;
+  ASSERT_GE(changes, 0) << text;
+  EXPECT_LT(residual, changes);
+  EXPECT_LT(changes, table);
+  for (const char* cause :
+       {"Is the design file the hexapod measured?", "--fit-frames", "documented convention",
+        "the other pose conventions fit no better:", "R = Rz(rz) Ry(ry) Rx(rx)",
+        "parameters change by more than a "
+        "machined hexapod can be off (5 mm",
+        "  leg 1: a_x +"})
+    EXPECT_NE(text.find(cause), std::string::npos) << cause << "\n" << text;
+  const nlohmann::json j = calibration_json(wrong, f.data, run, f.context);
+  EXPECT_EQ(j.at("warnings").size(), 2u);
+  EXPECT_EQ(j.at("plausibility").at("nominal_residual").at("plausible"), false);
+  EXPECT_EQ(j.at("plausibility").at("changes").size(), run.plausibility.changes.size());
+  const nlohmann::json& first = j.at("plausibility").at("changes")[0];
+  EXPECT_EQ(first.at("leg"), run.plausibility.changes[0].leg + 1);
+  EXPECT_EQ(first.at("unit"), "mm");
+  EXPECT_EQ(first.at("change").get<double>(), run.plausibility.changes[0].change / kMm);
+  EXPECT_EQ(j.at("plausibility").at("pose_convention").at("alternatives").size(), 3u);
+}
+
+TEST(CalibrationReport, TheBetterConventionIsNamed) {
+  const Fixture& f = fixture();
+  // As built as designed, the data written as R^T: read as documented it misses by millimetres,
+  // the passive reading fits to the noise.
+  SimulationOptions o;
+  o.poses = 40;
+  o.joint_error = 0;
+  o.offset_error = 0;
+  MetrologyData passive =
+      metrology_data("passive.csv", simulate_metrology(f.nominal, o).measurements);
+  for (MetrologyRow& row : passive.rows) {
+    row.base_T_platform.rotation.transposeInPlace();
+    row.orientation_values.head<3>() = tip_tilt_twist_angles(row.base_T_platform.rotation);
+  }
+  const CalibrationRun run =
+      run_calibration(f.nominal, metrology_measurements(passive), {}, std::nullopt,
+                      {kDefaultChangeBound, alternative_measurements(passive)});
+  ASSERT_TRUE(run.plausibility.better_alternative);
+  const std::string text = calibration_text(f.nominal, passive, run, f.context);
+  EXPECT_NE(unwrapped(text).find("WARNING: read as R = (Rx(rx) Ry(ry) Rz(rz))^T (the passive "
+                                 "rotation), the orientation columns fit the nominal model to "),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(calibration_json(f.nominal, passive, run, f.context)
+                .at("plausibility")
+                .at("pose_convention")
+                .at("better"),
+            "angles_xyz_passive");
+}
+
+TEST(CalibrationReport, UndeterminedDirectionsAreWarnedOfFirstAndSayTheExitStatus) {
+  const Fixture& f = fixture();
+  SimulationOptions o;
+  o.poses = 40;
+  o.translation_range = 1 * kMm;
+  o.rotation_range = 0.1 * units::kDeg;
+  const std::vector<Measurement> small = simulate_metrology(f.nominal, o).measurements;
+  const MetrologyData data = metrology_data("small.csv", small);
+  const CalibrationRun run = run_calibration(f.nominal, small, {}, std::nullopt);
+  ASSERT_TRUE(has_undetermined(run));
+  CalibrationContext context = f.context;
+  const std::string text = calibration_text(f.nominal, data, run, context);
+  const std::vector<std::string> lines = lines_of(text);
+  const int warning = find_line(lines, "WARNING: the data cannot determine every parameter:");
+  ASSERT_GE(warning, 0) << text;
+  EXPECT_LT(warning, find_line(lines, "leg-length residuals"));
+  EXPECT_NE(unwrapped(text).find("exit status 1 (--accept-undetermined accepts them)"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(calibration_json(f.nominal, data, run, context).at("accepted_undetermined"), false);
+  context.accept_undetermined = true;
+  EXPECT_NE(unwrapped(calibration_text(f.nominal, data, run, context))
+                .find("accepted with --accept-undetermined"),
+            std::string::npos);
+  EXPECT_EQ(calibration_json(f.nominal, data, run, context).at("accepted_undetermined"), true);
+}
+
+TEST(CalibrationReport, TheTruthComparisonHasTablesAndASummary) {
+  const Fixture& f = fixture();
+  SimulationOptions o;
+  o.poses = 60;
+  o.seed = 3;
+  o.pose_seed = 3;
+  const SimulatedMetrology sim = simulate_metrology(f.nominal, o);
+  CalibrationChecks checks;
+  checks.truth = f.nominal;
+  checks.truth->geometry = sim.truth;
+  checks.truth->readings = sim.truth_readings;
+  const CalibrationRun run = run_calibration(f.nominal, sim.measurements, {}, std::nullopt, checks);
+  CalibrationContext context = f.context;
+  context.truth = "truth.yaml";
+  const std::string text = calibration_text(f.nominal, f.data, run, context);
+  const std::vector<std::string> lines = lines_of(text);
+  EXPECT_EQ(line_wider_than(text, 100), "");
+  const int errors = find_line(lines, "against the truth truth.yaml: fitted minus truth");
+  const int sigmas = find_line(lines, "the same in units of the reported 1 sigma:");
+  const int summary = find_line(lines, "normalized errors over 42 parameters: rms ");
+  ASSERT_GE(errors, 0) << text;
+  EXPECT_EQ(sigmas, errors + 10);
+  EXPECT_EQ(summary, sigmas + 9);
+  EXPECT_GT(errors, find_line(lines, "their 1 sigma uncertainties"));
+  EXPECT_EQ(lines[sigmas + 2].find_first_not_of(' '), lines[sigmas + 2].find("sigma"));
+  const nlohmann::json j = calibration_json(f.nominal, f.data, run, context).at("truth");
+  EXPECT_EQ(j.at("file"), "truth.yaml");
+  EXPECT_EQ(j.at("count"), 42);
+  ASSERT_EQ(j.at("parameters").size(), 42u);
+  EXPECT_EQ(j.at("parameters")[0].at("unit"), "mm");
+  EXPECT_EQ(j.at("parameters")[0].at("error").get<double>(), run.truth->errors[0].error / kMm);
+  EXPECT_EQ(j.at("normalized_rms").get<double>(), *run.truth->normalized_rms);
+  EXPECT_EQ(j.at("beyond_3_sigma"), run.truth->beyond);
+  EXPECT_EQ(j.at("largest").at("leg"), run.truth->largest->leg + 1);
 }
 
 TEST(CalibrationReport, FigureShowsEveryLegsResidualsAgainstItsExtensionAndTheirHistograms) {

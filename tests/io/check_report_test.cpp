@@ -235,6 +235,17 @@ TEST(CheckReport, TextHasAHeaderALinePerRowAndEndsWithTheVerdict) {
   }
 }
 
+TEST(CheckReport, ADesignWithoutReferencePointsIsSaidOnce) {
+  EXPECT_EQ(check_text(passing(), kContext).find("reference points:"), std::string::npos);
+  CheckContext context = kContext;
+  context.reference_points_given = false;
+  const std::string text = check_text(passing(), context);
+  const std::size_t at = text.find("\nreference points: the design gives none");
+  EXPECT_NE(at, std::string::npos) << text;
+  EXPECT_EQ(text.find("reference points:", at + 2), std::string::npos) << "once";
+  EXPECT_EQ(support::line_wider_than(text, 100), "");
+}
+
 TEST(CheckReport, JsonHasTheVerdictAndEveryRowInItsDisplayUnit) {
   for (const CheckResult* r : {&passing(), &failing()}) {
     const nlohmann::json j = check_json(*r, kContext);

@@ -178,6 +178,19 @@ TEST(DesignLoaderTest, WithoutPlatformPoseThePlatformFrameIsTheBaseFrame) {
   expect_same_geometry(joints.geometry, rings.geometry);
 }
 
+TEST(DesignLoaderTest, ReferencePointsAreOptionalAndThenThePlatformOrigin) {
+  const Design rings = load_design_file(config_path(2));
+  EXPECT_TRUE(rings.reference_points_given);
+  const std::string yaml = joints_yaml(rings.geometry, true);
+  EXPECT_TRUE(load_design_text(yaml, "joints.yaml").reference_points_given);
+  const Design joints =
+      load_design_text(yaml.substr(0, yaml.find("  reference_points:")), "joints.yaml");
+  EXPECT_FALSE(joints.reference_points_given);
+  for (const Vec3<double>& p : joints.geometry.reference_platform) EXPECT_TRUE(p.isZero(0.0));
+  for (int i = 0; i < kLegs; ++i)
+    EXPECT_LT((joints.geometry.a_base[i] - rings.geometry.a_base[i]).norm(), kJointTolerance_m);
+}
+
 TEST(DesignLoaderTest, PlatformPoseRotationIsTipTiltTwist) {
   const Design rings = load_design_file(config_path(2));
   const std::string yaml =
@@ -426,6 +439,27 @@ TEST_F(DesignLoaderErrorTest, MissingReferencePoint) {
   EXPECT_TRUE(Contains(error_of(yaml.substr(0, focal)),
                        path_ + ":21:3: geometry.reference_points: missing required key "
                                "'focal_plane'"));
+}
+
+// Joints given in frames whose origins are apart (base and platform joints each at z = 0 of their
+// own frame) are a hexapod only at their pose: without platform_pose the message says so.
+TEST_F(DesignLoaderErrorTest, AMissingPlatformPoseIsNamed) {
+  Geometry<double> g = load_design_file(config_path(2)).geometry;
+  for (int i = 0; i < kLegs; ++i) g.a_base[i].z() = g.b_platform[i].z() = 0;
+  g.base_T_platform_nominal.translation = Vec3<double>(0, 0, 0.5);
+  const std::string yaml = joints_yaml(g, false);
+  const std::string message = error_of(yaml);
+  EXPECT_TRUE(Contains(message, path_ + ":2:1: geometry: no platform_pose: at the identity pose"));
+  EXPECT_TRUE(Contains(message,
+                       "give geometry.platform_pose, the nominal pose of the platform "
+                       "frame in the base frame (translation: [x, y, z]"));
+  EXPECT_FALSE(Contains(message, "Jacobian"));
+  // With the pose it loads.
+  EXPECT_NO_THROW(load_design_text(joints_yaml(g, true), "joints.yaml"));
+  // Two legs on the same joints are not a missing pose.
+  g.a_base[1] = g.a_base[0];
+  g.b_platform[1] = g.b_platform[0];
+  EXPECT_TRUE(Contains(error_of(joints_yaml(g, false)), "legs 1 and 2 join the same two joints"));
 }
 
 TEST_F(DesignLoaderErrorTest, CoincidentJoints) {

@@ -92,6 +92,19 @@ TEST(DesignWriter, JointsAndReadingsRoundTrip) {
   EXPECT_EQ(*back.payload.mass, *start.payload.mass);
 }
 
+TEST(DesignWriter, ADesignWithoutReferencePointsIsWrittenWithoutThem) {
+  const Design start = load_design_file(kConfig);
+  const std::string text = joints_design_yaml(support::read_file(kConfig), "calibrated", "test",
+                                              start.geometry, start.readings, {}, false);
+  EXPECT_EQ(text.find("reference_points"), std::string::npos);
+  const Design back = load_design_text(text, "calibrated.yaml");
+  EXPECT_FALSE(back.reference_points_given);
+  EXPECT_TRUE(load_design_text(joints_design_yaml(support::read_file(kConfig), "calibrated", "test",
+                                                  start.geometry, start.readings, {}),
+                               "calibrated.yaml")
+                  .reference_points_given);
+}
+
 TEST(DesignWriter, RefusesAStartThatIsNotAMapping) {
   EXPECT_THROW(ring_design_yaml("- a\n- b\n", "x", "y", RingParameters<double>{}, {}), InputError);
   EXPECT_THROW(ring_design_yaml("a: [", "x", "y", RingParameters<double>{}, {}), InputError);

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -148,8 +149,55 @@ TEST(MetrologyCsvTest, QuaternionGivesTheRotationOfTheEquivalentAngles) {
   const MetrologyData data =
       read(std::string("qw,qx,qy,qz,x_mm,y_mm,z_mm,L1_mm,L2_mm,L3_mm,L4_mm,L5_mm,L6_mm\n") + row);
   EXPECT_EQ(data.orientation_columns, "qw,qx,qy,qz");
+  EXPECT_EQ(data.orientation_form, OrientationForm::kQuaternion);
   EXPECT_LE(max_difference(data.rows[0].base_T_platform.rotation, tip_tilt_twist(rx, ry, rz)),
             kRotationAgreement);
+  EXPECT_EQ(data.rows[0].orientation_values, Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()))
+      << "the columns as read, by name";
+}
+
+TEST(MetrologyCsvTest, AQuaternionWrittenScalarLastReadsRightUnderThatConvention) {
+  // x, y, z, w under the columns qw, qx, qy, qz: the slip a tracker's export invites.
+  const double rx = 10 * kDeg, ry = -20 * kDeg, rz = 30 * kDeg;
+  const Eigen::Quaterniond q = Eigen::AngleAxisd(rx, Eigen::Vector3d::UnitX()) *
+                               Eigen::AngleAxisd(ry, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(rz, Eigen::Vector3d::UnitZ());
+  char row[256];
+  std::snprintf(row, sizeof row, "%.17g,%.17g,%.17g,%.17g,0,0,700,1,2,3,4,5,6\n", q.x(), q.y(),
+                q.z(), q.w());
+  const MetrologyData data =
+      read(std::string("qw,qx,qy,qz,x_mm,y_mm,z_mm,L1_mm,L2_mm,L3_mm,L4_mm,L5_mm,L6_mm\n") + row);
+  EXPECT_GT(max_difference(data.rows[0].base_T_platform.rotation, tip_tilt_twist(rx, ry, rz)), 0.1)
+      << "read as documented: another rotation";
+  const std::vector<std::vector<Measurement>> alternatives = alternative_measurements(data);
+  const std::vector<OrientationConvention> conventions =
+      alternative_conventions(OrientationForm::kQuaternion);
+  ASSERT_EQ(alternatives.size(), conventions.size());
+  ASSERT_EQ(conventions[0], OrientationConvention::kQuaternionXyzw);
+  EXPECT_LE(max_difference(alternatives[0][0].base_T_platform.rotation, tip_tilt_twist(rx, ry, rz)),
+            kRotationAgreement);
+  // The rest of the row is the same under every convention.
+  const std::vector<Measurement> documented = metrology_measurements(data);
+  EXPECT_EQ(alternatives[0][0].base_T_platform.translation,
+            documented[0].base_T_platform.translation);
+  EXPECT_EQ(alternatives[0][0].readings, documented[0].readings);
+  EXPECT_EQ(
+      measurements_under(data, OrientationConvention::kQuaternionWxyz)[0].base_T_platform.rotation,
+      documented[0].base_T_platform.rotation);
+  EXPECT_THROW(measurements_under(data, OrientationConvention::kAnglesZyx), std::invalid_argument);
+}
+
+TEST(MetrologyCsvTest, AnglesKeepTheirValuesForTheOtherConventions) {
+  const MetrologyData data = read(kHeader + kRow);
+  EXPECT_EQ(data.orientation_form, OrientationForm::kAngles);
+  EXPECT_EQ(data.rows[0].orientation_values,
+            Eigen::Vector4d(0.1 * kDeg, -0.2 * kDeg, 0.3 * kDeg, 0));
+  const std::vector<Measurement> reversed =
+      measurements_under(data, OrientationConvention::kAnglesZyx);
+  EXPECT_LE(max_difference(reversed[0].base_T_platform.rotation,
+                           rot_z(0.3 * kDeg) * rot_y(-0.2 * kDeg) * rot_x(0.1 * kDeg)),
+            kRotationAgreement);
+  EXPECT_EQ(alternative_measurements(data).size(), 3u);
 }
 
 TEST(MetrologyCsvTest, QuaternionWithinTheToleranceIsNormalised) {
@@ -446,8 +494,15 @@ TEST(MetrologyCsv, MeasurementsAndRowsConvertBothWays) {
   measured[0].base_T_platform.translation = Vec3<double>(0.001, 0.002, 0.7);
   measured[0].readings << 1, 2, 3, 4, 5, 6;
   measured[1].weight = 0.5;
+  measured[1].base_T_platform.rotation = tip_tilt_twist(0.01, -0.02, 0.03);
   const MetrologyData data = metrology_data("sim", measured);
   EXPECT_EQ(data.source, "sim");
+  EXPECT_EQ(data.orientation_form, OrientationForm::kAngles);
+  EXPECT_LE(max_difference(tip_tilt_twist(data.rows[1].orientation_values[0],
+                                          data.rows[1].orientation_values[1],
+                                          data.rows[1].orientation_values[2]),
+                           measured[1].base_T_platform.rotation),
+            kRotationAgreement);
   ASSERT_EQ(data.rows.size(), 2u);
   EXPECT_EQ(data.rows[0].pose_id, "P1");
   EXPECT_EQ(data.rows[1].pose_id, "P2");

@@ -76,7 +76,7 @@ struct CalibrationChecks {
   // The data read under other pose conventions (io/orientation_conventions.hpp lists them), each
   // the same poses and readings as the data: plausibility.alternative_rms in this order.
   std::vector<std::vector<Measurement>> alternatives;
-  std::optional<Design> truth;  // the as-built design to compare the fit with (truth_comparison)
+  std::optional<Design> truth{};  // the as-built design to compare the fit with (truth_comparison)
 };
 
 // The 1 sigma of a parameter (LegParameter) the report shows and the truth comparison divides by.

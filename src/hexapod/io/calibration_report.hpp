@@ -38,7 +38,7 @@ struct CalibrationContext {
   RunProvenance provenance{};  // the inputs read, the overrides, the command, version, revision
   std::string plausible_change = "5 mm";  // the change bound as the user gave it
   bool accept_undetermined = false;       // --accept-undetermined
-  std::string truth;                      // the truth design's file; empty: none
+  std::string truth{};                    // the truth design's file; empty: none
 };
 
 // The warnings of the report (io/calibration_warnings.hpp) under the context's options.
