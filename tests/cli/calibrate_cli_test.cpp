@@ -3,14 +3,21 @@
 // uncertainty, with the residual RMS at the injected noise, and on fresh poses the calibrated
 // model's pose error is at noise level while the nominal model's is not; --json carries the keys
 // other tools read; bad data and bad options exit 2 naming the place; --out writes a calibrated
-// design that check accepts.
+// design that check accepts. What should not be believed is said: the poses' quaternion written
+// in the wrong order is named, configuration 1's design on configuration 2's data draws the
+// plausibility warnings, an unidentifiable calibration exits 1 (0 with --accept-undetermined)
+// and its design.yaml says so; --truth gives normalized errors of order 1; a design without
+// reference points gives the pose error at the platform frame's origin.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "hexapod/io/metrology_csv.hpp"
+#include "hexapod/io/sha256.hpp"
 #include "support/run_command.hpp"
 
 namespace hexapod::support::calibrate_cli_test {
@@ -20,6 +27,7 @@ namespace fs = std::filesystem;
 
 const std::string kSource = HEXAPOD_SOURCE_DIR;
 const std::string kDesign = kSource + "/configs/decam-configuration-2.yaml";
+const std::string kConfiguration1 = kSource + "/configs/decam-configuration-1.yaml";
 
 fs::path scratch(const std::string& name) {
   const fs::path dir =
@@ -90,6 +98,150 @@ TEST(CalibrateCli, TextReportAndOutputDesign) {
   fs::remove_all(out);
 }
 
+// `data` (a simulate-metrology data.csv) rewritten with the orientation as a quaternion in the
+// columns qw, qx, qy, qz: its components in the order w, x, y, z, or (wrongly) x, y, z, w.
+fs::path as_quaternions(const fs::path& data, bool scalar_last) {
+  const io::MetrologyData read = io::read_metrology_file(data.string());
+  const fs::path out = data.parent_path() / (scalar_last ? "xyzw.csv" : "wxyz.csv");
+  std::ofstream csv(out);
+  csv.precision(17);
+  csv << "pose_id,x_mm,y_mm,z_mm,qw,qx,qy,qz,L1_mm,L2_mm,L3_mm,L4_mm,L5_mm,L6_mm\n";
+  for (const io::MetrologyRow& row : read.rows) {
+    const Eigen::Quaterniond q(row.base_T_platform.rotation);
+    const Eigen::Vector4d values = scalar_last ? Eigen::Vector4d(q.x(), q.y(), q.z(), q.w())
+                                               : Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
+    csv << row.pose_id;
+    for (int k = 0; k < 3; ++k) csv << "," << row.base_T_platform.translation[k] * 1e3;
+    for (int k = 0; k < 4; ++k) csv << "," << values[k];
+    for (int i = 0; i < 6; ++i) csv << "," << row.readings[i] * 1e3;
+    csv << "\n";
+  }
+  return out;
+}
+
+TEST(CalibrateCli, AQuaternionInTheWrongOrderIsNamed) {
+  const fs::path sim = simulate("quaternion", 200, 11);
+  const CommandResult right =
+      run_hexapod("calibrate " + kDesign + " " + as_quaternions(sim / "data.csv", false).string());
+  EXPECT_EQ(right.status, 0) << right.err;
+  EXPECT_EQ(right.out.find("WARNING"), std::string::npos) << right.out;
+  const CommandResult wrong =
+      run_hexapod("calibrate " + kDesign + " " + as_quaternions(sim / "data.csv", true).string());
+  // Warned of, not refused: every leg converges and the data determines every parameter.
+  EXPECT_EQ(wrong.status, 0) << wrong.err;
+  const std::size_t named = wrong.out.find(
+      "WARNING: read as the quaternion written x, y, z, w in the columns qw, qx, qy, qz");
+  EXPECT_NE(named, std::string::npos) << wrong.out;
+  EXPECT_LT(named, wrong.out.find("leg-length residuals")) << "before the tables";
+  EXPECT_NE(wrong.out.find("WARNING: the nominal model misses the data by "), std::string::npos);
+  const CommandResult json = run_hexapod(
+      "calibrate " + kDesign + " " + as_quaternions(sim / "data.csv", true).string() + " --json");
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["plausibility"]["pose_convention"]["given"], "quaternion_wxyz");
+  EXPECT_EQ(j["plausibility"]["pose_convention"]["better"], "quaternion_xyzw");
+  EXPECT_LT(
+      j["plausibility"]["pose_convention"]["alternatives"][0]["residual_rms_mm"].get<double>(),
+      0.1 * j["plausibility"]["nominal_residual"]["rms_mm"].get<double>());
+  fs::remove_all(sim);
+}
+
+TEST(CalibrateCli, ConfigurationOnesDesignOnConfigurationTwosDataWarns) {
+  const fs::path sim = simulate("wrong-design", 120, 5);
+  const CommandResult r =
+      run_hexapod("calibrate " + kConfiguration1 + " " + (sim / "data.csv").string() + " --json");
+  EXPECT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j["plausibility"]["nominal_residual"]["rms_mm"].get<double>(), 100.0)
+      << "the designs differ by about 280 mm";
+  EXPECT_EQ(j["plausibility"]["nominal_residual"]["plausible"], false);
+  EXPECT_GE(j["plausibility"]["changes"].size(), 30u) << "the joints move by about 100 mm";
+  EXPECT_TRUE(j["plausibility"]["pose_convention"]["better"].is_null());
+  ASSERT_EQ(j["warnings"].size(), 2u);
+  EXPECT_NE(j["warnings"][0].get<std::string>().find("Is the design file the hexapod measured?"),
+            std::string::npos);
+  const CommandResult text =
+      run_hexapod("calibrate " + kConfiguration1 + " " + (sim / "data.csv").string());
+  EXPECT_LT(text.out.find("WARNING: the nominal model misses the data by"),
+            text.out.find("leg-length residuals"));
+  EXPECT_NE(text.out.find("parameters change by more than a machined hexapod can be off"),
+            std::string::npos);
+  fs::remove_all(sim);
+}
+
+TEST(CalibrateCli, AnUnidentifiableCalibrationExitsOneAndItsDesignSaysSo) {
+  // A DECam-sized range: the offsets cannot be told from the joints along the legs.
+  const fs::path sim = simulate("small", 40, 5, " --translation 1mm --rotation 0.1deg");
+  const fs::path out = scratch("small-out");
+  const std::string command = "calibrate " + kDesign + " " + (sim / "data.csv").string();
+  const CommandResult r = run_hexapod(command + " --out " + out.string());
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_LT(r.out.find("WARNING: the data cannot determine every parameter:"),
+            r.out.find("leg-length residuals"));
+  const std::string design = read_file(out / "design.yaml");
+  const std::string header = design.substr(0, design.find("\nname: "));
+  EXPECT_NE(header.find("# This design should not be believed as it stands"), std::string::npos)
+      << header;
+  EXPECT_NE(header.find("# WARNING: the data cannot determine every parameter:"),
+            std::string::npos);
+  const CommandResult accepted = run_hexapod(command + " --accept-undetermined --json");
+  EXPECT_EQ(accepted.status, 0) << accepted.err;
+  EXPECT_EQ(nlohmann::json::parse(accepted.out)["accepted_undetermined"], true);
+  // Priors determine every direction: nothing to accept.
+  const CommandResult priors = run_hexapod(command + " --joint-prior 1mm --offset-prior 2mm");
+  EXPECT_EQ(priors.status, 0) << priors.out;
+  EXPECT_EQ(priors.out.find("cannot determine"), std::string::npos);
+  fs::remove_all(sim);
+  fs::remove_all(out);
+}
+
+TEST(CalibrateCli, TheTruthGivesNormalizedErrorsOfOrderOne) {
+  const fs::path sim = simulate("truth", 200, 11);
+  const fs::path truth = sim / "truth.yaml";
+  const CommandResult r = run_hexapod("calibrate " + kDesign + " " + (sim / "data.csv").string() +
+                                      " --truth " + truth.string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["truth"]["count"], 42);
+  // 42 errors, correlated within each leg: their RMS in sigmas within a factor 2 of 1.
+  EXPECT_GT(j["truth"]["normalized_rms"].get<double>(), 0.5);
+  EXPECT_LT(j["truth"]["normalized_rms"].get<double>(), 2.0);
+  EXPECT_LE(j["truth"]["beyond_3_sigma"].get<int>(), 1);
+  const nlohmann::json& input = j["provenance"]["inputs"].back();
+  EXPECT_EQ(input["role"], "truth");
+  EXPECT_EQ(input["path"], truth.string());
+  EXPECT_EQ(input["sha256"], io::sha256_hex(read_file(truth)));
+  const CommandResult text = run_hexapod(
+      "calibrate " + kDesign + " " + (sim / "data.csv").string() + " --truth " + truth.string());
+  EXPECT_NE(text.out.find("normalized errors over 42 parameters: rms "), std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("\ntruth: " + truth.string() + " (sha256 "), std::string::npos);
+  const CommandResult missing = run_hexapod(
+      "calibrate " + kDesign + " " + (sim / "data.csv").string() + " --truth /nonexistent.yaml");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("/nonexistent.yaml"), std::string::npos) << missing.err;
+  fs::remove_all(sim);
+}
+
+TEST(CalibrateCli, WithoutReferencePointsThePoseErrorIsAtThePlatformOrigin) {
+  const fs::path fit = simulate("origin", 60, 3),
+                 fresh = simulate("origin-fresh", 20, 3, " --pose-seed 4");
+  std::string joints = read_file(kSource + "/configs/decam-configuration-2-joints.yaml");
+  joints.erase(joints.find("  reference_points:"),
+               joints.find("payload:") - joints.find("  reference_points:"));
+  const fs::path design = fit / "no-references.yaml";
+  std::ofstream(design) << joints;
+  const CommandResult r =
+      run_hexapod("calibrate " + design.string() + " " + (fit / "data.csv").string() +
+                  " --validate " + (fresh / "data.csv").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("pose error at the platform frame's origin through forward kinematics"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("focal plane"), std::string::npos);
+  fs::remove_all(fit);
+  fs::remove_all(fresh);
+}
+
 TEST(CalibrateCli, BadDataAndOptionsExitTwo) {
   const fs::path bad = fs::temp_directory_path() / "hexapod-calibrate-bad.csv";
   std::ofstream(bad) << "x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,L1_mm,L2_mm,L3_mm,L4_mm,L5_mm,L6_mm\n"
@@ -110,6 +262,13 @@ TEST(CalibrateCli, BadDataAndOptionsExitTwo) {
       run_hexapod("calibrate " + kDesign + " " + bad.string() + " --hold 7.offset");
   EXPECT_EQ(hold.status, 2);
   EXPECT_NE(hold.err.find("--hold 7.offset"), std::string::npos) << hold.err;
+  for (const char* change : {"0mm", "-1mm", "5deg"}) {
+    const CommandResult plausible =
+        run_hexapod("calibrate " + kDesign + " " + bad.string() + " --plausible-change " + change);
+    EXPECT_EQ(plausible.status, 2) << change;
+    EXPECT_NE(plausible.err.find(std::string("--plausible-change ") + change), std::string::npos)
+        << plausible.err;
+  }
   fs::remove(bad);
 }
 
