@@ -55,12 +55,7 @@ int run_calibrate(const CalibrateOptions& o) {
   const io::MetrologyData data = io::read_metrology_text(data_text, o.data);
   std::vector<io::InputRecord> inputs = {loaded.input, io::file_input("data", o.data, data_text)};
   const std::vector<Measurement> measured = io::metrology_measurements(data);
-  CalibrationChecks checks;
-  checks.change_bound = option_quantity("--plausible-change", o.plausible_change,
-                                        static_cast<int>(io::Dimension::kLength));
-  if (!(checks.change_bound > 0))
-    throw io::InputError("--plausible-change " + o.plausible_change + ": must be positive");
-  checks.alternatives = io::alternative_measurements(data);
+  CalibrationChecks checks = calibration_checks(o.plausible_change, data);
   std::optional<std::vector<Measurement>> validation;
   CalibrationRun run;
   try {
@@ -80,16 +75,11 @@ int run_calibrate(const CalibrateOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw io::InputError(o.data + ": " + e.what());
   }
-  const io::CalibrationContext context{.design_origin = loaded.origin,
-                                       .model = calibration_model_text(o.model),
-                                       .noise = o.model.noise,
-                                       .loss = options.loss,
-                                       .loss_scale = o.loss_scale,
-                                       .validation = o.validate,
-                                       .provenance = this_run(inputs),
-                                       .plausible_change = o.plausible_change,
-                                       .accept_undetermined = o.accept_undetermined,
-                                       .truth = o.truth};
+  const io::CalibrationContext context{loaded.origin,         calibration_model_text(o.model),
+                                       o.model.noise,         options.loss,
+                                       o.loss_scale,          o.validate,
+                                       this_run(inputs),      o.plausible_change,
+                                       o.accept_undetermined, o.truth};
   const std::string text = io::calibration_text(loaded.design, data, run, context);
   const std::string json = io::calibration_json(loaded.design, data, run, context).dump(2) + "\n";
   if (!o.output.dir.empty()) {

@@ -59,6 +59,17 @@ CalibrationOptions calibration_options(const CalibrationModelOptions& o) {
   return options;
 }
 
+CalibrationChecks calibration_checks(const std::string& plausible_change,
+                                     const io::MetrologyData& data) {
+  CalibrationChecks checks;
+  checks.change_bound = option_quantity("--plausible-change", plausible_change,
+                                        static_cast<int>(io::Dimension::kLength));
+  if (!(checks.change_bound > 0))
+    throw io::InputError("--plausible-change " + plausible_change + ": must be positive");
+  checks.alternatives = io::alternative_measurements(data);
+  return checks;
+}
+
 std::string calibration_model_text(const CalibrationModelOptions& o) {
   return std::string("free: joints, offsets") + (o.fit_gains ? ", gains" : "") + "; noise " +
          o.noise + "; priors: joints " + o.joint_prior + ", offsets " + o.offset_prior +

@@ -1,14 +1,17 @@
 // The calibration-model options that `calibrate` and `plan-calibration` share: --fit-gains,
 // --noise (1 sigma of a leg-length residual), --joint-prior, --offset-prior, --gain-prior and
 // --hold LEG.PARAMETER, turned into calibration/fit.hpp's CalibrationOptions, and echoed in words
-// as the user gave them.
+// as the user gave them; and calibrate's --plausible-change with the data's other readings
+// (calibration/calibration_run.hpp's CalibrationChecks).
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
+#include "hexapod/calibration/calibration_run.hpp"
 #include "hexapod/calibration/fit.hpp"
+#include "hexapod/io/metrology_csv.hpp"
 
 namespace hexapod::cli {
 
@@ -23,6 +26,12 @@ void add_calibration_model_options(CLI::App& command, CalibrationModelOptions& o
 
 // Throws io::InputError naming the option (a bad quantity or unit, an unknown --hold).
 CalibrationOptions calibration_options(const CalibrationModelOptions& options);
+
+// calibrate's checks besides the fit: the plausibility bound --plausible-change (a positive
+// length) and `data` re-read under the other pose conventions. Throws io::InputError naming the
+// option.
+CalibrationChecks calibration_checks(const std::string& plausible_change,
+                                     const io::MetrologyData& data);
 
 // "free: joints, offsets[, gains]; noise 1 um; priors: joints 0 mm, offsets 0 mm[, gains 0]".
 std::string calibration_model_text(const CalibrationModelOptions& options);
