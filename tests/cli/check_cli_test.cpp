@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -166,6 +167,24 @@ TEST(CheckCli, ExplicitJointsCheckAsTheRings) {
     EXPECT_NEAR(x, y, tolerance + 1e-12) << id;
     EXPECT_EQ(a["status"], b["status"]) << id;
   }
+}
+
+// A joints design without reference points: analyze and check each say once where they are.
+TEST(CheckCli, ADesignWithoutReferencePointsIsSaidOnce) {
+  std::string joints = read_file(kSource + "/configs/decam-configuration-2-joints.yaml");
+  const std::size_t at = joints.find("  reference_points:");
+  joints.erase(at, joints.find("payload:") - at);
+  const fs::path design =
+      fs::temp_directory_path() / ("hexapod-no-references-" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(design) << joints;
+  for (const std::string command : {"check ", "analyze "}) {
+    const CommandResult r = run_hexapod(command + design.string());
+    EXPECT_LE(r.status, 1) << command << r.err;
+    const std::size_t note = r.out.find("reference points: the design gives none");
+    EXPECT_NE(note, std::string::npos) << command << r.out;
+    EXPECT_EQ(r.out.find("reference points:", note + 1), std::string::npos) << command;
+  }
+  fs::remove(design);
 }
 
 TEST(CheckCli, BadRequirementsExitTwoNamingThePlace) {
