@@ -73,6 +73,7 @@ hexapod_add_tests(
   SOURCES calibration_run_test.cpp
           candidate_poses_test.cpp
           fit_test.cpp
+          frame_gauge_test.cpp
           measurement_test.cpp
           null_direction_test.cpp
           plan_run_test.cpp

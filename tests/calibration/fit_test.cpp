@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -17,6 +18,7 @@
 #include "hexapod/analysis/note_values.hpp"
 #include "hexapod/calibration/null_direction.hpp"
 #include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/rigid_fit.hpp"
 #include "hexapod/core/ring_geometry.hpp"
 #include "hexapod/core/units.hpp"
 #include "support/random_poses.hpp"
@@ -384,6 +386,216 @@ TEST(CalibrationTest, FewerPosesThanFreeParametersIsAnArgumentError) {
   bad_weight[4].weight = 0;
   EXPECT_THROW(calibrate(nominal, kZeroOffsets, kUnitGains, bad_weight, noise_options()),
                std::invalid_argument);
+}
+
+// The metrology frame in the base frame and the measured frame in the platform frame of the
+// frame tests: a tracker set up 30 mm off and turned by half a degree, a target adapter 4 mm off.
+Pose<double> metrology_frame() {
+  return {tip_tilt_twist(0.2 * kDeg, -0.1 * kDeg, 0.5 * kDeg), Vec3<double>(12, -5, 30) * kMm};
+}
+Pose<double> measured_frame() {
+  return {tip_tilt_twist(0.1 * kDeg, 0.3 * kDeg, -0.2 * kDeg), Vec3<double>(2, 3, -4) * kMm};
+}
+
+// The data of `simulate` as an instrument in those frames reports it: M_k = B^-1 T_k P.
+std::vector<Measurement> in_frames(std::vector<Measurement> data) {
+  for (Measurement& m : data)
+    m.base_T_platform = metrology_frame().inverse() * m.base_T_platform * measured_frame();
+  return data;
+}
+
+// The truth in the fit's gauge: each side's joints moved back onto the nominal ones by their
+// best rigid motion, and the frames with them (calibration/frame_gauge.hpp).
+struct GaugedTruth {
+  Truth truth;
+  Pose<double> metrology, measured;
+};
+
+GaugedTruth gauged(const Truth& t, const Geometry<double>& nominal) {
+  const auto points = [](const std::array<Vec3<double>, kLegs>& p) {
+    return std::vector<Vec3<double>>(p.begin(), p.end());
+  };
+  const Pose<double> g = *rigid_fit(points(t.geometry.a_base), points(nominal.a_base));
+  const Pose<double> h = *rigid_fit(points(t.geometry.b_platform), points(nominal.b_platform));
+  GaugedTruth out{t, g * metrology_frame(), h * measured_frame()};
+  for (int i = 0; i < kLegs; ++i) {
+    out.truth.geometry.a_base[i] = g * t.geometry.a_base[i];
+    out.truth.geometry.b_platform[i] = h * t.geometry.b_platform[i];
+  }
+  return out;
+}
+
+// |fitted - true| / sigma of the frames' twelve parameters (small-angle rotation errors).
+std::vector<double> frame_errors_in_sigmas(const FrameFit& f, const GaugedTruth& t) {
+  std::vector<double> e;
+  for (const auto& [fit, truth] :
+       {std::pair{&f.metrology, t.metrology}, {&f.measured, t.measured}}) {
+    const Vec3<double> dt = fit->pose.translation - truth.translation;
+    const Eigen::AngleAxisd turn(Mat3<double>(fit->pose.rotation * truth.rotation.transpose()));
+    const Vec3<double> dr = turn.angle() * turn.axis();
+    for (int j = 0; j < 3; ++j) e.push_back(dt[j] / fit->sigma[j]);
+    for (int j = 0; j < 3; ++j) e.push_back(dr[j] / fit->sigma[3 + j]);
+  }
+  return e;
+}
+
+CalibrationOptions frame_options() {
+  CalibrationOptions o = noise_options();
+  o.fit_frames = true;
+  return o;
+}
+
+TEST(CalibrationFrames, TheFramesAreFittedWithTheLegsInTheNominalJointsGauge) {
+  std::mt19937 rng(71);
+  const Geometry<double> nominal = nominal_geometry();
+  const Truth truth = perturbed(nominal, 0.5 * kMm, 1 * kMm, rng);
+  const std::vector<Measurement> data =
+      in_frames(simulate(nominal, truth, 200, kWideTranslation, kWideAngle, kNoise, rng));
+
+  // The frames are the gauge: without them the joints absorb them exactly (the same residuals)
+  // and are reported in the instrument's frames, tens of mm from the design's.
+  const Calibration plain = calibrate(nominal, kZeroOffsets, kUnitGains, data, noise_options());
+  const Calibration c = calibrate(nominal, kZeroOffsets, kUnitGains, data, frame_options());
+  double moved = 0;
+  for (int i = 0; i < kLegs; ++i) {
+    EXPECT_NEAR(plain.legs[i].rms_after, c.legs[i].rms_after, 1e-6 * c.legs[i].rms_after);
+    moved = std::max(moved, (plain.legs[i].a_base - nominal.a_base[i]).norm());
+  }
+  EXPECT_GT(moved, 10 * kMm);
+  ASSERT_TRUE(c.frames);
+  EXPECT_TRUE(c.converged);
+  EXPECT_TRUE(c.frames->base_gauge && c.frames->platform_gauge);
+  // The residuals are the noise, and so the variance factor is about 1 (1158 degrees of freedom:
+  // a relative spread of 4 %, the bounds at 5 of them).
+  EXPECT_NEAR(c.variance_factor, 1.0, 0.2);
+  // The gauge: the fitted joints' best rigid motion onto the nominal ones is the identity.
+  std::vector<Vec3<double>> a_fit, a_nominal;
+  for (int i = 0; i < kLegs; ++i) {
+    a_fit.push_back(c.legs[i].a_base);
+    a_nominal.push_back(nominal.a_base[i]);
+  }
+  const Pose<double> g = *rigid_fit(a_fit, a_nominal);
+  EXPECT_LT(g.translation.norm(), 1e-9);
+  EXPECT_LT((g.rotation - Mat3<double>::Identity()).norm(), 1e-9);
+  // Each parameter and each frame coordinate within 5 sigmas of the gauged truth (1 in 1.7e6 for
+  // one normal error; 54 of them).
+  constexpr double kSigmas = 5;
+  const GaugedTruth t = gauged(truth, nominal);
+  EXPECT_LT(worst_error_in_sigmas(c, t.truth), kSigmas);
+  for (const double e : frame_errors_in_sigmas(*c.frames, t)) EXPECT_LT(std::abs(e), kSigmas);
+}
+
+// With joint priors (or a held joint coordinate) the frames are more than the gauge: the one
+// problem with the frame blocks fits them, and still finds the truth.
+TEST(CalibrationFrames, WithJointPriorsOrHeldCoordinatesTheFramesAreFittedJointly) {
+  std::mt19937 rng(74);
+  const Geometry<double> nominal = nominal_geometry();
+  const Truth truth = perturbed(nominal, 0.2 * kMm, 1 * kMm, rng);
+  const std::vector<Measurement> data =
+      in_frames(simulate(nominal, truth, 200, kWideTranslation, kWideAngle, kNoise, rng));
+  constexpr double kSigmas = 5;
+  CalibrationOptions priors = frame_options();
+  priors.joint_prior_sigma = 0.5 * kMm;
+  CalibrationOptions held = frame_options();
+  held.held[0][kAz] = true;
+  for (const CalibrationOptions& o : {priors, held}) {
+    const Calibration c = calibrate(nominal, kZeroOffsets, kUnitGains, data, o);
+    ASSERT_TRUE(c.frames);
+    EXPECT_TRUE(c.converged) << c.legs[0].status;
+    EXPECT_NEAR(c.variance_factor, 1.0, 0.2);
+    if (o.joint_prior_sigma > 0) {
+      EXPECT_TRUE(c.frames->base_gauge && c.frames->platform_gauge);
+      const GaugedTruth t = gauged(truth, nominal);
+      for (const double e : frame_errors_in_sigmas(*c.frames, t)) EXPECT_LT(std::abs(e), kSigmas);
+    } else {
+      // The held a_z of leg 1 fixes one of the base side's six gauge freedoms: the other five
+      // are near-null directions of the frames and the legs together, and reported.
+      EXPECT_FALSE(c.frames->base_gauge);
+      EXPECT_TRUE(c.frames->platform_gauge);
+      EXPECT_EQ(c.coupled_null_directions.size(), 5u);
+    }
+  }
+}
+
+// The gauge-restricted covariance is the right one: over 20 seeds the normalized errors of the
+// 54 parameters have an RMS of 1 (1080 errors, correlated within a seed: bounds of +-25 %).
+TEST(CalibrationFrames, TheFrameSigmasCoverTheTruthAsOftenAsTheyShould) {
+  const Geometry<double> nominal = nominal_geometry();
+  double sum2 = 0;
+  int n = 0;
+  for (int seed = 0; seed < 20; ++seed) {
+    std::mt19937 rng(100 + seed);
+    const Truth truth = perturbed(nominal, 0.5 * kMm, 1 * kMm, rng);
+    const std::vector<Measurement> data =
+        in_frames(simulate(nominal, truth, 100, kWideTranslation, kWideAngle, kNoise, rng));
+    const Calibration c = calibrate(nominal, kZeroOffsets, kUnitGains, data, frame_options());
+    const GaugedTruth t = gauged(truth, nominal);
+    for (int i = 0; i < kLegs; ++i) {
+      const std::array<double, kLegParameters> fit = fitted_parameters(c.legs[i]);
+      const std::array<double, kLegParameters> tru = true_parameters(t.truth, i);
+      for (int j = 0; j < kLegParameters; ++j) {
+        if (!c.legs[i].free[j]) continue;
+        sum2 += std::pow((fit[j] - tru[j]) / c.legs[i].sigma[j], 2);
+        ++n;
+      }
+    }
+    for (const double e : frame_errors_in_sigmas(*c.frames, t)) {
+      sum2 += e * e;
+      ++n;
+    }
+  }
+  const double rms = std::sqrt(sum2 / n);
+  support::report_measurement("frames_normalized_error_rms", rms, "");
+  EXPECT_GT(rms, 0.75);
+  EXPECT_LT(rms, 1.25);
+}
+
+TEST(CalibrationNoise, TheVarianceFactorAndTheLossScaleComeFromTheData) {
+  std::mt19937 rng(72);
+  const Geometry<double> nominal = nominal_geometry();
+  const Truth truth = perturbed(nominal, 0.5 * kMm, 1 * kMm, rng);
+  constexpr double kTrueNoise = 10 * kUm;  // ten times the stated 1 um
+  const std::vector<Measurement> data =
+      simulate(nominal, truth, 200, kWideTranslation, kWideAngle, kTrueNoise, rng);
+  CalibrationOptions o = noise_options();
+  const Calibration c = calibrate(nominal, kZeroOffsets, kUnitGains, data, o);
+  // 100 within the chi-square spread of 1158 degrees of freedom (4 %; bounds at 5 of them).
+  EXPECT_NEAR(c.variance_factor, 100, 20);
+  for (const LegCalibration& leg : c.legs)
+    for (int j = 0; j < kLegParameters; ++j)
+      EXPECT_DOUBLE_EQ(leg.sigma_scaled[j], leg.sigma[j] * std::sqrt(c.variance_factor));
+  // The robust spread of the least-squares residuals is the noise (less the 7 of 200 degrees of
+  // freedom the fit takes, and the median's 4 % spread over 1200 residuals).
+  EXPECT_GT(c.robust_spread, 0.85 * kTrueNoise);
+  EXPECT_LT(c.robust_spread, 1.1 * kTrueNoise);
+  EXPECT_FALSE(c.loss_scale_from_data);
+  o.loss = Loss::kHuber;
+  const Calibration robust = calibrate(nominal, kZeroOffsets, kUnitGains, data, o);
+  EXPECT_TRUE(robust.loss_scale_from_data);
+  EXPECT_DOUBLE_EQ(robust.loss_scale, kLossScaleSpreads * robust.robust_spread);
+  EXPECT_DOUBLE_EQ(robust.robust_spread, c.robust_spread);
+  EXPECT_TRUE(robust.converged);
+}
+
+TEST(CalibrationNoise, AFitStoppedAtTheIterationLimitSaysSo) {
+  std::mt19937 rng(73);
+  const Geometry<double> nominal = nominal_geometry();
+  const Truth truth = perturbed(nominal, 5 * kMm, 5 * kMm, rng);
+  const std::vector<Measurement> data =
+      simulate(nominal, truth, 100, kWideTranslation, kWideAngle, kNoise, rng);
+  CalibrationOptions o = noise_options();
+  o.max_iterations = 1;
+  const Calibration c = calibrate(nominal, kZeroOffsets, kUnitGains, data, o);
+  EXPECT_FALSE(c.converged);
+  for (const LegCalibration& leg : c.legs) {
+    EXPECT_EQ(leg.stop, FitStop::kIterationLimit);
+    EXPECT_FALSE(leg.converged);
+    EXPECT_EQ(leg.iterations, 1);
+    EXPECT_GT(leg.last_step, 0);
+  }
+  o.max_iterations = 200;
+  const Calibration enough = calibrate(nominal, kZeroOffsets, kUnitGains, data, o);
+  for (const LegCalibration& leg : enough.legs) EXPECT_EQ(leg.stop, FitStop::kConverged);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -72,15 +73,17 @@ TEST(CalibrationReport, TextHasTheSectionsInOrder) {
   EXPECT_EQ(lines[1],
             "model: |t + R b_i - a_i| = offset_i + gain_i reading_i; free: joints, offsets; noise "
             "1 um; loss");
-  EXPECT_EQ(lines[2], "  huber at 10 um");
+  EXPECT_EQ(lines[2], "  huber at 10.00 um");
+  EXPECT_EQ(lines[3].rfind("noise: the residuals are ", 0), 0u) << lines[3];
+  EXPECT_NE(lines[3].find("x the stated 1 um (variance factor "), std::string::npos) << lines[3];
   const int table = find_line(lines, "leg   rms before [");
   const int all = find_line(lines, "all  ");
   const int changes = find_line(lines, "parameter changes from nominal:");
-  const int sigmas = find_line(lines, "their 1 sigma uncertainties (a priori, for 1 um noise):");
+  const int sigmas = find_line(lines, "their 1 sigma uncertainties (scaled by the residuals, ");
   const int down = find_line(lines, "down-weighted by the huber loss (weight < 0.5):");
   const int validation = find_line(lines, "validation on fresh.csv (30 poses):");
   const int pose = find_line(lines, "pose error at the focal plane");
-  EXPECT_EQ(table, 5);
+  EXPECT_EQ(table, 6);
   EXPECT_EQ(all, table + 7);
   EXPECT_EQ(changes, all + 2);
   EXPECT_EQ(sigmas, changes + 10);
@@ -118,10 +121,51 @@ TEST(CalibrationReport, WithoutALossOrValidationThoseSectionsAreLeftOut) {
   context.loss = Loss::kNone;
   context.validation.clear();
   const std::string text = calibration_text(f.nominal, f.data, run, context);
-  EXPECT_NE(text.find("noise 1 um; loss none\n\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("noise 1 um; loss none\nnoise: "), std::string::npos) << text;
   EXPECT_EQ(text.find("down-weighted"), std::string::npos);
   EXPECT_EQ(text.find("validation"), std::string::npos);
   EXPECT_FALSE(calibration_json(f.nominal, f.data, run, context).contains("validation"));
+}
+
+TEST(CalibrationReport, SigmasAreScaledByTheResidualsUnlessAPrioriIsAsked) {
+  const Fixture& f = fixture();
+  const LegCalibration& leg = f.run.fit.legs[1];
+  const double vf = f.run.fit.variance_factor;
+  ASSERT_TRUE(std::isfinite(vf));
+  nlohmann::json j = calibration_json(f.nominal, f.data, f.run, f.context);
+  EXPECT_EQ(j.at("noise").at("sigmas"), "scaled");
+  EXPECT_DOUBLE_EQ(j.at("noise").at("variance_factor").get<double>(), vf);
+  EXPECT_DOUBLE_EQ(j.at("sigma").at("offsets_mm")[1].get<double>(),
+                   leg.sigma[kOffset] * std::sqrt(vf) / kMm);
+  CalibrationContext a_priori = f.context;
+  a_priori.a_priori_sigmas = true;
+  j = calibration_json(f.nominal, f.data, f.run, a_priori);
+  EXPECT_EQ(j.at("noise").at("sigmas"), "a priori");
+  EXPECT_DOUBLE_EQ(j.at("sigma").at("offsets_mm")[1].get<double>(), leg.sigma[kOffset] / kMm);
+  EXPECT_NE(calibration_text(f.nominal, f.data, f.run, a_priori)
+                .find("their 1 sigma uncertainties (a priori, for 1 um noise):"),
+            std::string::npos);
+  // Every leg says whether it converged and, if not, why.
+  ASSERT_EQ(j.at("legs").size(), 6u);
+  EXPECT_EQ(j.at("legs")[0].at("converged"), true);
+  EXPECT_TRUE(j.at("legs")[0].at("reason").is_null());
+  CalibrationRun stopped = f.run;
+  stopped.fit.legs[2].stop = FitStop::kIterationLimit;
+  stopped.fit.legs[2].converged = false;
+  stopped.fit.legs[2].iterations = 200;
+  stopped.fit.legs[2].last_step = 3e-6;
+  j = calibration_json(f.nominal, f.data, stopped, f.context);
+  EXPECT_EQ(j.at("legs")[2].at("converged"), false);
+  EXPECT_EQ(j.at("legs")[2].at("stop"), "iteration limit");
+  EXPECT_NE(j.at("legs")[2].at("reason").get<std::string>().find(
+                "stopped at the iteration limit after 200 iterations, still moving (last step "
+                "3.000 um)"),
+            std::string::npos)
+      << j.at("legs")[2].at("reason");
+  EXPECT_NE(calibration_text(f.nominal, f.data, stopped, f.context)
+                .find("leg 3: the fit did not converge (stopped at the iteration limit"),
+            std::string::npos);
+  EXPECT_TRUE(j.at("frames").is_null());
 }
 
 TEST(CalibrationReport, JsonHasTheFitInMillimetres) {

@@ -3,6 +3,7 @@
 hexapod_layer(
   calibration
   SOURCES calibration_run.cpp
+          frame_gauge.cpp
           candidate_poses.cpp
           fit.cpp
           null_direction.cpp

@@ -71,7 +71,7 @@ CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurem
   run.fit = calibrate(g, readings.offset, readings.gain, data, options);
   run.poses = static_cast<int>(data.size());
   double before2 = 0, after2 = 0;
-  run.converged = true;
+  run.converged = run.fit.converged;
   for (int i = 0; i < kLegs; ++i) {
     const LegCalibration& leg = run.fit.legs[i];
     for (const Measurement& m : data)
@@ -80,7 +80,6 @@ CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurem
     before2 += leg.rms_before * leg.rms_before;
     after2 += leg.rms_after * leg.rms_after;
     run.undetermined[i] = classify_null_directions(i, leg, g);
-    run.converged = run.converged && leg.converged;
   }
   run.rms_before = std::sqrt(before2 / kLegs);
   run.rms_after = std::sqrt(after2 / kLegs);
@@ -90,15 +89,19 @@ CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurem
         run.down_weighted.push_back(
             {n, i, run.fit.legs[i].residuals_after[n], run.fit.legs[i].robust_weights[n]});
   if (validation) {
+    // The calibrated model sees the validation poses through the fitted frames.
+    std::vector<Measurement> in_base = *validation;
+    if (run.fit.frames)
+      for (Measurement& m : in_base) m.base_T_platform = measured_in_base(m, &*run.fit.frames);
     CalibrationValidation v;
     v.poses = static_cast<int>(validation->size());
     for (int i = 0; i < kLegs; ++i) {
       v.nominal[i] = leg_residuals(g, readings.offset[i], readings.gain[i], i, *validation);
       v.calibrated[i] =
-          leg_residuals(run.fit.geometry, run.fit.offsets[i], run.fit.gains[i], i, *validation);
+          leg_residuals(run.fit.geometry, run.fit.offsets[i], run.fit.gains[i], i, in_base);
     }
     v.pose_nominal = pose_errors(g, readings.offset, readings.gain, *validation);
-    v.pose_calibrated = pose_errors(run.fit.geometry, run.fit.offsets, run.fit.gains, *validation);
+    v.pose_calibrated = pose_errors(run.fit.geometry, run.fit.offsets, run.fit.gains, in_base);
     run.validation = v;
   }
   return run;

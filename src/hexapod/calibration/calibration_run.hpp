@@ -7,8 +7,9 @@
 //   angle     = angle of R_fk R_k^T                                    rad
 //
 // with T_k = (R_k, t_k) the measured pose and T_fk the pose forward kinematics gives for the
-// lengths o_i + g_i reading_ik, started at T_k (core/forward_kinematics.hpp). SI units; legs and
-// poses 0-based.
+// lengths o_i + g_i reading_ik, started at T_k (core/forward_kinematics.hpp); with fitted frames
+// T_k is the measured pose through them (measured_in_base) for the calibrated model. SI units; legs
+// and poses 0-based.
 #pragma once
 
 #include <array>

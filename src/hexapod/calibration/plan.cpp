@@ -37,7 +37,7 @@ LegModel leg_model(const CalibrationOptions& options, int leg) {
 }
 
 // Columns: j_ik over the poses (free rows only), see the header.
-Eigen::MatrixXd data_rows(const Geometry<double>& g, double offset, double gain, int leg,
+Eigen::MatrixXd data_rows(const Geometry<double>& g, double offset, int leg,
                           const std::vector<Pose<double>>& poses, const LegModel& model,
                           double reading_sigma) {
   Eigen::MatrixXd rows(static_cast<int>(model.columns.size()), static_cast<int>(poses.size()));
@@ -51,7 +51,7 @@ Eigen::MatrixXd data_rows(const Geometry<double>& g, double offset, double gain,
     const Vec3<double> n = leg_base / length;
     const Vec3<double> n_platform = pose.rotation.transpose() * n;
     Eigen::Matrix<double, kLegParameters, 1> full;
-    full << -n, n_platform, -1, -(length - offset) / gain;
+    full << -n, n_platform, -1, -(length - offset);  // the gain as its ratio to the nominal
     for (std::size_t c = 0; c < model.columns.size(); ++c)
       rows(static_cast<int>(c), static_cast<int>(k)) = full[model.columns[c]] / reading_sigma;
   }
@@ -135,8 +135,8 @@ std::array<LegUncertainty, kLegs> predict_calibration(
       out[i].free = model.free;
       continue;
     }
-    const Eigen::MatrixXd data = data_rows(nominal, nominal_offsets[i], nominal_gains[i], i, poses,
-                                           model, options.reading_sigma);
+    const Eigen::MatrixXd data =
+        data_rows(nominal, nominal_offsets[i], i, poses, model, options.reading_sigma);
     out[i] = leg_uncertainty(stacked_jacobian(data, model), model.free);
   }
   return out;
@@ -169,8 +169,7 @@ CalibrationPlan plan_calibration(const Geometry<double>& nominal,
     const LegModel model = leg_model(options, i);
     if (model.columns.empty()) continue;
     LegSearch s;
-    s.rows = data_rows(nominal, nominal_offsets[i], nominal_gains[i], i, candidates, model,
-                       options.reading_sigma);
+    s.rows = data_rows(nominal, nominal_offsets[i], i, candidates, model, options.reading_sigma);
     s.ridge = kRidge * s.rows.squaredNorm() / n;
     s.prior = Eigen::MatrixXd(model.prior.asDiagonal());
     // The exchange drops the ridge unless one pose less could leave M singular: near a

@@ -3,8 +3,9 @@
 // (docs/calibration.md, "Planning the poses").
 //
 // clang-format off
-//   row of leg i at pose k   j_ik = [-n^T, (R_k^T n)^T, -1, -r_ik] / reading_sigma   (free columns)
-//                            n = (t_k + R_k b_i - a_i) / L_ik,   r_ik = (L_ik - o_i) / g_i nominal
+//   row of leg i at pose k   j_ik = [-n^T, (R_k^T n)^T, -1, -(L_ik - o_i)] / reading_sigma   (free
+//                            columns; the gain as its ratio to the nominal, as calibrate fits it)
+//                            n = (t_k + R_k b_i - a_i) / L_ik
 //   information              M_i = sum_{k in S} j_ik j_ik^T + P_i,   P_i = diag(1 / sigma_prior^2)
 //   criterion (D-optimal)    maximise sum_i log det M_i;   predicted covariance M_i^-1
 // clang-format on

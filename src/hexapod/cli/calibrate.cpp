@@ -28,7 +28,10 @@ struct CalibrateOptions {
   std::string validate;
   CalibrationModelOptions model;
   std::string loss = "none";
-  std::string loss_scale = "100 um";
+  std::string loss_scale = "auto";
+  bool fit_frames = false;
+  bool a_priori_sigmas = false;
+  int max_iterations = CalibrationOptions{}.max_iterations;
   bool json = false;
   OutputOptions output;
 };
@@ -44,8 +47,11 @@ int run_calibrate(const CalibrateOptions& o) {
   const LoadedDesign loaded = load_design({o.design, {}});
   CalibrationOptions options = calibration_options(o.model);  // the options first, then the data
   options.loss = loss_option(o.loss);
-  options.loss_scale =
-      option_quantity("--loss-scale", o.loss_scale, static_cast<int>(io::Dimension::kLength));
+  if (o.loss_scale != "auto")
+    options.loss_scale =
+        option_quantity("--loss-scale", o.loss_scale, static_cast<int>(io::Dimension::kLength));
+  options.fit_frames = o.fit_frames;
+  options.max_iterations = o.max_iterations;
   const std::string data_text = io::read_input_bytes(o.data, io::TextFormat::kCsv);
   const io::MetrologyData data = io::read_metrology_text(data_text, o.data);
   std::vector<io::InputRecord> inputs = {loaded.input, io::file_input("data", o.data, data_text)};
@@ -63,10 +69,11 @@ int run_calibrate(const CalibrateOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw io::InputError(o.data + ": " + e.what());
   }
-  const io::CalibrationContext context{loaded.origin,   calibration_model_text(o.model),
-                                       o.model.noise,   options.loss,
-                                       o.loss_scale,    o.validate,
-                                       this_run(inputs)};
+  io::CalibrationContext context{loaded.origin,   calibration_model_text(o.model),
+                                 o.model.noise,   options.loss,
+                                 o.loss_scale,    o.validate,
+                                 this_run(inputs)};
+  context.a_priori_sigmas = o.a_priori_sigmas;
   const std::string text = io::calibration_text(loaded.design, data, run, context);
   const std::string json = io::calibration_json(loaded.design, data, run, context).dump(2) + "\n";
   if (!o.output.dir.empty()) {
@@ -95,8 +102,19 @@ void setup_calibrate(CLI::App& app, Command* command) {
   sub->add_option("--validate", options->validate, "other metrology data to validate on (CSV)");
   add_calibration_model_options(*sub, options->model);
   sub->add_option("--loss", options->loss, "none, huber or cauchy")->capture_default_str();
-  sub->add_option("--loss-scale", options->loss_scale, "where the robust loss bends")
+  sub->add_option("--loss-scale", options->loss_scale,
+                  "where the robust loss bends: a length, or auto (2.5 robust spreads of the "
+                  "least-squares residuals)")
       ->capture_default_str();
+  sub->add_flag("--fit-frames", options->fit_frames,
+                "also fit the metrology frame in the base frame and the measured frame in the "
+                "platform frame (6 + 6 parameters)");
+  sub->add_flag("--a-priori-sigmas", options->a_priori_sigmas,
+                "report the sigmas for the stated --noise, not scaled by the residuals");
+  sub->add_option("--max-iterations", options->max_iterations,
+                  "the iteration limit of each solver stage")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   sub->add_flag("--json", options->json, "print the result as JSON");
   add_output_options(*sub, options->output,
                      "design.yaml (calibrated, explicit joints), calibrate.txt, calibrate.json, "

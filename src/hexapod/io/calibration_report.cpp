@@ -1,5 +1,6 @@
 #include "hexapod/io/calibration_report.hpp"
 
+#include <cmath>
 #include <sstream>
 #include <vector>
 
@@ -32,6 +33,30 @@ const char* loss_name(Loss loss) {
   return "none";
 }
 
+// "the residuals are 236x the stated 1 um noise (variance factor 5.57e+04): sigmas scaled by it"
+std::string noise_text(const CalibrationRun& run, const CalibrationContext& context) {
+  const double vf = run.fit.variance_factor;
+  if (!std::isfinite(vf))
+    return "noise: the variance factor is n/a (no more residuals than parameters): sigmas are "
+           "for the stated " +
+           context.noise;
+  return "noise: the residuals are " + significant(std::sqrt(vf), 3) + "x the stated " +
+         context.noise + " (variance factor " + significant(vf, 3) + "): " +
+         (context.a_priori_sigmas ? "sigmas are for the stated noise (--a-priori-sigmas)"
+                                  : "sigmas scaled by it");
+}
+
+// "loss huber at 590.1 um (2.5 robust spreads of the least-squares residuals, 236.0 um)"
+std::string loss_text(const CalibrationRun& run, const CalibrationContext& context) {
+  if (context.loss == Loss::kNone) return "loss none";
+  const std::string at =
+      std::string("loss ") + loss_name(context.loss) + " at " + length_text(run.fit.loss_scale);
+  if (!run.fit.loss_scale_from_data) return at;
+  return at + " (" + significant(kLossScaleSpreads, 3) +
+         " robust spreads of the least-squares residuals, " + length_text(run.fit.robust_spread) +
+         ")";
+}
+
 // "pose P7 (line 9), leg 3: residual 412.05 um, weight 0.243"
 std::string down_weighted_text(const MetrologyData& data, const DownWeightedPose& d) {
   const MetrologyRow& row = data.rows[d.pose];
@@ -46,10 +71,29 @@ std::vector<std::string> down_weighted_lines(const MetrologyData& data, const Ca
   return lines;
 }
 
+// "metrology frame z 0.71, leg 2 offset -0.70": a coupled direction's components.
+std::string coupled_components(const std::vector<CoupledComponent>& components) {
+  std::string text;
+  for (const CoupledComponent& c : components) {
+    if (!text.empty()) text += ", ";
+    if (c.block < kLegs)
+      text += "leg " + std::to_string(c.block + 1) + " " + leg_parameter_name(c.parameter);
+    else
+      text += std::string(c.block == kMetrologyFrameBlock ? "metrology" : "measured") + " frame " +
+              frame_parameter_name(c.parameter);
+    text += ' ';
+    text += fixed(c.value, 2);
+  }
+  return text;
+}
+
 std::vector<std::string> undetermined_lines(const CalibrationRun& run) {
   std::vector<std::string> lines;
   for (const std::vector<NullDirection>& leg : run.undetermined)
     for (const std::string& line : undetermined_directions(leg)) lines.push_back(line);
+  for (const std::vector<CoupledComponent>& d : run.fit.coupled_null_directions)
+    lines.push_back("the frames and the legs cannot be told apart with these poses (direction: " +
+                    coupled_components(d) + ")");
   return lines;
 }
 
@@ -97,8 +141,8 @@ void residual_table(const CalibrationRun& run, std::ostream& out) {
       << "\n";
   for (int i = 0; i < kLegs; ++i)
     if (!run.fit.legs[i].converged)
-      out << wrap_text("leg " + std::to_string(i + 1) +
-                           ": the fit stopped before it converged; its values are not reliable",
+      out << wrap_text("leg " + std::to_string(i + 1) + ": the fit did not converge (" +
+                           fit_stop_text(run.fit.legs[i]) + "); its values are not reliable",
                        "  ", "    ");
   out << "\n";
 }
@@ -120,7 +164,7 @@ void change_tables(const Design& nominal, const CalibrationRun& run,
     std::vector<double> values;
     for (int i = 0; i < kLegs; ++i) {
       values.push_back(change[i][p]);
-      values.push_back(run.fit.legs[i].sigma[p]);
+      values.push_back(reported_sigma(run.fit.legs[i], p, context));
     }
     unit.push_back(p == kGain ? fixed_unit_column(kPpm, values) : length_column(values));
   }
@@ -144,12 +188,109 @@ void change_tables(const Design& nominal, const CalibrationRun& run,
   out << "parameter changes from nominal:\n";
   header();
   rows([&](int i, int p) { return change[i][p]; });
+  const bool scaled = !context.a_priori_sigmas && std::isfinite(run.fit.variance_factor);
   out << "\n"
-      << wrap_text("their 1 sigma uncertainties (a priori, for " + context.noise + " noise):", "",
-                   "  ");
+      << wrap_text(scaled
+                       ? "their 1 sigma uncertainties (scaled by the residuals, " +
+                             significant(std::sqrt(run.fit.variance_factor), 3) + "x the stated " +
+                             context.noise + " noise):"
+                       : "their 1 sigma uncertainties (a priori, for " + context.noise + " noise):",
+                   "", "  ");
   header();
-  rows([&](int i, int p) { return run.fit.legs[i].sigma[p]; });
+  rows([&](int i, int p) { return reported_sigma(run.fit.legs[i], p, context); });
   out << "\n";
+}
+
+// The two fitted frames and their 1 sigma: translation x y z, rotation Rx Ry Rz (the design's
+// platform_pose convention), one unit per kind.
+void frame_table(const FrameFit& frames, const CalibrationContext& context, std::ostream& out) {
+  const std::array<const FrameEstimate*, 2> fitted = {&frames.metrology, &frames.measured};
+  const char* names[] = {"metrology in base", "measured in platform"};
+  std::array<Vec6<double>, 2> value, sigma;
+  std::vector<double> lengths, angles;
+  for (int f = 0; f < 2; ++f) {
+    value[f] << fitted[f]->pose.translation, tip_tilt_twist_angles(fitted[f]->pose.rotation);
+    sigma[f] = context.a_priori_sigmas ? fitted[f]->sigma : fitted[f]->sigma_scaled;
+    for (int j = 0; j < 6; ++j) (j < 3 ? lengths : angles).push_back(value[f][j]);
+    for (int j = 0; j < 6; ++j) (j < 3 ? lengths : angles).push_back(sigma[f][j]);
+  }
+  const DisplayColumn length = length_column(lengths), angle = angle_column(angles);
+  out << "frames (fitted with the legs; the joints above are in the design's frames):\n"
+      << std::string(22, ' ');
+  for (int j = 0; j < 6; ++j)
+    out << pad_left(
+        std::string(frame_parameter_name(j)) + " [" + (j < 3 ? length : angle).unit.name + "]",
+        kParameterWidth + 2);
+  out << "\n";
+  for (int f = 0; f < 2; ++f) {
+    for (const bool is_sigma : {false, true}) {
+      out << "  " << pad_right(is_sigma ? "  1 sigma" : names[f], 20);
+      for (int j = 0; j < 6; ++j)
+        out << pad_left((j < 3 ? length : angle).text(is_sigma ? sigma[f][j] : value[f][j]),
+                        kParameterWidth + 2);
+      out << "\n";
+    }
+  }
+  if (!frames.base_gauge || !frames.platform_gauge)
+    out << wrap_text(
+        "held joint coordinates fix the " +
+            std::string(!frames.base_gauge && !frames.platform_gauge ? "base and platform"
+                        : !frames.base_gauge                         ? "base"
+                                                                     : "platform") +
+            " side's frame instead of the gauge",
+        "  ", "    ");
+  out << "\n";
+}
+
+nlohmann::json frame_json(const FrameEstimate& f, const CalibrationContext& context) {
+  const Vec3<double> angles = tip_tilt_twist_angles(f.pose.rotation);
+  const Vec6<double>& sigma = context.a_priori_sigmas ? f.sigma : f.sigma_scaled;
+  nlohmann::json t = nlohmann::json::array(), r = nlohmann::json::array(),
+                 st = nlohmann::json::array(), sr = nlohmann::json::array();
+  for (int j = 0; j < 3; ++j) {
+    t.push_back(f.pose.translation[j] / units::kMm);
+    r.push_back(angles[j] / units::kDeg);
+    st.push_back(sigma[j] / units::kMm);
+    sr.push_back(sigma[3 + j] / units::kDeg);
+  }
+  return {{"translation_mm", t},
+          {"rotation_deg", r},
+          {"sigma", {{"translation_mm", st}, {"rotation_deg", sr}}}};
+}
+
+const char* fit_stop_key(FitStop stop) {
+  switch (stop) {
+    case FitStop::kConvergedAtLimit:
+      return "converged at the iteration limit";
+    case FitStop::kIterationLimit:
+      return "iteration limit";
+    case FitStop::kFailure:
+      return "failure";
+    case FitStop::kConverged:
+      break;
+  }
+  return "converged";
+}
+
+nlohmann::json legs_json(const CalibrationRun& run) {
+  nlohmann::json legs = nlohmann::json::array();
+  for (int i = 0; i < kLegs; ++i) {
+    const LegCalibration& leg = run.fit.legs[i];
+    const std::string reason = fit_stop_text(leg);
+    legs.push_back({{"leg", i + 1},
+                    {"converged", leg.converged},
+                    {"stop", fit_stop_key(leg.stop)},
+                    {"reason", reason.empty() ? nlohmann::json() : nlohmann::json(reason)},
+                    {"iterations", leg.iterations},
+                    {"variance_factor", std::isfinite(leg.variance_factor)
+                                            ? nlohmann::json(leg.variance_factor)
+                                            : nlohmann::json()},
+                    {"rms_before_mm", leg.rms_before / units::kMm},
+                    {"rms_after_mm", leg.rms_after / units::kMm},
+                    {"max_before_mm", leg.max_before / units::kMm},
+                    {"max_after_mm", leg.max_after / units::kMm}});
+  }
+  return legs;
 }
 
 void validation_lines(const CalibrationValidation& v, const CalibrationContext& context,
@@ -203,6 +344,30 @@ nlohmann::json pose_error_json(const PoseErrorSummary& e) {
 
 }  // namespace
 
+double reported_sigma(const LegCalibration& leg, int parameter, const CalibrationContext& context) {
+  return context.a_priori_sigmas || !std::isfinite(leg.sigma_scaled[parameter])
+             ? leg.sigma[parameter]
+             : leg.sigma_scaled[parameter];
+}
+
+std::string fit_stop_text(const LegCalibration& leg) {
+  switch (leg.stop) {
+    case FitStop::kConverged:
+      return "";
+    case FitStop::kConvergedAtLimit:
+      return "stopped at the iteration limit after " + std::to_string(leg.iterations) +
+             " iterations, its last step " + length_text(leg.last_step) + " below " +
+             significant(kConvergedStepSigmas, 3) + " of the smallest sigma: counted as converged";
+    case FitStop::kIterationLimit:
+      return "stopped at the iteration limit after " + std::to_string(leg.iterations) +
+             " iterations, still moving (last step " + length_text(leg.last_step) +
+             "); raise --max-iterations, or with a robust loss a larger --loss-scale";
+    case FitStop::kFailure:
+      return "the solver failed: " + leg.status;
+  }
+  return "";
+}
+
 std::string calibration_text(const Design& nominal, const MetrologyData& data,
                              const CalibrationRun& run, const CalibrationContext& context) {
   std::ostringstream out;
@@ -210,13 +375,15 @@ std::string calibration_text(const Design& nominal, const MetrologyData& data,
                        std::to_string(run.poses) + " poses)",
                    "", "  ")
       << provenance_text(context.provenance, "")
-      << wrap_text("model: |t + R b_i - a_i| = offset_i + gain_i reading_i; " + context.model +
-                       "; loss " + loss_name(context.loss) +
-                       (context.loss == Loss::kNone ? "" : " at " + context.loss_scale),
+      << wrap_text("model: |t + R b_i - a_i| = offset_i + gain_i reading_i" +
+                       std::string(run.fit.frames ? " (t, R the measured pose in the fitted frames)"
+                                                  : "") +
+                       "; " + context.model + "; " + loss_text(run, context),
                    "", "  ")
-      << "\n";
+      << wrap_text(noise_text(run, context), "", "  ") << "\n";
   residual_table(run, out);
   change_tables(nominal, run, context, out);
+  if (run.fit.frames) frame_table(*run.fit.frames, context, out);
   const std::vector<std::string> outliers = down_weighted_lines(data, run);
   if (!outliers.empty()) {
     out << "down-weighted by the " << loss_name(context.loss) << " loss (weight < "
@@ -247,6 +414,24 @@ nlohmann::json calibration_json(const Design& nominal, const MetrologyData& data
   json["poses"] = run.poses;
   json["residual_rms_mm"] = {{"before", run.rms_before / units::kMm},
                              {"after", run.rms_after / units::kMm}};
+  const double vf = run.fit.variance_factor;
+  json["noise"] = {
+      {"stated", context.noise},
+      {"variance_factor", std::isfinite(vf) ? nlohmann::json(vf) : nlohmann::json()},
+      {"residual_over_noise", std::isfinite(vf) ? nlohmann::json(std::sqrt(vf)) : nlohmann::json()},
+      {"sigmas", context.a_priori_sigmas || !std::isfinite(vf) ? "a priori" : "scaled"}};
+  json["loss"] = {
+      {"name", loss_name(context.loss)},
+      {"scale_mm", context.loss == Loss::kNone ? nlohmann::json()
+                                               : nlohmann::json(run.fit.loss_scale / units::kMm)},
+      {"scale_from_data", context.loss != Loss::kNone && run.fit.loss_scale_from_data},
+      {"robust_spread_mm", run.fit.robust_spread / units::kMm}};
+  json["converged"] = run.converged;
+  json["legs"] = legs_json(run);
+  json["frames"] = run.fit.frames
+                       ? nlohmann::json{{"base", frame_json(run.fit.frames->metrology, context)},
+                                        {"platform", frame_json(run.fit.frames->measured, context)}}
+                       : nlohmann::json();
   nlohmann::json base = nlohmann::json::array(), platform = nlohmann::json::array(),
                  offsets = nlohmann::json::array(), gains = nlohmann::json::array();
   nlohmann::json sigma_base = nlohmann::json::array(), sigma_platform = nlohmann::json::array(),
@@ -256,11 +441,11 @@ nlohmann::json calibration_json(const Design& nominal, const MetrologyData& data
     platform.push_back(mm_triple(leg.b_platform));
     offsets.push_back(leg.offset / units::kMm);
     gains.push_back(leg.gain);
-    sigma_base.push_back(mm_triple(Vec3<double>(leg.sigma[kAx], leg.sigma[kAy], leg.sigma[kAz])));
-    sigma_platform.push_back(
-        mm_triple(Vec3<double>(leg.sigma[kBx], leg.sigma[kBy], leg.sigma[kBz])));
-    sigma_offsets.push_back(leg.sigma[kOffset] / units::kMm);
-    sigma_gains.push_back(leg.sigma[kGain]);
+    const auto sigma = [&](int p) { return reported_sigma(leg, p, context); };
+    sigma_base.push_back(mm_triple(Vec3<double>(sigma(kAx), sigma(kAy), sigma(kAz))));
+    sigma_platform.push_back(mm_triple(Vec3<double>(sigma(kBx), sigma(kBy), sigma(kBz))));
+    sigma_offsets.push_back(sigma(kOffset) / units::kMm);
+    sigma_gains.push_back(sigma(kGain));
   }
   json["base_joints_mm"] = base;
   json["platform_joints_mm"] = platform;

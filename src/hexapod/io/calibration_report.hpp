@@ -5,8 +5,10 @@
 // residuals and the focal-plane pose error of both models; as text at most 100 columns wide
 // (lengths and angles in units that read well, io/display_columns.hpp), as JSON (lengths in mm,
 // pose errors in um and arcsec)
-//   {design, data, poses, residual_rms_mm: {before, after}, base_joints_mm, platform_joints_mm,
-//    offsets_mm, gains, sigma: {...}, undetermined, outliers, validation: {data, legs, pose_error}}
+//   {design, data, poses, residual_rms_mm: {before, after}, noise, loss, legs, frames,
+//    base_joints_mm, platform_joints_mm, offsets_mm, gains, sigma: {...}, undetermined, outliers,
+//    validation: {data, legs, pose_error}}
+// (docs/formats.md, "calibrate --json", key by key)
 // (io/calibration_results.hpp writes them, with the figure of io/calibration_figures.hpp).
 #pragma once
 
@@ -28,7 +30,17 @@ struct CalibrationContext {
   std::string loss_scale;      // as the user gave it: "100 um"
   std::string validation;      // the validation data's file; empty: none
   RunProvenance provenance{};  // the inputs read, the overrides, the command, version, revision
+  // Report the a priori sigmas (for the stated noise) instead of those scaled by the variance
+  // factor.
+  bool a_priori_sigmas = false;
 };
+
+// The 1-sigma of a leg's parameter as the report gives it: scaled by the variance factor unless
+// context.a_priori_sigmas.
+double reported_sigma(const LegCalibration& leg, int parameter, const CalibrationContext& context);
+
+// Why a leg's fit did not converge, in words; empty when it converged at once.
+std::string fit_stop_text(const LegCalibration& leg);
 
 std::string calibration_text(const Design& nominal, const MetrologyData& data,
                              const CalibrationRun& run, const CalibrationContext& context);
