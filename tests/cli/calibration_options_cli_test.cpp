@@ -30,6 +30,26 @@ TEST(CalibrationOptionsCli, HeldParametersAndPriorsReachTheModel) {
   EXPECT_NE(r.out.find("held"), std::string::npos);
 }
 
+// The gain prior is relative to the nominal gain: a bare fraction, or in ppm or %.
+TEST(CalibrationOptionsCli, TheGainPriorIsARatio) {
+  const std::string plan = "plan-calibration " + kDesign + " --poses 20 --fit-gains";
+  for (const char* prior : {"'100 ppm'", "0.01%", "1e-4"}) {
+    const CommandResult r = run_hexapod(plan + " --gain-prior " + prior);
+    EXPECT_EQ(r.status, 0) << prior << "\n" << r.err;
+  }
+  const CommandResult split = run_hexapod(plan + " --gain-prior 100 ppm");
+  EXPECT_EQ(split.status, 2);
+  EXPECT_NE(split.err.find("the value of --gain-prior is split over two arguments ('100' 'ppm')"),
+            std::string::npos)
+      << split.err;
+  const CommandResult length = run_hexapod(plan + " --gain-prior 3mm");
+  EXPECT_EQ(length.status, 2);
+  EXPECT_NE(length.err.find("--gain-prior 3mm: unit 'mm' is a length, not a bare number (or a "
+                            "ratio in %, ppm)"),
+            std::string::npos)
+      << length.err;
+}
+
 TEST(CalibrationOptionsCli, BadOptionsNameThemselvesInBothCommands) {
   for (const std::string& command : {std::string("plan-calibration ") + kDesign + " --poses 20",
                                      std::string("calibrate ") + kDesign + " /nonexistent.csv"}) {

@@ -662,8 +662,8 @@ TEST(ProblemLoaderErrorTest, BadWeights) {
   EXPECT_TRUE(
       Contains(with("nan"), "p.yaml:7:43: objective.maximize[1].weight: value is not finite"));
   EXPECT_TRUE(Contains(with("1 Hz"),
-                       "p.yaml:7:43: objective.maximize[1].weight: unexpected 'Hz' "
-                       "after the number"));
+                       "p.yaml:7:43: objective.maximize[1].weight: unit 'Hz' is a frequency, "
+                       "not a bare number"));
 }
 
 TEST(ProblemLoaderErrorTest, BadWeightedSums) {
@@ -720,8 +720,8 @@ TEST(ProblemLoaderErrorTest, MetricBoundInTheMetricsUnit) {
                        "p.yaml:9:33: constraints[1].min: unit 'Hz' is a frequency, not a length"));
   EXPECT_TRUE(
       Contains(error_of(kBase + "constraints:\n  - {metric: max_force_per_weight, max: 0.5 N}\n"),
-               "p.yaml:9:41: constraints[1].max: unexpected 'N' after the number: expected a bare "
-               "number"));
+               "p.yaml:9:41: constraints[1].max: unit 'N' is a force, not a bare number (or a "
+               "ratio in %, ppm)"));
 }
 
 // --- Errors: what the constraints and metrics need ---------------------------------------------

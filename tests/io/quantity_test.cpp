@@ -111,6 +111,44 @@ TEST(QuantityTest, DimensionlessIsABareNumber) {
   expect_si(" -2e3 ", kDimensionless, -2000.0);
 }
 
+TEST(QuantityTest, DimensionlessMayBeARatioInPercentOrPpm) {
+  expect_si("100 ppm", kDimensionless, 1e-4);
+  expect_si("0.01 %", kDimensionless, 1e-4);
+  expect_si("5%", kDimensionless, 0.05);
+  expect_si("-250ppm", kDimensionless, -2.5e-4);
+  EXPECT_EQ(parse_quantity("100 ppm", kDimensionless), parse_quantity("0.01 %", kDimensionless));
+}
+
+TEST(QuantityTest, ReadingsAndGainsInRevolutionsAndCounts) {
+  expect_si("12.5 rev", kRevolutions, 12.5);
+  expect_si("250000 count", kCounts, 250000.0);
+  expect_si("75.69 mm/rev", kLengthPerRevolution, 0.07569);
+  expect_si("500 um/rev", kLengthPerRevolution, 5e-4);
+  expect_si("0.005 m/rev", kLengthPerRevolution, 0.005);
+  expect_si("50 nm/count", kLengthPerCount, 5e-8);
+  expect_si("0.2 um/count", kLengthPerCount, 2e-7);
+  expect_si("1e-4 mm/count", kLengthPerCount, 1e-7);
+  expect_si("2 \u00B5m/rev", kLengthPerRevolution, 2e-6);
+}
+
+TEST(QuantityTest, AGainOfTheWrongKindSaysWhichItIs) {
+  EXPECT_EQ(error_of("1.2", kLengthPerRevolution),
+            "missing unit: expected a length per revolution such as '75.69 mm/rev' (units: m/rev, "
+            "mm/rev, um/rev)");
+  EXPECT_EQ(error_of("50 nm/count", kLengthPerRevolution),
+            "unit 'nm/count' is a length per count, not a length per revolution (units: m/rev, "
+            "mm/rev, um/rev)");
+  EXPECT_EQ(error_of("75.69 mm/rev", kDimensionless),
+            "unit 'mm/rev' is a length per revolution, not a bare number (or a ratio in %, ppm)");
+  EXPECT_EQ(error_of("3 mm", kLengthPerCount),
+            "unit 'mm' is a length, not a length per count (units: mm/count, um/count, nm/count)");
+  EXPECT_EQ(error_of("100 ppm", kLength),
+            "unit 'ppm' is a ratio, not a length (units: m, cm, mm, um, nm, in)");
+  EXPECT_EQ(error_of("3 furlong", kDimensionless),
+            "unexpected 'furlong' after the number: expected a bare number such as '0.3' (or a "
+            "ratio in %, ppm)");
+}
+
 TEST(QuantityTest, SpacingSignsAndExponents) {
   expect_si("612.5mm", kLength, 0.6125);
   expect_si(" 5 um ", kLength, 5e-6);
@@ -177,7 +215,8 @@ TEST(QuantityTest, Underflow) {
 
 TEST(QuantityTest, TrailingTextIsAnError) {
   EXPECT_TRUE(Contains(error_of("12 mm x", kLength), "unknown unit 'mm x'"));
-  EXPECT_TRUE(Contains(error_of("12 mm", kDimensionless), "unexpected 'mm' after the number"));
+  EXPECT_TRUE(Contains(error_of("12 mm x", kDimensionless), "unexpected 'mm x' after the number"));
+  EXPECT_TRUE(Contains(error_of("12 mm", kDimensionless), "unit 'mm' is a length, not a bare"));
 }
 
 TEST(QuantityTest, DimensionNames) {
@@ -188,6 +227,10 @@ TEST(QuantityTest, DimensionNames) {
   EXPECT_EQ(dimension_name(kPressure), "a pressure");
   EXPECT_EQ(dimension_name(kArea), "an area");
   EXPECT_EQ(dimension_name(kFrequency), "a frequency");
+  EXPECT_EQ(dimension_name(kRevolutions), "a number of revolutions");
+  EXPECT_EQ(dimension_name(kCounts), "a number of counts");
+  EXPECT_EQ(dimension_name(kLengthPerRevolution), "a length per revolution");
+  EXPECT_EQ(dimension_name(kLengthPerCount), "a length per count");
   EXPECT_EQ(dimension_name(kDimensionless), "a bare number");
 }
 

@@ -477,7 +477,7 @@ TEST(RequirementsErrorTest, WrongDimension) {
                "req.yaml:5:12: tolerances.theta_x: unit 'um' is a length, not an angle"));
   EXPECT_TRUE(Contains(
       error_of("name: t\nconditioning:\n  source: note\n  basis: b\n  max_condition: 50 mm\n"),
-      "req.yaml:5:18: conditioning.max_condition: unexpected 'mm' after the number"));
+      "req.yaml:5:18: conditioning.max_condition: unit 'mm' is a length, not a bare number"));
 }
 
 TEST(RequirementsErrorTest, NotFinite) {

@@ -38,12 +38,14 @@ bool is_number(std::string_view text) {
   return !text.empty() && error == std::errc() && end == text.data() + text.size();
 }
 
-// Whether "NUMBER" then "UNIT" as two arguments make one quantity of some dimension.
+// Whether "NUMBER" then "UNIT" as two arguments make one quantity of some dimension, a ratio in %
+// or ppm included (joined with a space, so that "20" "5" are not read as "205").
 bool makes_quantity(std::string_view number, std::string_view unit) {
   if (!is_number(number) || unit.empty() || unit[0] == '-') return false;
-  for (int d = 0; d < static_cast<int>(io::Dimension::kDimensionless); ++d) {
+  for (int d = 0; d <= static_cast<int>(io::Dimension::kDimensionless); ++d) {
     try {
-      io::parse_quantity(std::string(number) + std::string(unit), static_cast<io::Dimension>(d));
+      io::parse_quantity(std::string(number) + " " + std::string(unit),
+                         static_cast<io::Dimension>(d));
       return true;
     } catch (const io::QuantityError&) {
     }

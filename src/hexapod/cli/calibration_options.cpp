@@ -41,7 +41,10 @@ void add_calibration_model_options(CLI::App& command, CalibrationModelOptions& o
       .add_option("--offset-prior", options.offset_prior,
                   "1 sigma of each offset about nominal (0: no prior)")
       ->capture_default_str();
-  command.add_option("--gain-prior", options.gain_prior, "1 sigma of each gain about nominal")
+  command
+      .add_option("--gain-prior", options.gain_prior,
+                  "1 sigma of each gain about nominal, relative to it: 100 ppm, 0.01 % or 1e-4 "
+                  "(0: no prior)")
       ->capture_default_str();
   command.add_option("--hold", options.hold, "hold LEG.PARAMETER at nominal, e.g. 3.offset");
 }

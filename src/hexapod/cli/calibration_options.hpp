@@ -1,7 +1,7 @@
 // The calibration-model options that `calibrate` and `plan-calibration` share: --fit-gains,
-// --noise (1 sigma of a leg-length residual), --joint-prior, --offset-prior, --gain-prior and
-// --hold LEG.PARAMETER, turned into calibration/fit.hpp's CalibrationOptions, and echoed in words
-// as the user gave them.
+// --noise (1 sigma of a leg-length residual), --joint-prior, --offset-prior, --gain-prior (relative
+// to the nominal gain: "100 ppm", "0.01 %" or a bare fraction) and --hold LEG.PARAMETER, turned
+// into calibration/fit.hpp's CalibrationOptions, and echoed in words as the user gave them.
 #pragma once
 
 #include <CLI/CLI.hpp>

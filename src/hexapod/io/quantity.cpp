@@ -71,9 +71,21 @@ constexpr Unit kUnits[] = {
     {"kg m2", kInertia, 1, 1},
     {"kg mm^2", kInertia, 1, 1e6},
     {"kg*mm^2", kInertia, 1, 1e6},
+    {"rev", kRevolutions, 1, 1},
+    {"count", kCounts, 1, 1},
+    {"m/rev", kLengthPerRevolution, 1, 1},
+    {"mm/rev", kLengthPerRevolution, 1, 1e3},
+    {"um/rev", kLengthPerRevolution, 1, 1e6},
+    {"mm/count", kLengthPerCount, 1, 1e3},
+    {"um/count", kLengthPerCount, 1, 1e6},
+    {"nm/count", kLengthPerCount, 1, 1e9},
+    {"%", kDimensionless, 1, 1e2},
+    {"ppm", kDimensionless, 1, 1e6},
 };
 
-std::string_view example(Dimension dimension) {
+}  // namespace
+
+std::string_view quantity_example(Dimension dimension) {
   switch (dimension) {
     case kLength:
       return "612.5 mm";
@@ -93,11 +105,21 @@ std::string_view example(Dimension dimension) {
       return "150 N/um";
     case kInertia:
       return "900 kg m^2";
+    case kRevolutions:
+      return "12.5 rev";
+    case kCounts:
+      return "250000 count";
+    case kLengthPerRevolution:
+      return "75.69 mm/rev";
+    case kLengthPerCount:
+      return "50 nm/count";
     case kDimensionless:
       return "0.3";
   }
   return "";
 }
+
+namespace {
 
 // "m, cm, mm, um, nm, in": the units of a dimension.
 std::string unit_list(Dimension dimension) {
@@ -110,12 +132,13 @@ std::string unit_list(Dimension dimension) {
   return list;
 }
 
-// "expected a length such as '612.5 mm' (units: m, cm, mm, um, nm, in)"
+// "expected a length such as '612.5 mm' (units: m, cm, mm, um, nm, in)"; "expected a bare
+// number such as '0.3' (or a ratio in %, ppm)".
 std::string expectation(Dimension dimension) {
-  std::string text = "expected " + std::string(dimension_name(dimension)) + " such as '" +
-                     std::string(example(dimension)) + "'";
-  if (dimension != kDimensionless) text += " (units: " + unit_list(dimension) + ")";
-  return text;
+  return "expected " + std::string(dimension_name(dimension)) + " such as '" +
+         std::string(quantity_example(dimension)) + "'" +
+         (dimension == kDimensionless ? " (or a ratio in " : " (units: ") + unit_list(dimension) +
+         ")";
 }
 
 // The micro sign (U+00B5) and the Greek mu (U+03BC) look alike; both mean the "u" prefix.
@@ -175,6 +198,14 @@ std::string_view dimension_name(Dimension dimension) {
       return "a stiffness";
     case kInertia:
       return "a moment of inertia";
+    case kRevolutions:
+      return "a number of revolutions";
+    case kCounts:
+      return "a number of counts";
+    case kLengthPerRevolution:
+      return "a length per revolution";
+    case kLengthPerCount:
+      return "a length per count";
     case kDimensionless:
       return "a bare number";
   }
@@ -186,21 +217,24 @@ double parse_quantity(std::string_view text, Dimension dimension) {
   if (trimmed.empty()) throw QuantityError("missing value: " + expectation(dimension));
   const auto [number, rest] = parse_number(trimmed);
   const std::string_view symbol = trim(rest);
-  if (dimension == kDimensionless) {
-    if (!symbol.empty())
-      throw QuantityError("unexpected " + quote_value(symbol) +
-                          " after the number: " + expectation(dimension));
-    return number;
+  if (symbol.empty()) {
+    if (dimension == kDimensionless) return number;
+    throw QuantityError("missing unit: " + expectation(dimension));
   }
-  if (symbol.empty()) throw QuantityError("missing unit: " + expectation(dimension));
   const Unit* unit = find_unit(ascii_micro(symbol));
+  if (unit == nullptr && dimension == kDimensionless)
+    throw QuantityError("unexpected " + quote_value(symbol) +
+                        " after the number: " + expectation(dimension));
   if (unit == nullptr)
     throw QuantityError("unknown unit " + quote_value(symbol) + ": " + expectation(dimension));
   if (unit->dimension != dimension)
     throw QuantityError("unit " + quote_value(symbol) + " is " +
-                        std::string(dimension_name(unit->dimension)) + ", not " +
-                        std::string(dimension_name(dimension)) +
-                        " (units: " + unit_list(dimension) + ")");
+                        (unit->dimension == kDimensionless
+                             ? std::string("a ratio")
+                             : std::string(dimension_name(unit->dimension))) +
+                        ", not " + std::string(dimension_name(dimension)) +
+                        (dimension == kDimensionless ? " (or a ratio in " : " (units: ") +
+                        unit_list(dimension) + ")");
   const double value_si = number * unit->numerator / unit->denominator;
   if (!std::isfinite(value_si))
     throw QuantityError("value is not finite: " + quote_value(trimmed) + " overflows a double");
