@@ -117,6 +117,7 @@ hexapod_add_tests(
           problem_loader_test.cpp
           quantity_test.cpp
           quoted_test.cpp
+          reading_units_test.cpp
           reproduction_doc_test.cpp
           reproduction_results_test.cpp
           requirements_loader_test.cpp

@@ -170,6 +170,68 @@ TEST(DesignReadingsLoader, OffsetsAndGainsOneOrSix) {
   for (int i = 0; i < kLegs; ++i) EXPECT_DOUBLE_EQ(d.readings.gain[i], 1.0002);
 }
 
+TEST(DesignReadingsLoader, ReadingsInRevolutionsTakeGainsInALengthPerRevolution) {
+  const Design d = load(
+      "readings:\n  unit: rev\n  offset: 650 mm\n"
+      "  gain: [75.69 mm/rev, 75.7 mm/rev, 0.07568 m/rev, 75690 um/rev, 75.69 mm/rev, 76 "
+      "mm/rev]\n");
+  EXPECT_EQ(d.readings.unit, ReadingUnit::kRevolution);
+  EXPECT_DOUBLE_EQ(d.readings.offset[0], 0.65);
+  EXPECT_DOUBLE_EQ(d.readings.gain[0], 75.69e-3);
+  EXPECT_DOUBLE_EQ(d.readings.gain[2], 75.68e-3);
+  EXPECT_DOUBLE_EQ(d.readings.gain[3], 75.69e-3);
+}
+
+TEST(DesignReadingsLoader, ReadingsInCountsTakeGainsInALengthPerCount) {
+  const Design d = load("readings:\n  unit: count\n  gain: 50 nm/count\n");
+  EXPECT_EQ(d.readings.unit, ReadingUnit::kCount);
+  for (int i = 0; i < kLegs; ++i) EXPECT_DOUBLE_EQ(d.readings.gain[i], 50e-9);
+}
+
+TEST(DesignReadingsLoader, LengthReadingsKeepTheUnitTheyWereGivenIn) {
+  EXPECT_EQ(load("").readings.length_unit_m, units::kMm) << "default mm";
+  const Design um = load("readings:\n  unit: um\n  gain: 100 ppm\n");
+  EXPECT_EQ(um.readings.unit, ReadingUnit::kLength);
+  EXPECT_EQ(um.readings.length_unit_m, units::kUm);
+  EXPECT_DOUBLE_EQ(um.readings.gain[0], 1e-4) << "a gain is a bare number, or a ratio";
+  EXPECT_EQ(load("readings:\n  unit: mm\n").readings.unit, ReadingUnit::kLength);
+}
+
+TEST(DesignReadingsLoaderErrors, AGainOfTheWrongKindForTheUnitNamesTheUnit) {
+  const std::string per_rev = error_of("readings:\n  gain: 75.69 mm/rev\n");
+  EXPECT_NE(per_rev.find("t.yaml:13:9: readings.gain: unit 'mm/rev' is a length per revolution, "
+                         "not a bare number"),
+            std::string::npos)
+      << per_rev;
+  EXPECT_NE(per_rev.find("(readings.unit is mm: the readings are lengths)"), std::string::npos)
+      << per_rev;
+  const std::string bare = error_of("readings:\n  unit: rev\n  gain: 1.2\n");
+  EXPECT_NE(bare.find("t.yaml:14:9: readings.gain: missing unit: expected a length per revolution"),
+            std::string::npos)
+      << bare;
+  EXPECT_NE(bare.find("(readings.unit is rev: the readings are revolutions)"), std::string::npos)
+      << bare;
+  const std::string count = error_of(
+      "readings:\n  unit: rev\n  gain: [1 mm/rev, 1 mm/rev, 50 nm/count, 1 mm/rev, "
+      "1 mm/rev, 1 mm/rev]\n");
+  EXPECT_NE(count.find("readings.gain[3]: unit 'nm/count' is a length per count, not a length per "
+                       "revolution"),
+            std::string::npos)
+      << count;
+  const std::string missing = error_of("readings:\n  unit: count\n  offset: 1 mm\n");
+  EXPECT_NE(missing.find("t.yaml:12:1: readings: missing required key 'gain': readings in count "
+                         "need their gain, a length per count such as '50 nm/count'"),
+            std::string::npos)
+      << missing;
+  const std::string unit = error_of("readings:\n  unit: inch\n");
+  EXPECT_NE(unit.find("t.yaml:13:9: readings.unit: unknown reading unit 'inch' (units: mm, m, um, "
+                      "rev, count)"),
+            std::string::npos)
+      << unit;
+  const std::string negative = error_of("readings:\n  unit: rev\n  gain: -2 mm/rev\n");
+  EXPECT_NE(negative.find("readings.gain: must be positive"), std::string::npos) << negative;
+}
+
 TEST(DesignReadingsLoaderErrors, EachMistakeAtItsPlace) {
   const std::string unit = error_of("readings:\n  offset: 0.5\n");
   EXPECT_NE(unit.find("t.yaml:13:11: readings.offset: missing unit"), std::string::npos) << unit;

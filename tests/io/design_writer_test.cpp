@@ -11,6 +11,7 @@
 #include "hexapod/core/rotation.hpp"
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/design_loader.hpp"
+#include "hexapod/io/reading_units.hpp"
 #include "hexapod/io/yaml_document.hpp"
 #include "support/run_command.hpp"
 
@@ -90,6 +91,48 @@ TEST(DesignWriter, JointsAndReadingsRoundTrip) {
       2 * kFineLengthPrecision);
   ASSERT_TRUE(back.payload.mass && back.legs);
   EXPECT_EQ(*back.payload.mass, *start.payload.mass);
+}
+
+// Gains are written with 12 significant digits: relative 5e-12 at most.
+constexpr double kGainRelativePrecision = 5e-12;
+
+// Each reading unit is written (but for the default mm) and read back, with its gains in their
+// unit; a start whose readings were in another unit gives way to the written one.
+TEST(DesignWriter, ReadingUnitsAndTheirGainsRoundTrip) {
+  const Design start = load_design_file(kConfig);
+  struct Case {
+    const char* symbol;
+    std::array<double, kLegs> gain;
+    const char* written;  // in the file: the unit line and the first gain
+  };
+  const Case cases[] = {
+      {"rev", {75.69e-3, 75.7123456789e-3, 0.0756, 75.69e-3, 75.69e-3, 0.08}, "75.69 mm/rev"},
+      {"count", {50e-9, 50.0000123e-9, 1e-6, 5e-9, 50e-9, 50e-9}, "50 nm/count"},
+      {"um", {1, 1.0002, 0.9999, 1, 1, 1}, "[1, 1.0002"},
+      {"mm", {1, 1.0002, 0.9999, 1, 1, 1}, "[1, 1.0002"}};
+  std::string previous = support::read_file(kConfig);
+  for (const Case& c : cases) {
+    LegReadings readings;
+    set_reading_unit(c.symbol, &readings);
+    readings.offset.fill(0.65);
+    readings.gain = c.gain;
+    const std::string text =
+        joints_design_yaml(previous, "calibrated", "test", start.geometry, readings, {});
+    EXPECT_NE(text.find(c.written), std::string::npos) << c.symbol << "\n" << text;
+    const bool unit_line = std::string(c.symbol) != "mm";
+    EXPECT_EQ(text.find("unit: " + std::string(c.symbol)) != std::string::npos, unit_line)
+        << c.symbol << "\n"
+        << text;
+    const Design back = load_design_text(text, "calibrated.yaml");
+    EXPECT_EQ(back.readings.unit, readings.unit) << c.symbol;
+    EXPECT_EQ(back.readings.length_unit_m, readings.length_unit_m) << c.symbol;
+    for (int i = 0; i < kLegs; ++i) {
+      EXPECT_NEAR(back.readings.gain[i], c.gain[i], kGainRelativePrecision * c.gain[i])
+          << c.symbol << " leg " << i + 1;
+      EXPECT_NEAR(back.readings.offset[i], 0.65, kFineLengthPrecision);
+    }
+    previous = text;  // the next start has this one's readings block, which is replaced
+  }
 }
 
 TEST(DesignWriter, RefusesAStartThatIsNotAMapping) {

@@ -7,7 +7,8 @@
 //
 // in actuator terms too: the reading of leg i is (L_i - offset_i) / gain_i, and fk may be given
 // readings, L_i = offset_i + gain_i reading_i (the design's LegReadings, as calibrate defines
-// them: core/design.hpp). Base frame; SI units (m, rad).
+// them: core/design.hpp). Base frame; SI units (m, rad), readings in the design's reading unit
+// (m for a length, rev or count: core/design.hpp, ReadingUnit).
 #pragma once
 
 #include "hexapod/core/design.hpp"
@@ -23,8 +24,8 @@ struct LegLengthsForDisplacement {
   Pose<double> base_T_platform;
   Vec6<double> lengths;           // m
   Vec6<double> nominal_lengths;   // m, at the nominal pose
-  Vec6<double> readings;          // m of reading: what the actuators read at `lengths`
-  Vec6<double> nominal_readings;  // m of reading, at the nominal pose
+  Vec6<double> readings;          // the reading unit: what the actuators read at `lengths`
+  Vec6<double> nominal_readings;  // the reading unit, at the nominal pose
 };
 
 LegLengthsForDisplacement leg_lengths_for_displacement(const Design& design, ReferencePoint about,
@@ -36,12 +37,12 @@ LegLengthsForDisplacement leg_lengths_for_displacement(const Design& design, Ref
 enum class LegInput {
   kLengths,   // absolute lengths between the joint centres, m
   kChanges,   // changes from the nominal leg lengths, m
-  kReadings,  // actuator readings, m of reading (converted by the design's LegReadings)
+  kReadings,  // actuator readings in the design's reading unit (converted by its LegReadings)
 };
 
 struct DisplacementForLengths {
   Vec6<double> lengths;   // m, the target
-  Vec6<double> readings;  // m of reading at the target lengths
+  Vec6<double> readings;  // the reading unit (m, rev or count), at the target lengths
   Vec6<double> nominal_lengths;
   FkResult<double> fk;
   // Meaningful only when fk.status == FkStatus::kConverged.

@@ -22,11 +22,19 @@ struct Payload {
   std::optional<std::array<double, 2>> cylinder;
 };
 
+// What an actuator reading counts: a length (the reading in m, the gain m/m), motor revolutions
+// (the reading in rev, the gain in m/rev) or encoder counts (the gain in m/count).
+enum class ReadingUnit { kLength, kRevolution, kCount };
+
 // How the actuators report their lengths (calibration): L_i = offset_i + gain_i *
 // reading_i, the length between the joint centres. By default a reading is the length itself.
 struct LegReadings {
   std::array<double, kLegs> offset{};                   // m
-  std::array<double, kLegs> gain = {1, 1, 1, 1, 1, 1};  // m of length per m of reading
+  std::array<double, kLegs> gain = {1, 1, 1, 1, 1, 1};  // m of length per reading unit
+  ReadingUnit unit = ReadingUnit::kLength;
+  // For display only, when the readings are lengths: the unit the user gave them in, m per unit
+  // (1e-3 for mm, the default; 1e-6 for um; 1 for m). Internally a length reading is in m.
+  double length_unit_m = 1e-3;
 };
 
 struct Design {

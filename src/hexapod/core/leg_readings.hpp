@@ -2,7 +2,8 @@
 //
 //   L_i = offset_i + gain_i * reading_i        reading_i = (L_i - offset_i) / gain_i
 //
-// L_i the length between the joint centres, m; a reading in m of reading. calibrate, plan,
+// L_i the length between the joint centres, m; a reading in the design's reading unit (m for a
+// length, rev or count: ReadingUnit), the gain in m per reading unit. calibrate, plan,
 // simulate-metrology, ik and fk all convert through these.
 #pragma once
 
@@ -11,18 +12,17 @@
 
 namespace hexapod {
 
-inline double leg_length_from_reading(const LegReadings& r, int leg, double reading_m) {
-  return r.offset[leg] + r.gain[leg] * reading_m;
+inline double leg_length_from_reading(const LegReadings& r, int leg, double reading) {
+  return r.offset[leg] + r.gain[leg] * reading;
 }
 
 inline double leg_reading_from_length(const LegReadings& r, int leg, double length_m) {
   return (length_m - r.offset[leg]) / r.gain[leg];
 }
 
-inline Vec6<double> leg_lengths_from_readings(const LegReadings& r,
-                                              const Vec6<double>& readings_m) {
+inline Vec6<double> leg_lengths_from_readings(const LegReadings& r, const Vec6<double>& readings) {
   Vec6<double> lengths;
-  for (int i = 0; i < kLegs; ++i) lengths[i] = leg_length_from_reading(r, i, readings_m[i]);
+  for (int i = 0; i < kLegs; ++i) lengths[i] = leg_length_from_reading(r, i, readings[i]);
   return lengths;
 }
 

@@ -59,6 +59,7 @@ hexapod_layer(
           problem_loader.cpp
           quantity.cpp
           quoted.cpp
+          reading_units.cpp
           reproduction.cpp
           reproduction_results.cpp
           requirements_loader.cpp

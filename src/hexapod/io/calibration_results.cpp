@@ -11,7 +11,7 @@ void write_calibration_results(OutputDirectory& dir, const std::string& start_ya
                                const Design& nominal, const MetrologyData& data,
                                const CalibrationRun& run, const CalibrationContext& context,
                                const std::string& text, const std::string& json) {
-  LegReadings readings;
+  LegReadings readings = nominal.readings;  // the reading unit is the design's
   readings.offset = run.fit.offsets;
   readings.gain = run.fit.gains;
   dir.write(

@@ -19,11 +19,12 @@
 #include "hexapod/io/input_file.hpp"
 #include "hexapod/io/quantity.hpp"
 #include "hexapod/io/quoted.hpp"
+#include "hexapod/io/reading_units.hpp"
 
 namespace hexapod::io {
 namespace {
 
-constexpr std::string_view kReadingKeys[] = {"offset", "gain"};
+constexpr std::string_view kReadingKeys[] = {"unit", "offset", "gain"};
 constexpr std::string_view kPayloadKeys[] = {"mass", "inertia", "cylinder"};
 constexpr std::string_view kInertiaKeys[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
 constexpr std::string_view kCylinderKeys[] = {"diameter", "length"};
@@ -117,14 +118,52 @@ std::array<double, kLegs> read_per_leg(const Document& doc, const Value& value, 
   return per_leg;
 }
 
+// A positive gain in the unit `readings.unit` calls for; a gain of the wrong kind says which unit
+// the readings are in.
+double read_gain(const Document& doc, const Value& value, const LegReadings& readings) {
+  const Dimension dimension = gain_dimension(readings.unit);
+  const std::string unit_note =
+      " (readings.unit is " + std::string(reading_unit_symbol_of(readings)) +
+      ": the readings are " + std::string(reading_unit_words(readings.unit)) + ")";
+  if (!value.node.IsScalar() && !value.node.IsNull())
+    doc.fail(value.place, "expected " + std::string(dimension_name(dimension)) + ", got " +
+                              describe(value.node));
+  double gain = 0;
+  try {
+    gain = parse_quantity(value.node.Scalar(), dimension);
+  } catch (const QuantityError& e) {
+    doc.fail(value.place, e.what() + unit_note);
+  }
+  if (!(gain > 0)) doc.fail(value.place, "must be positive, got " + describe(value.node));
+  return gain;
+}
+
 LegReadings read_readings(const Document& doc, const Value& value) {
   const Mapping readings_map(doc, value);
   readings_map.check_known(kReadingKeys);
   LegReadings readings;
+  if (const std::optional<Value> unit = readings_map.optional("unit")) {
+    const std::string symbol = read_text(doc, *unit);
+    if (!reading_unit_symbol(symbol))
+      doc.fail(unit->place, "unknown reading unit " + quote_value(symbol) +
+                                " (units: " + reading_unit_symbols() + ")");
+    set_reading_unit(symbol, &readings);
+  }
   if (const std::optional<Value> offset = readings_map.optional("offset"))
     readings.offset = read_per_leg(doc, *offset, Dimension::kLength, true);
-  if (const std::optional<Value> gain = readings_map.optional("gain"))
-    readings.gain = read_per_leg(doc, *gain, Dimension::kDimensionless);
+  const std::optional<Value> gain = readings_map.optional("gain");
+  if (!gain && readings.unit != ReadingUnit::kLength)
+    doc.fail(value.place, "missing required key 'gain': readings in " +
+                              std::string(reading_unit_symbol_of(readings)) + " need their gain, " +
+                              std::string(dimension_name(gain_dimension(readings.unit))) +
+                              " such as '" +
+                              std::string(quantity_example(gain_dimension(readings.unit))) + "'");
+  if (gain && !gain->node.IsSequence()) {
+    readings.gain.fill(read_gain(doc, *gain, readings));
+  } else if (gain) {
+    const std::vector<Value> items = read_items(doc, *gain, kLegs, "gains, one per leg");
+    for (int i = 0; i < kLegs; ++i) readings.gain[i] = read_gain(doc, items[i], readings);
+  }
   return readings;
 }
 

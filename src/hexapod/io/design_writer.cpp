@@ -9,6 +9,7 @@
 #include "hexapod/core/rotation.hpp"
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/input_error.hpp"
+#include "hexapod/io/reading_units.hpp"
 
 namespace hexapod::io {
 namespace {
@@ -128,13 +129,13 @@ std::string joints_design_yaml(const std::string& start_yaml, const std::string&
   YAML::Node offsets(YAML::NodeType::Sequence), gains(YAML::NodeType::Sequence);
   for (int i = 0; i < kLegs; ++i) {
     offsets.push_back(fine_yaml_length_text(readings.offset[i]));
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.12g", readings.gain[i]);
-    gains.push_back(std::string(buffer));
+    gains.push_back(gain_text(readings.gain[i], readings.unit));
   }
   offsets.SetStyle(YAML::EmitterStyle::Flow);
   gains.SetStyle(YAML::EmitterStyle::Flow);
   YAML::Node readings_node(YAML::NodeType::Map);
+  const std::string_view unit = reading_unit_symbol_of(readings);
+  if (unit != kReadingUnitSymbols.front().symbol) readings_node["unit"] = std::string(unit);
   readings_node["offset"] = offsets;
   readings_node["gain"] = gains;
   return design_yaml(start_yaml, name, source, geometry, {{"readings", readings_node}}, header);

@@ -3,8 +3,9 @@
 // and legs blocks are kept as they were written), led by comment lines that say where the values
 // came from; an optimized design as rings, a calibrated one as explicit joints with its reading
 // offsets and gains. Lengths are written in mm with 6 decimals (1 nm), or 9 (1 pm) for joints and
-// offsets, angles in deg with 9 (5e-6 arcsec), gains with 12 significant digits: far below any
-// tolerance, so reading the file back gives the same metrics.
+// offsets, angles in deg with 9 (5e-6 arcsec), gains with 12 significant digits (in mm/rev or
+// nm/count for readings in rev or counts, io/reading_units.hpp, with the readings' unit unless it
+// is the default mm): far below any tolerance, so reading the file back gives the same metrics.
 #pragma once
 
 #include <string>
