@@ -92,6 +92,33 @@ TEST(SimulatedMetrology, ErrorsHaveTheirSizesAndPosesStayInTheBox) {
   EXPECT_NEAR(std::sqrt(noise_sum2 / readings), o.reading_noise, 0.05 * o.reading_noise);
 }
 
+// Readings in motor revolutions: the truth keeps the design's unit, the readings are in rev
+// (the model holds with the gain in m/rev) and the noise, a leg length, is noise / gain in rev.
+TEST(SimulatedMetrology, ReadingsInTheDesignsUnitWithTheNoiseAsALegLength) {
+  Design d = support::note_design(2);
+  d.readings.unit = ReadingUnit::kRevolution;
+  d.readings.offset.fill(0.6);
+  d.readings.gain.fill(75.69e-3);
+  SimulationOptions o;
+  o.poses = 400;
+  o.joint_error = o.offset_error = 0;  // the readings near the nominal's, to tell rev from m
+  o.gain_error = 1e-3;
+  o.reading_noise = 2e-6;
+  const SimulatedMetrology s = simulate_metrology(d, o);
+  EXPECT_EQ(s.truth_readings.unit, ReadingUnit::kRevolution);
+  double length_sum2 = 0;
+  for (const Measurement& m : s.measurements) {
+    const Vec6<double> lengths = leg_lengths(s.truth, m.base_T_platform);
+    for (int i = 0; i < kLegs; ++i) {
+      EXPECT_NEAR(m.readings[i], (lengths[i] - 0.6) / 75.69e-3, 0.01) << "rev, not m";
+      length_sum2 += std::pow(
+          s.truth_readings.offset[i] + s.truth_readings.gain[i] * m.readings[i] - lengths[i], 2);
+    }
+  }
+  // 2400 draws: the sample deviation is within 5 % of sigma (its relative error is ~1.4 %).
+  EXPECT_NEAR(std::sqrt(length_sum2 / (6 * o.poses)), o.reading_noise, 0.05 * o.reading_noise);
+}
+
 TEST(SimulatedMetrology, GivenPosesAreMeasuredAsTheyAreWithTheSameHexapod) {
   SimulationOptions o;
   o.poses = 5;

@@ -51,7 +51,7 @@ const Fixture& fixture() {
     Fixture f;
     std::vector<Measurement> measured = simulate(f.nominal, 60, 3);
     measured[kOutlierPose].readings[kOutlierLeg] += 1 * kMm;
-    f.data = metrology_data("data.csv", measured);
+    f.data = metrology_data("data.csv", measured, f.nominal.readings);
     CalibrationOptions options;
     options.loss = Loss::kHuber;
     options.loss_scale = 10 * kUm;

@@ -26,7 +26,7 @@ TEST(CalibrationResults, TheDirectoryHoldsALoadableCalibratedDesign) {
   SimulationOptions o;
   o.poses = 30;
   const std::vector<Measurement> measured = simulate_metrology(nominal, o).measurements;
-  const MetrologyData data = metrology_data("data.csv", measured);
+  const MetrologyData data = metrology_data("data.csv", measured, nominal.readings);
   const CalibrationRun run = run_calibration(nominal, measured, {}, std::nullopt);
   const CalibrationContext context{"built-in default", "model", "1 um", Loss::kNone, "", ""};
   const std::filesystem::path dir = support::fresh_results_dir("calibration-results");
@@ -56,6 +56,38 @@ TEST(CalibrationResults, TheDirectoryHoldsALoadableCalibratedDesign) {
     EXPECT_LT((calibrated.geometry.b_platform[i] - run.fit.geometry.b_platform[i]).norm(),
               kWrittenJoint);
     EXPECT_NEAR(calibrated.readings.offset[i], run.fit.offsets[i], kWrittenJoint);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// The calibrated design keeps the nominal's reading unit, with its fitted gains in it.
+TEST(CalibrationResults, TheCalibratedDesignKeepsTheReadingUnit) {
+  const std::string start = std::string(kDefaultDesignText) +
+                            "readings:\n  unit: rev\n  offset: 600 mm\n  gain: 75.69 mm/rev\n";
+  const Design nominal = load_design_text(start, "rev.yaml", {});
+  SimulationOptions o;
+  o.poses = 30;
+  o.gain_error = 1e-3;
+  const std::vector<Measurement> measured = simulate_metrology(nominal, o).measurements;
+  CalibrationOptions options;
+  options.fit_gains = true;
+  const CalibrationRun run = run_calibration(nominal, measured, options, std::nullopt);
+  const CalibrationContext context{"rev.yaml", "model", "1 um", Loss::kNone, "", ""};
+  const std::filesystem::path dir = support::fresh_results_dir("calibration-results-rev");
+  {
+    const support::WithoutGnuplot no_figures;
+    OutputDirectory out(dir, false);
+    write_calibration_results(out, start, nominal,
+                              metrology_data("data.csv", measured, nominal.readings), run, context,
+                              "TEXT\n", "{}\n");
+    out.commit();
+  }
+  const Design calibrated = load_design_file((dir / "design.yaml").string());
+  EXPECT_EQ(calibrated.readings.unit, ReadingUnit::kRevolution);
+  for (int i = 0; i < kLegs; ++i) {
+    // 12 significant digits in mm/rev.
+    EXPECT_NEAR(calibrated.readings.gain[i], run.fit.gains[i], 1e-11 * run.fit.gains[i]);
+    EXPECT_NE(calibrated.readings.gain[i], nominal.readings.gain[i]) << "fitted";
   }
   std::filesystem::remove_all(dir);
 }

@@ -137,6 +137,33 @@ TEST(MetrologyCsvTest, LengthsInMetresAndMicrometres) {
   EXPECT_EQ(um.rows[0].readings, readings_um);
 }
 
+TEST(MetrologyCsvTest, ReadingsInRevolutionsAndCountsAreKeptInTheirUnit) {
+  const MetrologyData rev = read(
+      "pose_id,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,L1_rev,L2_rev,L3_rev,L4_rev,L5_rev,L6_rev\n"
+      "p1,0,0,700,0,0,0,0.5,-1.25,2,3,4,12.75\n");
+  EXPECT_EQ(rev.reading_unit, ReadingUnit::kRevolution);
+  EXPECT_EQ(rev.reading_symbol, "rev");
+  EXPECT_EQ(rev.reading_column.name, "L1_rev");
+  EXPECT_EQ(rev.reading_column.column, 8);
+  EXPECT_EQ(rev.reading_column.line, 1);
+  Vec6<double> revolutions;
+  revolutions << 0.5, -1.25, 2, 3, 4, 12.75;
+  EXPECT_EQ(rev.rows[0].readings, revolutions);
+
+  const MetrologyData count = read(
+      "# counts\nL1_count,L2_count,L3_count,L4_count,L5_count,L6_count,x_m,y_m,z_m,qw,qx,qy,qz\n"
+      "1000000,-2,3,4,5,60000000,0,0,0.7,1,0,0,0\n");
+  EXPECT_EQ(count.reading_unit, ReadingUnit::kCount);
+  EXPECT_EQ(count.reading_column.column, 1);
+  EXPECT_EQ(count.reading_column.line, 2);
+  EXPECT_EQ(count.rows[0].readings[0], 1e6);
+  EXPECT_EQ(count.rows[0].readings[5], 6e7);
+
+  const MetrologyData mm = read(kHeader + kRow);
+  EXPECT_EQ(mm.reading_unit, ReadingUnit::kLength);
+  EXPECT_EQ(mm.reading_symbol, "mm");
+}
+
 TEST(MetrologyCsvTest, QuaternionGivesTheRotationOfTheEquivalentAngles) {
   const double rx = 10 * kDeg, ry = -20 * kDeg, rz = 30 * kDeg;
   const Eigen::Quaterniond q = Eigen::AngleAxisd(rx, Eigen::Vector3d::UnitX()) *
@@ -340,7 +367,7 @@ TEST(MetrologyCsvTest, MissingRequiredColumns) {
                        "m.csv:1: missing columns L4_mm and L6_mm (the leg readings are L1 to L6)"));
   EXPECT_TRUE(Contains(error_of("x_m,y_m,z_m,rx_deg,ry_deg,rz_deg\n"),
                        "m.csv:1: missing columns L1_mm, L2_mm, L3_mm, L4_mm, L5_mm and L6_mm (or "
-                       "_m, _um)"));
+                       "_m, _um, _rev, _count)"));
 }
 
 TEST(MetrologyCsvTest, OrientationBothNeitherOrPartial) {
@@ -408,6 +435,20 @@ TEST(MetrologyCsvTest, OutOfRangeMagnitudes) {
                        "may be at most 1e+06"));
   // The limits themselves are accepted.
   EXPECT_NO_THROW(read(kHeader + with_cell(with_cell(kRow, 7, "-360"), 4, "1e5")));
+  // Readings in revolutions and counts have their own.
+  std::string rev_header = kHeader, count_header = kHeader;
+  for (std::size_t at; (at = rev_header.find("_mm,", rev_header.find("L1"))) != std::string::npos;)
+    rev_header.replace(at, 3, "_rev");
+  for (std::size_t at;
+       (at = count_header.find("_mm,", count_header.find("L1"))) != std::string::npos;)
+    count_header.replace(at, 3, "_count");
+  EXPECT_TRUE(Contains(error_of(rev_header + with_cell(kRow, 9, "2e7")),
+                       "m.csv:2: column L2_rev (column 9): '2e7' is out of range: the magnitude "
+                       "may be at most 1e+07 rev"));
+  EXPECT_TRUE(Contains(error_of(count_header + with_cell(kRow, 9, "-2e15")),
+                       "m.csv:2: column L2_count (column 9): '-2e15' is out of range: the "
+                       "magnitude may be at most 1e+15 count"));
+  EXPECT_NO_THROW(read(rev_header + with_cell(kRow, 9, "1e7")));
 }
 
 TEST(MetrologyCsvTest, WeightMustBePositive) {
@@ -446,7 +487,7 @@ TEST(MetrologyCsv, MeasurementsAndRowsConvertBothWays) {
   measured[0].base_T_platform.translation = Vec3<double>(0.001, 0.002, 0.7);
   measured[0].readings << 1, 2, 3, 4, 5, 6;
   measured[1].weight = 0.5;
-  const MetrologyData data = metrology_data("sim", measured);
+  const MetrologyData data = metrology_data("sim", measured, LegReadings{});
   EXPECT_EQ(data.source, "sim");
   ASSERT_EQ(data.rows.size(), 2u);
   EXPECT_EQ(data.rows[0].pose_id, "P1");
@@ -460,11 +501,67 @@ TEST(MetrologyCsv, MeasurementsAndRowsConvertBothWays) {
   EXPECT_EQ(back[1].weight, 0.5);
 }
 
+TEST(MetrologyCsv, TheWriterGivesTheReadingsInTheDesignsUnit) {
+  std::vector<Measurement> measured(1);
+  measured[0].base_T_platform.translation = Vec3<double>(0, 0, 0.7);
+  measured[0].readings << 0.5, 1.25, 2, 3, 4, 12.123456789012;
+  LegReadings rev;
+  rev.unit = ReadingUnit::kRevolution;
+  LegReadings um;
+  um.length_unit_m = kUm;
+  const std::string rev_text = metrology_csv(metrology_data("sim", measured, rev), {});
+  EXPECT_NE(rev_text.find(",L1_rev,L2_rev,L3_rev,L4_rev,L5_rev,L6_rev,weight\n"), std::string::npos)
+      << rev_text;
+  EXPECT_NE(rev_text.find(",0.5,1.25,2,3,4,12.123456789012,1\n"), std::string::npos) << rev_text;
+  const MetrologyData back = read(rev_text);
+  EXPECT_EQ(back.reading_unit, ReadingUnit::kRevolution);
+  EXPECT_EQ(back.rows[0].readings, measured[0].readings);
+
+  measured[0].readings << 0.69, 0.691, 0.692, 0.693, 0.694, 0.695;
+  const std::string um_text = metrology_csv(metrology_data("sim", measured, um), {});
+  EXPECT_NE(um_text.find(",L1_um,"), std::string::npos) << um_text;
+  EXPECT_NE(um_text.find(",690000,691000,"), std::string::npos) << um_text;
+  EXPECT_LE((read(um_text).rows[0].readings - measured[0].readings).cwiseAbs().maxCoeff(),
+            kRoundTripLength_m);
+}
+
+// The unit check of data against a design: the kind must agree (mm and um readings are both
+// lengths), and a mismatch names the data's column and the design.
+TEST(MetrologyCsv, ReadingsOfAnotherKindThanTheDesignsAreAnError) {
+  const std::string rev_csv =
+      "# poses\npose_id,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,L1_rev,L2_rev,L3_rev,L4_rev,L5_rev,"
+      "L6_rev\np1,0,0,700,0,0,0,1,2,3,4,5,6\n";
+  LegReadings length_design, um_design, rev_design;
+  um_design.length_unit_m = kUm;
+  rev_design.unit = ReadingUnit::kRevolution;
+  EXPECT_NO_THROW(check_reading_unit(read(kHeader + kRow), um_design, "d.yaml"));
+  EXPECT_NO_THROW(check_reading_unit(read(rev_csv), rev_design, "d.yaml"));
+  try {
+    check_reading_unit(read(rev_csv), length_design, "d.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "m.csv:2: column L1_rev (column 8): readings in rev (revolutions), but the design "
+              "d.yaml takes lengths (readings.unit mm): give the readings as L1_mm to L6_mm, or "
+              "the design readings.unit rev with gains in mm/rev");
+  }
+  try {
+    check_reading_unit(read(kHeader + kRow), rev_design, "d.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "m.csv:1: column L1_mm (column 8): readings in mm (lengths), but the design d.yaml "
+              "takes revolutions (readings.unit rev): give the readings as L1_rev to L6_rev, or "
+              "the design readings.unit mm with bare-number gains");
+  }
+}
+
 TEST(MetrologyCsvTest, AColumnWithoutItsUnitDrawsTheUnitNotAnotherColumn) {
   const std::string message = error_of("pose_id,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,L1,L2\n");
   EXPECT_TRUE(Contains(message,
                        "m.csv:1: column L1 (column 8): unknown column, did you mean 'L1_mm'? (the "
-                       "name carries the unit: L1_mm, L1_m or L1_um) (known columns:"));
+                       "name carries the unit: L1_mm, L1_m, L1_um, L1_rev or L1_count) (known "
+                       "columns:"));
   EXPECT_FALSE(Contains(message, "'qw'"));
   EXPECT_TRUE(Contains(error_of("pose_id,X_MM\n"), "did you mean 'x_mm'?"));
   EXPECT_TRUE(Contains(error_of("pose_id,rx\n"),

@@ -86,5 +86,41 @@ TEST(SimulationResults, TheDirectoryHoldsTheDataAndTheTruth) {
   std::filesystem::remove_all(dir);
 }
 
+// A design whose readings are motor revolutions: data.csv gives them in rev and truth.yaml keeps
+// the unit, with the drawn gains in mm/rev.
+TEST(SimulationResults, ReadingsAndGainsInTheDesignsUnit) {
+  const std::string start = std::string(kDefaultDesignText) +
+                            "readings:\n  unit: rev\n  offset: 600 mm\n  gain: 75.69 mm/rev\n";
+  const Design nominal = load_design_text(start, "rev.yaml", {});
+  SimulationOptions o;
+  o.poses = 12;
+  o.gain_error = 1e-3;
+  const SimulatedMetrology sim = simulate_metrology(nominal, o);
+  EXPECT_EQ(sim.truth_readings.unit, ReadingUnit::kRevolution);
+  const SimulationContext context{"rev.yaml", start, settings(), {}};
+  const std::filesystem::path dir = support::fresh_results_dir("simulation-results-rev");
+  {
+    OutputDirectory out(dir, false);
+    write_simulation_results(out, nominal, sim, context);
+    out.commit();
+  }
+  const MetrologyData data =
+      read_metrology_text(support::read_file((dir / "data.csv").string()), "data.csv");
+  EXPECT_EQ(data.reading_column.name, "L1_rev");
+  for (std::size_t n = 0; n < data.rows.size(); ++n)
+    for (int i = 0; i < kLegs; ++i)  // 15 significant digits of about 1.3 rev
+      EXPECT_NEAR(data.rows[n].readings[i], sim.measurements[n].readings[i], 1e-13);
+  const std::string yaml = support::read_file((dir / "truth.yaml").string());
+  EXPECT_NE(yaml.find(" mm/rev"), std::string::npos) << yaml;
+  const Design truth = load_design_file((dir / "truth.yaml").string());
+  EXPECT_EQ(truth.readings.unit, ReadingUnit::kRevolution);
+  for (int i = 0; i < kLegs; ++i) {
+    // 12 significant digits in mm/rev.
+    EXPECT_NEAR(truth.readings.gain[i], sim.truth_readings.gain[i], 1e-11 * 75.69e-3);
+    EXPECT_NE(truth.readings.gain[i], nominal.readings.gain[i]) << "drawn";
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace hexapod::io::simulation_results_test

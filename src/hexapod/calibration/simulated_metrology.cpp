@@ -37,6 +37,7 @@ SimulatedMetrology simulate_metrology(const Design& design, const SimulationOpti
   Draws pose_draw(o.pose_seed.value_or(o.seed) ^ 0x9e3779b97f4a7c15ULL);  // another stream
   SimulatedMetrology s;
   s.truth = design.geometry;
+  s.truth_readings = design.readings;  // its unit; the offsets and gains are drawn below
   for (int i = 0; i < kLegs; ++i) {
     for (int k = 0; k < 3; ++k) s.truth.a_base[i][k] += draw.normal(o.joint_error);
     for (int k = 0; k < 3; ++k) s.truth.b_platform[i][k] += draw.normal(o.joint_error);
@@ -63,7 +64,7 @@ SimulatedMetrology simulate_metrology(const Design& design, const SimulationOpti
     for (int i = 0; i < kLegs; ++i) {
       if (!(lengths[i] > 0)) throw DesignError("a simulated pose gives a leg of zero length");
       m.readings[i] = leg_reading_from_length(s.truth_readings, i, lengths[i]) +
-                      pose_draw.normal(o.reading_noise);
+                      pose_draw.normal(o.reading_noise) / s.truth_readings.gain[i];
     }
     m.base_T_platform = pose;
     for (int k = 0; k < 3; ++k)

@@ -6,7 +6,8 @@
 //              offset_i ~ o_i + N(0, offset_error^2);   gain_i ~ g_i (1 + N(0, gain_error^2))
 //   poses      uniform in +-translation_range, +-rotation_range (R = Rx Ry Rz) about the
 //              reference point, around the nominal pose; or the given ones (`at`)
-//   readings   (|R b_i + t - a_i| - offset_i) / gain_i + N(0, reading_noise^2)
+//   readings   (|R b_i + t - a_i| - offset_i + N(0, reading_noise^2)) / gain_i, in the design's
+//              reading unit (the noise a leg length: m)
 //   measured   t + N(0, position_noise^2) per axis, R turned by N(0, angle_noise^2) per axis
 // clang-format on
 //
@@ -32,7 +33,7 @@ struct SimulationOptions {
   double joint_error = 0.5e-3;             // m, 1 sigma per coordinate
   double offset_error = 1e-3;              // m, 1 sigma
   double gain_error = 0;                   // 1 sigma, relative
-  double reading_noise = 1e-6;             // m, 1 sigma
+  double reading_noise = 1e-6;             // m, 1 sigma of the leg length a reading gives
   double position_noise = 0;               // m, 1 sigma per axis
   double angle_noise = 0;                  // rad, 1 sigma per axis
   double translation_range = 20e-3;        // m, +-

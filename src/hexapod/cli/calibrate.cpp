@@ -48,6 +48,7 @@ int run_calibrate(const CalibrateOptions& o) {
       option_quantity("--loss-scale", o.loss_scale, static_cast<int>(io::Dimension::kLength));
   const std::string data_text = io::read_input_bytes(o.data, io::TextFormat::kCsv);
   const io::MetrologyData data = io::read_metrology_text(data_text, o.data);
+  io::check_reading_unit(data, loaded.design.readings, loaded.origin);
   std::vector<io::InputRecord> inputs = {loaded.input, io::file_input("data", o.data, data_text)};
   const std::vector<Measurement> measured = io::metrology_measurements(data);
   std::optional<std::vector<Measurement>> validation;
@@ -56,7 +57,9 @@ int run_calibrate(const CalibrateOptions& o) {
     check_calibration_input(measured, options);  // before the validation data is read
     if (!o.validate.empty()) {
       const std::string text = io::read_input_bytes(o.validate, io::TextFormat::kCsv);
-      validation = io::metrology_measurements(io::read_metrology_text(text, o.validate));
+      const io::MetrologyData validation_data = io::read_metrology_text(text, o.validate);
+      io::check_reading_unit(validation_data, loaded.design.readings, loaded.origin);
+      validation = io::metrology_measurements(validation_data);
       inputs.push_back(io::file_input("validation", o.validate, text));
     }
     run = run_calibration(loaded.design, measured, options, validation);

@@ -111,8 +111,9 @@ void setup_simulate_metrology(CLI::App& app, Command* command) {
   };
   quantity("--joint-error", options->joint_error, "1 sigma of every joint coordinate's error");
   quantity("--offset-error", options->offset_error, "1 sigma of each reading offset");
-  quantity("--gain-error", options->gain_error, "1 sigma of each gain, relative");
-  quantity("--noise", options->noise, "1 sigma of the reading noise");
+  quantity("--gain-error", options->gain_error,
+           "1 sigma of each gain, relative: 100 ppm, 0.01 % or 1e-4");
+  quantity("--noise", options->noise, "1 sigma of the reading noise, as a leg length");
   quantity("--position-noise", options->position_noise,
            "1 sigma of the instrument's position noise per axis");
   quantity("--angle-noise", options->angle_noise,

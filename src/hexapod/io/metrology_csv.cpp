@@ -9,7 +9,9 @@
 #include <cstdlib>
 #include <map>
 #include <optional>
+#include <span>
 #include <sstream>
+#include <stdexcept>
 #include <string_view>
 
 #include "hexapod/core/rotation.hpp"
@@ -20,6 +22,7 @@
 #include "hexapod/io/input_file.hpp"
 #include "hexapod/io/input_limits.hpp"
 #include "hexapod/io/quoted.hpp"
+#include "hexapod/io/reading_units.hpp"
 #include "hexapod/io/yaml_document.hpp"
 
 namespace hexapod::io {
@@ -31,19 +34,36 @@ namespace {
 constexpr double kMaxLength_m = 100.0;
 constexpr double kMaxAngle_rad = 2 * units::kPi;
 constexpr double kMaxWeight = 1e6;
+// Readings in revolutions: 100 m of stroke at a fine 10 um/rev is 1e7 rev. Counts: 1e15 is still
+// exact in a double (integers are up to 2^53, 9e15), and 100 m at 0.1 nm/count.
+constexpr double kMaxRevolutions = 1e7;
+constexpr double kMaxCounts = 1e15;
 // Fifteen significant digits: a decimal of 15 digits survives the trip through a double
 // unchanged, so values read from a file are written back as they were.
 constexpr int kRoundTripDigits = 15;
 
 struct ColumnUnit {
   std::string_view suffix;  // "mm": the column name ends in "_mm"
-  double si;                // SI units per unit
+  double si;                // SI units per unit (for a reading: reading units, m for a length)
+  double max_si = 0;        // the largest magnitude of a value; 0: the group's
 };
 
 constexpr std::array<ColumnUnit, 3> kLengthUnits = {
     {{"mm", units::kMm}, {"m", 1.0}, {"um", units::kUm}}};
 constexpr std::array<ColumnUnit, 3> kAngleUnits = {
     {{"deg", units::kDeg}, {"rad", 1.0}, {"arcsec", units::kArcsec}}};
+// io/reading_units.hpp's, in its order.
+constexpr std::array<ColumnUnit, kReadingUnitSymbols.size()> kReadingUnits = [] {
+  std::array<ColumnUnit, kReadingUnitSymbols.size()> out{};
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const ReadingUnitSymbol& r = kReadingUnitSymbols[k];
+    out[k] = {r.symbol, r.per_symbol,
+              r.unit == ReadingUnit::kRevolution ? kMaxRevolutions
+              : r.unit == ReadingUnit::kCount    ? kMaxCounts
+                                                 : 0};
+  }
+  return out;
+}();
 
 // The column families; the values index group_specs().
 enum class Group { kPoseId = 0, kPosition, kAngles, kQuaternion, kReadings, kWeight };
@@ -55,24 +75,28 @@ constexpr int kGroups = 6;
 struct GroupSpec {
   Group group;
   std::vector<std::string_view> members;
-  const std::array<ColumnUnit, 3>* units;
+  std::span<const ColumnUnit> units;  // empty: the members' names are the columns'
   std::string_view what;
   double max_si;
 };
 
+double max_si(const GroupSpec& spec, const ColumnUnit* unit) {
+  return unit != nullptr && unit->max_si > 0 ? unit->max_si : spec.max_si;
+}
+
 const std::array<GroupSpec, kGroups>& group_specs() {
   static const std::array<GroupSpec, kGroups> specs = {{
-      {Group::kPoseId, {"pose_id"}, nullptr, "pose_id", 0},
-      {Group::kPosition, {"x", "y", "z"}, &kLengthUnits, "x, y and z", kMaxLength_m},
-      {Group::kAngles, {"rx", "ry", "rz"}, &kAngleUnits, "rx, ry and rz", kMaxAngle_rad},
+      {Group::kPoseId, {"pose_id"}, {}, "pose_id", 0},
+      {Group::kPosition, {"x", "y", "z"}, kLengthUnits, "x, y and z", kMaxLength_m},
+      {Group::kAngles, {"rx", "ry", "rz"}, kAngleUnits, "rx, ry and rz", kMaxAngle_rad},
       // |q| is checked as a whole: a component needs no bound of its own.
-      {Group::kQuaternion, {"qw", "qx", "qy", "qz"}, nullptr, "qw, qx, qy and qz", HUGE_VAL},
+      {Group::kQuaternion, {"qw", "qx", "qy", "qz"}, {}, "qw, qx, qy and qz", HUGE_VAL},
       {Group::kReadings,
        {"L1", "L2", "L3", "L4", "L5", "L6"},
-       &kLengthUnits,
+       kReadingUnits,
        "L1 to L6",
        kMaxLength_m},
-      {Group::kWeight, {"weight"}, nullptr, "weight", kMaxWeight},
+      {Group::kWeight, {"weight"}, {}, "weight", kMaxWeight},
   }};
   return specs;
 }
@@ -95,11 +119,11 @@ std::string column_name(std::string_view member, const ColumnUnit* unit) {
 std::optional<ColumnKind> column_kind(std::string_view name) {
   for (const GroupSpec& spec : group_specs()) {
     for (int m = 0; m < static_cast<int>(spec.members.size()); ++m) {
-      if (spec.units == nullptr) {
+      if (spec.units.empty()) {
         if (name == spec.members[m]) return ColumnKind{spec.group, m, nullptr};
         continue;
       }
-      for (const ColumnUnit& unit : *spec.units)
+      for (const ColumnUnit& unit : spec.units)
         if (name == column_name(spec.members[m], &unit)) return ColumnKind{spec.group, m, &unit};
     }
   }
@@ -112,11 +136,11 @@ const std::vector<std::string_view>& known_column_names() {
     std::vector<std::string> all;
     for (const GroupSpec& spec : group_specs()) {
       for (const std::string_view member : spec.members) {
-        if (spec.units == nullptr) {
+        if (spec.units.empty()) {
           all.emplace_back(member);
           continue;
         }
-        for (const ColumnUnit& unit : *spec.units) all.push_back(column_name(member, &unit));
+        for (const ColumnUnit& unit : spec.units) all.push_back(column_name(member, &unit));
       }
     }
     return all;
@@ -127,7 +151,15 @@ const std::vector<std::string_view>& known_column_names() {
 
 constexpr std::string_view kKnownColumns =
     "known columns: pose_id; x_mm, y_mm, z_mm (or _m, _um); rx_deg, ry_deg, rz_deg (or _rad, "
-    "_arcsec) or qw, qx, qy, qz; L1_mm to L6_mm (or _m, _um); weight";
+    "_arcsec) or qw, qx, qy, qz; L1_mm to L6_mm (or _m, _um, _rev, _count); weight";
+
+// "a, b and c" (or "a, b or c").
+std::string listed(const std::vector<std::string>& names, std::string_view last = "and") {
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == names.size() ? " " + std::string(last) + " " : ", ") + names[i];
+  return text;
+}
 
 // ", did you mean 'L1_mm'?" for a likely slip in a column name: another case, a unit left out,
 // or a typo (io/yaml_document.hpp, did_you_mean); else "".
@@ -135,13 +167,13 @@ std::string column_suggestion(std::string_view name) {
   for (const std::string_view known : known_column_names())
     if (equal_ignoring_case(name, known)) return ", did you mean '" + std::string(known) + "'?";
   for (const GroupSpec& spec : group_specs()) {
-    if (spec.units == nullptr) continue;
+    if (spec.units.empty()) continue;
     for (const std::string_view member : spec.members) {
       if (!equal_ignoring_case(name, member)) continue;
       std::vector<std::string> names;
-      for (const ColumnUnit& unit : *spec.units) names.push_back(column_name(member, &unit));
-      return ", did you mean '" + names.front() + "'? (the name carries the unit: " + names[0] +
-             ", " + names[1] + " or " + names[2] + ")";
+      for (const ColumnUnit& unit : spec.units) names.push_back(column_name(member, &unit));
+      return ", did you mean '" + names.front() +
+             "'? (the name carries the unit: " + listed(names, "or") + ")";
     }
   }
   return did_you_mean(name, known_column_names());
@@ -236,6 +268,7 @@ struct Layout {
   std::vector<ColumnKind> kinds;   // one per column
   Group orientation = Group::kAngles;
   std::string orientation_columns;
+  int first_reading = 0;  // 0-based: the first reading column, whose unit all six share
 };
 
 // The columns of one group that the header gives.
@@ -245,8 +278,8 @@ struct GroupColumns {
 
   // The names of the members not given, in the group's unit (its first unit if none is given).
   std::vector<std::string> missing(const GroupSpec& spec, const Layout& layout) const {
-    const ColumnUnit* unit = first ? layout.kinds[*first].unit
-                                   : (spec.units != nullptr ? &spec.units->front() : nullptr);
+    const ColumnUnit* unit =
+        first ? layout.kinds[*first].unit : (spec.units.empty() ? nullptr : &spec.units.front());
     std::vector<std::string> names;
     for (int m = 0; m < static_cast<int>(spec.members.size()); ++m)
       if (!columns[m]) names.push_back(column_name(spec.members[m], unit));
@@ -254,19 +287,11 @@ struct GroupColumns {
   }
 };
 
-// "a, b and c".
-std::string listed(const std::vector<std::string>& names) {
-  std::string text;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    text += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
-  return text;
-}
-
 // " (or _m, _um)": the other units of a group.
 std::string other_units(const GroupSpec& spec) {
   std::string text;
-  for (std::size_t u = 1; u < spec.units->size(); ++u)
-    text += (u == 1 ? " (or _" : ", _") + std::string((*spec.units)[u].suffix);
+  for (std::size_t u = 1; u < spec.units.size(); ++u)
+    text += (u == 1 ? " (or _" : ", _") + std::string(spec.units[u].suffix);
   return text + ")";
 }
 
@@ -277,7 +302,7 @@ void require_complete(const Reader& reader, const GroupSpec& spec, const GroupCo
   if (names.empty()) return;
   std::string message =
       (names.size() == 1 ? "missing column " : "missing columns ") + listed(names);
-  if (!group.first && spec.units != nullptr) message += other_units(spec);
+  if (!group.first && !spec.units.empty()) message += other_units(spec);
   reader.fail_line(message + " (" + what + ")");
 }
 
@@ -342,6 +367,7 @@ Layout read_header(const Reader& reader, std::string_view line) {
   }
   require_complete(reader, spec_of(Group::kReadings), group(Group::kReadings), layout,
                    "the leg readings are L1 to L6");
+  layout.first_reading = *group(Group::kReadings).first;
   return layout;
 }
 
@@ -404,13 +430,14 @@ MetrologyRow read_row(const Reader& reader, const Layout& layout, std::string_vi
     if (kind.group == Group::kWeight && !(si > 0))
       reader.fail_cell(k, name, "the weight must be > 0, got " + quote_value(cells[k]));
     const GroupSpec& spec = spec_of(kind.group);
-    if (std::abs(si) > spec.max_si) {
-      std::string limit = kind.unit != nullptr ? general(spec.max_si / kind.unit->si) + " " +
-                                                     std::string(kind.unit->suffix)
-                                               : general(spec.max_si);
+    const double max = max_si(spec, kind.unit);
+    if (std::abs(si) > max) {
+      std::string limit = kind.unit != nullptr
+                              ? general(max / kind.unit->si) + " " + std::string(kind.unit->suffix)
+                              : general(max);
       if (kind.group == Group::kAngles) limit += " (one turn)";
       if (kind.group == Group::kPosition || kind.group == Group::kReadings) {
-        if (kind.unit->si != 1.0) limit += " (" + general(spec.max_si) + " m)";
+        if (kind.unit->si != 1.0) limit += " (" + general(max) + " m)";
       }
       reader.fail_cell(
           k, name,
@@ -483,6 +510,10 @@ MetrologyData read_metrology_text(const std::string& raw_text, const std::string
   MetrologyData data;
   data.source = display_name;
   data.orientation_columns = layout.orientation_columns;
+  const std::string_view reading_suffix = layout.kinds[layout.first_reading].unit->suffix;
+  data.reading_unit = reading_unit_symbol(reading_suffix)->unit;
+  data.reading_symbol = std::string(reading_suffix);
+  data.reading_column = {layout.names[layout.first_reading], layout.first_reading + 1, header_line};
   std::map<std::string, int> pose_id_lines;
   while (reader.next_line(&line)) {
     if (data.rows.size() == static_cast<std::size_t>(kMaxPoses))
@@ -509,8 +540,10 @@ std::string metrology_csv(const MetrologyData& data,
     std::string line;
     while (std::getline(lines, line)) out << (line.empty() ? "#" : "# " + line) << '\n';
   }
+  const std::optional<ReadingUnitSymbol> reading = reading_unit_symbol(data.reading_symbol);
+  if (!reading) throw std::invalid_argument("metrology_csv: unknown reading unit");
   out << "pose_id,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg";
-  for (int i = 1; i <= kLegs; ++i) out << ",L" << i << "_mm";
+  for (int i = 1; i <= kLegs; ++i) out << ",L" << i << "_" << reading->symbol;
   out << ",weight\n";
   for (const MetrologyRow& row : data.rows) {
     const Vec3<double> angles_rad = tip_tilt_twist_angles(row.base_T_platform.rotation);
@@ -520,7 +553,7 @@ std::string metrology_csv(const MetrologyData& data,
     for (int k = 0; k < 3; ++k)
       out << ',' << significant(angles_rad[k] / units::kDeg, kRoundTripDigits);
     for (int i = 0; i < kLegs; ++i)
-      out << ',' << significant(row.readings[i] / units::kMm, kRoundTripDigits);
+      out << ',' << significant(row.readings[i] / reading->per_symbol, kRoundTripDigits);
     out << ',' << significant(row.weight, kRoundTripDigits) << '\n';
   }
   return out.str();
@@ -537,9 +570,12 @@ std::string generated_pose_id(std::size_t index) {
   return std::string("P").append(std::to_string(index + 1));
 }
 
-MetrologyData metrology_data(const std::string& source, const std::vector<Measurement>& measured) {
+MetrologyData metrology_data(const std::string& source, const std::vector<Measurement>& measured,
+                             const LegReadings& readings) {
   MetrologyData data;
   data.source = source;
+  data.reading_unit = readings.unit;
+  data.reading_symbol = std::string(reading_unit_symbol_of(readings));
   for (std::size_t n = 0; n < measured.size(); ++n) {
     MetrologyRow row;
     row.pose_id = generated_pose_id(n);
@@ -550,6 +586,26 @@ MetrologyData metrology_data(const std::string& source, const std::vector<Measur
     data.rows.push_back(row);
   }
   return data;
+}
+
+void check_reading_unit(const MetrologyData& data, const LegReadings& design_readings,
+                        const std::string& design_origin) {
+  if (data.reading_unit == design_readings.unit) return;
+  const MetrologyColumn& c = data.reading_column;
+  const std::string place = c.name.empty() ? data.source
+                                           : data.source + ":" + std::to_string(c.line) +
+                                                 ": column " + clipped(c.name) + " (column " +
+                                                 std::to_string(c.column) + ")";
+  const std::string design_symbol(reading_unit_symbol_of(design_readings));
+  const DisplayUnit gain = gain_unit(data.reading_unit);
+  throw InputError(
+      place + ": readings in " + data.reading_symbol + " (" +
+      std::string(reading_unit_words(data.reading_unit)) + "), but the design " + design_origin +
+      " takes " + std::string(reading_unit_words(design_readings.unit)) + " (readings.unit " +
+      design_symbol + "): give the readings as L1_" + design_symbol + " to L6_" + design_symbol +
+      ", or the design readings.unit " + data.reading_symbol +
+      (data.reading_unit == ReadingUnit::kLength ? " with bare-number gains"
+                                                 : " with gains in " + std::string(gain.name)));
 }
 
 }  // namespace hexapod::io

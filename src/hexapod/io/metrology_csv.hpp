@@ -2,7 +2,8 @@
 // geometry and the reading offsets and gains to. The format, column by column, with its comment,
 // quoting and number rules and its limits: docs/formats.md, "Metrology data (CSV)".
 //
-// The readers return the rows in file order, in SI (m, rad). @throws io::InputError naming the
+// The readers return the rows in file order, in SI (m, rad; the readings in their own unit, m for a
+// length, rev or count: io/reading_units.hpp). @throws io::InputError naming the
 // place, lines and columns 1-based: "FILE:LINE: column NAME (column K): message" for a cell,
 // "FILE:LINE: message" for a row or the header, "FILE: message" for the whole file.
 #pragma once
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "hexapod/calibration/measurement.hpp"
+#include "hexapod/core/design.hpp"
 #include "hexapod/core/geometry.hpp"
 #include "hexapod/core/types.hpp"
 
@@ -23,10 +25,19 @@ inline constexpr double kUnitQuaternionTolerance = 1e-6;
 
 struct MetrologyRow {
   std::string pose_id;
-  int line = 0;                                  // 1-based line in the file
-  Pose<double> base_T_platform;                  // SI (m); R from the angles or the quaternion
-  Vec6<double> readings = Vec6<double>::Zero();  // leg readings in m, as the instrument reports
+  int line = 0;                  // 1-based line in the file
+  Pose<double> base_T_platform;  // SI (m); R from the angles or the quaternion
+  // The leg readings as the instrument reports them, in the reading unit: m for a length, rev
+  // or count.
+  Vec6<double> readings = Vec6<double>::Zero();
   double weight = 1;
+};
+
+// Where a column was found, for messages: its name, 1-based column number and line.
+struct MetrologyColumn {
+  std::string name;
+  int column = 0;
+  int line = 0;
 };
 
 struct MetrologyData {
@@ -34,6 +45,12 @@ struct MetrologyData {
   std::vector<MetrologyRow> rows;
   std::string orientation_columns;  // as found: "rx_deg,ry_deg,rz_deg" (or _rad, _arcsec) or
                                     // "qw,qx,qy,qz"
+  // What the reading columns count and their unit's symbol as the columns name it ("mm", "um",
+  // "m", "rev", "count": io/reading_units.hpp); the first of them as found (empty name when the
+  // data was not read from a file).
+  ReadingUnit reading_unit = ReadingUnit::kLength;
+  std::string reading_symbol = "mm";
+  MetrologyColumn reading_column;
 };
 
 // Reads the file through io/input_file.hpp (a regular file of at most kMaxCsvBytes) and at most
@@ -48,8 +65,9 @@ bool is_metrology_column(std::string_view name);
 
 // The data in the canonical form: each of `header_comments` as a '#' line (a comment with several
 // lines gives several), then pose_id,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,L1_mm,...,L6_mm,weight
-// with 15 significant digits (each value to 5e-15 relative), so that reading it back gives the
-// poses and readings to 1e-12 m and 1e-12 rad. The angles are those of tip_tilt_twist_angles
+// (the readings in the data's reading_symbol: L1_rev, ..., L1_um, ...) with 15 significant digits
+// (each value to 5e-15 relative), so that reading it back gives the poses and readings to 1e-12 m
+// and 1e-12 rad. The angles are those of tip_tilt_twist_angles
 // (|ry| <= 90 deg); ry is exact to about 1e-16 / cos(ry), so within 1e-4 rad of +-90 deg, where
 // Rx Ry Rz is singular, the round trip is coarser than that.
 std::string metrology_csv(const MetrologyData& data,
@@ -61,7 +79,14 @@ std::vector<Measurement> metrology_measurements(const MetrologyData& data);
 // "P1" for index 0, "P2", ...: the pose ids of the data the tool writes.
 std::string generated_pose_id(std::size_t index);
 
-// Measurements as rows named by generated_pose_id (line 0: not read from a file).
-MetrologyData metrology_data(const std::string& source, const std::vector<Measurement>& measured);
+// Measurements as rows named by generated_pose_id (line 0: not read from a file), with readings in
+// the unit of `readings` (a design's).
+MetrologyData metrology_data(const std::string& source, const std::vector<Measurement>& measured,
+                             const LegReadings& readings);
+
+// Throws InputError unless the data's readings count what the design's do (lengths, revolutions or
+// counts), naming the data's reading column and the design (`design_origin`, its file).
+void check_reading_unit(const MetrologyData& data, const LegReadings& design_readings,
+                        const std::string& design_origin);
 
 }  // namespace hexapod::io

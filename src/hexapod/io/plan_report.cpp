@@ -213,7 +213,7 @@ nlohmann::json plan_json(const Design& nominal, const CalibrationPlanRequest& re
 std::string plan_poses_csv(const Design& nominal, const CalibrationPlanRequest& request,
                            const CalibrationPlanRun& run, const PlanContext& context) {
   return metrology_csv(
-      metrology_data("hexapod plan-calibration", run.expected),
+      metrology_data("hexapod plan-calibration", run.expected, nominal.readings),
       with_provenance(
           {"Planned by hexapod plan-calibration for " + nominal.name + " (" +
                context.design_origin + "): " + std::to_string(request.poses) +

@@ -33,9 +33,10 @@ void write_simulation_results(OutputDirectory& dir, const Design& nominal,
                               const SimulatedMetrology& simulation,
                               const SimulationContext& context) {
   const std::vector<std::string> header = simulation_header(context);
-  dir.write(
-      "data.csv",
-      metrology_csv(metrology_data("hexapod simulate-metrology", simulation.measurements), header));
+  dir.write("data.csv",
+            metrology_csv(metrology_data("hexapod simulate-metrology", simulation.measurements,
+                                         simulation.truth_readings),
+                          header));
   dir.write("truth.yaml",
             joints_design_yaml(context.start_yaml, nominal.name + " as built (simulated)",
                                "hexapod simulate-metrology", simulation.truth,
