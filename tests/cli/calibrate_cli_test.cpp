@@ -90,6 +90,65 @@ TEST(CalibrateCli, TextReportAndOutputDesign) {
   fs::remove_all(out);
 }
 
+// A hexapod whose actuators report motor revolutions (75.69 mm/rev): simulate-metrology writes
+// the readings in rev, calibrate --fit-gains recovers the drawn gains (their change relative to
+// nominal in ppm, within the reported sigma), writes the calibrated design in rev; the same data
+// against a design whose readings are lengths is bad input naming both files and the column.
+TEST(CalibrateCli, ReadingsInRevolutionsRoundTrip) {
+  const fs::path dir = scratch("rev");
+  fs::create_directories(dir);
+  const fs::path design = dir / "rev.yaml";
+  std::ofstream(design) << read_file(kDesign)
+                        << "readings:\n  unit: rev\n  offset: 600 mm\n  gain: 75.69 mm/rev\n";
+  const fs::path sim = dir / "sim";
+  const CommandResult simulated =
+      run_hexapod("simulate-metrology " + design.string() +
+                  " --poses 200 --seed 21 --gain-error 0.1% --json --out " + sim.string());
+  ASSERT_EQ(simulated.status, 0) << simulated.err << simulated.out;
+  const nlohmann::json truth = nlohmann::json::parse(simulated.out)["truth"];
+  ASSERT_TRUE(truth.contains("reading_gains_mm_per_rev")) << truth.dump();
+  const std::string data = (sim / "data.csv").string();
+  EXPECT_NE(read_file(data).find(",L1_rev,L2_rev,"), std::string::npos);
+
+  const CommandResult r =
+      run_hexapod("calibrate " + design.string() + " " + data + " --fit-gains --json");
+  ASSERT_EQ(r.status, 0) << r.err << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (int i = 0; i < 6; ++i) {
+    const double truth_mm_per_rev = truth["reading_gains_mm_per_rev"][i];
+    const double truth_ppm = (truth_mm_per_rev - 75.69) / 75.69 * 1e6;
+    const double sigma_ppm = j["sigma"]["gains_ppm"][i];
+    EXPECT_GT(sigma_ppm, 0);
+    EXPECT_LT(sigma_ppm, 100) << "a gain error of 0.1 % is measured";
+    // Within 4 sigma (1 in 16000 per leg), in ppm and in mm/rev.
+    EXPECT_NEAR(j["gain_changes_ppm"][i].get<double>(), truth_ppm, 4 * sigma_ppm) << i + 1;
+    EXPECT_NEAR(j["gains_mm_per_rev"][i].get<double>(), truth_mm_per_rev,
+                4 * sigma_ppm * 1e-6 * 75.69);
+  }
+  EXPECT_NEAR(j["residual_rms_mm"]["after"].get<double>(), 1e-3, 1e-4) << "at the 1 um noise";
+
+  const fs::path out = dir / "out";
+  const CommandResult text = run_hexapod("calibrate " + design.string() + " " + data +
+                                         " --fit-gains --out " + out.string());
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("    offset      gain\n"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("        mm       ppm\n"), std::string::npos) << text.out;
+  EXPECT_NE(read_file(out / "design.yaml").find("unit: rev"), std::string::npos);
+  const CommandResult check = run_hexapod("analyze " + (out / "design.yaml").string());
+  EXPECT_EQ(check.status, 0) << check.err;
+
+  const CommandResult mismatch =
+      run_hexapod("calibrate " + kDesign + " " + data + " --out " + (dir / "never").string());
+  EXPECT_EQ(mismatch.status, 2) << mismatch.out;
+  EXPECT_EQ(mismatch.out, "");
+  EXPECT_FALSE(fs::exists(dir / "never"));
+  for (const std::string& part :
+       {data + ":", "column L1_rev (column 8): readings in rev (revolutions), but the design " +
+                        kDesign + " takes lengths (readings.unit mm)"})
+    EXPECT_NE(mismatch.err.find(part), std::string::npos) << part << "\n" << mismatch.err;
+  fs::remove_all(dir);
+}
+
 TEST(CalibrateCli, BadDataAndOptionsExitTwo) {
   const fs::path bad = fs::temp_directory_path() / "hexapod-calibrate-bad.csv";
   std::ofstream(bad) << "x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,L1_mm,L2_mm,L3_mm,L4_mm,L5_mm,L6_mm\n"

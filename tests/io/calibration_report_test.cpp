@@ -134,7 +134,9 @@ TEST(CalibrationReport, JsonHasTheFitInMillimetres) {
   ASSERT_EQ(j.at("base_joints_mm").size(), 6u);
   EXPECT_EQ(j.at("base_joints_mm")[4][2].get<double>(), f.run.fit.legs[4].a_base[2] / kMm);
   EXPECT_EQ(j.at("offsets_mm")[1].get<double>(), f.run.fit.offsets[1] / kMm);
-  EXPECT_EQ(j.at("sigma").at("gains")[0].get<double>(), 0.0) << "held";
+  EXPECT_EQ(j.at("sigma").at("gains_ppm")[0].get<double>(), 0.0) << "held";
+  EXPECT_EQ(j.at("gains")[0].get<double>(), 1.0) << "held at nominal, a bare number";
+  EXPECT_EQ(j.at("gain_changes_ppm")[0].get<double>(), 0.0);
   EXPECT_TRUE(j.at("undetermined").empty());
   ASSERT_EQ(j.at("outliers").size(), f.run.down_weighted.size());
   EXPECT_EQ(j.at("validation").at("data"), "fresh.csv");
@@ -143,6 +145,53 @@ TEST(CalibrationReport, JsonHasTheFitInMillimetres) {
   EXPECT_EQ(calibrated.at("position_rms_um").get<double>(),
             f.run.validation->pose_calibrated.position_rms / kUm);
   EXPECT_EQ(calibrated.at("fk_failures"), 0);
+}
+
+// A design whose readings are motor revolutions (75.69 mm/rev), simulated with 0.2 % gain errors
+// and fitted with its gains: the gain column is the change relative to the nominal gain, in ppm,
+// and the JSON gives the gains in mm/rev and their changes and sigmas in ppm.
+TEST(CalibrationReport, GainsAreShownRelativeToTheNominalGain) {
+  const Design rev = load_design_text(std::string(kDefaultDesignText) +
+                                          "readings:\n  unit: rev\n  offset: 600 mm\n"
+                                          "  gain: 75.69 mm/rev\n",
+                                      "rev.yaml", {});
+  SimulationOptions o;
+  o.poses = 60;
+  o.seed = 5;
+  o.gain_error = 2e-3;
+  const SimulatedMetrology sim = simulate_metrology(rev, o);
+  CalibrationOptions options;
+  options.fit_gains = true;
+  const CalibrationRun run = run_calibration(rev, sim.measurements, options, std::nullopt);
+  const MetrologyData data = metrology_data("rev.csv", sim.measurements, rev.readings);
+  CalibrationContext context = fixture().context;
+  context.loss = Loss::kNone;
+  context.validation.clear();
+  const std::string text = calibration_text(rev, data, run, context);
+  EXPECT_EQ(line_wider_than(text, 100), "");
+  const std::vector<std::string> lines = lines_of(text);
+  const int changes = find_line(lines, "parameter changes from nominal:");
+  ASSERT_GE(changes, 0) << text;
+  EXPECT_EQ(lines[changes + 1].substr(lines[changes + 1].size() - 10), "      gain");
+  EXPECT_EQ(lines[changes + 2].substr(lines[changes + 2].size() - 10), "       ppm");
+  EXPECT_NE(find_line(lines, "gain: relative to the nominal gain, (gain - nominal) / nominal"), -1)
+      << text;
+  const nlohmann::json j = calibration_json(rev, data, run, context);
+  EXPECT_FALSE(j.contains("gains"));
+  for (int i = 0; i < kLegs; ++i) {
+    const double g = run.fit.legs[i].gain, g0 = rev.readings.gain[i];
+    EXPECT_DOUBLE_EQ(j.at("gains_mm_per_rev")[i].get<double>(), g / 1e-3);
+    const double change_ppm = j.at("gain_changes_ppm")[i].get<double>();
+    const double sigma_ppm = j.at("sigma").at("gains_ppm")[i].get<double>();
+    EXPECT_DOUBLE_EQ(change_ppm, (g - g0) / g0 * 1e6);
+    EXPECT_DOUBLE_EQ(sigma_ppm, run.fit.legs[i].sigma[kGain] / g0 * 1e6);
+    // The fit finds the drawn gain within its uncertainty (4 sigma: 1 in 16000 per leg).
+    const double truth_ppm = (sim.truth_readings.gain[i] - g0) / g0 * 1e6;
+    EXPECT_NEAR(change_ppm, truth_ppm, 4 * sigma_ppm) << "leg " << i + 1;
+    // The table's row shows the same change, to the column's digits.
+    const std::string row = lines[changes + 3 + i];
+    EXPECT_NEAR(std::stod(row.substr(row.size() - 10)), change_ppm, 0.5) << row;
+  }
 }
 
 TEST(CalibrationReport, FigureShowsEveryLegsResidualsAgainstItsExtensionAndTheirHistograms) {

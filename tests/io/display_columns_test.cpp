@@ -77,5 +77,19 @@ TEST(DisplayColumns, AGivenUnitKeepsItsName) {
   EXPECT_EQ(c.text(gains[1]), "-3.26");
 }
 
+TEST(DisplayColumns, RatiosInPpmBelowOnePercentThenInPercent) {
+  const std::vector<double> small = {1.5e-4, -2.5e-5, 9.9e-3};
+  const DisplayColumn ppm = ratio_column(small);
+  EXPECT_STREQ(ppm.unit.name, "ppm");
+  EXPECT_EQ(ppm.text(small[0]), "150");
+  EXPECT_EQ(ppm.text(small[2]), "9900");
+  const std::vector<double> large = {-0.0666, 1e-4};
+  const DisplayColumn percent = ratio_column(large);
+  EXPECT_STREQ(percent.unit.name, "%");
+  EXPECT_EQ(percent.text(large[0]), "-6.660");
+  EXPECT_EQ(percent.text(large[1]), "0.010");
+  EXPECT_STREQ(ratio_column(std::vector<double>{1e-2}).unit.name, "%") << "1e4 ppm is 1 %";
+}
+
 }  // namespace
 }  // namespace hexapod::io::display_columns_test

@@ -130,5 +130,38 @@ TEST(PlanReport, PosesCsvReadsBackAsTheExpectedReadings) {
   }
 }
 
+// A design whose readings are motor revolutions, planned with its gains free: the gain's sigma is
+// relative to the nominal gain (ppm in the JSON), and poses.csv gives the readings in rev.
+TEST(PlanReport, GainsRelativeAndReadingsInTheDesignsUnit) {
+  const Design rev = load_design_text(std::string(kDefaultDesignText) +
+                                          "readings:\n  unit: rev\n  offset: 600 mm\n"
+                                          "  gain: 75.69 mm/rev\n",
+                                      "rev.yaml", {});
+  CalibrationPlanRequest request;
+  request.poses = 12;
+  request.candidates = 100;
+  request.model.fit_gains = true;
+  const CalibrationPlanRun run = run_calibration_plan(rev, request);
+  const PlanContext& context = fixture().context;
+  const std::string text = plan_text(rev, request, run, context);
+  EXPECT_EQ(line_wider_than(text, 100), "");
+  EXPECT_NE(text.find("\ngain: relative to the nominal gain\n"), std::string::npos) << text;
+  const std::vector<std::string> lines = lines_of(text);
+  const int header = find_line(lines, "leg  poses   ");
+  ASSERT_GE(header, 0) << text;
+  EXPECT_NE(lines[header].find("     gain"), std::string::npos) << lines[header];
+  const nlohmann::json j = plan_json(rev, request, run, context);
+  for (int i = 0; i < kLegs; ++i)
+    EXPECT_DOUBLE_EQ(j.at("legs")[i].at("planned").at("sigma").at("gain_ppm").get<double>(),
+                     run.plan.predicted[i].sigma[kGain] / rev.readings.gain[i] * 1e6);
+  const std::string csv = plan_poses_csv(rev, request, run, context);
+  EXPECT_NE(csv.find(",L1_rev,"), std::string::npos);
+  const MetrologyData back = read_metrology_text(csv, "poses.csv");
+  EXPECT_EQ(back.reading_unit, ReadingUnit::kRevolution);
+  for (std::size_t k = 0; k < back.rows.size(); ++k)
+    for (int i = 0; i < kLegs; ++i)  // 15 significant digits of about 1.3 rev
+      EXPECT_NEAR(back.rows[k].readings[i], run.expected[k].readings[i], 1e-13);
+}
+
 }  // namespace
 }  // namespace hexapod::io::plan_report_test

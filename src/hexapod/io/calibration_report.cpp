@@ -1,5 +1,6 @@
 #include "hexapod/io/calibration_report.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <vector>
 
@@ -9,14 +10,15 @@
 #include "hexapod/io/figure_style.hpp"
 #include "hexapod/io/format.hpp"
 #include "hexapod/io/null_direction_text.hpp"
+#include "hexapod/io/reading_units.hpp"
 #include "hexapod/io/text_wrap.hpp"
 
 namespace hexapod::io {
 namespace {
 
 constexpr double kUm = units::kUm;
+constexpr double kPpm = 1e-6;
 
-constexpr DisplayUnit kPpm{"ppm", 1e-6};
 constexpr int kResidualWidth = 18;   // the residual table's columns: "  rms before [um]"
 constexpr int kParameterWidth = 10;  // the parameter tables' columns
 
@@ -53,11 +55,13 @@ std::vector<std::string> undetermined_lines(const CalibrationRun& run) {
   return lines;
 }
 
-// The fitted parameters' change from nominal, LegParameter order.
+// The fitted parameters' change from nominal, LegParameter order; the gain's relative to the
+// nominal gain, (g - g0) / g0.
 std::array<double, kLegParameters> parameter_changes(const Design& nominal,
                                                      const LegCalibration& leg, int i) {
   const Vec3<double> da = leg.a_base - nominal.geometry.a_base[i];
   const Vec3<double> db = leg.b_platform - nominal.geometry.b_platform[i];
+  const double g0 = nominal.readings.gain[i];
   return {da[0],
           da[1],
           da[2],
@@ -65,7 +69,12 @@ std::array<double, kLegParameters> parameter_changes(const Design& nominal,
           db[1],
           db[2],
           leg.offset - nominal.readings.offset[i],
-          leg.gain - nominal.readings.gain[i]};
+          (leg.gain - g0) / g0};
+}
+
+// A parameter's 1 sigma in the units of its change: the gain's relative to the nominal gain.
+double parameter_sigma(const Design& nominal, const LegCalibration& leg, int i, int p) {
+  return p == kGain ? leg.sigma[kGain] / nominal.readings.gain[i] : leg.sigma[p];
 }
 
 // The residual table, a column per statistic (each in the unit its values read well in); a leg
@@ -104,7 +113,8 @@ void residual_table(const CalibrationRun& run, std::ostream& out) {
 }
 
 // The free parameters' changes from nominal and their 1 sigma, two tables with the same columns:
-// one unit per parameter (um or mm; ppm for the gain), "held" where a leg holds it.
+// one unit per parameter (um or mm; ppm or % of the nominal gain for the gain), "held" where a
+// leg holds it.
 void change_tables(const Design& nominal, const CalibrationRun& run,
                    const CalibrationContext& context, std::ostream& out) {
   std::vector<int> parameters;
@@ -120,9 +130,9 @@ void change_tables(const Design& nominal, const CalibrationRun& run,
     std::vector<double> values;
     for (int i = 0; i < kLegs; ++i) {
       values.push_back(change[i][p]);
-      values.push_back(run.fit.legs[i].sigma[p]);
+      values.push_back(parameter_sigma(nominal, run.fit.legs[i], i, p));
     }
-    unit.push_back(p == kGain ? fixed_unit_column(kPpm, values) : length_column(values));
+    unit.push_back(p == kGain ? ratio_column(values) : length_column(values));
   }
   const auto header = [&] {
     out << "leg ";
@@ -148,7 +158,9 @@ void change_tables(const Design& nominal, const CalibrationRun& run,
       << wrap_text("their 1 sigma uncertainties (a priori, for " + context.noise + " noise):", "",
                    "  ");
   header();
-  rows([&](int i, int p) { return run.fit.legs[i].sigma[p]; });
+  rows([&](int i, int p) { return parameter_sigma(nominal, run.fit.legs[i], i, p); });
+  if (std::find(parameters.begin(), parameters.end(), kGain) != parameters.end())
+    out << wrap_text("gain: relative to the nominal gain, (gain - nominal) / nominal", "", "  ");
   out << "\n";
 }
 
@@ -248,28 +260,33 @@ nlohmann::json calibration_json(const Design& nominal, const MetrologyData& data
   json["residual_rms_mm"] = {{"before", run.rms_before / units::kMm},
                              {"after", run.rms_after / units::kMm}};
   nlohmann::json base = nlohmann::json::array(), platform = nlohmann::json::array(),
-                 offsets = nlohmann::json::array(), gains = nlohmann::json::array();
+                 offsets = nlohmann::json::array(), gains = nlohmann::json::array(),
+                 gain_changes = nlohmann::json::array();
   nlohmann::json sigma_base = nlohmann::json::array(), sigma_platform = nlohmann::json::array(),
                  sigma_offsets = nlohmann::json::array(), sigma_gains = nlohmann::json::array();
-  for (const LegCalibration& leg : run.fit.legs) {
+  const ReadingUnit reading = nominal.readings.unit;
+  for (int i = 0; i < kLegs; ++i) {
+    const LegCalibration& leg = run.fit.legs[i];
     base.push_back(mm_triple(leg.a_base));
     platform.push_back(mm_triple(leg.b_platform));
     offsets.push_back(leg.offset / units::kMm);
-    gains.push_back(leg.gain);
+    gains.push_back(leg.gain / gain_unit(reading).si_per_unit);
+    gain_changes.push_back(parameter_changes(nominal, leg, i)[kGain] / kPpm);
     sigma_base.push_back(mm_triple(Vec3<double>(leg.sigma[kAx], leg.sigma[kAy], leg.sigma[kAz])));
     sigma_platform.push_back(
         mm_triple(Vec3<double>(leg.sigma[kBx], leg.sigma[kBy], leg.sigma[kBz])));
     sigma_offsets.push_back(leg.sigma[kOffset] / units::kMm);
-    sigma_gains.push_back(leg.sigma[kGain]);
+    sigma_gains.push_back(parameter_sigma(nominal, leg, i, kGain) / kPpm);
   }
   json["base_joints_mm"] = base;
   json["platform_joints_mm"] = platform;
   json["offsets_mm"] = offsets;
-  json["gains"] = gains;
+  json[gains_key("gains", reading)] = gains;
+  json["gain_changes_ppm"] = gain_changes;
   json["sigma"] = {{"base_joints_mm", sigma_base},
                    {"platform_joints_mm", sigma_platform},
                    {"offsets_mm", sigma_offsets},
-                   {"gains", sigma_gains}};
+                   {"gains_ppm", sigma_gains}};
   json["undetermined"] = undetermined_lines(run);
   json["outliers"] = down_weighted_lines(data, run);
   if (run.validation) {

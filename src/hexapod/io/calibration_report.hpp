@@ -1,12 +1,14 @@
 // The report of `hexapod calibrate` (calibration/calibration_run.hpp): per leg the residual RMS
 // and max before and after, every free parameter's change from nominal and its a priori 1-sigma
-// (two tables, one unit per parameter column: um or mm, the gain in ppm), the poses the robust
-// loss down-weights, the directions the data cannot determine and, with validation data, the leg
-// residuals and the focal-plane pose error of both models; as text at most 100 columns wide
-// (lengths and angles in units that read well, io/display_columns.hpp), as JSON (lengths in mm,
-// pose errors in um and arcsec)
+// (two tables, one unit per parameter column: um or mm; the gain's relative to the nominal gain,
+// (g - g0) / g0, in ppm or %), the poses the robust loss down-weights, the directions the data
+// cannot determine and, with validation data, the leg residuals and the focal-plane pose error of
+// both models; as text at most 100 columns wide (lengths and angles in units that read well,
+// io/display_columns.hpp), as JSON (lengths in mm, pose errors in um and arcsec, the gains in
+// their unit named in the key: io/reading_units.hpp)
 //   {design, data, poses, residual_rms_mm: {before, after}, base_joints_mm, platform_joints_mm,
-//    offsets_mm, gains, sigma: {...}, undetermined, outliers, validation: {data, legs, pose_error}}
+//    offsets_mm, gains (or gains_mm_per_rev, gains_nm_per_count), gain_changes_ppm,
+//    sigma: {..., gains_ppm}, undetermined, outliers, validation: {data, legs, pose_error}}
 // (io/calibration_results.hpp writes them, with the figure of io/calibration_figures.hpp).
 #pragma once
 

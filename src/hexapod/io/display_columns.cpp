@@ -33,6 +33,13 @@ DisplayColumn fixed_unit_column(DisplayUnit unit, std::span<const double> values
   return {unit, std::clamp(significant - 1 - magnitude, 0, max_decimals)};
 }
 
+DisplayColumn ratio_column(std::span<const double> ratios, int significant, int max_decimals) {
+  constexpr DisplayUnit kPpm{"ppm", 1e-6}, kPercent{"%", 1e-2};
+  constexpr double kLargestInPpm = 1e-2;  // 1e4 ppm: beyond, the digits before the point blur
+  const DisplayUnit unit = largest_finite_abs(ratios) < kLargestInPpm ? kPpm : kPercent;
+  return fixed_unit_column(unit, ratios, significant, max_decimals);
+}
+
 DisplayColumn length_column(std::span<const double> values_m, int significant, int max_decimals) {
   return fixed_unit_column(length_unit_for(values_m), values_m, significant, max_decimals);
 }

@@ -1,5 +1,6 @@
 #include "hexapod/io/plan_report.hpp"
 
+#include <algorithm>
 #include <array>
 #include <sstream>
 #include <utility>
@@ -18,8 +19,14 @@ namespace {
 constexpr int kSigmaWidth = 9;  // the sigma table's parameter columns
 constexpr int kPoseWidth = 13;  // the planned poses' columns: "  rx [arcsec]"
 
-// A sigma in its unit: um for lengths, ppm for the gain.
-double sigma_display(int p, double sigma) { return p == kGain ? sigma * 1e6 : sigma / units::kUm; }
+// A parameter's predicted 1 sigma as the report shows it: the gain's relative to the nominal gain
+// `g0`, (a fraction), every other one in m.
+double relative_sigma(int p, double sigma, double g0) { return p == kGain ? sigma / g0 : sigma; }
+
+// The JSON's: um for lengths, ppm of the nominal gain for the gain.
+double sigma_display(int p, double sigma, double g0) {
+  return p == kGain ? relative_sigma(p, sigma, g0) * 1e6 : sigma / units::kUm;
+}
 
 double singular_value_ratio(const LegUncertainty& leg) {
   if (leg.singular_values.size() == 0) return 0;
@@ -73,17 +80,22 @@ std::array<std::pair<const char*, const LegUncertainty*>, 2> leg_rows(const Cali
   return {{{"planned", &run.plan.predicted[i]}, {"random", &run.baseline[i]}}};
 }
 
-// The predicted sigmas, a column per parameter in one unit (um or mm; ppm for the gain) for the
-// planned and the random rows alike, and the conditioning of each leg's problem, explained below.
-void sigma_table(const CalibrationPlanRun& run, const PlanContext& context, std::ostream& out) {
+// The predicted sigmas, a column per parameter in one unit (um or mm; ppm or % of the nominal
+// gain for the gain) for the planned and the random rows alike, and the conditioning of each
+// leg's problem, explained below.
+void sigma_table(const Design& nominal, const CalibrationPlanRun& run, const PlanContext& context,
+                 std::ostream& out) {
   const std::vector<int> columns = sigma_columns(run);
+  const auto shown = [&](int i, const LegUncertainty& u, int p) {
+    return relative_sigma(p, u.sigma[p], nominal.readings.gain[i]);
+  };
   std::vector<DisplayColumn> unit;
   for (const int p : columns) {
     std::vector<double> values;
     for (int i = 0; i < kLegs; ++i)
       for (const auto& [name, u] : leg_rows(run, i))
-        if (u->free[p]) values.push_back(u->sigma[p]);
-    unit.push_back(p == kGain ? fixed_unit_column({"ppm", 1e-6}, values) : length_column(values));
+        if (u->free[p]) values.push_back(shown(i, *u, p));
+    unit.push_back(p == kGain ? ratio_column(values) : length_column(values));
   }
   out << wrap_text("predicted 1 sigma of each parameter for " + context.noise + " noise:", "", "  ")
       << "leg  poses   ";
@@ -96,18 +108,20 @@ void sigma_table(const CalibrationPlanRun& run, const PlanContext& context, std:
       out << (name[0] == 'p' ? "  " + std::to_string(i + 1) + "  " : std::string(5, ' '))
           << pad_right(name, 8);
       for (std::size_t c = 0; c < columns.size(); ++c)
-        out << pad_left(u->free[columns[c]] ? unit[c].text(u->sigma[columns[c]]) : "held",
+        out << pad_left(u->free[columns[c]] ? unit[c].text(shown(i, *u, columns[c])) : "held",
                         kSigmaWidth);
       out << pad_left(scientific(singular_value_ratio(*u), 2), 10) << "\n";
     }
   }
   out << wrap_text(
-             "(1) the smallest over the largest singular value of the leg's weighted "
-             "Jacobian: how well its least determined combination of parameters is seen; "
-             "below " +
-                 significant(kIdentifiableRatio, 3) + " it counts as undetermined",
-             "", "    ")
-      << "\n";
+      "(1) the smallest over the largest singular value of the leg's weighted "
+      "Jacobian: how well its least determined combination of parameters is seen; "
+      "below " +
+          significant(kIdentifiableRatio, 3) + " it counts as undetermined",
+      "", "    ");
+  if (std::find(columns.begin(), columns.end(), kGain) != columns.end())
+    out << wrap_text("gain: relative to the nominal gain", "", "  ");
+  out << "\n";
 }
 
 std::vector<std::string> plan_undetermined_lines(const CalibrationPlanRun& run) {
@@ -136,7 +150,7 @@ std::string plan_text(const Design& nominal, const CalibrationPlanRequest& reque
                        "), for comparison",
                    "", "  ")
       << "\n";
-  sigma_table(run, context, out);
+  sigma_table(nominal, run, context, out);
   const std::vector<std::string> warnings = plan_undetermined_lines(run);
   if (!warnings.empty()) {
     out << "WARNING: even the planned poses cannot determine every parameter:\n";
@@ -178,7 +192,7 @@ nlohmann::json plan_json(const Design& nominal, const CalibrationPlanRequest& re
       for (const int p : columns)
         if (u->free[p])
           sigma[std::string(leg_parameter_name(p)) + (p == kGain ? "_ppm" : "_um")] =
-              sigma_display(p, u->sigma[p]);
+              sigma_display(p, u->sigma[p], nominal.readings.gain[i]);
       leg[name] = {{"sigma", sigma},
                    {"smallest_over_largest_singular_value", singular_value_ratio(*u)}};
     }

@@ -1,9 +1,10 @@
 // The report of `hexapod plan-calibration` (calibration/plan_run.hpp): the candidates and what
 // the limits dropped, the plan's criterion in words, per leg the predicted 1-sigma of every
 // parameter for the planned poses and for the random baseline (one unit per column, um or mm; the
-// gain in ppm) with the smallest over the largest singular value (explained in a note), the
-// directions the plan cannot determine and the planned poses as displacements (mm; arcsec or
-// deg); as text at most 100 columns wide (the search's exchanges only in the JSON), as JSON
+// gain's relative to the nominal gain, in ppm or %; gain_ppm in the JSON) with the smallest over
+// the largest singular value (explained in a note), the directions the plan cannot determine and
+// the planned poses as displacements (mm; arcsec or deg); as text at most 100 columns wide (the
+// search's exchanges only in the JSON), as JSON
 //   {design, poses, candidates: {generated, inside_limits}, reference, noise, exchanges,
 //    converged, log_det_information: {planned, random}, worst_sigma_random_over_planned,
 //    legs: [{planned: {sigma, ...}, random: {...}}], undetermined, planned_poses}

@@ -1,6 +1,7 @@
 #include "hexapod/io/simulation_json.hpp"
 
 #include "hexapod/core/units.hpp"
+#include "hexapod/io/reading_units.hpp"
 #include "hexapod/io/run_provenance.hpp"
 
 namespace hexapod::io {
@@ -22,9 +23,10 @@ nlohmann::json simulation_json(const Design& nominal, const SimulatedMetrology& 
                                const SimulationContext& context, const std::string& dir) {
   const SimulationSettings& s = context.settings;
   nlohmann::json offsets = nlohmann::json::array(), gains = nlohmann::json::array();
+  const ReadingUnit reading = simulation.truth_readings.unit;
   for (int i = 0; i < kLegs; ++i) {
     offsets.push_back(simulation.truth_readings.offset[i] / units::kMm);
-    gains.push_back(simulation.truth_readings.gain[i]);
+    gains.push_back(simulation.truth_readings.gain[i] / gain_unit(reading).si_per_unit);
   }
   return {{"design", {{"name", nominal.name}, {"file", context.design_origin}}},
           {"provenance", provenance_json(context.provenance)},
@@ -47,7 +49,7 @@ nlohmann::json simulation_json(const Design& nominal, const SimulatedMetrology& 
             {"platform_joint_errors_mm",
              mm_vectors(simulation.truth.b_platform, nominal.geometry.b_platform)},
             {"reading_offsets_mm", offsets},
-            {"reading_gains", gains}}},
+            {gains_key("reading_gains", reading), gains}}},
           {"files", {{"data", dir + "/data.csv"}, {"truth", dir + "/truth.yaml"}}}};
 }
 
