@@ -77,6 +77,42 @@ TEST(KinematicsCli, FkFromIksReadingsGivesThePoseBack) {
   EXPECT_NEAR(pose["rotation_arcsec"][1].get<double>(), 3, 1e-5);
 }
 
+TEST(KinematicsCli, ReadingsInRevolutionsGoBothWays) {
+  const std::string design =
+      "--set 'readings={unit: rev, offset: 600 mm, gain: 75.69 mm/rev}' --reference focal_plane";
+  const CommandResult ik = run_hexapod("ik --json " + design + " --x '25 um' --ry 3arcsec");
+  ASSERT_EQ(ik.status, 0) << ik.err;
+  const nlohmann::json j = nlohmann::json::parse(ik.out);
+  std::string readings;
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(j["readings_rev"][i].get<double>(),
+                (j["leg_lengths_mm"][i].get<double>() - 600) / 75.69, 1e-12);
+    char item[64];
+    std::snprintf(item, sizeof item, "%s%.14frev", i ? "," : " ",
+                  j["readings_rev"][i].get<double>());
+    readings += item;
+  }
+  const CommandResult fk = run_hexapod("fk --json " + design + " --readings" + readings);
+  ASSERT_EQ(fk.status, 0) << fk.err;
+  const nlohmann::json pose = nlohmann::json::parse(fk.out);
+  EXPECT_NEAR(pose["translation_um"][0].get<double>(), 25, 1e-5);
+  EXPECT_NEAR(pose["rotation_arcsec"][1].get<double>(), 3, 1e-5);
+  const CommandResult text = run_hexapod("ik " + design + " --x '25 um'");
+  EXPECT_NE(text.out.find("reading [rev]"), std::string::npos) << text.out;
+  // A reading without its unit, or a length for a design that reads revolutions, is named.
+  const CommandResult bare = run_hexapod("fk " + design + " --readings 1,1,1,1,1,1");
+  EXPECT_EQ(bare.status, 2);
+  EXPECT_NE(bare.err.find("--readings (leg 1) 1: missing unit: expected a number of revolutions "
+                          "such as '12.5 rev'"),
+            std::string::npos)
+      << bare.err;
+  const CommandResult length = run_hexapod("fk " + design + " --readings 1mm,1,1,1,1,1");
+  EXPECT_EQ(length.status, 2);
+  EXPECT_NE(length.err.find("unit 'mm' is a length, not a number of revolutions"),
+            std::string::npos)
+      << length.err;
+}
+
 TEST(KinematicsCli, AViolatedLimitWarnsAndExitsOne) {
   const std::string rfi = " --requirements configs/requirements/decam-rfi.yaml";
   const CommandResult far = run_hexapod("ik --z 500mm" + rfi);

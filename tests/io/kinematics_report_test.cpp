@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,36 @@ TEST(KinematicsReport, IkTextAndJson) {
   EXPECT_DOUBLE_EQ(j.at("readings_mm")[0].get<double>(), (ik.lengths[0] / units::kMm - 600) / 2);
   EXPECT_EQ(j.at("reading_gains")[3].get<double>(), 2);
   EXPECT_TRUE(j.at("limits").is_null());
+}
+
+// Readings in motor revolutions show in rev, in the text and in the JSON's keys.
+TEST(KinematicsReport, ReadingsInRevolutionsShowInRevolutions) {
+  Design d = note::design(2);
+  d.readings.unit = ReadingUnit::kRevolution;
+  d.readings.offset.fill(600 * units::kMm);
+  d.readings.gain.fill(75.69 * units::kMm);
+  const LegLengthsForDisplacement ik = leg_lengths_for_displacement(
+      d, kContext.about, Vec3<double>(25 * kUm, 0, 0), Vec3<double>(kArcsec, 0, 0), true);
+  const std::vector<std::string> lines = lines_of(ik_text(d, ik, kContext));
+  ASSERT_EQ(lines.size(), 12u);
+  EXPECT_EQ(lines[5], "  leg        length [mm]     change [um]     reading [rev]");
+  const double reading_rev = (ik.lengths[0] - 600 * units::kMm) / (75.69 * units::kMm);
+  char expected[32];
+  std::snprintf(expected, sizeof expected, "%18.8f", reading_rev);
+  EXPECT_EQ(lines[6].substr(lines[6].size() - 18), expected) << lines[6];
+  const nlohmann::json j = ik_json(d, ik, kContext);
+  EXPECT_FALSE(j.contains("readings_mm"));
+  EXPECT_FALSE(j.contains("reading_gains"));
+  EXPECT_DOUBLE_EQ(j.at("readings_rev")[0].get<double>(), reading_rev);
+  EXPECT_DOUBLE_EQ(j.at("reading_gains_mm_per_rev")[3].get<double>(), 75.69);
+  EXPECT_DOUBLE_EQ(j.at("reading_offsets_mm")[3].get<double>(), 600);
+
+  d.readings.unit = ReadingUnit::kCount;
+  d.readings.gain.fill(50e-9);
+  const nlohmann::json counts = ik_json(d, ik, kContext);
+  EXPECT_DOUBLE_EQ(counts.at("reading_gains_nm_per_count")[0].get<double>(), 50);
+  EXPECT_EQ(lines_of(ik_text(d, ik, kContext))[5],
+            "  leg        length [mm]     change [um]   reading [count]");
 }
 
 TEST(KinematicsReport, FkTextAndJsonReadWell) {

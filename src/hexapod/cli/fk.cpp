@@ -41,7 +41,8 @@ int run_fk(const FkOptionsCli& o) {
       : !o.changes.empty()
           ? displacement_for_legs(loaded.design, about, six_lengths("--changes", o.changes),
                                   LegInput::kChanges)
-          : displacement_for_legs(loaded.design, about, six_lengths("--readings", o.readings),
+          : displacement_for_legs(loaded.design, about,
+                                  six_readings("--readings", o.readings, loaded.design.readings),
                                   LegInput::kReadings);
   if (fk.fk.status != FkStatus::kConverged)
     throw io::InputError(std::string("fk: no pose found for these leg lengths: ") +
@@ -80,7 +81,8 @@ void setup_fk(CLI::App& app, Command* command) {
                         "six leg-length changes from the nominal pose with units (e.g. 10um,...)");
   add_six_values_option(*sub, "--readings", options->readings,
                         "six actuator readings with units, as the actuators report them: length "
-                        "= offset + gain * reading (the design's readings block)");
+                        "= offset + gain * reading (the design's readings block); in rev or "
+                        "count when its readings.unit is (e.g. 12.5rev,...)");
   add_limits_option(*sub, options->requirements);
   sub->add_flag("--json", options->json, "print JSON");
   sub->callback([options, command] { *command = [options] { return run_fk(*options); }; });

@@ -7,6 +7,7 @@
 #include "hexapod/cli/design_options.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/quantity.hpp"
+#include "hexapod/io/reading_units.hpp"
 
 namespace hexapod::cli {
 
@@ -38,7 +39,10 @@ void add_six_values_option(CLI::App& command, const std::string& name,
   command.add_option(name, values, help)->expected(1, kLegs)->allow_extra_args(false);
 }
 
-Vec6<double> six_lengths(const std::string& option, const std::vector<std::string>& values) {
+namespace {
+
+Vec6<double> six_quantities(const std::string& option, const std::vector<std::string>& values,
+                            io::Dimension dimension) {
   std::vector<std::string> items;
   for (const std::string& value : values) {
     std::stringstream in(value);
@@ -56,8 +60,19 @@ Vec6<double> six_lengths(const std::string& option, const std::vector<std::strin
   Vec6<double> out;
   for (int i = 0; i < kLegs; ++i)
     out[i] = option_quantity(option + " (leg " + std::to_string(i + 1) + ")", items[i],
-                             static_cast<int>(io::Dimension::kLength));
+                             static_cast<int>(dimension));
   return out;
+}
+
+}  // namespace
+
+Vec6<double> six_lengths(const std::string& option, const std::vector<std::string>& values) {
+  return six_quantities(option, values, io::Dimension::kLength);
+}
+
+Vec6<double> six_readings(const std::string& option, const std::vector<std::string>& values,
+                          const LegReadings& readings) {
+  return six_quantities(option, values, io::reading_dimension(readings.unit));
 }
 
 int limits_status(const io::KinematicsContext& context) {

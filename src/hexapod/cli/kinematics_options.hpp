@@ -30,6 +30,11 @@ void add_six_values_option(CLI::App& command, const std::string& name,
 // and the leg.
 Vec6<double> six_lengths(const std::string& option, const std::vector<std::string>& values);
 
+// The same for six readings in the unit of `readings` (a design's): lengths, or "12.5 rev", "300
+// count" (io/reading_units.hpp).
+Vec6<double> six_readings(const std::string& option, const std::vector<std::string>& values,
+                          const LegReadings& readings);
+
 // 1 when the pose violates a limit, else 0.
 int limits_status(const io::KinematicsContext& context);
 

@@ -7,6 +7,7 @@
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/display_units.hpp"
 #include "hexapod/io/format.hpp"
+#include "hexapod/io/reading_units.hpp"
 
 namespace hexapod::io {
 namespace {
@@ -36,30 +37,39 @@ nlohmann::json six_in(const PerLeg& si, double unit) {
 }
 
 nlohmann::json readings_entry(const Design& design, const Vec6<double>& readings) {
-  return {{"readings_mm", six_in(readings, units::kMm)},
+  const ReadingUnit unit = design.readings.unit;
+  return {{readings_key("readings", unit), six_in(readings, reading_unit(unit).si_per_unit)},
           {"reading_offsets_mm", six_in(design.readings.offset, units::kMm)},
-          {"reading_gains", six_in(design.readings.gain, 1)}};
+          {gains_key("reading_gains", unit),
+           six_in(design.readings.gain, gain_unit(unit).si_per_unit)}};
 }
 
-// Fixed decimals for a column of lengths in `unit`: 0.1 nm in um, 1 nm in mm and m.
-int length_decimals(const DisplayUnit& unit) {
+// Fixed decimals for a column in `unit`: 0.1 nm in um, 1 nm in mm and m; 1e-8 rev (under 1 nm
+// at 100 mm/rev) and 1e-3 count.
+int column_decimals(const DisplayUnit& unit) {
   const std::string_view name = unit.name;
   if (name == "um") return 4;
   if (name == "mm") return 6;
+  if (name == "rev") return 8;
+  if (name == "count") return 3;
   return 9;
 }
 
 std::string leg_column(const Vec6<double>& values, int leg, const DisplayUnit& unit) {
-  return fixed(values[leg] / unit.si_per_unit, length_decimals(unit));
+  return fixed(values[leg] / unit.si_per_unit, column_decimals(unit));
 }
 
-// The leg table: length in mm, change from nominal and reading each in its column's unit.
+// The leg table: length in mm, change from nominal and reading each in its column's unit (a
+// reading that is not a length in its own: rev, count).
 std::string leg_table(const Vec6<double>& lengths, const Vec6<double>& nominal,
-                      const Vec6<double>& readings) {
+                      const Vec6<double>& readings, ReadingUnit unit) {
   const Vec6<double> changes = lengths - nominal;
   const DisplayUnit mm{"mm", units::kMm};
   const DisplayUnit change_unit = length_unit_for(std::span<const double>(changes.data(), kLegs));
-  const DisplayUnit reading_unit = length_unit_for(std::span<const double>(readings.data(), kLegs));
+  const DisplayUnit reading_unit =
+      unit == ReadingUnit::kLength
+          ? length_unit_for(std::span<const double>(readings.data(), kLegs))
+          : io::reading_unit(unit);
   std::ostringstream out;
   out << "  " << pad_right("leg", 6) << pad_left("length [mm]", 16)
       << pad_left(std::string("change [") + change_unit.name + "]", 16)
@@ -171,7 +181,8 @@ std::string ik_text(const Design& design, const LegLengthsForDisplacement& ik,
   out << "\n  ("
       << (ik.small_angle ? "small-angle rotation, note Eq. 36" : "exact Rx Ry Rz, note Eq. 33")
       << "; readings from the design's offsets and gains)\n"
-      << leg_table(ik.lengths, ik.nominal_lengths, ik.readings) << limits_block(context.limits);
+      << leg_table(ik.lengths, ik.nominal_lengths, ik.readings, design.readings.unit)
+      << limits_block(context.limits);
   return out.str();
 }
 
@@ -205,8 +216,8 @@ std::string fk_text(const Design& design, const DisplacementForLengths& fk,
   for (int k = 0; k < 3; ++k)
     out << "    theta_" << names[k] << " = " << io::motion_text(k + 3, fk.angles[k], kPoseDigits)
         << '\n';
-  out << leg_table(fk.lengths, fk.nominal_lengths, fk.readings) << "  converged in "
-      << fk.fk.iterations << " Newton iterations; largest leg residual "
+  out << leg_table(fk.lengths, fk.nominal_lengths, fk.readings, design.readings.unit)
+      << "  converged in " << fk.fk.iterations << " Newton iterations; largest leg residual "
       << fixed(fk.fk.max_residual / 1e-9, 6) << " nm\n"
       << limits_block(context.limits);
   return out.str();

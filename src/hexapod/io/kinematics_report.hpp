@@ -1,10 +1,12 @@
 // The reports of `hexapod ik` and `hexapod fk` (analysis/reference_pose.hpp), as text and as
 // JSON. Text in units that read well (io/display_units.hpp: um, mm or m; arcsec or deg): leg
 // lengths in mm, their changes and the actuator readings (the design's offsets and gains) in one
-// unit per column; fk adds its Newton iterations and the largest leg residual. With a requirement
-// set's placement limits (analysis/placement_limits.hpp: stroke, joint cone, clearance) a
-// "warning:" line per violated limit, or one line saying the pose is within them. The JSON keeps
-// fixed units named in its keys (um, arcsec, mm; docs/formats.md, "ik and fk JSON").
+// unit per column (readings that are not lengths in theirs: rev, count); fk adds its Newton
+// iterations and the largest leg residual. With a requirement set's placement limits
+// (analysis/placement_limits.hpp: stroke, joint cone, clearance) a "warning:" line per violated
+// limit, or one line saying the pose is within them. The JSON keeps fixed units named in its keys
+// (um, arcsec, mm; the readings' and gains' as io/reading_units.hpp names them; docs/formats.md,
+// "ik and fk JSON").
 #pragma once
 
 #include <nlohmann/json.hpp>
