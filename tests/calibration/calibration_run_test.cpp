@@ -173,7 +173,8 @@ TEST(CalibrationRunTest, ChecksReachThePlausibilityAndTheTruth) {
   const CalibrationRun run =
       run_calibration(support::note_design(2), sim.measurements, {}, std::nullopt, checks);
   EXPECT_EQ(run.plausibility.change_bound, 1 * kMm);
-  EXPECT_EQ(run.plausibility.residual_rms, run.rms_before);
+  EXPECT_NEAR(run.plausibility.residual_rms, run.rms_before, kSameSum * run.rms_before);
+  EXPECT_EQ(run.plausibility.as_read_rms, run.plausibility.residual_rms) << "no frames fitted";
   ASSERT_EQ(run.plausibility.alternative_rms.size(), 1u);
   EXPECT_NEAR(run.plausibility.alternative_rms[0], run.rms_before, kSameSum * run.rms_before)
       << "the same data: the same nominal residual";

@@ -14,6 +14,7 @@
 #include "hexapod/calibration/calibration_run.hpp"
 #include "hexapod/calibration/simulated_metrology.hpp"
 #include "hexapod/core/kinematics.hpp"
+#include "hexapod/core/rotation.hpp"
 #include "hexapod/core/units.hpp"
 #include "support/note_designs.hpp"
 
@@ -91,18 +92,17 @@ TEST(Plausibility, TheLengthBoundIsOnePercentOfTheLegWhenThatIsSmaller) {
   const std::vector<Measurement> data = simulate(60);
   const Design nominal = support::note_design(2);
   const CalibrationRun run = run_calibration(nominal, data, {}, std::nullopt);
-  const Plausibility p = assess_plausibility(nominal, run.fit, run.rms_before, 1.0, {});
+  const Plausibility p = assess_plausibility(nominal, run.fit, data, 1.0, {});
   const Vec6<double> lengths =
       leg_lengths(nominal.geometry, nominal.geometry.base_T_platform_nominal);
   for (int i = 0; i < kLegs; ++i) EXPECT_DOUBLE_EQ(p.length_bound[i], 0.01 * lengths[i]);
   EXPECT_EQ(p.change_bound, 1.0);
   // A bound below the as-built errors flags changes; none is flagged twice.
-  const Plausibility tight = assess_plausibility(nominal, run.fit, run.rms_before, 10 * kUm, {});
+  const Plausibility tight = assess_plausibility(nominal, run.fit, data, 10 * kUm, {});
   EXPECT_FALSE(tight.changes.empty());
   EXPECT_TRUE(tight.residual_implausible);
-  EXPECT_THROW(assess_plausibility(nominal, run.fit, run.rms_before, 0, {}), std::invalid_argument);
-  EXPECT_THROW(assess_plausibility(nominal, run.fit, run.rms_before, NAN, {}),
-               std::invalid_argument);
+  EXPECT_THROW(assess_plausibility(nominal, run.fit, data, 0, {}), std::invalid_argument);
+  EXPECT_THROW(assess_plausibility(nominal, run.fit, data, NAN, {}), std::invalid_argument);
 }
 
 TEST(Plausibility, AGainOffByMoreThanOnePercentIsFlagged) {
@@ -123,6 +123,27 @@ TEST(Plausibility, AGainOffByMoreThanOnePercentIsFlagged) {
   EXPECT_GT(expected, 0);
 }
 
+// Poses measured in a metrology frame 100 mm and 0.6 deg from the base frame: read as they are the
+// nominal misses by far more than the bound; through the frames --fit-frames finds it is as
+// plausible as ever.
+TEST(Plausibility, WithFittedFramesTheResidualIsThroughThem) {
+  std::vector<Measurement> data = simulate(120);
+  Pose<double> base_T_metrology;
+  base_T_metrology.rotation = rot_z(0.01) * rot_x(-0.004);
+  base_T_metrology.translation = Vec3<double>(0.1, -0.05, 0.02);
+  for (Measurement& m : data) m.base_T_platform = base_T_metrology.inverse() * m.base_T_platform;
+  CalibrationOptions options;
+  options.fit_frames = true;
+  const CalibrationRun run = run_calibration(support::note_design(2), data, options, std::nullopt);
+  ASSERT_TRUE(run.fit.frames);
+  const Plausibility& p = run.plausibility;
+  EXPECT_GT(p.as_read_rms, 10 * kMm);
+  EXPECT_NEAR(p.as_read_rms, nominal_residual_rms(support::note_design(2), data),
+              kSameSum * p.as_read_rms);
+  EXPECT_LT(p.residual_rms, 5 * kMm) << "the as-built errors, a millimetre or so";
+  EXPECT_FALSE(p.residual_implausible);
+}
+
 TEST(Plausibility, TheAlternativeThatFitsTenTimesBetterIsNamed) {
   // As built as designed: the nominal residual is the 1 um noise. Read with R^T it is mm.
   const std::vector<Measurement> right = simulate(60, 0, 0);
@@ -131,7 +152,7 @@ TEST(Plausibility, TheAlternativeThatFitsTenTimesBetterIsNamed) {
   const Design nominal = support::note_design(2);
   const CalibrationRun run = run_calibration(nominal, passive, {}, std::nullopt);
   const Plausibility p =
-      assess_plausibility(nominal, run.fit, run.rms_before, kDefaultChangeBound, {passive, right});
+      assess_plausibility(nominal, run.fit, passive, kDefaultChangeBound, {passive, right});
   ASSERT_EQ(p.alternative_rms.size(), 2u);
   EXPECT_NEAR(p.alternative_rms[0], run.rms_before, kSameSum * run.rms_before);
   EXPECT_LT(p.alternative_rms[1], 2 * kUm);
@@ -139,9 +160,9 @@ TEST(Plausibility, TheAlternativeThatFitsTenTimesBetterIsNamed) {
   EXPECT_EQ(*p.better_alternative, 1);
   // Not ten times better: not named.
   const Plausibility same =
-      assess_plausibility(nominal, run.fit, run.rms_before, kDefaultChangeBound, {passive});
+      assess_plausibility(nominal, run.fit, passive, kDefaultChangeBound, {passive});
   EXPECT_FALSE(same.better_alternative);
-  EXPECT_THROW(assess_plausibility(nominal, run.fit, run.rms_before, kDefaultChangeBound, {{}}),
+  EXPECT_THROW(assess_plausibility(nominal, run.fit, passive, kDefaultChangeBound, {{}}),
                std::invalid_argument);
 }
 

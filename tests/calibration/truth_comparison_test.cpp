@@ -35,7 +35,7 @@ Simulated simulate() {
 TEST(TruthComparison, NormalizedErrorsAreOfOrderOne) {
   const Simulated s = simulate();
   const CalibrationRun run = run_calibration(support::note_design(2), s.data, {}, std::nullopt);
-  const TruthComparison t = compare_with_truth(run.fit, s.truth);
+  const TruthComparison t = compare_with_truth(run.fit, support::note_design(2), s.truth, false);
   ASSERT_EQ(t.errors.size(), 42u) << "7 free parameters per leg";
   EXPECT_EQ(t.normalized_count, 42);
   double sum2 = 0;
@@ -49,7 +49,7 @@ TEST(TruthComparison, NormalizedErrorsAreOfOrderOne) {
     ASSERT_LT(e.parameter, kGain) << "the gain is held";
     EXPECT_EQ(e.error, fitted[e.parameter] - truth[e.parameter]);
     ASSERT_TRUE(e.normalized);
-    EXPECT_DOUBLE_EQ(*e.normalized, e.error / reported_sigma(leg, e.parameter));
+    EXPECT_DOUBLE_EQ(*e.normalized, e.error / reported_sigma(leg, e.parameter, false));
     sum2 += *e.normalized * *e.normalized;
   }
   ASSERT_TRUE(t.normalized_rms && t.largest);
@@ -60,6 +60,15 @@ TEST(TruthComparison, NormalizedErrorsAreOfOrderOne) {
   for (const TruthError& e : t.errors)
     EXPECT_LE(std::abs(*e.normalized), std::abs(*t.largest->normalized));
   EXPECT_EQ(t.beyond, 0) << "largest " << *t.largest->normalized;
+  // The a priori sigmas instead: the same errors, over the unscaled sigmas.
+  const TruthComparison a_priori =
+      compare_with_truth(run.fit, support::note_design(2), s.truth, true);
+  ASSERT_EQ(a_priori.errors.size(), t.errors.size());
+  for (std::size_t k = 0; k < t.errors.size(); ++k) {
+    const TruthError& e = a_priori.errors[k];
+    EXPECT_EQ(e.error, t.errors[k].error);
+    EXPECT_DOUBLE_EQ(*e.normalized, e.error / run.fit.legs[e.leg].sigma[e.parameter]);
+  }
 }
 
 TEST(TruthComparison, HeldParametersAreLeftOut) {
@@ -69,7 +78,7 @@ TEST(TruthComparison, HeldParametersAreLeftOut) {
   options.held[4][kAz] = true;
   const CalibrationRun run =
       run_calibration(support::note_design(2), s.data, options, std::nullopt);
-  const TruthComparison t = compare_with_truth(run.fit, s.truth);
+  const TruthComparison t = compare_with_truth(run.fit, support::note_design(2), s.truth, false);
   EXPECT_EQ(t.errors.size(), 40u);
   for (const TruthError& e : t.errors) {
     EXPECT_FALSE(e.leg == 2 && e.parameter == kOffset);

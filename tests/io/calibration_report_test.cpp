@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -55,7 +56,7 @@ const Fixture& fixture() {
     Fixture f;
     std::vector<Measurement> measured = simulate(f.nominal, 60, 3);
     measured[kOutlierPose].readings[kOutlierLeg] += 1 * kMm;
-    f.data = metrology_data("data.csv", measured);
+    f.data = metrology_data("data.csv", measured, f.nominal.readings);
     CalibrationOptions options;
     options.loss = Loss::kHuber;
     options.loss_scale = 10 * kUm;
@@ -90,15 +91,17 @@ TEST(CalibrationReport, TextHasTheSectionsInOrder) {
   EXPECT_EQ(lines[1],
             "model: |t + R b_i - a_i| = offset_i + gain_i reading_i; free: joints, offsets; noise "
             "1 um; loss");
-  EXPECT_EQ(lines[2], "  huber at 10 um");
+  EXPECT_EQ(lines[2], "  huber at 10.00 um");
+  EXPECT_EQ(lines[3].rfind("noise: the residuals are ", 0), 0u) << lines[3];
+  EXPECT_NE(lines[3].find("x the stated 1 um (variance factor "), std::string::npos) << lines[3];
   const int table = find_line(lines, "leg   rms before [");
   const int all = find_line(lines, "all  ");
   const int changes = find_line(lines, "parameter changes from nominal:");
-  const int sigmas = find_line(lines, "their 1 sigma uncertainties (a priori, for 1 um noise):");
+  const int sigmas = find_line(lines, "their 1 sigma uncertainties (scaled by the residuals, ");
   const int down = find_line(lines, "down-weighted by the huber loss (weight < 0.5):");
   const int validation = find_line(lines, "validation on fresh.csv (30 poses):");
   const int pose = find_line(lines, "pose error at the focal plane");
-  EXPECT_EQ(table, 5);
+  EXPECT_EQ(table, 6);
   EXPECT_EQ(all, table + 7);
   EXPECT_EQ(changes, all + 2);
   EXPECT_EQ(sigmas, changes + 10);
@@ -142,10 +145,51 @@ TEST(CalibrationReport, WithoutALossOrValidationThoseSectionsAreLeftOut) {
   context.loss = Loss::kNone;
   context.validation.clear();
   const std::string text = calibration_text(f.nominal, f.data, run, context);
-  EXPECT_NE(text.find("noise 1 um; loss none\n\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("noise 1 um; loss none\nnoise: "), std::string::npos) << text;
   EXPECT_EQ(text.find("down-weighted"), std::string::npos);
   EXPECT_EQ(text.find("validation"), std::string::npos);
   EXPECT_FALSE(calibration_json(f.nominal, f.data, run, context).contains("validation"));
+}
+
+TEST(CalibrationReport, SigmasAreScaledByTheResidualsUnlessAPrioriIsAsked) {
+  const Fixture& f = fixture();
+  const LegCalibration& leg = f.run.fit.legs[1];
+  const double vf = f.run.fit.variance_factor;
+  ASSERT_TRUE(std::isfinite(vf));
+  nlohmann::json j = calibration_json(f.nominal, f.data, f.run, f.context);
+  EXPECT_EQ(j.at("noise").at("sigmas"), "scaled");
+  EXPECT_DOUBLE_EQ(j.at("noise").at("variance_factor").get<double>(), vf);
+  EXPECT_DOUBLE_EQ(j.at("sigma").at("offsets_mm")[1].get<double>(),
+                   leg.sigma[kOffset] * std::sqrt(vf) / kMm);
+  CalibrationContext a_priori = f.context;
+  a_priori.a_priori_sigmas = true;
+  j = calibration_json(f.nominal, f.data, f.run, a_priori);
+  EXPECT_EQ(j.at("noise").at("sigmas"), "a priori");
+  EXPECT_DOUBLE_EQ(j.at("sigma").at("offsets_mm")[1].get<double>(), leg.sigma[kOffset] / kMm);
+  EXPECT_NE(calibration_text(f.nominal, f.data, f.run, a_priori)
+                .find("their 1 sigma uncertainties (a priori, for 1 um noise):"),
+            std::string::npos);
+  // Every leg says whether it converged and, if not, why.
+  ASSERT_EQ(j.at("legs").size(), 6u);
+  EXPECT_EQ(j.at("legs")[0].at("converged"), true);
+  EXPECT_TRUE(j.at("legs")[0].at("reason").is_null());
+  CalibrationRun stopped = f.run;
+  stopped.fit.legs[2].stop = FitStop::kIterationLimit;
+  stopped.fit.legs[2].converged = false;
+  stopped.fit.legs[2].iterations = 200;
+  stopped.fit.legs[2].last_step = 3e-6;
+  j = calibration_json(f.nominal, f.data, stopped, f.context);
+  EXPECT_EQ(j.at("legs")[2].at("converged"), false);
+  EXPECT_EQ(j.at("legs")[2].at("stop"), "iteration limit");
+  EXPECT_NE(j.at("legs")[2].at("reason").get<std::string>().find(
+                "stopped at the iteration limit after 200 iterations, still moving (last step "
+                "3.000 um)"),
+            std::string::npos)
+      << j.at("legs")[2].at("reason");
+  EXPECT_NE(calibration_text(f.nominal, f.data, stopped, f.context)
+                .find("leg 3: the fit did not converge (stopped at the iteration limit"),
+            std::string::npos);
+  EXPECT_TRUE(j.at("frames").is_null());
 }
 
 TEST(CalibrationReport, JsonHasTheFitInMillimetres) {
@@ -158,7 +202,9 @@ TEST(CalibrationReport, JsonHasTheFitInMillimetres) {
   ASSERT_EQ(j.at("base_joints_mm").size(), 6u);
   EXPECT_EQ(j.at("base_joints_mm")[4][2].get<double>(), f.run.fit.legs[4].a_base[2] / kMm);
   EXPECT_EQ(j.at("offsets_mm")[1].get<double>(), f.run.fit.offsets[1] / kMm);
-  EXPECT_EQ(j.at("sigma").at("gains")[0].get<double>(), 0.0) << "held";
+  EXPECT_EQ(j.at("sigma").at("gains_ppm")[0].get<double>(), 0.0) << "held";
+  EXPECT_EQ(j.at("gains")[0].get<double>(), 1.0) << "held at nominal, a bare number";
+  EXPECT_EQ(j.at("gain_changes_ppm")[0].get<double>(), 0.0);
   EXPECT_TRUE(j.at("undetermined").empty());
   ASSERT_EQ(j.at("outliers").size(), f.run.down_weighted.size());
   EXPECT_EQ(j.at("validation").at("data"), "fresh.csv");
@@ -273,8 +319,8 @@ TEST(CalibrationReport, TheBetterConventionIsNamed) {
   o.poses = 40;
   o.joint_error = 0;
   o.offset_error = 0;
-  MetrologyData passive =
-      metrology_data("passive.csv", simulate_metrology(f.nominal, o).measurements);
+  MetrologyData passive = metrology_data(
+      "passive.csv", simulate_metrology(f.nominal, o).measurements, f.nominal.readings);
   for (MetrologyRow& row : passive.rows) {
     row.base_T_platform.rotation.transposeInPlace();
     row.orientation_values.head<3>() = tip_tilt_twist_angles(row.base_T_platform.rotation);
@@ -302,7 +348,7 @@ TEST(CalibrationReport, UndeterminedDirectionsAreWarnedOfFirstAndSayTheExitStatu
   o.translation_range = 1 * kMm;
   o.rotation_range = 0.1 * units::kDeg;
   const std::vector<Measurement> small = simulate_metrology(f.nominal, o).measurements;
-  const MetrologyData data = metrology_data("small.csv", small);
+  const MetrologyData data = metrology_data("small.csv", small, f.nominal.readings);
   const CalibrationRun run = run_calibration(f.nominal, small, {}, std::nullopt);
   ASSERT_TRUE(has_undetermined(run));
   CalibrationContext context = f.context;
@@ -356,6 +402,54 @@ TEST(CalibrationReport, TheTruthComparisonHasTablesAndASummary) {
   EXPECT_EQ(j.at("normalized_rms").get<double>(), *run.truth->normalized_rms);
   EXPECT_EQ(j.at("beyond_3_sigma"), run.truth->beyond);
   EXPECT_EQ(j.at("largest").at("leg"), run.truth->largest->leg + 1);
+}
+
+// A design whose readings are motor revolutions (75.69 mm/rev), simulated with 0.2 % gain errors
+// and fitted with its gains: the gain column is the change relative to the nominal gain, in ppm,
+// and the JSON gives the gains in mm/rev and their changes and sigmas in ppm.
+TEST(CalibrationReport, GainsAreShownRelativeToTheNominalGain) {
+  const Design rev = load_design_text(std::string(kDefaultDesignText) +
+                                          "readings:\n  unit: rev\n  offset: 600 mm\n"
+                                          "  gain: 75.69 mm/rev\n",
+                                      "rev.yaml", {});
+  SimulationOptions o;
+  o.poses = 60;
+  o.seed = 5;
+  o.gain_error = 2e-3;
+  const SimulatedMetrology sim = simulate_metrology(rev, o);
+  CalibrationOptions options;
+  options.fit_gains = true;
+  const CalibrationRun run = run_calibration(rev, sim.measurements, options, std::nullopt);
+  const MetrologyData data = metrology_data("rev.csv", sim.measurements, rev.readings);
+  CalibrationContext context = fixture().context;
+  context.loss = Loss::kNone;
+  context.validation.clear();
+  const std::string text = calibration_text(rev, data, run, context);
+  EXPECT_EQ(line_wider_than(text, 100), "");
+  const std::vector<std::string> lines = lines_of(text);
+  const int changes = find_line(lines, "parameter changes from nominal:");
+  ASSERT_GE(changes, 0) << text;
+  EXPECT_EQ(lines[changes + 1].substr(lines[changes + 1].size() - 10), "      gain");
+  EXPECT_EQ(lines[changes + 2].substr(lines[changes + 2].size() - 10), "       ppm");
+  EXPECT_NE(find_line(lines, "gain: relative to the nominal gain, (gain - nominal) / nominal"), -1)
+      << text;
+  const nlohmann::json j = calibration_json(rev, data, run, context);
+  EXPECT_FALSE(j.contains("gains"));
+  for (int i = 0; i < kLegs; ++i) {
+    const double g = run.fit.legs[i].gain, g0 = rev.readings.gain[i];
+    EXPECT_DOUBLE_EQ(j.at("gains_mm_per_rev")[i].get<double>(), g / 1e-3);
+    const double change_ppm = j.at("gain_changes_ppm")[i].get<double>();
+    const double sigma_ppm = j.at("sigma").at("gains_ppm")[i].get<double>();
+    EXPECT_DOUBLE_EQ(change_ppm, (g - g0) / g0 * 1e6);
+    // The fit gives the gain's sigma relative to the nominal (the gain is fitted as its ratio).
+    EXPECT_DOUBLE_EQ(sigma_ppm, reported_sigma(run.fit.legs[i], kGain, context) * 1e6);
+    // The fit finds the drawn gain within its uncertainty (4 sigma: 1 in 16000 per leg).
+    const double truth_ppm = (sim.truth_readings.gain[i] - g0) / g0 * 1e6;
+    EXPECT_NEAR(change_ppm, truth_ppm, 4 * sigma_ppm) << "leg " << i + 1;
+    // The table's row shows the same change, to the column's digits.
+    const std::string row = lines[changes + 3 + i];
+    EXPECT_NEAR(std::stod(row.substr(row.size() - 10)), change_ppm, 0.5) << row;
+  }
 }
 
 TEST(CalibrationReport, FigureShowsEveryLegsResidualsAgainstItsExtensionAndTheirHistograms) {

@@ -65,10 +65,14 @@ PoseErrorSummary pose_errors(const Geometry<double>& g, const std::array<double,
   return e;
 }
 
-double reported_sigma(const LegCalibration& leg, int parameter) { return leg.sigma[parameter]; }
+double reported_sigma(const LegCalibration& leg, int parameter, bool a_priori) {
+  return a_priori || !std::isfinite(leg.sigma_scaled[parameter]) ? leg.sigma[parameter]
+                                                                 : leg.sigma_scaled[parameter];
+}
 
 bool has_undetermined(const CalibrationRun& run) {
-  return std::any_of(run.undetermined.begin(), run.undetermined.end(),
+  return !run.fit.coupled_null_directions.empty() ||
+         std::any_of(run.undetermined.begin(), run.undetermined.end(),
                      [](const std::vector<NullDirection>& leg) { return !leg.empty(); });
 }
 
@@ -82,7 +86,7 @@ CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurem
   run.fit = calibrate(g, readings.offset, readings.gain, data, options);
   run.poses = static_cast<int>(data.size());
   double before2 = 0, after2 = 0;
-  run.converged = true;
+  run.converged = run.fit.converged;
   for (int i = 0; i < kLegs; ++i) {
     const LegCalibration& leg = run.fit.legs[i];
     for (const Measurement& m : data)
@@ -91,7 +95,6 @@ CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurem
     before2 += leg.rms_before * leg.rms_before;
     after2 += leg.rms_after * leg.rms_after;
     run.undetermined[i] = classify_null_directions(i, leg, g);
-    run.converged = run.converged && leg.converged;
   }
   run.rms_before = std::sqrt(before2 / kLegs);
   run.rms_after = std::sqrt(after2 / kLegs);
@@ -100,17 +103,22 @@ CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurem
       if (run.fit.legs[i].robust_weights[n] < kOutlierWeight)
         run.down_weighted.push_back(
             {n, i, run.fit.legs[i].residuals_after[n], run.fit.legs[i].robust_weights[n]});
-  run.plausibility = assess_plausibility(nominal, run.fit, run.rms_before, checks.change_bound,
-                                         checks.alternatives);
-  if (checks.truth) run.truth = compare_with_truth(run.fit, *checks.truth);
+  run.plausibility =
+      assess_plausibility(nominal, run.fit, data, checks.change_bound, checks.alternatives);
+  if (checks.truth)
+    run.truth = compare_with_truth(run.fit, nominal, *checks.truth, checks.a_priori_sigmas);
   if (validation) {
+    // The calibrated model sees the validation poses through the fitted frames.
+    std::vector<Measurement> in_base = *validation;
+    if (run.fit.frames)
+      for (Measurement& m : in_base) m.base_T_platform = measured_in_base(m, &*run.fit.frames);
     CalibrationValidation v;
     v.poses = static_cast<int>(validation->size());
     double nominal2 = 0, calibrated2 = 0;
     for (int i = 0; i < kLegs; ++i) {
       v.nominal[i] = leg_residuals(g, readings.offset[i], readings.gain[i], i, *validation);
       v.calibrated[i] =
-          leg_residuals(run.fit.geometry, run.fit.offsets[i], run.fit.gains[i], i, *validation);
+          leg_residuals(run.fit.geometry, run.fit.offsets[i], run.fit.gains[i], i, in_base);
       nominal2 += v.nominal[i].rms * v.nominal[i].rms;
       calibrated2 += v.calibrated[i].rms * v.calibrated[i].rms;
       v.all_nominal.max = std::max(v.all_nominal.max, v.nominal[i].max);
@@ -119,7 +127,7 @@ CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurem
     v.all_nominal.rms = std::sqrt(nominal2 / kLegs);
     v.all_calibrated.rms = std::sqrt(calibrated2 / kLegs);
     v.pose_nominal = pose_errors(g, readings.offset, readings.gain, *validation);
-    v.pose_calibrated = pose_errors(run.fit.geometry, run.fit.offsets, run.fit.gains, *validation);
+    v.pose_calibrated = pose_errors(run.fit.geometry, run.fit.offsets, run.fit.gains, in_base);
     run.validation = v;
   }
   return run;

@@ -9,10 +9,12 @@
 //   angle     = angle of R_fk R_k^T                                    rad
 //
 // with T_k = (R_k, t_k) the measured pose and T_fk the pose forward kinematics gives for the
-// lengths o_i + g_i reading_ik, started at T_k (core/forward_kinematics.hpp); p is the platform
-// frame's origin when the design gives no reference points (Design::reference_points_given, the
-// focal plane then defaults to it). Over all legs the residual RMS is sqrt(mean_i rms_i^2) and the
-// maximum max_i max_i. SI units; legs and poses 0-based.
+// lengths o_i + g_i reading_ik, started at T_k (core/forward_kinematics.hpp); with fitted frames
+// T_k is the measured pose through them (measured_in_base) for the calibrated model; p is the
+// platform frame's origin when the design gives no reference points
+// (Design::reference_points_given: the focal plane then defaults to it). Over all legs the
+// residual RMS is sqrt(mean_i rms_i^2) and the maximum max_i max_i. SI units; legs and poses
+// 0-based.
 #pragma once
 
 #include <array>
@@ -77,12 +79,16 @@ struct CalibrationChecks {
   // the same poses and readings as the data: plausibility.alternative_rms in this order.
   std::vector<std::vector<Measurement>> alternatives;
   std::optional<Design> truth{};  // the as-built design to compare the fit with (truth_comparison)
+  bool a_priori_sigmas = false;   // the truth comparison's sigmas: see reported_sigma
 };
 
-// The 1 sigma of a parameter (LegParameter) the report shows and the truth comparison divides by.
-double reported_sigma(const LegCalibration& leg, int parameter);
+// The 1 sigma of a parameter (LegParameter; the gain's relative to its nominal) the report shows
+// and the truth comparison divides by: the a priori sigma when `a_priori` (or when the scaled one
+// is not finite), else the one scaled by the variance factor.
+double reported_sigma(const LegCalibration& leg, int parameter, bool a_priori);
 
-// True when some leg has a direction the data cannot determine (run.undetermined).
+// True when the data cannot determine some direction: a leg's (run.undetermined) or, with fitted
+// frames, one across the legs and the frames (fit.coupled_null_directions).
 bool has_undetermined(const CalibrationRun& run);
 
 // Summaries of e_ik over `data` for leg `leg` under offset o and gain g.

@@ -23,8 +23,8 @@ double nominal_residual_rms(const Design& nominal, const std::vector<Measurement
   return std::sqrt(sum2 / (static_cast<double>(data.size()) * kLegs));
 }
 
-Plausibility assess_plausibility(const Design& nominal, const Calibration& fit, double residual_rms,
-                                 double change_bound,
+Plausibility assess_plausibility(const Design& nominal, const Calibration& fit,
+                                 const std::vector<Measurement>& data, double change_bound,
                                  const std::vector<std::vector<Measurement>>& alternatives) {
   if (!(change_bound > 0) || !std::isfinite(change_bound))
     throw std::invalid_argument("assess_plausibility: the change bound must be positive (m)");
@@ -35,8 +35,14 @@ Plausibility assess_plausibility(const Design& nominal, const Calibration& fit, 
   for (int i = 0; i < kLegs; ++i)
     out.length_bound[i] = std::min(change_bound, kRelativeLengthBound * lengths[i]);
   out.residual_bound = *std::min_element(out.length_bound.begin(), out.length_bound.end());
-  out.residual_rms = residual_rms;
-  out.residual_implausible = residual_rms > out.residual_bound;
+  out.as_read_rms = nominal_residual_rms(nominal, data);
+  out.residual_rms = out.as_read_rms;
+  if (fit.frames) {
+    std::vector<Measurement> in_base = data;
+    for (Measurement& m : in_base) m.base_T_platform = measured_in_base(m, &*fit.frames);
+    out.residual_rms = nominal_residual_rms(nominal, in_base);
+  }
+  out.residual_implausible = out.residual_rms > out.residual_bound;
 
   for (int i = 0; i < kLegs; ++i) {
     const LegCalibration& leg = fit.legs[i];
@@ -63,7 +69,7 @@ Plausibility assess_plausibility(const Design& nominal, const Calibration& fit, 
     out.alternative_rms.push_back(nominal_residual_rms(nominal, alternatives[k]));
     if (out.alternative_rms[k] < best) {
       best = out.alternative_rms[k];
-      if (best < kConventionRatio * residual_rms) out.better_alternative = static_cast<int>(k);
+      if (best < kConventionRatio * out.as_read_rms) out.better_alternative = static_cast<int>(k);
     }
   }
   return out;

@@ -5,11 +5,13 @@
 //   length bound_i     min(change_bound, kRelativeLengthBound L_i)        m
 //   gain bound         kGainBound, of the nominal gain
 //   residual bound     min_i length bound_i
-//   implausible        the nominal residual: RMS over all legs > residual bound
+//   implausible        the nominal residual: RMS over all legs (the poses through the fitted
+//                      frames, when fitted) > residual bound
 //                      a change: |p_fit - p_nominal| > length bound_i (joint coordinate, offset)
 //                                |gain_fit / gain_nominal - 1| > gain bound
 //   better reading     an alternative reading of the data (another pose convention) whose
-//                      nominal residual RMS is < kConventionRatio times the data's as read
+//                      nominal residual RMS is < kConventionRatio times the data's as read (both
+//                      without frames)
 // clang-format on
 //
 // Machining and assembly put a joint within tenths of a millimetre and an actuator's zero within
@@ -45,13 +47,14 @@ struct Plausibility {
   double change_bound = kDefaultChangeBound;  // m, as given
   std::array<double, kLegs> length_bound{};   // m, per leg
   double gain_bound = kGainBound;
-  double residual_bound = 0;               // m
-  double residual_rms = 0;                 // m, the nominal model's over all legs, the data as read
-  bool residual_implausible = false;       // residual_rms > residual_bound
+  double residual_bound = 0;          // m
+  double residual_rms = 0;            // m, the nominal model's over all legs, through the frames
+  bool residual_implausible = false;  // residual_rms > residual_bound
+  double as_read_rms = 0;             // m, the same without frames: the alternatives' reference
   std::vector<ImplausibleChange> changes;  // by leg, then LegParameter; free parameters only
   // m, the nominal residual RMS of each alternative reading of the data, in the order given.
   std::vector<double> alternative_rms;
-  // The alternative with the smallest residual, if it is below kConventionRatio * residual_rms.
+  // The alternative with the smallest residual, if it is below kConventionRatio * as_read_rms.
   std::optional<int> better_alternative;
 };
 
@@ -60,11 +63,11 @@ struct Plausibility {
 double nominal_residual_rms(const Design& nominal, const std::vector<Measurement>& data);
 
 // The bounds of `nominal` for `change_bound` (m, > 0), the fit's changes against them, the
-// nominal residual `residual_rms` (of the data as read) and the alternatives' residuals.
-// @throws std::invalid_argument unless change_bound is positive and finite, or for an empty
-// alternative.
-Plausibility assess_plausibility(const Design& nominal, const Calibration& fit, double residual_rms,
-                                 double change_bound,
+// nominal residual of `data` (the data fitted) and the alternatives' residuals.
+// @throws std::invalid_argument unless change_bound is positive and finite, for empty data or an
+// empty alternative.
+Plausibility assess_plausibility(const Design& nominal, const Calibration& fit,
+                                 const std::vector<Measurement>& data, double change_bound,
                                  const std::vector<std::vector<Measurement>>& alternatives);
 
 }  // namespace hexapod

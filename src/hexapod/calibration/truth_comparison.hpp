@@ -1,7 +1,8 @@
 // A calibration against the as-built design it should have found (simulate-metrology's
 // truth.yaml), over every free parameter j of every leg i:
 //
-//   error_ij       = p_ij(fit) - p_ij(truth)        m; the gain unitless
+//   error_ij       = p_ij(fit) - p_ij(truth)        m; the gain's relative to the nominal gain,
+//                                                   (g_fit - g_truth) / g_nominal
 //   normalized_ij  = error_ij / sigma_ij            sigma the report's (reported_sigma)
 //
 // summarised by the RMS of the normalized errors, the largest in magnitude and how many lie
@@ -22,7 +23,7 @@ inline constexpr double kTruthSigmas = 3;
 struct TruthError {
   int leg = 0;        // 0-based
   int parameter = 0;  // LegParameter
-  double error = 0;   // fitted - truth: m, the gain unitless
+  double error = 0;   // fitted - truth: m, the gain relative to its nominal
   // error / sigma; none when the sigma is not positive and finite.
   std::optional<double> normalized;
 };
@@ -35,6 +36,8 @@ struct TruthComparison {
   int beyond = 0;                        // |normalized| > kTruthSigmas
 };
 
-TruthComparison compare_with_truth(const Calibration& fit, const Design& truth);
+// `nominal` the design the fit started from (its gains), `a_priori` as reported_sigma takes it.
+TruthComparison compare_with_truth(const Calibration& fit, const Design& nominal,
+                                   const Design& truth, bool a_priori);
 
 }  // namespace hexapod

@@ -1,8 +1,9 @@
 // The calibration-model options that `calibrate` and `plan-calibration` share: --fit-gains,
-// --noise (1 sigma of a leg-length residual), --joint-prior, --offset-prior, --gain-prior and
-// --hold LEG.PARAMETER, turned into calibration/fit.hpp's CalibrationOptions, and echoed in words
-// as the user gave them; and calibrate's --plausible-change with the data's other readings
-// (calibration/calibration_run.hpp's CalibrationChecks).
+// --noise (1 sigma of a leg-length residual), --joint-prior, --offset-prior, --gain-prior (relative
+// to the nominal gain: "100 ppm", "0.01 %" or a bare fraction) and --hold LEG.PARAMETER, turned
+// into calibration/fit.hpp's CalibrationOptions, and echoed in words as the user gave them; and
+// calibrate's --plausible-change with the data's other readings (calibration/calibration_run.hpp's
+// CalibrationChecks).
 #pragma once
 
 #include <CLI/CLI.hpp>

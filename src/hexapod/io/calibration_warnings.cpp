@@ -6,7 +6,6 @@
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/display_units.hpp"
 #include "hexapod/io/format.hpp"
-#include "hexapod/io/null_direction_text.hpp"
 #include "hexapod/io/orientation_conventions.hpp"
 #include "hexapod/io/text_wrap.hpp"
 
@@ -63,6 +62,7 @@ std::vector<std::string> alternative_lines(const MetrologyData& data, const Plau
 
 std::vector<CalibrationWarning> calibration_warnings(const MetrologyData& data,
                                                      const CalibrationRun& run,
+                                                     const std::vector<std::string>& undetermined,
                                                      const std::string& change_bound,
                                                      bool accepted) {
   const Plausibility& p = run.plausibility;
@@ -71,10 +71,14 @@ std::vector<CalibrationWarning> calibration_warnings(const MetrologyData& data,
   if (p.residual_implausible) {
     CalibrationWarning w;
     w.what = "the nominal model misses the data by " + length_text(p.residual_rms) +
-             " RMS, more than a machined hexapod can be off (" + bound_text(p.residual_bound) +
-             "). Is the design file the hexapod measured? Is the metrology frame the base frame "
-             "(--fit-frames fits it)? Are the poses in the documented convention, " +
-             documented + " (docs/formats.md, \"Metrology data (CSV)\")?";
+             (run.fit.frames ? " RMS through the fitted frames" : " RMS") +
+             ", more than a machined hexapod can be off (" + bound_text(p.residual_bound) +
+             "). Is the design file the hexapod measured? " +
+             (run.fit.frames ? std::string()
+                             : std::string("Is the metrology frame the base frame (--fit-frames "
+                                           "fits it)? ")) +
+             "Are the poses in the documented convention, " + documented +
+             " (docs/formats.md, \"Metrology data (CSV)\")?";
     if (!p.better_alternative) {
       w.items.push_back("the other pose conventions fit no better:");
       for (const std::string& line : alternative_lines(data, p)) w.items.push_back("  " + line);
@@ -96,8 +100,7 @@ std::vector<CalibrationWarning> calibration_warnings(const MetrologyData& data,
   if (has_undetermined(run)) {
     CalibrationWarning w;
     w.what = "the data cannot determine every parameter:";
-    for (const std::vector<NullDirection>& leg : run.undetermined)
-      for (const std::string& line : undetermined_directions(leg)) w.items.push_back(line);
+    w.items = undetermined;
     w.advice =
         "along these directions the values are the noise's, not measured: add poses over a "
         "wider range, or priors (--joint-prior, --offset-prior), or hold parameters (--hold)" +
@@ -164,6 +167,7 @@ nlohmann::json plausibility_json(const MetrologyData& data, const Plausibility& 
           {"gain_bound", p.gain_bound},
           {"nominal_residual",
            {{"rms_mm", p.residual_rms / units::kMm},
+            {"as_read_rms_mm", p.as_read_rms / units::kMm},
             {"bound_mm", p.residual_bound / units::kMm},
             {"plausible", !p.residual_implausible}}},
           {"changes", changes},

@@ -9,9 +9,10 @@
 //   - the directions the data cannot determine (exit status 1 unless --accept-undetermined).
 //
 // and the same as JSON: plausibility_json
-//   {change_bound_mm, length_bound_mm[6], gain_bound, nominal_residual: {rms_mm, bound_mm,
-//    plausible}, changes: [{leg, parameter, change, unit, bound}], pose_convention: {given,
-//    alternatives: [{convention, residual_rms_mm}], better}}
+//   {change_bound_mm, length_bound_mm[6], gain_bound, nominal_residual: {rms_mm (through the
+//    fitted frames, when fitted), as_read_rms_mm, bound_mm, plausible}, changes: [{leg,
+//    parameter, change, unit, bound}], pose_convention: {given, alternatives: [{convention,
+//    residual_rms_mm}], better}}
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -30,9 +31,12 @@ struct CalibrationWarning {
   std::string advice;              // the closing line; may be empty
 };
 
-// `change_bound` as the user gave it ("5 mm"); `accepted`: --accept-undetermined was given.
+// `undetermined`: the directions the data cannot determine in words, a line each (empty when
+// has_undetermined(run) is false); `change_bound` as the user gave it ("5 mm"); `accepted`:
+// --accept-undetermined was given.
 std::vector<CalibrationWarning> calibration_warnings(const MetrologyData& data,
                                                      const CalibrationRun& run,
+                                                     const std::vector<std::string>& undetermined,
                                                      const std::string& change_bound,
                                                      bool accepted);
 

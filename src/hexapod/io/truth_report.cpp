@@ -15,7 +15,6 @@
 namespace hexapod::io {
 namespace {
 
-constexpr DisplayUnit kGainPpm{"ppm", 1e-6};
 constexpr int kTruthColumnWidth = 10;  // as calibrate's parameter tables
 
 // "1.23", "-0.05"; "n/a" for none.
@@ -43,7 +42,7 @@ std::string truth_text(const Calibration& fit, const TruthComparison& truth,
     std::vector<double> values;
     for (const TruthError& e : truth.errors)
       if (e.parameter == p) values.push_back(e.error);
-    unit.push_back(p == kGain ? fixed_unit_column(kGainPpm, values) : length_column(values));
+    unit.push_back(p == kGain ? ratio_column(values) : length_column(values));
   }
   std::ostringstream out;
   const auto table = [&](bool in_sigmas) {
@@ -95,7 +94,7 @@ nlohmann::json truth_json(const TruthComparison& truth, const std::string& file)
     parameters.push_back({{"leg", e.leg + 1},
                           {"parameter", leg_parameter_name(e.parameter)},
                           {"error", gain ? e.error : e.error / units::kMm},
-                          {"unit", gain ? "1" : "mm"},
+                          {"unit", gain ? "relative" : "mm"},
                           {"normalized", optional(e.normalized)}});
   }
   nlohmann::json largest = nullptr;
