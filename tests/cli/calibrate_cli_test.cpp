@@ -219,6 +219,16 @@ TEST(CalibrateCli, TheTruthGivesNormalizedErrorsOfOrderOne) {
       "calibrate " + kDesign + " " + (sim / "data.csv").string() + " --truth /nonexistent.yaml");
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.err.find("/nonexistent.yaml"), std::string::npos) << missing.err;
+  // A truth whose readings count revolutions: its gains cannot be compared with the design's.
+  const fs::path rev = sim / "rev-truth.yaml";
+  std::ofstream(rev) << read_file(kDesign)
+                     << "readings:\n  unit: rev\n  offset: 600 mm\n  gain: 75.69 mm/rev\n";
+  const CommandResult units = run_hexapod("calibrate " + kDesign + " " +
+                                          (sim / "data.csv").string() + " --truth " + rev.string());
+  EXPECT_EQ(units.status, 2);
+  EXPECT_NE(units.err.find(rev.string() + ": its readings count revolutions, the design's"),
+            std::string::npos)
+      << units.err;
   fs::remove_all(sim);
 }
 

@@ -20,7 +20,6 @@
 #include "hexapod/io/input_file.hpp"
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/quantity.hpp"
-#include "hexapod/io/reading_units.hpp"
 
 namespace hexapod::cli {
 namespace {
@@ -77,14 +76,7 @@ int run_calibrate(const CalibrateOptions& o) {
       inputs.push_back(io::file_input("validation", o.validate, text));
     }
     if (!o.truth.empty()) {
-      LoadedDesign truth = load_design({o.truth, {}});
-      if (truth.design.readings.unit != loaded.design.readings.unit)
-        throw io::InputError(o.truth + ": its readings count " +
-                             std::string(io::reading_unit_words(truth.design.readings.unit)) +
-                             ", the design's (" + loaded.origin + ") " +
-                             std::string(io::reading_unit_words(loaded.design.readings.unit)) +
-                             ": the gains cannot be compared");
-      truth.input.role = "truth";
+      const LoadedDesign truth = load_truth(o.truth, loaded);
       inputs.push_back(truth.input);
       checks.truth = truth.design;
     }

@@ -3,6 +3,7 @@
 #include "hexapod/cli/design_options.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/quantity.hpp"
+#include "hexapod/io/reading_units.hpp"
 
 namespace hexapod::cli {
 namespace {
@@ -71,6 +72,18 @@ CalibrationChecks calibration_checks(const std::string& plausible_change,
     throw io::InputError("--plausible-change " + plausible_change + ": must be positive");
   checks.alternatives = io::alternative_measurements(data);
   return checks;
+}
+
+LoadedDesign load_truth(const std::string& path, const LoadedDesign& nominal) {
+  LoadedDesign truth = load_design({path, {}});
+  if (truth.design.readings.unit != nominal.design.readings.unit)
+    throw io::InputError(path + ": its readings count " +
+                         std::string(io::reading_unit_words(truth.design.readings.unit)) +
+                         ", the design's (" + nominal.origin + ") " +
+                         std::string(io::reading_unit_words(nominal.design.readings.unit)) +
+                         ": the gains cannot be compared");
+  truth.input.role = "truth";
+  return truth;
 }
 
 std::string calibration_model_text(const CalibrationModelOptions& o) {

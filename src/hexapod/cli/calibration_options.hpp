@@ -3,7 +3,7 @@
 // to the nominal gain: "100 ppm", "0.01 %" or a bare fraction) and --hold LEG.PARAMETER, turned
 // into calibration/fit.hpp's CalibrationOptions, and echoed in words as the user gave them; and
 // calibrate's --plausible-change with the data's other readings (calibration/calibration_run.hpp's
-// CalibrationChecks).
+// CalibrationChecks) and its --truth design.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -12,6 +12,7 @@
 
 #include "hexapod/calibration/calibration_run.hpp"
 #include "hexapod/calibration/fit.hpp"
+#include "hexapod/cli/design_options.hpp"
 #include "hexapod/io/metrology_csv.hpp"
 
 namespace hexapod::cli {
@@ -33,6 +34,11 @@ CalibrationOptions calibration_options(const CalibrationModelOptions& options);
 // option.
 CalibrationChecks calibration_checks(const std::string& plausible_change,
                                      const io::MetrologyData& data);
+
+// calibrate --truth FILE: the as-built design to compare with, its input recorded as "truth".
+// Throws io::InputError as load_design does, or when its readings count other units than the
+// nominal design's (their gains could not be compared).
+LoadedDesign load_truth(const std::string& path, const LoadedDesign& nominal);
 
 // "free: joints, offsets[, gains]; noise 1 um; priors: joints 0 mm, offsets 0 mm[, gains 0]".
 std::string calibration_model_text(const CalibrationModelOptions& options);
