@@ -78,7 +78,9 @@ hexapod_add_tests(
           null_direction_test.cpp
           plan_run_test.cpp
           plan_test.cpp
+          plausibility_test.cpp
           simulated_metrology_test.cpp
+          truth_comparison_test.cpp
   LINK hexapod::calibration)
 hexapod_add_tests(
   io
@@ -112,6 +114,7 @@ hexapod_add_tests(
           null_direction_text_test.cpp
           optimize_report_test.cpp
           optimize_results_test.cpp
+          orientation_conventions_test.cpp
           plan_report_test.cpp
           plan_results_test.cpp
           plot_test.cpp

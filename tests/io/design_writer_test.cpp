@@ -93,6 +93,19 @@ TEST(DesignWriter, JointsAndReadingsRoundTrip) {
   EXPECT_EQ(*back.payload.mass, *start.payload.mass);
 }
 
+TEST(DesignWriter, ADesignWithoutReferencePointsIsWrittenWithoutThem) {
+  const Design start = load_design_file(kConfig);
+  const std::string text = joints_design_yaml(support::read_file(kConfig), "calibrated", "test",
+                                              start.geometry, start.readings, {}, false);
+  EXPECT_EQ(text.find("reference_points"), std::string::npos);
+  const Design back = load_design_text(text, "calibrated.yaml");
+  EXPECT_FALSE(back.reference_points_given);
+  EXPECT_TRUE(load_design_text(joints_design_yaml(support::read_file(kConfig), "calibrated", "test",
+                                                  start.geometry, start.readings, {}),
+                               "calibrated.yaml")
+                  .reference_points_given);
+}
+
 // Gains are written with 12 significant digits: relative 5e-12 at most.
 constexpr double kGainRelativePrecision = 5e-12;
 

@@ -16,6 +16,7 @@
 #include "hexapod/core/design.hpp"
 #include "hexapod/core/geometry.hpp"
 #include "hexapod/core/types.hpp"
+#include "hexapod/io/orientation_conventions.hpp"
 
 namespace hexapod::io {
 
@@ -27,6 +28,8 @@ struct MetrologyRow {
   std::string pose_id;
   int line = 0;                  // 1-based line in the file
   Pose<double> base_T_platform;  // SI (m); R from the angles or the quaternion
+  // The orientation columns as read, SI: (rx, ry, rz, 0) in rad or (qw, qx, qy, qz) by name.
+  Eigen::Vector4d orientation_values = Eigen::Vector4d::Zero();
   // The leg readings as the instrument reports them, in the reading unit: m for a length, rev
   // or count.
   Vec6<double> readings = Vec6<double>::Zero();
@@ -45,6 +48,7 @@ struct MetrologyData {
   std::vector<MetrologyRow> rows;
   std::string orientation_columns;  // as found: "rx_deg,ry_deg,rz_deg" (or _rad, _arcsec) or
                                     // "qw,qx,qy,qz"
+  OrientationForm orientation_form = OrientationForm::kAngles;
   // What the reading columns count and their unit's symbol as the columns name it ("mm", "um",
   // "m", "rev", "count": io/reading_units.hpp); the first of them as found (empty name when the
   // data was not read from a file).
@@ -76,11 +80,21 @@ std::string metrology_csv(const MetrologyData& data,
 // The rows as the fit takes them: pose, readings and weight.
 std::vector<Measurement> metrology_measurements(const MetrologyData& data);
 
+// The same with each row's rotation read from its orientation columns under `convention` (one of
+// the data's form: io/orientation_conventions.hpp). @throws std::invalid_argument for a
+// convention of the other form.
+std::vector<Measurement> measurements_under(const MetrologyData& data,
+                                            OrientationConvention convention);
+
+// The data under each of alternative_conventions(data.orientation_form), in that order.
+std::vector<std::vector<Measurement>> alternative_measurements(const MetrologyData& data);
+
 // "P1" for index 0, "P2", ...: the pose ids of the data the tool writes.
 std::string generated_pose_id(std::size_t index);
 
 // Measurements as rows named by generated_pose_id (line 0: not read from a file), with readings in
-// the unit of `readings` (a design's).
+// the unit of `readings` (a design's), their orientation values the angles of
+// tip_tilt_twist_angles.
 MetrologyData metrology_data(const std::string& source, const std::vector<Measurement>& measured,
                              const LegReadings& readings);
 
