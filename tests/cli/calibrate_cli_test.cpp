@@ -127,8 +127,9 @@ TEST(CalibrateCli, AQuaternionInTheWrongOrderIsNamed) {
   EXPECT_EQ(right.out.find("WARNING"), std::string::npos) << right.out;
   const CommandResult wrong =
       run_hexapod("calibrate " + kDesign + " " + as_quaternions(sim / "data.csv", true).string());
-  // Warned of, not refused: every leg converges and the data determines every parameter.
-  EXPECT_EQ(wrong.status, 0) << wrong.err;
+  // Every leg converges and the data determines every parameter, but the data was read wrongly:
+  // the result is not to be believed, exit status 1.
+  EXPECT_EQ(wrong.status, 1) << wrong.err;
   const std::size_t named = wrong.out.find(
       "WARNING: read as the quaternion written x, y, z, w in the columns qw, qx, qy, qz");
   EXPECT_NE(named, std::string::npos) << wrong.out;

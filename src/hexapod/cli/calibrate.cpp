@@ -3,8 +3,9 @@
 // --validate OTHER.csv also the nominal and the calibrated model on other data, with --truth
 // DESIGN the errors against a known as-built design; the plausibility bound --plausible-change.
 // --json for machines; --out DIR writes the calibrated design, calibrate.txt, calibrate.json,
-// report.md and the residual figure. Exit status 0 when every leg's fit converged and the data
-// determines every parameter (or --accept-undetermined), 1 otherwise, 2 on bad input.
+// report.md and the residual figure. Exit status 0 when every leg's fit converged, no other pose
+// convention fits the data far better, and the data determines every parameter (or
+// --accept-undetermined), 1 otherwise, 2 on bad input.
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -101,7 +102,9 @@ int run_calibrate(const CalibrateOptions& o) {
     std::cerr << "hexapod: wrote " << o.output.dir << "/\n";
   }
   std::cout << (o.json ? json : text);
-  return run.converged && (o.accept_undetermined || !has_undetermined(run)) ? 0 : 1;
+  // A pose convention that fits far better means the data was read wrongly: not to be believed.
+  const bool misread = run.plausibility.better_alternative.has_value();
+  return run.converged && !misread && (o.accept_undetermined || !has_undetermined(run)) ? 0 : 1;
 }
 
 }  // namespace
@@ -113,8 +116,9 @@ void setup_calibrate(CLI::App& app, Command* command) {
       "Estimate a built hexapod's joints and reading offsets (and gains) from metrology data "
       "(CSV: measured poses and leg readings), with uncertainties, the directions the data "
       "cannot see, outliers, what is implausible and, on validation data, the pose error "
-      "removed. Exit status 0 when every leg's fit converged and the data determines every "
-      "parameter, 1 otherwise, 2 on bad input.\nExample: hexapod calibrate "
+      "removed. Exit status 0 when every leg's fit converged, no other pose convention fits the "
+      "data ten times better and the data determines every parameter, 1 otherwise, 2 on bad "
+      "input.\nExample: hexapod calibrate "
       "configs/decam-configuration-2.yaml results/sim/data.csv --validate results/sim2/data.csv");
   sub->add_option("design", options->design, "the nominal design (YAML)")->required();
   sub->add_option("data", options->data, "metrology data (CSV)")->required();
