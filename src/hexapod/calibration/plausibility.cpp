@@ -46,15 +46,7 @@ Plausibility assess_plausibility(const Design& nominal, const Calibration& fit,
 
   for (int i = 0; i < kLegs; ++i) {
     const LegCalibration& leg = fit.legs[i];
-    const Vec3<double> da = leg.a_base - g.a_base[i], db = leg.b_platform - g.b_platform[i];
-    const std::array<double, kLegParameters> change = {da[0],
-                                                       da[1],
-                                                       da[2],
-                                                       db[0],
-                                                       db[1],
-                                                       db[2],
-                                                       leg.offset - nominal.readings.offset[i],
-                                                       leg.gain / nominal.readings.gain[i] - 1};
+    const std::array<double, kLegParameters> change = leg_parameter_changes(nominal, leg, i);
     for (int p = 0; p < kLegParameters; ++p) {
       const double bound = p == kGain ? out.gain_bound : out.length_bound[i];
       if (leg.free[p] && !(std::abs(change[p]) <= bound))
@@ -73,6 +65,21 @@ Plausibility assess_plausibility(const Design& nominal, const Calibration& fit,
     }
   }
   return out;
+}
+
+std::array<double, kLegParameters> leg_parameter_changes(const Design& nominal,
+                                                         const LegCalibration& fitted, int leg) {
+  const Vec3<double> da = fitted.a_base - nominal.geometry.a_base[leg];
+  const Vec3<double> db = fitted.b_platform - nominal.geometry.b_platform[leg];
+  const double g0 = nominal.readings.gain[leg];
+  return {da[0],
+          da[1],
+          da[2],
+          db[0],
+          db[1],
+          db[2],
+          fitted.offset - nominal.readings.offset[leg],
+          (fitted.gain - g0) / g0};
 }
 
 }  // namespace hexapod

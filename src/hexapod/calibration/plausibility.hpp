@@ -62,6 +62,11 @@ struct Plausibility {
 // parameters (calibration_run.hpp's e_ik), m. @throws std::invalid_argument for empty data.
 double nominal_residual_rms(const Design& nominal, const std::vector<Measurement>& data);
 
+// Leg `leg`'s (0-based) fitted parameters minus the nominal ones, LegParameter order: m, and the
+// gain relative to the nominal gain, (g - g0) / g0.
+std::array<double, kLegParameters> leg_parameter_changes(const Design& nominal,
+                                                         const LegCalibration& fitted, int leg);
+
 // The bounds of `nominal` for `change_bound` (m, > 0), the fit's changes against them, the
 // nominal residual of `data` (the data fitted) and the alternatives' residuals.
 // @throws std::invalid_argument unless change_bound is positive and finite, for empty data or an

@@ -100,23 +100,6 @@ std::vector<std::string> undetermined_lines(const CalibrationRun& run) {
   return lines;
 }
 
-// The fitted parameters' change from nominal, LegParameter order; the gain's relative to the
-// nominal gain, (g - g0) / g0.
-std::array<double, kLegParameters> parameter_changes(const Design& nominal,
-                                                     const LegCalibration& leg, int i) {
-  const Vec3<double> da = leg.a_base - nominal.geometry.a_base[i];
-  const Vec3<double> db = leg.b_platform - nominal.geometry.b_platform[i];
-  const double g0 = nominal.readings.gain[i];
-  return {da[0],
-          da[1],
-          da[2],
-          db[0],
-          db[1],
-          db[2],
-          leg.offset - nominal.readings.offset[i],
-          (leg.gain - g0) / g0};
-}
-
 // The residual table, a column per statistic (each in the unit its values read well in); a leg
 // whose fit stopped short is named below it.
 void residual_table(const CalibrationRun& run, std::ostream& out) {
@@ -164,7 +147,7 @@ void change_tables(const Design& nominal, const CalibrationRun& run,
     if (free) parameters.push_back(p);
   }
   std::array<std::array<double, kLegParameters>, kLegs> change;
-  for (int i = 0; i < kLegs; ++i) change[i] = parameter_changes(nominal, run.fit.legs[i], i);
+  for (int i = 0; i < kLegs; ++i) change[i] = leg_parameter_changes(nominal, run.fit.legs[i], i);
   std::vector<DisplayColumn> unit;
   for (const int p : parameters) {
     std::vector<double> values;
@@ -486,7 +469,7 @@ nlohmann::json calibration_json(const Design& nominal, const MetrologyData& data
     platform.push_back(mm_triple(leg.b_platform));
     offsets.push_back(leg.offset / units::kMm);
     gains.push_back(leg.gain / gain_unit(reading).si_per_unit);
-    gain_changes.push_back(parameter_changes(nominal, leg, i)[kGain] / kPpm);
+    gain_changes.push_back(leg_parameter_changes(nominal, leg, i)[kGain] / kPpm);
     const auto sigma = [&](int p) { return reported_sigma(leg, p, context); };
     sigma_base.push_back(mm_triple(Vec3<double>(sigma(kAx), sigma(kAy), sigma(kAz))));
     sigma_platform.push_back(mm_triple(Vec3<double>(sigma(kBx), sigma(kBy), sigma(kBz))));
