@@ -77,7 +77,11 @@ hexapod_add_tests(
           null_direction_test.cpp
           plan_run_test.cpp
           plan_test.cpp
+          schur_covariance_test.cpp
           simulated_metrology_test.cpp
+          target_bundle_test.cpp
+          target_residuals_test.cpp
+          target_start_test.cpp
   LINK hexapod::calibration)
 hexapod_add_tests(
   io

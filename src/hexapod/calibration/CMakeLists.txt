@@ -8,6 +8,10 @@ hexapod_layer(
           null_direction.cpp
           plan.cpp
           plan_run.cpp
+          schur_covariance.cpp
           simulated_metrology.cpp
+          target_bundle.cpp
+          target_residuals.cpp
+          target_start.cpp
   PUBLIC hexapod::analysis
   PRIVATE Ceres::ceres)

@@ -30,12 +30,51 @@ class Draws {
   std::mt19937_64 engine_;
 };
 
+Vec3<double> noisy(const Vec3<double>& v, double sigma, Draws& draw) {
+  Vec3<double> out = v;
+  for (int c = 0; c < 3; ++c) out[c] += draw.normal(sigma);
+  return out;
+}
+
 }  // namespace
+
+std::vector<Vec3<double>> default_platform_targets(const Geometry<double>& nominal, int count) {
+  const Vec3<double> centre = nominal.reference(ReferencePoint::kMotionPlate);
+  double radius = 0;
+  for (const Vec3<double>& b : nominal.b_platform) radius += (b - centre).head<2>().norm() / kLegs;
+  std::vector<Vec3<double>> targets;
+  for (int j = 0; j < count; ++j) {
+    const double angle = 2 * units::kPi * j / count;
+    targets.push_back(centre + radius * Vec3<double>(std::cos(angle), std::sin(angle), 0));
+  }
+  return targets;
+}
+
+std::vector<Vec3<double>> default_base_targets(const Geometry<double>& nominal, int count) {
+  double radius = 0;
+  for (const Vec3<double>& a : nominal.a_base) radius += 1.1 * a.head<2>().norm() / kLegs;
+  std::vector<Vec3<double>> targets;
+  for (int m = 0; m < count; ++m) {
+    const double angle = 2 * units::kPi * (m + 0.5) / count;
+    targets.emplace_back(radius * std::cos(angle), radius * std::sin(angle), 0);
+  }
+  return targets;
+}
 
 SimulatedMetrology simulate_metrology(const Design& design, const SimulationOptions& o) {
   Draws draw(o.seed);
-  Draws pose_draw(o.pose_seed.value_or(o.seed) ^ 0x9e3779b97f4a7c15ULL);  // another stream
+  Draws pose_draw(o.pose_seed.value_or(o.seed) ^ 0x9e3779b97f4a7c15ULL);    // another stream
+  Draws target_draw(o.pose_seed.value_or(o.seed) ^ 0xd1b54a32d192ed03ULL);  // and a third
   SimulatedMetrology s;
+  s.survey.platform = o.target_positions.empty()
+                          ? default_platform_targets(design.geometry, o.targets)
+                          : o.target_positions;
+  s.survey.base = o.base_target_positions.empty()
+                      ? default_base_targets(design.geometry, o.base_targets)
+                      : o.base_target_positions;
+  const bool targets = !s.survey.platform.empty();
+  const Pose<double> metrology_T_base = o.base_T_metrology.inverse();
+  const Pose<double> tracker_T_base = o.base_T_tracker.inverse();
   s.truth = design.geometry;
   for (int i = 0; i < kLegs; ++i) {
     for (int k = 0; k < 3; ++k) s.truth.a_base[i][k] += draw.normal(o.joint_error);
@@ -65,14 +104,26 @@ SimulatedMetrology simulate_metrology(const Design& design, const SimulationOpti
       m.readings[i] = leg_reading_from_length(s.truth_readings, i, lengths[i]) +
                       pose_draw.normal(o.reading_noise);
     }
-    m.base_T_platform = pose;
+    const Pose<double> measured = metrology_T_base * pose * o.platform_T_measured;
+    m.base_T_platform = measured;
     for (int k = 0; k < 3; ++k)
       m.base_T_platform.translation[k] += pose_draw.normal(o.position_noise);
     const double ex = pose_draw.normal(o.angle_noise), ey = pose_draw.normal(o.angle_noise),
                  ez = pose_draw.normal(o.angle_noise);
-    m.base_T_platform.rotation = tip_tilt_twist(ex, ey, ez) * pose.rotation;
+    m.base_T_platform.rotation = tip_tilt_twist(ex, ey, ez) * measured.rotation;
     s.true_poses.push_back(pose);
-    s.measurements.push_back(m);
+    if (!targets) {
+      s.measurements.push_back(m);
+      continue;
+    }
+    TargetMeasurement t;
+    t.readings = m.readings;
+    const Pose<double> tracker_T_platform = tracker_T_base * pose;
+    for (const Vec3<double>& target : s.survey.platform)
+      t.platform_tracker.push_back(noisy(tracker_T_platform * target, o.target_noise, target_draw));
+    for (const Vec3<double>& target : s.survey.base)
+      t.base_tracker.push_back(noisy(tracker_T_base * target, o.target_noise, target_draw));
+    s.target_measurements.push_back(t);
   }
   return s;
 }
