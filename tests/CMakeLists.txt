@@ -81,6 +81,7 @@ hexapod_add_tests(
           simulated_metrology_test.cpp
           target_bundle_test.cpp
           target_residuals_test.cpp
+          target_run_test.cpp
           target_start_test.cpp
   LINK hexapod::calibration)
 hexapod_add_tests(

@@ -12,6 +12,7 @@ hexapod_layer(
           simulated_metrology.cpp
           target_bundle.cpp
           target_residuals.cpp
+          target_run.cpp
           target_start.cpp
   PUBLIC hexapod::analysis
   PRIVATE Ceres::ceres)

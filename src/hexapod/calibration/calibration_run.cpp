@@ -62,21 +62,19 @@ PoseErrorSummary pose_errors(const Geometry<double>& g, const std::array<double,
   return e;
 }
 
-CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurement>& data,
-                               const CalibrationOptions& options,
+CalibrationRun calibration_run(const Design& nominal, const Calibration& fit,
+                               const std::array<std::vector<double>, kLegs>& residuals_before,
                                const std::optional<std::vector<Measurement>>& validation) {
   const Geometry<double>& g = nominal.geometry;
   const LegReadings& readings = nominal.readings;
   CalibrationRun run;
-  run.fit = calibrate(g, readings.offset, readings.gain, data, options);
-  run.poses = static_cast<int>(data.size());
+  run.fit = fit;
+  run.poses = static_cast<int>(residuals_before[0].size());
+  run.residuals_before = residuals_before;
   double before2 = 0, after2 = 0;
   run.converged = true;
   for (int i = 0; i < kLegs; ++i) {
     const LegCalibration& leg = run.fit.legs[i];
-    for (const Measurement& m : data)
-      run.residuals_before[i].push_back(
-          length_residual(g, readings.offset[i], readings.gain[i], i, m));
     before2 += leg.rms_before * leg.rms_before;
     after2 += leg.rms_after * leg.rms_after;
     run.undetermined[i] = classify_null_directions(i, leg, g);
@@ -102,6 +100,19 @@ CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurem
     run.validation = v;
   }
   return run;
+}
+
+CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurement>& data,
+                               const CalibrationOptions& options,
+                               const std::optional<std::vector<Measurement>>& validation) {
+  const Geometry<double>& g = nominal.geometry;
+  const LegReadings& readings = nominal.readings;
+  const Calibration fit = calibrate(g, readings.offset, readings.gain, data, options);
+  std::array<std::vector<double>, kLegs> residuals_before;
+  for (int i = 0; i < kLegs; ++i)
+    for (const Measurement& m : data)
+      residuals_before[i].push_back(length_residual(g, readings.offset[i], readings.gain[i], i, m));
+  return calibration_run(nominal, fit, residuals_before, validation);
 }
 
 }  // namespace hexapod

@@ -70,6 +70,13 @@ PoseErrorSummary pose_errors(const Geometry<double>& geometry,
                              const std::array<double, kLegs>& gains,
                              const std::vector<Measurement>& data);
 
+// The run of a fit of `nominal` (calibrate(), or the target bundle of target_bundle.hpp) given
+// its residuals before, [leg][pose] (at least one pose): the summaries, the down-weighted poses,
+// the undetermined directions classified, and the validation on `validation` when given.
+CalibrationRun calibration_run(const Design& nominal, const Calibration& fit,
+                               const std::array<std::vector<double>, kLegs>& residuals_before,
+                               const std::optional<std::vector<Measurement>>& validation);
+
 // Fits `nominal` (its geometry and readings, where the fit starts) to `data`; validates on
 // `validation` when given.
 // @throws std::invalid_argument as calibrate() does (check_calibration_input).

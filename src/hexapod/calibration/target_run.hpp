@@ -1,0 +1,38 @@
+// `hexapod calibrate` on laser-tracker data (calibration/target_measurement.hpp): the target
+// bundle (target_bundle.hpp) and, from it, the CalibrationRun the calibrate report prints
+// (calibration_run.hpp): the leg residuals before (the nominal legs at the start's poses) and
+// after (the fit), the poses a leg loss down-weights, the undetermined directions classified, and
+// on validation data the nominal model against the calibrated one at its measured poses.
+//
+// Target-form validation data is turned into measured poses by the fit's targets:
+//   base_T_platform_k = W rigid_fit(t_j -> y_kj)
+// W the fit's tracker frame, or the data's own when it sights base targets (the tracker may have
+// moved between the two campaigns): W^-1 = rigid_fit(c_m -> z_km). SI units.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "hexapod/calibration/calibration_run.hpp"
+#include "hexapod/calibration/target_bundle.hpp"
+
+namespace hexapod {
+
+struct TargetCalibrationRun {
+  CalibrationRun run;  // residuals_before, fit and the rest as run_calibration gives them
+  TargetBundle bundle;
+};
+
+// Throws as target_bundle() does.
+TargetCalibrationRun run_target_calibration(
+    const Design& nominal, const std::vector<TargetMeasurement>& data, const TargetSurvey& survey,
+    const TargetBundleOptions& options, const std::optional<std::vector<Measurement>>& validation);
+
+// The poses of target-form data through a fit's targets (above), with the data's readings and
+// weights. Throws std::invalid_argument (naming the pose, 1-based) when the data has other
+// numbers of targets than the fit and the survey, or a pose sees fewer than three targets (or
+// only collinear ones).
+std::vector<Measurement> tracked_measurements(const TargetBundle& fit, const TargetSurvey& survey,
+                                              const std::vector<TargetMeasurement>& data);
+
+}  // namespace hexapod
