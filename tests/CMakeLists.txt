@@ -107,6 +107,7 @@ hexapod_add_tests(
           file_kinds_test.cpp
           force_figures_test.cpp
           format_test.cpp
+          frame_text_test.cpp
           html_browser_test.cpp
           html_report_test.cpp
           input_file_test.cpp
@@ -128,6 +129,9 @@ hexapod_add_tests(
           run_provenance_test.cpp
           sha256_test.cpp
           simulation_results_test.cpp
+          target_csv_test.cpp
+          target_report_test.cpp
+          target_survey_test.cpp
           text_wrap_test.cpp
           variations_test.cpp
           yaml_aliases_test.cpp

@@ -359,6 +359,8 @@ TEST(TargetBundle, FindsAndDownWeightsATargetKnockedOffItsNest) {
   }
   // Cauchy's weight 1 / (1 + (|e| / 5 sigma)^2) at |e| ~ 30 sigma: 0.027.
   for (int k = 50; k < 100; ++k) EXPECT_LT(b.target_weights[k][1], 0.04) << k;
+  // The variance factor leaves the down-weighted sightings out: the rest agree with the noise.
+  EXPECT_NEAR(b.variance_factor, 1, 0.15);
   // Down-weighted, the knocked target no longer moves the legs: the truth within its sigmas.
   for (const double e : normalised_leg_errors(b, c)) EXPECT_LT(std::abs(e), kSigmas);
 }

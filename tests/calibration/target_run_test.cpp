@@ -1,7 +1,8 @@
 // Verifies calibration/target_run.hpp: the run of the target bundle carries the bundle's legs and
 // summaries as run_calibration does; fresh target-form data, turned into measured poses by the
-// fit's targets and frame (or its own base targets), validates the calibration; the poses come
-// out exact on exact data; and data with other targets is refused.
+// fit's targets and frame (or its own base targets), validates the calibration through
+// calibration_run(); the poses come out exact on exact data; and data with other targets is
+// refused.
 #include "hexapod/calibration/target_run.hpp"
 
 #include <gtest/gtest.h>
@@ -32,13 +33,9 @@ TEST(TargetRun, CarriesTheBundleAndValidatesOnFreshTargetData) {
   TargetBundleOptions options;
   options.legs.reading_sigma = o.reading_noise;
   options.target_sigma = o.target_noise;
-  const TargetBundle first =
-      target_bundle(d.geometry, d.readings, s.target_measurements, s.survey, options);
-  const std::vector<Measurement> validation =
-      tracked_measurements(first, s.survey, fresh.target_measurements);
-  const TargetCalibrationRun r =
-      run_target_calibration(d, s.target_measurements, s.survey, options, validation);
+  TargetCalibrationRun r = run_target_calibration(d, s.target_measurements, s.survey, options);
   EXPECT_TRUE(r.run.converged);
+  EXPECT_FALSE(r.run.validation.has_value());
   EXPECT_EQ(r.run.poses, 80);
   double before2 = 0;
   for (int i = 0; i < kLegs; ++i) {
@@ -51,6 +48,8 @@ TEST(TargetRun, CarriesTheBundleAndValidatesOnFreshTargetData) {
   }
   EXPECT_DOUBLE_EQ(r.run.rms_before, std::sqrt(before2 / kLegs));
   EXPECT_TRUE(r.run.down_weighted.empty());
+  r.run = calibration_run(d, r.bundle.calibration, r.bundle.residuals_before,
+                          tracked_measurements(r.bundle, s.survey, fresh.target_measurements));
   ASSERT_TRUE(r.run.validation.has_value());
   const CalibrationValidation& v = *r.run.validation;
   EXPECT_EQ(v.poses, 30);

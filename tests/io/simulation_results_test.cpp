@@ -1,6 +1,7 @@
 // Tests of io/simulation_results.hpp: the settings in words, the summary, and the directory's
 // data.csv (the measurements, read back to the CSV's precision) and truth.yaml (the as-built
-// design, loaded back), both led by the same comments.
+// design, loaded back), both led by the same comments; in the target form also targets.yaml (the
+// survey, read back) and the frames' truth in every header.
 #include "hexapod/io/simulation_results.hpp"
 
 #include <gtest/gtest.h>
@@ -8,9 +9,13 @@
 #include <set>
 #include <string>
 
+#include "hexapod/core/rotation.hpp"
+#include "hexapod/core/units.hpp"
 #include "hexapod/io/builtin_inputs.hpp"
 #include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/metrology_csv.hpp"
+#include "hexapod/io/target_csv.hpp"
+#include "hexapod/io/target_survey.hpp"
 #include "hexapod/io/yaml_document.hpp"
 #include "support/results_dir.hpp"
 #include "support/run_command.hpp"
@@ -23,8 +28,18 @@ constexpr double kWrittenReading = 1e-12;  // m
 constexpr double kWrittenJoint = 1e-11;    // m
 
 SimulationSettings settings() {
-  return {3,        4,      "",  "20 mm", "1 deg", ReferencePoint::kMotionPlate,
-          "0.5 mm", "1 mm", "0", "1 um",  "0 um",  "0 arcsec"};
+  SimulationSettings s;
+  s.seed = 3;
+  s.pose_seed = 4;
+  s.translation = "20 mm";
+  s.rotation = "1 deg";
+  s.joint_error = "0.5 mm";
+  s.offset_error = "1 mm";
+  s.gain_error = "0";
+  s.noise = "1 um";
+  s.position_noise = "0 um";
+  s.angle_noise = "0 arcsec";
+  return s;
 }
 
 TEST(SimulationResults, SettingsInWords) {
@@ -38,6 +53,74 @@ TEST(SimulationResults, SettingsInWords) {
   at.at = "plan/poses.csv";
   EXPECT_EQ(simulation_settings_text(at).rfind("seed 3; the poses of plan/poses.csv; joint", 0), 0u)
       << simulation_settings_text(at);
+  SimulationSettings framed = settings();
+  framed.metrology_frame = "12 mm, -5 mm, 30 mm, 0.2 deg, -0.1 deg, 0.5 deg";
+  EXPECT_EQ(simulation_settings_text(framed),
+            simulation_settings_text(settings()) +
+                "; poses in the metrology frame 12 mm, -5 mm, 30 mm, 0.2 deg, -0.1 deg, 0.5 deg");
+  SimulationSettings targets = settings();
+  targets.targets = 4;
+  targets.base_targets = 3;
+  targets.target_noise = "10 um";
+  targets.tracker_frame = "2 m, 0 m, 0 m, 0 deg, 0 deg, 30 deg";
+  EXPECT_EQ(simulation_settings_text(targets),
+            "seed 3, pose seed 4; poses in +-20 mm and +-1 deg about the motion plate; joint "
+            "errors 0.5 mm, offset errors 1 mm, gain errors 0 (1 sigma); noise 1 um on readings; "
+            "4 targets on the motion plate's circle, 3 base targets, noise 10 um per coordinate; "
+            "tracker frame 2 m, 0 m, 0 m, 0 deg, 0 deg, 30 deg");
+}
+
+TEST(SimulationResults, TheTargetFormWritesTheTargetsAndTheFramesTruth) {
+  const Design nominal = load_design_text(kDefaultDesignText, "built-in", {});
+  SimulationOptions o;
+  o.poses = 7;
+  o.targets = 4;
+  o.base_targets = 3;
+  o.base_T_tracker = {tip_tilt_twist(0.0, 0.0, 30 * units::kDeg), Vec3<double>(2.0, 0, 0)};
+  const SimulatedMetrology sim = simulate_metrology(nominal, o);
+  SimulationSettings s = settings();
+  s.targets = 4;
+  s.base_targets = 3;
+  s.target_noise = "10 um";
+  s.tracker_frame = "2 m, 0 m, 0 m, 0 deg, 0 deg, 30 deg";
+  const SimulationContext context{"built-in default", std::string(kDefaultDesignText), s,
+                                  run_provenance({"hexapod", "simulate-metrology"})};
+  const std::filesystem::path dir = support::fresh_results_dir("simulation-targets");
+  {
+    OutputDirectory out(dir, false);
+    write_simulation_results(out, nominal, sim, context);
+    out.commit();
+  }
+  EXPECT_EQ(support::file_names(dir),
+            (std::set<std::string>{"data.csv", "targets.yaml", "truth.yaml"}));
+  const std::string frames =
+      "# frames (truth; x, y, z, rx, ry, rz with R = Rx Ry Rz): base_T_tracker 2000 mm, 0 mm, 0 "
+      "mm, 0 deg, 0 deg, 30 deg\n";
+  for (const char* file : {"data.csv", "targets.yaml", "truth.yaml"})
+    EXPECT_NE(support::read_file((dir / file).string()).find(frames), std::string::npos) << file;
+  const TargetData data = read_target_text(support::read_file((dir / "data.csv").string()), "d");
+  ASSERT_EQ(data.rows.size(), 7u);
+  EXPECT_EQ(data.platform_targets, 4);
+  EXPECT_EQ(data.base_targets, 3);
+  for (std::size_t k = 0; k < data.rows.size(); ++k) {
+    for (int i = 0; i < kLegs; ++i)
+      EXPECT_NEAR(data.measurements[k].readings[i], sim.target_measurements[k].readings[i],
+                  kWrittenReading);
+    for (int j = 0; j < 4; ++j)
+      EXPECT_LT((*data.measurements[k].platform_tracker[j] -
+                 *sim.target_measurements[k].platform_tracker[j])
+                    .norm(),
+                kWrittenReading * 10);  // 15 digits of ~2 m
+  }
+  const TargetSurvey survey =
+      read_survey_text(support::read_file((dir / "targets.yaml").string()), "targets.yaml");
+  ASSERT_EQ(survey.platform.size(), 4u);
+  ASSERT_EQ(survey.base.size(), 3u);
+  for (int j = 0; j < 4; ++j)
+    EXPECT_LT((survey.platform[j] - sim.survey.platform[j]).norm(), kWrittenJoint);
+  EXPECT_NE(simulation_summary(nominal, sim, context, "out").find("out/targets.yaml"),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(SimulationResults, TheDirectoryHoldsTheDataAndTheTruth) {

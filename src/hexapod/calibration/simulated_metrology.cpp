@@ -73,6 +73,9 @@ SimulatedMetrology simulate_metrology(const Design& design, const SimulationOpti
                       ? default_base_targets(design.geometry, o.base_targets)
                       : o.base_target_positions;
   const bool targets = !s.survey.platform.empty();
+  s.base_T_metrology = o.base_T_metrology;
+  s.platform_T_measured = o.platform_T_measured;
+  s.base_T_tracker = o.base_T_tracker;
   const Pose<double> metrology_T_base = o.base_T_metrology.inverse();
   const Pose<double> tracker_T_base = o.base_T_tracker.inverse();
   s.truth = design.geometry;

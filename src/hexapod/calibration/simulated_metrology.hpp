@@ -73,6 +73,10 @@ struct SimulatedMetrology {
   std::vector<TargetMeasurement> target_measurements;  // the target form (else empty)
   TargetSurvey survey;                                 // the targets' true positions (target form)
   std::vector<Pose<double>> true_poses;  // base_T_platform, before the instrument's noise
+  // The frames' truth (the options'): base_T_metrology and platform_T_measured (pose form),
+  // base_T_tracker (target form).
+  Pose<double> base_T_metrology, platform_T_measured, base_T_tracker;
+  bool target_form() const { return !target_measurements.empty(); }
 };
 
 // The default layouts (above) of `count` targets.

@@ -339,14 +339,14 @@ Eigen::MatrixXd gauge_constraints(const BundleSetup& setup, const GlobalColumns&
 }
 
 // The Jacobian ceres evaluates at the state (rows scaled by sqrt(rho') where a loss bends),
-// columns the poses then the globals, and the cost.
-Eigen::SparseMatrix<double, Eigen::RowMajor> bundle_jacobian(BundleProblem* bp, double* cost) {
+// columns the poses then the globals.
+Eigen::SparseMatrix<double, Eigen::RowMajor> bundle_jacobian(BundleProblem* bp) {
   ceres::Problem::EvaluateOptions o;
   o.parameter_blocks = bp->pose_blocks;
   o.parameter_blocks.insert(o.parameter_blocks.end(), bp->global_blocks.begin(),
                             bp->global_blocks.end());
   ceres::CRSMatrix crs;
-  if (!bp->problem.Evaluate(o, cost, nullptr, nullptr, &crs))
+  if (!bp->problem.Evaluate(o, nullptr, nullptr, nullptr, &crs))
     throw std::runtime_error("target bundle: ceres could not evaluate the Jacobian at the fit");
   const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>> map(
       crs.num_rows, crs.num_cols, static_cast<int>(crs.values.size()), crs.rows.data(),
@@ -582,8 +582,7 @@ TargetBundle target_bundle(const Geometry<double>& nominal, const LegReadings& r
 
   const StageLosses& losses = out.robust ? robust : least_squares;
   BundleProblem evaluation(setup, &state, losses, true);
-  double cost = 0;
-  const Eigen::SparseMatrix<double, Eigen::RowMajor> jacobian = bundle_jacobian(&evaluation, &cost);
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> jacobian = bundle_jacobian(&evaluation);
   const GlobalColumns columns = global_columns(setup);
   const SchurCovariance covariance =
       schur_covariance(jacobian, poses, gauge_constraints(setup, columns));
@@ -591,8 +590,6 @@ TargetBundle target_bundle(const Geometry<double>& nominal, const LegReadings& r
   out.residual_rows = evaluation.residual_rows;
   out.unknowns = static_cast<int>(jacobian.cols());
   out.gauge = kPoseBlock * ((setup.base_gauge ? 1 : 0) + (setup.platform_gauge ? 1 : 0));
-  const int dof = out.residual_rows - out.unknowns + out.gauge;
-  out.variance_factor = dof > 0 ? 2 * cost / dof : std::numeric_limits<double>::infinity();
 
   // The tracker frame and the targets.
   out.base_T_tracker = state.base_T_tracker();
@@ -667,9 +664,6 @@ TargetBundle target_bundle(const Geometry<double>& nominal, const LegReadings& r
       static_cast<LegUncertainty&>(leg) =
           bundle_leg_uncertainty(covariance.globals.block(columns.leg[i], columns.leg[i], n, n),
                                  free, leg_parts(covariance.undetermined, columns, free, i));
-      leg.variance_factor = out.variance_factor;
-      for (int j = 0; j < kLegParameters; ++j)
-        leg.sigma_scaled[j] = leg.sigma[j] * std::sqrt(out.variance_factor);
     } else {
       leg.free = free;
     }
@@ -698,6 +692,45 @@ TargetBundle target_bundle(const Geometry<double>& nominal, const LegReadings& r
     fit.geometry.b_platform[i] = leg.b_platform;
     fit.offsets[i] = leg.offset;
     fit.gains[i] = leg.gain;
+  }
+
+  // The variance factor from the residuals the fit keeps: those a loss down-weights (weight below
+  // kOutlierWeight) are left out of the sum and of the rows.
+  double sum2 = 0;
+  int rows = 0;
+  for (int k = 0; k < poses; ++k) {
+    const double leg_scale2 = data[k].weight / std::pow(options.legs.reading_sigma, 2);
+    const double target_scale2 = data[k].weight / std::pow(options.target_sigma, 2);
+    for (const LegCalibration& leg : fit.legs)
+      if (leg.robust_weights[k] >= kOutlierWeight) {
+        sum2 += leg_scale2 * std::pow(leg.residuals_after[k], 2);
+        ++rows;
+      }
+    for (int j = 0; j < setup.targets; ++j)
+      if (lengths[j][k] && weights[j][k] >= kOutlierWeight) {
+        sum2 += target_scale2 * std::pow(*lengths[j][k], 2);
+        rows += 3;
+      }
+    for (std::size_t c = 0; c < survey.base.size(); ++c)
+      if (base_lengths[c][k] && base_weights[c][k] >= kOutlierWeight) {
+        sum2 += target_scale2 * std::pow(*base_lengths[c][k], 2);
+        rows += 3;
+      }
+  }
+  for (int i = 0; i < kLegs; ++i)
+    for (int j = 0; j < kLegParameters; ++j) {
+      const double sigma = calibration_prior_sigma(options.legs, j);
+      if (!setup.free[i][j] || !(sigma > 0)) continue;
+      sum2 += std::pow((state.legs[i][j] - setup.nominal[i][j]) / sigma, 2);
+      ++rows;
+    }
+  const int dof = rows - out.unknowns + out.gauge;
+  out.variance_factor = dof > 0 ? sum2 / dof : std::numeric_limits<double>::infinity();
+  for (LegCalibration& leg : fit.legs) {
+    if (leg.free_parameters == 0) continue;
+    leg.variance_factor = out.variance_factor;
+    for (int j = 0; j < kLegParameters; ++j)
+      leg.sigma_scaled[j] = leg.sigma[j] * std::sqrt(out.variance_factor);
   }
   return out;
 }

@@ -76,7 +76,9 @@ struct TargetBundle {
   bool robust = false;          // the robust stage ran
   int residual_rows = 0;        // data and prior rows
   int unknowns = 0, gauge = 0;  // free parameters, and the gauge's dimension among them
-  // 2 cost / (residual_rows - unknowns + gauge); +infinity without redundancy.
+  // The sum of the squared residuals (in units of their noise) over the rows - unknowns + gauge,
+  // both without the residuals the robust stage down-weights (below kOutlierWeight): near 1 when
+  // the noise is as given. +infinity without redundancy.
   double variance_factor = 0;
   bool covariance_full_rank = true;
   bool converged = false;  // ceres reports convergence (every stage)

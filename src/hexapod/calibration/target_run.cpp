@@ -48,13 +48,14 @@ std::vector<Measurement> tracked_measurements(const TargetBundle& fit, const Tar
   return measured;
 }
 
-TargetCalibrationRun run_target_calibration(
-    const Design& nominal, const std::vector<TargetMeasurement>& data, const TargetSurvey& survey,
-    const TargetBundleOptions& options, const std::optional<std::vector<Measurement>>& validation) {
+TargetCalibrationRun run_target_calibration(const Design& nominal,
+                                            const std::vector<TargetMeasurement>& data,
+                                            const TargetSurvey& survey,
+                                            const TargetBundleOptions& options) {
   TargetCalibrationRun out;
   out.bundle = target_bundle(nominal.geometry, nominal.readings, data, survey, options);
   out.run =
-      calibration_run(nominal, out.bundle.calibration, out.bundle.residuals_before, validation);
+      calibration_run(nominal, out.bundle.calibration, out.bundle.residuals_before, std::nullopt);
   return out;
 }
 

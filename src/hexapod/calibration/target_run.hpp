@@ -1,10 +1,9 @@
 // `hexapod calibrate` on laser-tracker data (calibration/target_measurement.hpp): the target
 // bundle (target_bundle.hpp) and, from it, the CalibrationRun the calibrate report prints
 // (calibration_run.hpp): the leg residuals before (the nominal legs at the start's poses) and
-// after (the fit), the poses a leg loss down-weights, the undetermined directions classified, and
-// on validation data the nominal model against the calibrated one at its measured poses.
-//
-// Target-form validation data is turned into measured poses by the fit's targets:
+// after (the fit), the poses a leg loss down-weights and the undetermined directions classified.
+// Validation data of the same form is turned into measured poses by the fit's targets, for
+// calibration_run() to compare the nominal model with the calibrated one at them:
 //   base_T_platform_k = W rigid_fit(t_j -> y_kj)
 // W the fit's tracker frame, or the data's own when it sights base targets (the tracker may have
 // moved between the two campaigns): W^-1 = rigid_fit(c_m -> z_km). SI units.
@@ -24,9 +23,10 @@ struct TargetCalibrationRun {
 };
 
 // Throws as target_bundle() does.
-TargetCalibrationRun run_target_calibration(
-    const Design& nominal, const std::vector<TargetMeasurement>& data, const TargetSurvey& survey,
-    const TargetBundleOptions& options, const std::optional<std::vector<Measurement>>& validation);
+TargetCalibrationRun run_target_calibration(const Design& nominal,
+                                            const std::vector<TargetMeasurement>& data,
+                                            const TargetSurvey& survey,
+                                            const TargetBundleOptions& options);
 
 // The poses of target-form data through a fit's targets (above), with the data's readings and
 // weights. Throws std::invalid_argument (naming the pose, 1-based) when the data has other

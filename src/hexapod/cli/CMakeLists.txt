@@ -4,6 +4,7 @@ add_executable(
   analyze.cpp
   argument_checks.cpp
   calibrate.cpp
+  calibrate_targets.cpp
   calibration_options.cpp
   check.cpp
   design_options.cpp
@@ -15,7 +16,8 @@ add_executable(
   plan_calibration.cpp
   reproduce.cpp
   run_record.cpp
-  simulate_metrology.cpp)
+  simulate_metrology.cpp
+  simulation_target_options.cpp)
 set(root ${PROJECT_BINARY_DIR}/include/cli)
 file(MAKE_DIRECTORY ${root}/hexapod)
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${root}/hexapod/cli SYMBOLIC)

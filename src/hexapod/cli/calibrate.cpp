@@ -2,12 +2,15 @@
 // metrology data (calibration/calibration_run.hpp), reported by io/calibration_report.hpp; with
 // --validate OTHER.csv also the nominal and the calibrated model on other data. --json for
 // machines; --out DIR writes the calibrated design, calibrate.txt, calibrate.json, report.md and
-// the residual figure. Exit status 0 when every leg's fit converged, 1 otherwise, 2 on bad input.
+// the residual figure. Laser-tracker data (sighted targets, told by its header) goes to the target
+// bundle (cli/calibrate_targets.hpp), with --targets SURVEY and --target-noise. Exit status 0 when
+// every leg's fit converged, 1 otherwise, 2 on bad input.
 #include <iostream>
 #include <memory>
 #include <optional>
 
 #include "hexapod/calibration/calibration_run.hpp"
+#include "hexapod/cli/calibrate_targets.hpp"
 #include "hexapod/cli/calibration_options.hpp"
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/design_options.hpp"
@@ -18,6 +21,7 @@
 #include "hexapod/io/input_file.hpp"
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/quantity.hpp"
+#include "hexapod/io/target_csv.hpp"
 
 namespace hexapod::cli {
 namespace {
@@ -29,6 +33,7 @@ struct CalibrateOptions {
   CalibrationModelOptions model;
   std::string loss = "none";
   std::string loss_scale = "100 um";
+  std::string survey, target_noise = "10 um";  // the target form
   bool json = false;
   OutputOptions output;
 };
@@ -47,6 +52,21 @@ int run_calibrate(const CalibrateOptions& o) {
   options.loss_scale =
       option_quantity("--loss-scale", o.loss_scale, static_cast<int>(io::Dimension::kLength));
   const std::string data_text = io::read_input_bytes(o.data, io::TextFormat::kCsv);
+  if (io::is_target_csv(data_text))
+    return calibrate_targets({&loaded,
+                              options,
+                              o.data,
+                              data_text,
+                              o.survey,
+                              o.target_noise,
+                              o.validate,
+                              {loaded.origin, calibration_model_text(o.model), o.model.noise,
+                               options.loss, o.loss_scale, o.validate},
+                              o.output,
+                              o.json});
+  if (!o.survey.empty())
+    throw io::InputError("--targets " + o.survey + ": " + o.data +
+                         " gives measured poses, not sighted targets (T1_x_mm, ...)");
   const io::MetrologyData data = io::read_metrology_text(data_text, o.data);
   std::vector<io::InputRecord> inputs = {loaded.input, io::file_input("data", o.data, data_text)};
   const std::vector<Measurement> measured = io::metrology_measurements(data);
@@ -96,6 +116,12 @@ void setup_calibrate(CLI::App& app, Command* command) {
   add_calibration_model_options(*sub, options->model);
   sub->add_option("--loss", options->loss, "none, huber or cauchy")->capture_default_str();
   sub->add_option("--loss-scale", options->loss_scale, "where the robust loss bends")
+      ->capture_default_str();
+  sub->add_option("--targets", options->survey,
+                  "laser-tracker data: the targets' survey (YAML); without it their positions "
+                  "are estimated");
+  sub->add_option("--target-noise", options->target_noise,
+                  "laser-tracker data: 1 sigma per coordinate of a sighted target")
       ->capture_default_str();
   sub->add_flag("--json", options->json, "print the result as JSON");
   add_output_options(*sub, options->output,

@@ -3,8 +3,10 @@
 // on it (poses in a box, reading and instrument noise; calibration/simulated_metrology.hpp). Writes
 // DIR/data.csv (the metrology CSV that `hexapod calibrate` reads) and DIR/truth.yaml (the as-built
 // design; io/simulation_results.hpp), for planning a calibration: how many poses, over what
-// range, with what instrument. --json prints the settings and the as-built truth as JSON
-// (io/simulation_json.hpp) instead of the summary.
+// range, with what instrument. With --targets N (or --survey) data.csv is in the laser-tracker
+// form, with DIR/targets.yaml the targets' survey (cli/simulation_target_options.hpp). --json
+// prints the settings and the as-built truth as JSON (io/simulation_json.hpp) instead of the
+// summary.
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -13,6 +15,7 @@
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/design_options.hpp"
 #include "hexapod/cli/run_record.hpp"
+#include "hexapod/cli/simulation_target_options.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/input_file.hpp"
 #include "hexapod/io/input_limits.hpp"
@@ -34,6 +37,7 @@ struct SimulateOptions {
   std::string translation = "20 mm", rotation = "1 deg";
   std::string reference = "motion_plate";
   std::string at;  // a metrology CSV whose poses to measure at
+  SimulationTargetOptions targets;
   OutputOptions output;
   bool json = false;
 };
@@ -71,13 +75,23 @@ int run_simulate(const SimulateOptions& o) {
   }
   for (const auto& q : quantities)
     if (!(q.value >= 0)) throw io::InputError(std::string(q.option) + ": must not be negative");
+  io::SimulationSettings settings;
+  settings.seed = o.seed;
+  settings.pose_seed = o.pose_seed;
+  settings.at = o.at;
+  settings.translation = o.translation;
+  settings.rotation = o.rotation;
+  settings.about = s.about;
+  settings.joint_error = o.joint_error;
+  settings.offset_error = o.offset_error;
+  settings.gain_error = o.gain_error;
+  settings.noise = o.noise;
+  settings.position_noise = o.position_noise;
+  settings.angle_noise = o.angle_noise;
+  apply_simulation_target_options(o.targets, &s, &settings, &inputs);
   const SimulatedMetrology sim = simulate_metrology(loaded.design, s);
-  const io::SimulationContext context{
-      loaded.origin,
-      loaded.text,
-      {o.seed, o.pose_seed, o.at, o.translation, o.rotation, s.about, o.joint_error, o.offset_error,
-       o.gain_error, o.noise, o.position_noise, o.angle_noise},
-      this_run(inputs, o.design.overrides)};
+  const io::SimulationContext context{loaded.origin, loaded.text, settings,
+                                      this_run(inputs, o.design.overrides)};
   io::OutputDirectory dir(o.output.dir, o.output.force);
   io::write_simulation_results(dir, loaded.design, sim, context);
   dir.commit();
@@ -123,6 +137,7 @@ void setup_simulate_metrology(CLI::App& app, Command* command) {
   sub->add_option("--at", options->at,
                   "measure at the poses of this metrology CSV (e.g. plan-calibration's "
                   "poses.csv; its readings are ignored) instead of drawing --poses of them");
+  add_simulation_target_options(*sub, options->targets);
   sub->add_option("--out", options->output.dir, "the new directory for data.csv and truth.yaml")
       ->required();
   sub->add_flag("--force", options->output.force, "replace the --out directory if it exists");

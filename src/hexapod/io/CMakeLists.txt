@@ -32,6 +32,7 @@ hexapod_layer(
           check_report.cpp
           check_results.cpp
           check_row_text.cpp
+          csv_reader.cpp
           design_loader.cpp
           design_writer.cpp
           display_columns.cpp
@@ -42,6 +43,7 @@ hexapod_layer(
           file_kinds.cpp
           force_figures.cpp
           format.cpp
+          frame_text.cpp
           html_report.cpp
           input_file.cpp
           kinematics_report.cpp
@@ -66,6 +68,9 @@ hexapod_layer(
           series_csv.cpp
           sha256.cpp
           simulation_json.cpp
+          target_csv.cpp
+          target_report.cpp
+          target_survey.cpp
           text_wrap.cpp
           simulation_results.cpp
           yaml_aliases.cpp

@@ -10,8 +10,8 @@
 namespace hexapod::io {
 namespace {
 
-constexpr std::array<FileKind, 3> kYamlKinds = {FileKind::kDesign, FileKind::kRequirements,
-                                                FileKind::kProblem};
+constexpr std::array<FileKind, 4> kYamlKinds = {FileKind::kDesign, FileKind::kRequirements,
+                                                FileKind::kProblem, FileKind::kTargetSurvey};
 
 // A metrology header names at least this many known columns (a real one names ten or more).
 constexpr int kMetrologyHeaderColumns = 3;
@@ -28,6 +28,8 @@ std::string_view where_it_goes(FileKind kind) {
       return "give it to `optimize`";
     case FileKind::kMetrology:
       return "give it to `calibrate` as DATA";
+    case FileKind::kTargetSurvey:
+      return "give it to `calibrate --targets`";
   }
   return "";
 }
@@ -46,6 +48,8 @@ std::string_view file_kind_noun(FileKind kind) {
       return "problem";
     case FileKind::kMetrology:
       return "metrology CSV";
+    case FileKind::kTargetSurvey:
+      return "target survey";
   }
   return "";
 }
@@ -58,6 +62,8 @@ std::span<const std::string_view> top_level_keys(FileKind kind) {
       return kRequirementKeys;
     case FileKind::kProblem:
       return kProblemKeys;
+    case FileKind::kTargetSurvey:
+      return kTargetSurveyKeys;
     case FileKind::kMetrology:
       break;
   }

@@ -1,4 +1,4 @@
-// The four kinds of input file, and telling them apart, so that a file given where another kind
+// The five kinds of input file, and telling them apart, so that a file given where another kind
 // is expected draws one short message saying what it is and where it goes ("this looks like a
 // metrology CSV, not a design: give it to `calibrate` as DATA") instead of a flood of errors about
 // its content. The YAML kinds are told apart by their top-level keys (each kind's list is here,
@@ -15,7 +15,7 @@
 
 namespace hexapod::io {
 
-enum class FileKind { kDesign, kRequirements, kProblem, kMetrology };
+enum class FileKind { kDesign, kRequirements, kProblem, kMetrology, kTargetSurvey };
 
 inline constexpr std::string_view kDesignKeys[] = {"name",    "source", "geometry",
                                                    "payload", "legs",   "readings"};
@@ -27,7 +27,9 @@ inline constexpr std::string_view kProblemKeys[] = {
     "name",      "description", "design",      "requirements", "parametrization",
     "variables", "objective",   "constraints", "pareto",       "solver"};
 
-// "design", "requirement set", "problem", "metrology CSV".
+inline constexpr std::string_view kTargetSurveyKeys[] = {"platform_targets", "base_targets"};
+
+// "design", "requirement set", "problem", "metrology CSV", "target survey".
 std::string_view file_kind_noun(FileKind kind);
 
 // The top-level keys of a YAML kind (none for the metrology CSV).

@@ -20,6 +20,10 @@ inline constexpr int kMaxSamples = 1000000;
 // Measured or planned poses: `simulate-metrology --poses`, `plan-calibration --poses`, and the
 // data rows of a metrology CSV (`calibrate` DATA and --validate, `simulate-metrology --at`).
 inline constexpr int kMaxPoses = 100000;
+// Laser-tracker targets of each kind, on the platform and on the base: `simulate-metrology
+// --targets` and `--base-targets`, the columns of a target-form metrology CSV and the entries of a
+// target survey (a tracker campaign sights a handful; each adds three columns to every row).
+inline constexpr int kMaxTargets = 100;
 // Candidate poses of a plan: `plan-calibration --candidates`.
 inline constexpr int kMaxCandidates = 200000;
 
