@@ -66,7 +66,9 @@ TEST(DeterminismCli, TwoRunsWriteTheSameBytes) {
        {std::string("analyze"), std::string("check"),
         std::string("optimize problems/decam-min-force.yaml --quiet"),
         std::string("plan-calibration --poses 20"),
-        std::string("simulate-metrology --poses 60 --seed 3 --gain-error 1e-4")})
+        std::string("simulate-metrology --poses 60 --seed 3 --gain-error 1e-4"),
+        std::string("simulate-metrology --poses 20 --targets 4 --base-targets 3 "
+                    "--tracker-frame '2 m, 0 m, 0.3 m, 0 deg, 1 deg, 30 deg'")})
     expect_two_runs_alike(command);
 }
 
@@ -85,6 +87,17 @@ TEST(DeterminismCli, CalibrateTwiceOnTheSameDataWritesTheSameBytes) {
                         (validation / "data.csv").string() + " --fit-gains --loss huber");
   fs::remove_all(data);
   fs::remove_all(validation);
+}
+
+TEST(DeterminismCli, CalibrateTwiceOnTheSameTrackerDataWritesTheSameBytes) {
+  const fs::path data = scratch("targets");
+  ASSERT_EQ(run_hexapod("simulate-metrology --poses 40 --seed 3 --targets 4 --out " + data.string())
+                .status,
+            0);
+  expect_two_runs_alike("calibrate configs/decam-configuration-2.yaml " +
+                        (data / "data.csv").string() + " --targets " +
+                        (data / "targets.yaml").string());
+  fs::remove_all(data);
 }
 
 TEST(DeterminismCli, AnExistingResultsDirectoryIsKeptWithoutForce) {
