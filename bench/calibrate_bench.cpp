@@ -17,13 +17,28 @@
 //                      (NumericDiffCostFunction, 85 evaluations per Jacobian), LM with dense QR
 //                      and calibrate's tolerances, from the nominal; without and with a
 //                      ceres::Covariance (DENSE_SVD) of the 42-block
-// main() checks once, untimed, that the naive fit agrees with calibrate (every parameter within
-// kParameterAgreement; every leg's covariance block within kCovarianceAgreement) and aborts if
-// not. Results per call; each call builds its problems from the data, as calibrate does.
+// and for laser-tracker data (calibration/target_bundle.hpp; simulate_metrology with 4 targets on
+// the default layout, 10 um per coordinate, the tracker 2 m away and turned by 30 deg, the same
+// 200 poses and legs):
+//   target bundle      target_bundle() with fit_gains: 200 poses x 6 + 6 legs x 8 + the tracker
+//                      frame's 6 = 1254 unknowns, from the closed-form start, LM with DENSE_SCHUR
+//                      (the poses eliminated), then the gauge fixed and the square-root Schur
+//                      covariance: the target of "< 100 ms" is this figure
+//   naive tracker      the same terms (calibration/target_residuals.hpp) and start in one
+//                      ceres::Problem solved with DENSE_QR on the whole system (1248 columns, the
+//                      frame held for the gauge as the bundle holds it), then the covariance as
+//                      the inverse of the whole bordered normal matrix (1260 x 1260, the gauge's
+//                      six constraints); one call per repetition, three repetitions
+// main() checks once, untimed, that each naive fit agrees with its fast one (every parameter
+// within kParameterAgreement or kTrackerAgreement; every leg's covariance block within
+// kCovarianceAgreement or kTrackerCovarianceAgreement) and aborts if not. Results per call; each
+// call builds its problems from the data, as calibrate does. A new case: its setup beside
+// setup() and tracker(), a BM_ function and, if it has a baseline, a check in main().
 #include <benchmark/benchmark.h>
 #include <ceres/ceres.h>
 #include <ceres/covariance.h>
 
+#include <Eigen/Dense>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -33,7 +48,12 @@
 #include "hexapod/analysis/note_values.hpp"
 #include "hexapod/calibration/fit.hpp"
 #include "hexapod/calibration/simulated_metrology.hpp"
+#include "hexapod/calibration/target_bundle.hpp"
+#include "hexapod/calibration/target_residuals.hpp"
+#include "hexapod/calibration/target_start.hpp"
+#include "hexapod/core/rigid_fit.hpp"
 #include "hexapod/core/ring_geometry.hpp"
+#include "hexapod/core/rotation.hpp"
 
 namespace hexapod {
 namespace {
@@ -54,6 +74,13 @@ constexpr double kParameterAgreement = 5e-8;  // m
 // condition (~1e4 in the weak direction), so the central differences' ~1e-10 may grow to ~1e-2
 // in the worst case; measured 3.2e-7.
 constexpr double kCovarianceAgreement = 3e-6;  // 10x the measured
+// The tracker fits solve the same problem with the same tolerances and analytic Jacobians, so they
+// stop within rounding of each other: measured 1.1e-13 (m, and unitless for the gains), 100x
+// that allowed. The naive covariance inverts the normal equations, which squares the problem's
+// condition (~1e5 here: ~1e-6 of rounding), the bundle's is in square-root form: measured 1.8e-6
+// of each leg's largest entry, 10x that allowed.
+constexpr double kTrackerAgreement = 1e-11;
+constexpr double kTrackerCovarianceAgreement = 2e-5;
 
 struct Setup {
   Design design;
@@ -186,6 +213,206 @@ void BM_NaiveDense42NumericDiffWithCovariance(benchmark::State& state) {
 }
 BENCHMARK(BM_NaiveDense42NumericDiffWithCovariance)->Unit(benchmark::kMillisecond);
 
+// Laser-tracker data of the same hexapod and poses.
+struct TrackerSetup {
+  Design design;
+  SimulatedMetrology sim;
+  TargetBundleOptions options;
+};
+
+const TrackerSetup& tracker() {
+  static const TrackerSetup t = [] {
+    TrackerSetup t;
+    t.design = setup().design;
+    SimulationOptions o;
+    o.poses = kPoses;
+    o.seed = 1;
+    o.targets = 4;
+    o.base_T_tracker = {tip_tilt_twist(0.01, -0.02, 0.5), Vec3<double>(2.0, -0.5, 0.3)};
+    t.sim = simulate_metrology(t.design, o);
+    t.options.legs.fit_gains = true;
+    t.options.target_sigma = o.target_noise;
+    return t;
+  }();
+  return t;
+}
+
+TargetBundle tracker_bundle() {
+  const TrackerSetup& t = tracker();
+  return target_bundle(t.design.geometry, t.design.readings, t.sim.target_measurements,
+                       t.sim.survey, t.options);
+}
+
+void BM_TargetBundle1254(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(tracker_bundle());
+}
+BENCHMARK(BM_TargetBundle1254)->Unit(benchmark::kMillisecond);
+
+// A term of target_residuals.hpp as a ceres cost function (as target_bundle.cpp wraps them).
+template <typename Term, int Residuals, int... Blocks>
+class NaiveTerm final : public ceres::SizedCostFunction<Residuals, Blocks...> {
+ public:
+  explicit NaiveTerm(const Term& term) : term_(term) {}
+  bool Evaluate(double const* const* p, double* r, double** j) const override {
+    return term_.evaluate(p, r, j);
+  }
+
+ private:
+  Term term_;
+};
+
+struct NaiveTrackerResult {
+  std::array<std::array<double, 8>, kLegs> legs{};
+  Eigen::MatrixXd leg_covariance;  // 48 x 48, the legs' block
+  bool converged = false;
+};
+
+// The naive tracker fit (file header); the legs in the bundle's gauge (the base joints' rigid fit
+// onto the nominal ones), so that the two compare.
+NaiveTrackerResult naive_tracker(bool covariance) {
+  const TrackerSetup& t = tracker();
+  const std::vector<TargetMeasurement>& data = t.sim.target_measurements;
+  const Geometry<double>& g = t.design.geometry;
+  const TargetStart start = target_start(g, t.design.readings, data, t.sim.survey);
+  Mat3<double> frame_r0 = start.base_T_tracker.rotation;
+  std::array<double, 6> frame = {0,
+                                 0,
+                                 0,
+                                 start.base_T_tracker.translation[0],
+                                 start.base_T_tracker.translation[1],
+                                 start.base_T_tracker.translation[2]};
+  std::vector<Mat3<double>> pose_r0(kPoses);
+  std::vector<std::array<double, 6>> poses(kPoses);
+  for (int k = 0; k < kPoses; ++k) {
+    pose_r0[k] = start.tracker_T_platform[k].rotation;
+    const Vec3<double>& p = start.tracker_T_platform[k].translation;
+    poses[k] = {0, 0, 0, p[0], p[1], p[2]};
+  }
+  NaiveTrackerResult out;
+  for (int i = 0; i < kLegs; ++i)
+    out.legs[i] = {g.a_base[i][0],
+                   g.a_base[i][1],
+                   g.a_base[i][2],
+                   g.b_platform[i][0],
+                   g.b_platform[i][1],
+                   g.b_platform[i][2],
+                   0,
+                   1};
+  ceres::Problem problem;
+  for (int k = 0; k < kPoses; ++k) {
+    const TargetMeasurement& m = data[k];
+    for (int i = 0; i < kLegs; ++i)
+      problem.AddResidualBlock(
+          new NaiveTerm<LegTerm, 1, 6, 6, 8>(
+              {&frame_r0, &pose_r0[k], m.readings[i], 1 / t.options.legs.reading_sigma}),
+          nullptr, frame.data(), poses[k].data(), out.legs[i].data());
+    for (std::size_t j = 0; j < m.platform_tracker.size(); ++j)
+      problem.AddResidualBlock(new NaiveTerm<SurveyedTargetTerm, 3, 6>(
+                                   {&pose_r0[k], t.sim.survey.platform[j], *m.platform_tracker[j],
+                                    1 / t.options.target_sigma}),
+                               nullptr, poses[k].data());
+  }
+  problem.SetParameterBlockConstant(frame.data());  // the gauge, as the bundle holds it
+  ceres::Solver::Options o;  // as target_bundle.cpp, but for the linear solver
+  o.linear_solver_type = ceres::DENSE_QR;
+  o.initial_trust_region_radius = 1e10;
+  o.function_tolerance = 1e-12;
+  o.parameter_tolerance = 1e-10;
+  o.gradient_tolerance = 1e-14;
+  o.num_threads = 1;
+  o.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(o, &problem, &summary);
+  out.converged = summary.termination_type == ceres::CONVERGENCE;
+  // The gauge: the base joints onto the nominal ones, and the frame with them.
+  std::vector<Vec3<double>> fitted, nominal;
+  for (int i = 0; i < kLegs; ++i) {
+    fitted.emplace_back(out.legs[i][0], out.legs[i][1], out.legs[i][2]);
+    nominal.push_back(g.a_base[i]);
+  }
+  const Pose<double> onto = *rigid_fit(fitted, nominal);
+  for (int i = 0; i < kLegs; ++i) {
+    const Vec3<double> a = onto * fitted[i];
+    for (int c = 0; c < 3; ++c) out.legs[i][c] = a[c];
+  }
+  const Pose<double> base_T_tracker =
+      onto * Pose<double>{block_rotation(frame.data(), frame_r0),
+                          Vec3<double>(frame[3], frame[4], frame[5])};
+  frame_r0 = base_T_tracker.rotation;
+  frame = {0,
+           0,
+           0,
+           base_T_tracker.translation[0],
+           base_T_tracker.translation[1],
+           base_T_tracker.translation[2]};
+  if (!covariance) return out;
+  // The dense covariance at the gauge-fixed fit (the gauge's constraints linearised at the nominal
+  // joints, as target_bundle.cpp's), everything variable: the Jacobian as a dense matrix.
+  problem.SetParameterBlockVariable(frame.data());
+  ceres::Problem::EvaluateOptions e;
+  for (auto& p : poses) e.parameter_blocks.push_back(p.data());
+  e.parameter_blocks.push_back(frame.data());
+  for (auto& l : out.legs) e.parameter_blocks.push_back(l.data());
+  ceres::CRSMatrix crs;
+  problem.Evaluate(e, nullptr, nullptr, nullptr, &crs);
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int r = 0; r < crs.num_rows; ++r)
+    for (int q = crs.rows[r]; q < crs.rows[r + 1]; ++q) j(r, crs.cols[q]) = crs.values[q];
+  const int n = crs.num_cols, legs0 = 6 * kPoses + 6;
+  Eigen::MatrixXd bordered = Eigen::MatrixXd::Zero(n + 6, n + 6);
+  bordered.topLeftCorner(n, n) = j.transpose() * j;
+  Vec3<double> centre = Vec3<double>::Zero();
+  for (const Vec3<double>& a : nominal) centre += a / kLegs;
+  for (int i = 0; i < kLegs; ++i) {
+    bordered.block<3, 3>(n, legs0 + 8 * i) = Mat3<double>::Identity();
+    bordered.block<3, 3>(n + 3, legs0 + 8 * i) = skew(Vec3<double>(nominal[i] - centre));
+  }
+  bordered.topRightCorner(n, 6) = bordered.bottomLeftCorner(6, n).transpose();
+  const Eigen::MatrixXd inverse = bordered.partialPivLu().inverse();
+  out.leg_covariance = inverse.block(legs0, legs0, 8 * kLegs, 8 * kLegs);
+  return out;
+}
+
+void BM_NaiveTrackerDenseQR(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(naive_tracker(false));
+}
+BENCHMARK(BM_NaiveTrackerDenseQR)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+
+void BM_NaiveTrackerDenseQRWithCovariance(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(naive_tracker(true));
+}
+BENCHMARK(BM_NaiveTrackerDenseQRWithCovariance)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(3);
+
+// The naive tracker fit and the bundle agree, or the comparison is meaningless.
+void check_tracker_agreement() {
+  const TargetBundle b = tracker_bundle();
+  const NaiveTrackerResult n = naive_tracker(true);
+  double worst_p = 0, worst_cov = 0;
+  for (int i = 0; i < kLegs; ++i) {
+    const LegCalibration& leg = b.calibration.legs[i];
+    const double fitted[8] = {leg.a_base[0],     leg.a_base[1],     leg.a_base[2],
+                              leg.b_platform[0], leg.b_platform[1], leg.b_platform[2],
+                              leg.offset,        leg.gain};
+    for (int q = 0; q < 8; ++q) worst_p = std::max(worst_p, std::abs(fitted[q] - n.legs[i][q]));
+    const Eigen::MatrixXd block = n.leg_covariance.block(8 * i, 8 * i, 8, 8);
+    worst_cov = std::max(
+        worst_cov, (leg.covariance - block).cwiseAbs().maxCoeff() / block.cwiseAbs().maxCoeff());
+  }
+  std::fprintf(stderr,
+               "naive tracker vs bundle: parameters within %.3g (tolerance %.3g), covariance "
+               "within %.3g of each leg's largest entry (tolerance %.3g)\n",
+               worst_p, kTrackerAgreement, worst_cov, kTrackerCovarianceAgreement);
+  if (!n.converged || !b.converged || !(worst_p <= kTrackerAgreement) ||
+      !(worst_cov <= kTrackerCovarianceAgreement)) {
+    std::fprintf(stderr, "tracker baseline disagrees (converged: naive %d, bundle %d)\n",
+                 n.converged, b.converged);
+    std::abort();
+  }
+}
+
 // The baseline and calibrate agree, or the comparison is meaningless.
 void check_agreement() {
   const Calibration c = run(CalibrationOptions());
@@ -237,6 +464,7 @@ void check_agreement() {
 
 int main(int argc, char** argv) {
   hexapod::check_agreement();
+  hexapod::check_tracker_agreement();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
