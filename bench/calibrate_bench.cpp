@@ -77,7 +77,7 @@ constexpr double kCovarianceAgreement = 3e-6;  // 10x the measured
 // The tracker fits solve the same problem with the same tolerances and analytic Jacobians, so they
 // stop within rounding of each other: measured 1.1e-13 (m, and unitless for the gains), 100x
 // that allowed. The naive covariance inverts the normal equations, which squares the problem's
-// condition (~1e5 here: ~1e-6 of rounding), the bundle's is in square-root form: measured 1.8e-6
+// condition number, the bundle's is in square-root form: measured 1.8e-6
 // of each leg's largest entry, 10x that allowed.
 constexpr double kTrackerAgreement = 1e-11;
 constexpr double kTrackerCovarianceAgreement = 2e-5;

@@ -148,5 +148,35 @@ TEST(DocsExamples, CalibrateOnSimulatedMetrology) {
   std::filesystem::remove_all(scratch);
 }
 
+TEST(DocsExamples, CalibrateOnSimulatedTrackerData) {
+  const std::filesystem::path scratch =
+      std::filesystem::temp_directory_path() / ("hexapod-docs-trk-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(scratch);
+  std::filesystem::create_directories(scratch);
+  const std::string dir = scratch.string();
+  const std::string design = "configs/decam-configuration-2.yaml";
+  const std::string tracker =
+      " --targets 4 --base-targets 3 --tracker-frame \"2500 mm, -800 mm, 400 mm, 0 deg, 0 deg, "
+      "30 deg\"";
+  ASSERT_EQ(run_hexapod("simulate-metrology " + design + " --poses 200 --seed 11" + tracker +
+                        " --out " + dir + "/sim-tracker")
+                .status,
+            0);
+  ASSERT_EQ(run_hexapod("simulate-metrology " + design + " --poses 50 --seed 11 --pose-seed 12" +
+                        tracker + " --out " + dir + "/sim-tracker-fresh")
+                .status,
+            0);
+  expect_documented("docs/calibration.md",
+                    "calibrate " + design + " " + dir + "/sim-tracker/data.csv --targets " + dir +
+                        "/sim-tracker/targets.yaml --validate " + dir +
+                        "/sim-tracker-fresh/data.csv",
+                    "hexapod calibrate: DECam configuration 2 from results/sim-tracker",
+                    {{dir, "results"},
+                     {short_hash(scratch / "sim-tracker/data.csv"), "<hash>"},
+                     {short_hash(scratch / "sim-tracker/targets.yaml"), "<hash>"},
+                     {short_hash(scratch / "sim-tracker-fresh/data.csv"), "<hash>"}});
+  std::filesystem::remove_all(scratch);
+}
+
 }  // namespace
 }  // namespace hexapod::support::docs_examples_test
