@@ -6,6 +6,7 @@
 // placeholder here.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -149,8 +150,12 @@ TEST(DocsExamples, CalibrateOnSimulatedMetrology) {
 }
 
 TEST(DocsExamples, CalibrateOnSimulatedTrackerData) {
+  // The scratch directory's name has one length whatever the process id (at most 7 digits), so
+  // that the report wraps its paths as the doc shows them.
+  std::string pid = std::to_string(::getpid());
+  pid.insert(0, 7 - std::min<std::size_t>(7, pid.size()), '0');
   const std::filesystem::path scratch =
-      std::filesystem::temp_directory_path() / ("hexapod-docs-trk-" + std::to_string(::getpid()));
+      std::filesystem::temp_directory_path() / ("hexapod-docs-trk-" + pid);
   std::filesystem::remove_all(scratch);
   std::filesystem::create_directories(scratch);
   const std::string dir = scratch.string();
@@ -170,7 +175,7 @@ TEST(DocsExamples, CalibrateOnSimulatedTrackerData) {
                     "calibrate " + design + " " + dir + "/sim-tracker/data.csv --targets " + dir +
                         "/sim-tracker/targets.yaml --validate " + dir +
                         "/sim-tracker-fresh/data.csv",
-                    "hexapod calibrate: DECam configuration 2 from results/sim-tracker",
+                    "hexapod calibrate: DECam configuration 2 from\n  results/sim-tracker",
                     {{dir, "results"},
                      {short_hash(scratch / "sim-tracker/data.csv"), "<hash>"},
                      {short_hash(scratch / "sim-tracker/targets.yaml"), "<hash>"},
