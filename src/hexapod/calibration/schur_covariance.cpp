@@ -91,13 +91,13 @@ SchurCovariance schur_covariance(const Eigen::SparseMatrix<double, Eigen::RowMaj
   const Eigen::MatrixXd r_g = reduced_qr.matrixQR().topRows(globals).triangularView<Eigen::Upper>();
   const Eigen::MatrixXd z = constraint_null_space(constraints, globals);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(r_g * z, Eigen::ComputeThinV);
-  out.singular_values = svd.singularValues();
+  const Eigen::VectorXd& singular_values = svd.singularValues();
   const Eigen::MatrixXd zv = z * svd.matrixV();
-  const double largest = out.singular_values.size() > 0 ? out.singular_values[0] : 0;
-  Eigen::VectorXd inverse_squares = Eigen::VectorXd::Zero(out.singular_values.size());
+  const double largest = singular_values.size() > 0 ? singular_values[0] : 0;
+  Eigen::VectorXd inverse_squares = Eigen::VectorXd::Zero(singular_values.size());
   std::vector<int> left_out;
-  for (int j = 0; j < out.singular_values.size(); ++j) {
-    const double s = out.singular_values[j];
+  for (int j = 0; j < singular_values.size(); ++j) {
+    const double s = singular_values[j];
     if (s > kSchurRankTolerance * largest)
       inverse_squares[j] = 1 / (s * s);
     else

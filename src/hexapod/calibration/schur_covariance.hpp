@@ -37,7 +37,6 @@ struct SchurCovariance {
   Eigen::MatrixXd globals;                                             // Q_g, globals x globals
   std::vector<Mat6<double>> poses;                                     // Q_k
   std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> pose_globals;  // Q_kg
-  Eigen::VectorXd singular_values;                                     // s, descending
   // Columns over the globals: the unit directions Z v_j left out (s_j at or below the tolerance).
   Eigen::MatrixXd undetermined;
   bool full_rank() const { return undetermined.cols() == 0; }
