@@ -79,7 +79,12 @@ hexapod_add_tests(
           plan_run_test.cpp
           plan_test.cpp
           plausibility_test.cpp
+          schur_covariance_test.cpp
           simulated_metrology_test.cpp
+          target_bundle_test.cpp
+          target_residuals_test.cpp
+          target_run_test.cpp
+          target_start_test.cpp
           truth_comparison_test.cpp
   LINK hexapod::calibration)
 hexapod_add_tests(
@@ -105,6 +110,7 @@ hexapod_add_tests(
           file_kinds_test.cpp
           force_figures_test.cpp
           format_test.cpp
+          frame_text_test.cpp
           html_browser_test.cpp
           html_report_test.cpp
           input_file_test.cpp
@@ -128,6 +134,9 @@ hexapod_add_tests(
           run_provenance_test.cpp
           sha256_test.cpp
           simulation_results_test.cpp
+          target_csv_test.cpp
+          target_report_test.cpp
+          target_survey_test.cpp
           text_wrap_test.cpp
           variations_test.cpp
           yaml_aliases_test.cpp
@@ -140,6 +149,7 @@ hexapod_add_tests(
           bad_input_files_cli_test.cpp
           bad_inputs_corpus_test.cpp
           calibrate_cli_test.cpp
+          calibrate_targets_cli_test.cpp
           calibration_options_cli_test.cpp
           check_cli_test.cpp
           commands_cli_test.cpp

@@ -6,6 +6,7 @@
 // placeholder here.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -145,6 +146,40 @@ TEST(DocsExamples, CalibrateOnSimulatedMetrology) {
                      {short_hash(scratch / "sim-fresh/data.csv"), "<hash>"}});
   expect_documented("docs/calibration.md", "plan-calibration " + design + " --poses 30",
                     "hexapod plan-calibration: 30 poses");
+  std::filesystem::remove_all(scratch);
+}
+
+TEST(DocsExamples, CalibrateOnSimulatedTrackerData) {
+  // The scratch directory's name has one length whatever the process id (at most 7 digits), so
+  // that the report wraps its paths as the doc shows them.
+  std::string pid = std::to_string(::getpid());
+  pid.insert(0, 7 - std::min<std::size_t>(7, pid.size()), '0');
+  const std::filesystem::path scratch =
+      std::filesystem::temp_directory_path() / ("hexapod-docs-trk-" + pid);
+  std::filesystem::remove_all(scratch);
+  std::filesystem::create_directories(scratch);
+  const std::string dir = scratch.string();
+  const std::string design = "configs/decam-configuration-2.yaml";
+  const std::string tracker =
+      " --targets 4 --base-targets 3 --tracker-frame \"2500 mm, -800 mm, 400 mm, 0 deg, 0 deg, "
+      "30 deg\"";
+  ASSERT_EQ(run_hexapod("simulate-metrology " + design + " --poses 200 --seed 11" + tracker +
+                        " --out " + dir + "/sim-tracker")
+                .status,
+            0);
+  ASSERT_EQ(run_hexapod("simulate-metrology " + design + " --poses 50 --seed 11 --pose-seed 12" +
+                        tracker + " --out " + dir + "/sim-tracker-fresh")
+                .status,
+            0);
+  expect_documented("docs/calibration.md",
+                    "calibrate " + design + " " + dir + "/sim-tracker/data.csv --targets " + dir +
+                        "/sim-tracker/targets.yaml --validate " + dir +
+                        "/sim-tracker-fresh/data.csv",
+                    "hexapod calibrate: DECam configuration 2 from\n  results/sim-tracker",
+                    {{dir, "results"},
+                     {short_hash(scratch / "sim-tracker/data.csv"), "<hash>"},
+                     {short_hash(scratch / "sim-tracker/targets.yaml"), "<hash>"},
+                     {short_hash(scratch / "sim-tracker-fresh/data.csv"), "<hash>"}});
   std::filesystem::remove_all(scratch);
 }
 

@@ -10,7 +10,12 @@ hexapod_layer(
           plan.cpp
           plan_run.cpp
           plausibility.cpp
+          schur_covariance.cpp
           simulated_metrology.cpp
+          target_bundle.cpp
+          target_residuals.cpp
+          target_run.cpp
+          target_start.cpp
           truth_comparison.cpp
   PUBLIC hexapod::analysis
   PRIVATE Ceres::ceres)

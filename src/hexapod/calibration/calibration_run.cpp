@@ -76,22 +76,19 @@ bool has_undetermined(const CalibrationRun& run) {
                      [](const std::vector<NullDirection>& leg) { return !leg.empty(); });
 }
 
-CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurement>& data,
-                               const CalibrationOptions& options,
-                               const std::optional<std::vector<Measurement>>& validation,
-                               const CalibrationChecks& checks) {
+CalibrationRun calibration_run(const Design& nominal, const Calibration& fit,
+                               const std::array<std::vector<double>, kLegs>& residuals_before,
+                               const std::optional<std::vector<Measurement>>& validation) {
   const Geometry<double>& g = nominal.geometry;
   const LegReadings& readings = nominal.readings;
   CalibrationRun run;
-  run.fit = calibrate(g, readings.offset, readings.gain, data, options);
-  run.poses = static_cast<int>(data.size());
+  run.fit = fit;
+  run.poses = static_cast<int>(residuals_before[0].size());
+  run.residuals_before = residuals_before;
   double before2 = 0, after2 = 0;
   run.converged = run.fit.converged;
   for (int i = 0; i < kLegs; ++i) {
     const LegCalibration& leg = run.fit.legs[i];
-    for (const Measurement& m : data)
-      run.residuals_before[i].push_back(
-          length_residual(g, readings.offset[i], readings.gain[i], i, m));
     before2 += leg.rms_before * leg.rms_before;
     after2 += leg.rms_after * leg.rms_after;
     run.undetermined[i] = classify_null_directions(i, leg, g);
@@ -103,10 +100,6 @@ CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurem
       if (run.fit.legs[i].robust_weights[n] < kOutlierWeight)
         run.down_weighted.push_back(
             {n, i, run.fit.legs[i].residuals_after[n], run.fit.legs[i].robust_weights[n]});
-  run.plausibility =
-      assess_plausibility(nominal, run.fit, data, checks.change_bound, checks.alternatives);
-  if (checks.truth)
-    run.truth = compare_with_truth(run.fit, nominal, *checks.truth, checks.a_priori_sigmas);
   if (validation) {
     // The calibrated model sees the validation poses through the fitted frames.
     std::vector<Measurement> in_base = *validation;
@@ -130,6 +123,30 @@ CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurem
     v.pose_calibrated = pose_errors(run.fit.geometry, run.fit.offsets, run.fit.gains, in_base);
     run.validation = v;
   }
+  return run;
+}
+
+void check_calibration_run(const Design& nominal, const std::vector<Measurement>& data,
+                           const CalibrationChecks& checks, CalibrationRun* run) {
+  run->plausibility =
+      assess_plausibility(nominal, run->fit, data, checks.change_bound, checks.alternatives);
+  if (checks.truth)
+    run->truth = compare_with_truth(run->fit, nominal, *checks.truth, checks.a_priori_sigmas);
+}
+
+CalibrationRun run_calibration(const Design& nominal, const std::vector<Measurement>& data,
+                               const CalibrationOptions& options,
+                               const std::optional<std::vector<Measurement>>& validation,
+                               const CalibrationChecks& checks) {
+  const Geometry<double>& g = nominal.geometry;
+  const LegReadings& readings = nominal.readings;
+  const Calibration fit = calibrate(g, readings.offset, readings.gain, data, options);
+  std::array<std::vector<double>, kLegs> residuals_before;
+  for (int i = 0; i < kLegs; ++i)
+    for (const Measurement& m : data)
+      residuals_before[i].push_back(length_residual(g, readings.offset[i], readings.gain[i], i, m));
+  CalibrationRun run = calibration_run(nominal, fit, residuals_before, validation);
+  check_calibration_run(nominal, data, checks, &run);
   return run;
 }
 

@@ -101,6 +101,20 @@ PoseErrorSummary pose_errors(const Geometry<double>& geometry,
                              const std::array<double, kLegs>& gains,
                              const std::vector<Measurement>& data);
 
+// The run of a fit of `nominal` (calibrate(), or the target bundle of target_bundle.hpp) given
+// its residuals before, [leg][pose] (at least one pose): the summaries, the down-weighted poses,
+// the undetermined directions classified, and the validation on `validation` when given; not
+// yet checked (check_calibration_run).
+CalibrationRun calibration_run(const Design& nominal, const Calibration& fit,
+                               const std::array<std::vector<double>, kLegs>& residuals_before,
+                               const std::optional<std::vector<Measurement>>& validation);
+
+// The run's plausibility against `data` (the poses as measured: assess_plausibility) and, with
+// checks.truth, its errors against the truth. @throws std::invalid_argument as
+// assess_plausibility does.
+void check_calibration_run(const Design& nominal, const std::vector<Measurement>& data,
+                           const CalibrationChecks& checks, CalibrationRun* run);
+
 // Fits `nominal` (its geometry and readings, where the fit starts) to `data`; validates on
 // `validation` when given; assesses the plausibility under `checks`.
 // @throws std::invalid_argument as calibrate() does (check_calibration_input), and as

@@ -3,14 +3,16 @@
 // --validate OTHER.csv also the nominal and the calibrated model on other data, with --truth
 // DESIGN the errors against a known as-built design; the plausibility bound --plausible-change.
 // --json for machines; --out DIR writes the calibrated design, calibrate.txt, calibrate.json,
-// report.md and the residual figure. Exit status 0 when every leg's fit converged, no other pose
-// convention fits the data far better, and the data determines every parameter (or
-// --accept-undetermined), 1 otherwise, 2 on bad input.
+// report.md and the residual figure. Laser-tracker data (sighted targets, told by its header)
+// goes to the target bundle (cli/calibrate_targets.hpp), with --targets SURVEY and
+// --target-noise. Exit status as calibration_exit_status (cli/calibration_options.hpp) gives it:
+// 0 when the fit is to be believed, 1 otherwise; 2 on bad input.
 #include <iostream>
 #include <memory>
 #include <optional>
 
 #include "hexapod/calibration/calibration_run.hpp"
+#include "hexapod/cli/calibrate_targets.hpp"
 #include "hexapod/cli/calibration_options.hpp"
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/design_options.hpp"
@@ -21,6 +23,7 @@
 #include "hexapod/io/input_file.hpp"
 #include "hexapod/io/metrology_csv.hpp"
 #include "hexapod/io/quantity.hpp"
+#include "hexapod/io/target_csv.hpp"
 
 namespace hexapod::cli {
 namespace {
@@ -38,6 +41,7 @@ struct CalibrateOptions {
   bool fit_frames = false;
   bool a_priori_sigmas = false;
   int max_iterations = CalibrationOptions{}.max_iterations;
+  std::string survey, target_noise = "10 um";  // the target form
   bool json = false;
   OutputOptions output;
 };
@@ -58,13 +62,37 @@ int run_calibrate(const CalibrateOptions& o) {
         option_quantity("--loss-scale", o.loss_scale, static_cast<int>(io::Dimension::kLength));
   options.fit_frames = o.fit_frames;
   options.max_iterations = o.max_iterations;
+  io::CalibrationContext context{loaded.origin, calibration_model_text(o.model),
+                                 o.model.noise, options.loss,
+                                 o.loss_scale,  o.validate};
+  context.a_priori_sigmas = o.a_priori_sigmas;
+  context.plausible_change = o.plausible_change;
+  context.accept_undetermined = o.accept_undetermined;
+  context.truth = o.truth;
+  CalibrationChecks checks = calibration_checks(o.plausible_change);
+  checks.a_priori_sigmas = o.a_priori_sigmas;
+  std::optional<io::InputRecord> truth_input;  // recorded after the data read
+  if (!o.truth.empty()) {
+    const LoadedDesign truth = load_truth(o.truth, loaded);
+    checks.truth = truth.design;
+    truth_input = truth.input;
+  }
   const std::string data_text = io::read_input_bytes(o.data, io::TextFormat::kCsv);
+  std::vector<io::InputRecord> inputs = {loaded.input, io::file_input("data", o.data, data_text)};
+  if (io::is_target_csv(data_text)) {
+    if (o.fit_frames)
+      throw io::InputError("--fit-frames: " + o.data +
+                           " sights targets, whose fit always includes the tracker frame");
+    return calibrate_targets({&loaded, options, checks, o.data, data_text, o.survey, o.target_noise,
+                              o.validate, context, inputs, truth_input, o.output, o.json});
+  }
+  if (!o.survey.empty())
+    throw io::InputError("--targets " + o.survey + ": " + o.data +
+                         " gives measured poses, not sighted targets (T1_x_mm, ...)");
   const io::MetrologyData data = io::read_metrology_text(data_text, o.data);
   io::check_reading_unit(data, loaded.design.readings, loaded.origin);
-  std::vector<io::InputRecord> inputs = {loaded.input, io::file_input("data", o.data, data_text)};
   const std::vector<Measurement> measured = io::metrology_measurements(data);
-  CalibrationChecks checks = calibration_checks(o.plausible_change, data);
-  checks.a_priori_sigmas = o.a_priori_sigmas;
+  checks.alternatives = io::alternative_measurements(data);
   std::optional<std::vector<Measurement>> validation;
   CalibrationRun run;
   try {
@@ -76,23 +104,12 @@ int run_calibrate(const CalibrateOptions& o) {
       validation = io::metrology_measurements(validation_data);
       inputs.push_back(io::file_input("validation", o.validate, text));
     }
-    if (!o.truth.empty()) {
-      const LoadedDesign truth = load_truth(o.truth, loaded);
-      inputs.push_back(truth.input);
-      checks.truth = truth.design;
-    }
     run = run_calibration(loaded.design, measured, options, validation, checks);
   } catch (const std::invalid_argument& e) {
     throw io::InputError(o.data + ": " + e.what());
   }
-  io::CalibrationContext context{loaded.origin,   calibration_model_text(o.model),
-                                 o.model.noise,   options.loss,
-                                 o.loss_scale,    o.validate,
-                                 this_run(inputs)};
-  context.a_priori_sigmas = o.a_priori_sigmas;
-  context.plausible_change = o.plausible_change;
-  context.accept_undetermined = o.accept_undetermined;
-  context.truth = o.truth;
+  if (truth_input) inputs.push_back(*truth_input);
+  context.provenance = this_run(inputs);
   const std::string text = io::calibration_text(loaded.design, data, run, context);
   const std::string json = io::calibration_json(loaded.design, data, run, context).dump(2) + "\n";
   if (!o.output.dir.empty()) {
@@ -102,9 +119,7 @@ int run_calibrate(const CalibrateOptions& o) {
     std::cerr << "hexapod: wrote " << o.output.dir << "/\n";
   }
   std::cout << (o.json ? json : text);
-  // A pose convention that fits far better means the data was read wrongly: not to be believed.
-  const bool misread = run.plausibility.better_alternative.has_value();
-  return run.converged && !misread && (o.accept_undetermined || !has_undetermined(run)) ? 0 : 1;
+  return calibration_exit_status(run, o.accept_undetermined);
 }
 
 }  // namespace
@@ -146,6 +161,12 @@ void setup_calibrate(CLI::App& app, Command* command) {
                   "the iteration limit of each solver stage")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
+  sub->add_option("--targets", options->survey,
+                  "laser-tracker data: the targets' survey (YAML); without it their positions "
+                  "are estimated");
+  sub->add_option("--target-noise", options->target_noise,
+                  "laser-tracker data: 1 sigma per coordinate of a sighted target")
+      ->capture_default_str();
   sub->add_flag("--json", options->json, "print the result as JSON");
   add_output_options(*sub, options->output,
                      "design.yaml (calibrated, explicit joints), calibrate.txt, calibrate.json, "

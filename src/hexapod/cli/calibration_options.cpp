@@ -63,15 +63,19 @@ CalibrationOptions calibration_options(const CalibrationModelOptions& o) {
   return options;
 }
 
-CalibrationChecks calibration_checks(const std::string& plausible_change,
-                                     const io::MetrologyData& data) {
+CalibrationChecks calibration_checks(const std::string& plausible_change) {
   CalibrationChecks checks;
   checks.change_bound = option_quantity("--plausible-change", plausible_change,
                                         static_cast<int>(io::Dimension::kLength));
   if (!(checks.change_bound > 0))
     throw io::InputError("--plausible-change " + plausible_change + ": must be positive");
-  checks.alternatives = io::alternative_measurements(data);
   return checks;
+}
+
+int calibration_exit_status(const CalibrationRun& run, bool accept_undetermined) {
+  // A pose convention that fits far better means the data was read wrongly: not to be believed.
+  const bool misread = run.plausibility.better_alternative.has_value();
+  return run.converged && !misread && (accept_undetermined || !has_undetermined(run)) ? 0 : 1;
 }
 
 LoadedDesign load_truth(const std::string& path, const LoadedDesign& nominal) {

@@ -30,10 +30,13 @@ void add_calibration_model_options(CLI::App& command, CalibrationModelOptions& o
 CalibrationOptions calibration_options(const CalibrationModelOptions& options);
 
 // calibrate's checks besides the fit: the plausibility bound --plausible-change (a positive
-// length) and `data` re-read under the other pose conventions. Throws io::InputError naming the
-// option.
-CalibrationChecks calibration_checks(const std::string& plausible_change,
-                                     const io::MetrologyData& data);
+// length); the alternative pose conventions are the caller's (pose-form data only). Throws
+// io::InputError naming the option.
+CalibrationChecks calibration_checks(const std::string& plausible_change);
+
+// calibrate's exit status: 0 when every leg's fit converged, no other pose convention fits the
+// data far better and the data determines every parameter (or `accept_undetermined`), else 1.
+int calibration_exit_status(const CalibrationRun& run, bool accept_undetermined);
 
 // calibrate --truth FILE: the as-built design to compare with, its input recorded as "truth".
 // Throws io::InputError as load_design does, or when its readings count other units than the
