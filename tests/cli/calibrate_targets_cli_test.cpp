@@ -168,5 +168,62 @@ TEST(CalibrateTargetsCli, BadInputExitsTwoNamingThePlace) {
   fs::remove_all(poses);
 }
 
+// Readings in motor revolutions: simulate-metrology writes them as L1_rev.., the bundle fits the
+// gains as ratios (their changes in ppm) and agrees with the truth; the data against a design of
+// length readings is bad input naming the column; a design for another hexapod (configuration 1)
+// is implausible at the poses the targets give; --fit-frames has no meaning here.
+TEST(CalibrateTargetsCli, ReadingsInRevolutionsAndPlausibility) {
+  const fs::path dir = scratch("rev");
+  fs::create_directories(dir);
+  const fs::path design = dir / "rev.yaml";
+  std::ofstream(design) << read_file(kDesign)
+                        << "readings:\n  unit: rev\n  offset: 600 mm\n  gain: 75.69 mm/rev\n";
+  const std::string targets = " --targets 4 --base-targets 3 " + kTracker;
+  const fs::path sim = dir / "sim";
+  ASSERT_EQ(run_hexapod("simulate-metrology " + design.string() + " --poses 120 --seed 21 " +
+                        "--gain-error 0.1%" + targets + " --out " + sim.string())
+                .status,
+            0);
+  const std::string csv = (sim / "data.csv").string(), survey = (sim / "targets.yaml").string();
+  EXPECT_TRUE(Contains(read_file(csv), ",L1_rev,L2_rev,L3_rev,L4_rev,L5_rev,L6_rev,weight\n"));
+  const CommandResult fit =
+      run_hexapod("calibrate " + design.string() + " " + csv + " --targets " + survey +
+                  " --fit-gains --json --truth " + (sim / "truth.yaml").string());
+  ASSERT_EQ(fit.status, 0) << fit.err << fit.out;
+  const nlohmann::json j = nlohmann::json::parse(fit.out);
+  ASSERT_TRUE(j.contains("gains_mm_per_rev")) << fit.out;
+  ASSERT_TRUE(j.contains("gain_changes_ppm")) << fit.out;
+  // 48 normalized errors: their RMS is 1 +- 0.1 for a right fit and sigmas; 1.5 is 5 standard
+  // deviations out, and an absolute gain mistaken for a ratio would be off by orders.
+  EXPECT_LT(j["truth"]["normalized_rms"].get<double>(), 1.5) << j["truth"].dump();
+  EXPECT_EQ(j["truth"]["count"].get<int>(), 48);
+  EXPECT_TRUE(j["plausibility"]["nominal_residual"]["plausible"].get<bool>());
+  EXPECT_TRUE(j["plausibility"]["pose_convention"].is_null());
+
+  const fs::path out = dir / "never";
+  const CommandResult lengths = run_hexapod("calibrate " + kDesign + " " + csv + " --targets " +
+                                            survey + " --out " + out.string());
+  EXPECT_EQ(lengths.status, 2);
+  EXPECT_TRUE(Contains(lengths.err, csv + ":"));
+  EXPECT_TRUE(Contains(lengths.err, ": column L1_rev (column "));
+  EXPECT_TRUE(Contains(lengths.err, "readings in rev (revolutions), but the design " + kDesign));
+  EXPECT_FALSE(fs::exists(out));
+  const CommandResult frames = run_hexapod("calibrate " + design.string() + " " + csv +
+                                           " --targets " + survey + " --fit-frames");
+  EXPECT_EQ(frames.status, 2);
+  EXPECT_TRUE(Contains(frames.err, "--fit-frames: " + csv + " sights targets"));
+
+  // Configuration 2's hexapod measured, configuration 1's design given.
+  const fs::path other = simulated("other", "--poses 60 --seed 4" + targets);
+  const std::string config1 =
+      std::string(HEXAPOD_SOURCE_DIR) + "/configs/decam-configuration-1.yaml";
+  const CommandResult wrong =
+      run_hexapod("calibrate " + config1 + " " + (other / "data.csv").string() + " --targets " +
+                  (other / "targets.yaml").string());
+  EXPECT_TRUE(Contains(wrong.out, "RMS at the poses the targets give")) << wrong.out;
+  fs::remove_all(dir);
+  fs::remove_all(other);
+}
+
 }  // namespace
 }  // namespace hexapod::support::calibrate_targets_cli_test

@@ -91,7 +91,7 @@ TEST(TargetCsv, TheCanonicalFormReadsBack) {
   TargetMeasurement n = m;
   n.platform_tracker[1] = Vec3<double>(7, 8, 9);
   n.platform_tracker[0].reset();
-  TargetData data = target_data("sim", {m, n});
+  TargetData data = target_data("sim", {m, n}, LegReadings{});
   data.rows[1].pose_id = "a, \"quoted\" id";
   const std::string text = target_csv(data, {"first comment", "two\nlines"});
   EXPECT_EQ(text.rfind("# first comment\n# two\n# lines\npose_id,T1_x_mm,T1_y_mm,T1_z_mm,", 0), 0u)
@@ -114,6 +114,42 @@ TEST(TargetCsv, TheCanonicalFormReadsBack) {
     EXPECT_LT((got.readings - want.readings).cwiseAbs().maxCoeff(), kRoundTrip_m);
     EXPECT_EQ(got.weight, want.weight);
   }
+}
+
+// Readings in revolutions or counts are read and written in their unit, like the pose form's;
+// the unit names the first reading column for check_reading_unit.
+TEST(TargetCsv, ReadingsInRevolutionsAndCountsReadBack) {
+  const std::string three =
+      "T1_x_mm,T1_y_mm,T1_z_mm,T2_x_mm,T2_y_mm,T2_z_mm,T3_x_mm,T3_y_mm,T3_z_mm";
+  const std::string revs = ",L1_rev,L2_rev,L3_rev,L4_rev,L5_rev,L6_rev\n";
+  const TargetData rev = read(three + revs + "1,2,3,4,5,6,7,8,9,1.5,2,3,4,5,123456.75\n");
+  EXPECT_EQ(rev.reading_unit, ReadingUnit::kRevolution);
+  EXPECT_EQ(rev.reading_symbol, "rev");
+  EXPECT_EQ(rev.reading_column.name, "L1_rev");
+  EXPECT_EQ(rev.reading_column.column, 10);
+  EXPECT_EQ(rev.measurements[0].readings[0], 1.5);
+  EXPECT_EQ(rev.measurements[0].readings[5], 123456.75);
+  LegReadings counts;
+  counts.unit = ReadingUnit::kCount;
+  const TargetData written = target_data("sim", rev.measurements, counts);
+  const std::string text = target_csv(written, {});
+  EXPECT_TRUE(Contains(text, ",L1_count,L2_count,L3_count,L4_count,L5_count,L6_count,weight\n"));
+  const TargetData back = read(text);
+  EXPECT_EQ(back.reading_unit, ReadingUnit::kCount);
+  EXPECT_EQ(back.measurements[0].readings, rev.measurements[0].readings);
+  EXPECT_TRUE(Contains(error_of(three + revs + "1,2,3,4,5,6,7,8,9,1,2,3,4,5,2e7\n"),
+                       "column L6_rev (column 15): '2e7' is out of range: the magnitude may be at "
+                       "most 1e+07 rev"));
+  EXPECT_TRUE(Contains(error_of(three + ",L1_rev,L2_rev,L3_rev,L4_rev,L5_rev,L6_mm\n"),
+                       "column L6_mm (column 15): unit mm differs from the readings' rev"));
+  EXPECT_TRUE(Contains(error_of(three + ",T4_x_rev" + revs),
+                       "column T4_x_rev (column 10): unknown column"));
+  EXPECT_NO_THROW(check_reading_unit(back, counts, "d.yaml"));
+  const std::string mismatch =
+      support::input_error_of([&] { check_reading_unit(rev, LegReadings{}, "d.yaml"); });
+  EXPECT_TRUE(Contains(mismatch,
+                       "t.csv:1: column L1_rev (column 10): readings in rev "
+                       "(revolutions), but the design d.yaml takes lengths"));
 }
 
 TEST(TargetCsv, TrackedMetrologyDataNamesTheRows) {

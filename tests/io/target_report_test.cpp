@@ -35,7 +35,7 @@ Report report(bool estimated) {
         (o.base_T_tracker.inverse() * s.true_poses[k]).rotation *
         Vec3<double>(0.3 * units::kMm, 0, 0);
   Report r;
-  r.data = target_data("data.csv", s.target_measurements);
+  r.data = target_data("data.csv", s.target_measurements, LegReadings{});
   TargetSurvey survey = s.survey;
   if (estimated) survey.platform.clear();
   r.bundle = target_bundle(d.geometry, d.readings, s.target_measurements, survey, {});

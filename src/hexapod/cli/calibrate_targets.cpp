@@ -47,6 +47,7 @@ int calibrate_targets(const TargetCalibrateInput& in) {
   options.target_sigma =
       option_quantity("--target-noise", in.target_noise, static_cast<int>(io::Dimension::kLength));
   const io::TargetData data = io::read_target_text(in.data_text, in.data);
+  io::check_reading_unit(data, design.readings, in.design->origin);
   TargetSurvey survey;
   if (!in.survey.empty()) {
     const std::string text = io::read_input_bytes(in.survey, io::TextFormat::kYaml);
@@ -64,6 +65,7 @@ int calibrate_targets(const TargetCalibrateInput& in) {
   std::optional<std::vector<Measurement>> validation;
   if (!in.validate.empty()) {
     const io::TargetData validation_targets = validation_data(in.validate, data, &inputs);
+    io::check_reading_unit(validation_targets, design.readings, in.design->origin);
     try {
       validation = tracked_measurements(r.bundle, survey, validation_targets.measurements);
     } catch (const std::invalid_argument& e) {

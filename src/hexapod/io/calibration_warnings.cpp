@@ -68,7 +68,15 @@ std::vector<CalibrationWarning> calibration_warnings(const MetrologyData& data,
   const Plausibility& p = run.plausibility;
   std::vector<CalibrationWarning> out;
   const std::string documented = convention_text(documented_convention(data.orientation_form));
-  if (p.residual_implausible) {
+  if (p.residual_implausible && data.poses_from_targets) {
+    CalibrationWarning w;
+    w.what = "the nominal model misses the data by " + length_text(p.residual_rms) +
+             " RMS at the poses the targets give, more than a machined hexapod can be off (" +
+             bound_text(p.residual_bound) +
+             "). Is the design file the hexapod measured? Are the readings those of the legs "
+             "L1 to L6 of the design, in its unit?";
+    out.push_back(w);
+  } else if (p.residual_implausible) {
     CalibrationWarning w;
     w.what = "the nominal model misses the data by " + length_text(p.residual_rms) +
              (run.fit.frames ? " RMS through the fitted frames" : " RMS") +
@@ -162,6 +170,14 @@ nlohmann::json plausibility_json(const MetrologyData& data, const Plausibility& 
   for (std::size_t k = 0; k < p.alternative_rms.size() && k < conventions.size(); ++k)
     alternatives.push_back({{"convention", convention_name(conventions[k])},
                             {"residual_rms_mm", p.alternative_rms[k] / units::kMm}});
+  nlohmann::json convention = nullptr;  // none for poses found from sighted targets
+  if (!data.poses_from_targets)
+    convention = {
+        {"given", convention_name(documented_convention(data.orientation_form))},
+        {"alternatives", alternatives},
+        {"better", p.better_alternative
+                       ? nlohmann::json(convention_name(conventions[*p.better_alternative]))
+                       : nlohmann::json(nullptr)}};
   return {{"change_bound_mm", p.change_bound / units::kMm},
           {"length_bound_mm", bounds},
           {"gain_bound", p.gain_bound},
@@ -171,12 +187,7 @@ nlohmann::json plausibility_json(const MetrologyData& data, const Plausibility& 
             {"bound_mm", p.residual_bound / units::kMm},
             {"plausible", !p.residual_implausible}}},
           {"changes", changes},
-          {"pose_convention",
-           {{"given", convention_name(documented_convention(data.orientation_form))},
-            {"alternatives", alternatives},
-            {"better", p.better_alternative
-                           ? nlohmann::json(convention_name(conventions[*p.better_alternative]))
-                           : nlohmann::json(nullptr)}}}};
+          {"pose_convention", convention}};
 }
 
 }  // namespace hexapod::io

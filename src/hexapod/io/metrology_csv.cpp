@@ -33,10 +33,6 @@ namespace {
 constexpr double kMaxLength_m = 100.0;
 constexpr double kMaxAngle_rad = 2 * units::kPi;
 constexpr double kMaxWeight = 1e6;
-// Readings in revolutions: 100 m of stroke at a fine 10 um/rev is 1e7 rev. Counts: 1e15 is still
-// exact in a double (integers are up to 2^53, 9e15), and 100 m at 0.1 nm/count.
-constexpr double kMaxRevolutions = 1e7;
-constexpr double kMaxCounts = 1e15;
 // Fifteen significant digits: a decimal of 15 digits survives the trip through a double
 // unchanged, so values read from a file are written back as they were.
 constexpr int kRoundTripDigits = 15;
@@ -56,10 +52,8 @@ constexpr std::array<ColumnUnit, kReadingUnitSymbols.size()> kReadingUnits = [] 
   std::array<ColumnUnit, kReadingUnitSymbols.size()> out{};
   for (std::size_t k = 0; k < out.size(); ++k) {
     const ReadingUnitSymbol& r = kReadingUnitSymbols[k];
-    out[k] = {r.symbol, r.per_symbol,
-              r.unit == ReadingUnit::kRevolution ? kMaxRevolutions
-              : r.unit == ReadingUnit::kCount    ? kMaxCounts
-                                                 : 0};
+    // A length's bound is the group's (0).
+    out[k] = {r.symbol, r.per_symbol, max_reading_magnitude(r.unit, 0)};
   }
   return out;
 }();

@@ -55,6 +55,9 @@ struct MetrologyData {
   ReadingUnit reading_unit = ReadingUnit::kLength;
   std::string reading_symbol = "mm";
   MetrologyColumn reading_column;
+  // The poses were found from sighted targets (laser-tracker data, io/target_csv.hpp), not read:
+  // they have no orientation columns.
+  bool poses_from_targets = false;
 };
 
 // Reads the file through io/input_file.hpp (a regular file of at most kMaxCsvBytes) and at most

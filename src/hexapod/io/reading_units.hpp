@@ -42,6 +42,17 @@ inline constexpr std::array<ReadingUnitSymbol, 5> kReadingUnitSymbols = {{
     {"count", ReadingUnit::kCount, 1.0},
 }};
 
+// The largest magnitude of a reading in a metrology file, in its internal unit (io's readers).
+// Revolutions: 100 m of stroke at a fine 10 um/rev is 1e7 rev. Counts: 1e15 is still exact in a
+// double (integers are up to 2^53, 9e15), and 100 m at 0.1 nm/count. A length: max_length_m.
+inline constexpr double kMaxRevolutions = 1e7;
+inline constexpr double kMaxCounts = 1e15;
+constexpr double max_reading_magnitude(ReadingUnit unit, double max_length_m) {
+  return unit == ReadingUnit::kRevolution ? kMaxRevolutions
+         : unit == ReadingUnit::kCount    ? kMaxCounts
+                                          : max_length_m;
+}
+
 // "mm, m, um, rev, count".
 std::string reading_unit_symbols();
 

@@ -68,7 +68,9 @@ void write_simulation_results(OutputDirectory& dir, const Design& nominal,
   const std::vector<std::string> header = simulation_header(context, simulation);
   const std::string source = "hexapod simulate-metrology";
   if (simulation.target_form()) {
-    dir.write("data.csv", target_csv(target_data(source, simulation.target_measurements), header));
+    dir.write("data.csv", target_csv(target_data(source, simulation.target_measurements,
+                                                 simulation.truth_readings),
+                                     header));
     dir.write("targets.yaml", survey_yaml(simulation.survey, header));
   } else {
     dir.write("data.csv", metrology_csv(metrology_data(source, simulation.measurements,

@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/csv_reader.hpp"
@@ -14,6 +15,7 @@
 #include "hexapod/io/input_file.hpp"
 #include "hexapod/io/input_limits.hpp"
 #include "hexapod/io/quoted.hpp"
+#include "hexapod/io/reading_units.hpp"
 #include "hexapod/io/yaml_document.hpp"
 
 namespace hexapod::io {
@@ -27,24 +29,37 @@ constexpr int kTargetRoundTripDigits = 15;  // a 15-digit decimal survives a dou
 struct TargetUnit {
   std::string_view suffix;
   double si;
+  double max_si;  // the largest magnitude of a value, in SI (rev and count: themselves)
 };
-constexpr std::array<TargetUnit, 3> kTargetUnits = {
-    {{"mm", units::kMm}, {"m", 1.0}, {"um", units::kUm}}};
+constexpr std::array<TargetUnit, 3> kTargetUnits = {{{"mm", units::kMm, kTargetMaxLength_m},
+                                                     {"m", 1.0, kTargetMaxLength_m},
+                                                     {"um", units::kUm, kTargetMaxLength_m}}};
+// The readings' units: io/reading_units.hpp's, in its order.
+constexpr std::array<TargetUnit, kReadingUnitSymbols.size()> kTargetReadingUnits = [] {
+  std::array<TargetUnit, kReadingUnitSymbols.size()> out{};
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const ReadingUnitSymbol& r = kReadingUnitSymbols[k];
+    out[k] = {r.symbol, r.per_symbol, max_reading_magnitude(r.unit, kTargetMaxLength_m)};
+  }
+  return out;
+}();
 constexpr std::array<char, 3> kTargetAxes = {'x', 'y', 'z'};
 
 enum class TargetColumnKind { kPoseId, kWeight, kReading, kPlatform, kBase };
 
 // What a header cell names: a leg's reading (index 0..5), a target's coordinate (index 0-based,
-// axis 0..2), with its unit (an index into kTargetUnits; -1 without one).
+// axis 0..2), with its unit (an index into kTargetReadingUnits for a reading, kTargetUnits for a
+// target; -1 without one).
 struct TargetColumn {
   TargetColumnKind kind = TargetColumnKind::kPoseId;
   int index = 0, axis = 0, unit = -1;
 };
 
-// The unit suffix "_mm", "_m" or "_um" at the end of `name`, its index; removes it.
-std::optional<int> take_unit(std::string_view* name) {
-  for (int u = 0; u < static_cast<int>(kTargetUnits.size()); ++u) {
-    const std::string suffix = "_" + std::string(kTargetUnits[u].suffix);
+// The unit suffix of `units` ("_mm", ...) at the end of `name`, its index; removes it.
+template <std::size_t N>
+std::optional<int> take_unit(std::string_view* name, const std::array<TargetUnit, N>& units) {
+  for (int u = 0; u < static_cast<int>(N); ++u) {
+    const std::string suffix = "_" + std::string(units[u].suffix);
     if (name->size() > suffix.size() && name->ends_with(suffix)) {
       name->remove_suffix(suffix.size());
       return u;
@@ -67,9 +82,11 @@ std::optional<TargetColumn> target_column(std::string_view name) {
   if (name == "pose_id") return TargetColumn{TargetColumnKind::kPoseId};
   if (name == "weight") return TargetColumn{TargetColumnKind::kWeight};
   std::string_view rest = name;
-  const std::optional<int> unit = take_unit(&rest);
-  if (!unit || rest.empty()) return std::nullopt;
+  if (rest.empty()) return std::nullopt;
   const char kind = rest[0];
+  const std::optional<int> unit =
+      kind == 'L' ? take_unit(&rest, kTargetReadingUnits) : take_unit(&rest, kTargetUnits);
+  if (!unit || rest.size() < 2) return std::nullopt;
   rest.remove_prefix(1);
   const std::optional<int> number = take_number(&rest);
   if (!number) return std::nullopt;
@@ -91,12 +108,13 @@ std::string target_column_name(char kind, int index, int axis, int unit) {
 }
 
 std::string reading_column_name(int leg, int unit) {
-  return "L" + std::to_string(leg + 1) + "_" + std::string(kTargetUnits[unit].suffix);
+  return "L" + std::to_string(leg + 1) + "_" + std::string(kTargetReadingUnits[unit].suffix);
 }
 
 constexpr std::string_view kTargetKnownColumns =
     "known columns: pose_id; T1_x_mm, T1_y_mm, T1_z_mm, T2_x_mm, ... (or _m, _um) for the "
-    "platform targets; B1_x_mm, ... for base targets; L1_mm to L6_mm (or _m, _um); weight";
+    "platform targets; B1_x_mm, ... for base targets; L1_mm to L6_mm (or _m, _um, _rev, "
+    "_count); weight";
 
 // What is likely meant by an unknown column, as ", did you mean ..." or a sentence; else the
 // known columns.
@@ -130,6 +148,7 @@ struct TargetLayout {
   std::vector<TargetColumn> columns;
   std::vector<std::array<int, 3>> platform, base;  // column per target and axis
   int targets_unit = -1, readings_unit = -1;
+  int first_reading = -1;  // 0-based: the first reading column
 };
 
 // The columns of targets 0..n-1 of one kind, each with x, y and z: n, or a header error.
@@ -172,12 +191,16 @@ TargetLayout read_target_header(const CsvReader& reader, std::string_view line) 
       reader.fail_cell(k, name, "at most " + std::to_string(kMaxTargets) + " targets of each kind");
     int& unit = target ? layout.targets_unit : layout.readings_unit;
     if (column->unit >= 0) {
+      const auto suffix = [&](int u) {
+        return std::string(target ? kTargetUnits[u].suffix : kTargetReadingUnits[u].suffix);
+      };
       if (unit >= 0 && unit != column->unit)
         reader.fail_cell(
             k, name,
-            "unit " + std::string(kTargetUnits[column->unit].suffix) + " differs from the " +
-                (target ? "targets'" : "readings'") + " " + std::string(kTargetUnits[unit].suffix) +
+            "unit " + suffix(column->unit) + " differs from the " +
+                (target ? "targets'" : "readings'") + " " + suffix(unit) +
                 (target ? "; every target coordinate takes one unit" : "; L1 to L6 take one unit"));
+      if (unit < 0 && !target) layout.first_reading = k;
       unit = column->unit;
     }
     if (target) {
@@ -211,15 +234,15 @@ TargetLayout read_target_header(const CsvReader& reader, std::string_view line) 
       list += (c == 0 ? "" : c + 1 == missing.size() ? " and " : ", ") + missing[c];
     reader.fail_line(std::string(missing.size() == 1 ? "missing column " : "missing columns ") +
                      list + " (the leg readings are L1 to L6" +
-                     (layout.readings_unit < 0 ? "; or _m, _um)" : ")"));
+                     (layout.readings_unit < 0 ? "; or _m, _um, _rev, _count)" : ")"));
   }
   return layout;
 }
 
-std::string target_limit_text(int unit) {
+std::string target_limit_text(const TargetUnit& unit, bool length) {
   std::ostringstream out;
-  out << kTargetMaxLength_m / kTargetUnits[unit].si << " " << kTargetUnits[unit].suffix;
-  if (kTargetUnits[unit].si != 1.0) out << " (" << kTargetMaxLength_m << " m)";
+  out << unit.max_si / unit.si << " " << unit.suffix;
+  if (length && unit.si != 1.0) out << " (" << unit.max_si << " m)";
   return out.str();
 }
 
@@ -236,14 +259,15 @@ TargetMeasurement read_target_row(const CsvReader& reader, const TargetLayout& l
   TargetMeasurement m;
   m.platform_tracker.resize(layout.platform.size());
   m.base_tracker.resize(layout.base.size());
-  const auto length = [&](int k, int unit) {
-    const double si = reader.number(k, layout.names[k], cells[k]) * kTargetUnits[unit].si;
-    if (std::abs(si) > kTargetMaxLength_m)
+  const auto value = [&](int k, const TargetUnit& unit, bool length) {
+    const double si = reader.number(k, layout.names[k], cells[k]) * unit.si;
+    if (std::abs(si) > unit.max_si)
       reader.fail_cell(k, layout.names[k],
                        quote_value(cells[k]) + " is out of range: the magnitude may be at most " +
-                           target_limit_text(unit));
+                           target_limit_text(unit, length));
     return si;
   };
+  const auto length = [&](int k, int unit) { return value(k, kTargetUnits[unit], true); };
   const auto target = [&](const std::array<int, 3>& columns) -> std::optional<Vec3<double>> {
     int empty = 0;
     for (const int k : columns) empty += cells[k].empty() ? 1 : 0;
@@ -277,7 +301,9 @@ TargetMeasurement read_target_row(const CsvReader& reader, const TargetLayout& l
                              std::to_string(earlier->second));
       row->pose_id = cells[k];
     } else if (column.kind == TargetColumnKind::kReading) {
-      m.readings[column.index] = length(k, column.unit);
+      const TargetUnit& unit = kTargetReadingUnits[column.unit];
+      m.readings[column.index] =
+          value(k, unit, reading_unit_symbol(unit.suffix)->unit == ReadingUnit::kLength);
     } else if (column.kind == TargetColumnKind::kWeight) {
       m.weight = reader.number(k, name, cells[k]);
       if (!(m.weight > 0))
@@ -342,6 +368,9 @@ TargetData read_target_text(const std::string& raw_text, const std::string& disp
   data.source = display_name;
   data.platform_targets = static_cast<int>(layout.platform.size());
   data.base_targets = static_cast<int>(layout.base.size());
+  data.reading_symbol = std::string(kTargetReadingUnits[layout.readings_unit].suffix);
+  data.reading_unit = reading_unit_symbol(data.reading_symbol)->unit;
+  data.reading_column = {layout.names[layout.first_reading], layout.first_reading + 1, header_line};
   std::map<std::string, int> pose_id_lines;
   while (reader.next_line(&line)) {
     if (data.rows.size() == static_cast<std::size_t>(kMaxPoses))
@@ -386,7 +415,9 @@ std::string target_csv(const TargetData& data, const std::vector<std::string>& h
     for (int a = 0; a < 3; ++a) out << ',' << target_column_name('T', j, a, kMm);
   for (int c = 0; c < data.base_targets; ++c)
     for (int a = 0; a < 3; ++a) out << ',' << target_column_name('B', c, a, kMm);
-  for (int i = 0; i < kLegs; ++i) out << ',' << reading_column_name(i, kMm);
+  const std::optional<ReadingUnitSymbol> reading = reading_unit_symbol(data.reading_symbol);
+  if (!reading) throw std::invalid_argument("target_csv: unknown reading unit");
+  for (int i = 0; i < kLegs; ++i) out << ",L" << i + 1 << "_" << reading->symbol;
   out << ",weight\n";
   const auto mm = [](double m) { return significant(m / units::kMm, kTargetRoundTripDigits); };
   const auto triple = [&](const std::optional<Vec3<double>>& p) {
@@ -397,15 +428,19 @@ std::string target_csv(const TargetData& data, const std::vector<std::string>& h
     out << csv_cell(data.rows[k].pose_id);
     for (const std::optional<Vec3<double>>& p : m.platform_tracker) triple(p);
     for (const std::optional<Vec3<double>>& p : m.base_tracker) triple(p);
-    for (int i = 0; i < kLegs; ++i) out << ',' << mm(m.readings[i]);
+    for (int i = 0; i < kLegs; ++i)
+      out << ',' << significant(m.readings[i] / reading->per_symbol, kTargetRoundTripDigits);
     out << ',' << significant(m.weight, kTargetRoundTripDigits) << '\n';
   }
   return out.str();
 }
 
-TargetData target_data(const std::string& source, const std::vector<TargetMeasurement>& measured) {
+TargetData target_data(const std::string& source, const std::vector<TargetMeasurement>& measured,
+                       const LegReadings& readings) {
   TargetData data;
   data.source = source;
+  data.reading_unit = readings.unit;
+  data.reading_symbol = std::string(reading_unit_symbol_of(readings));
   data.measurements = measured;
   for (std::size_t k = 0; k < measured.size(); ++k) data.rows.push_back({generated_pose_id(k), 0});
   if (!measured.empty()) {
@@ -419,6 +454,10 @@ MetrologyData tracked_metrology_data(const TargetData& data,
                                      const std::vector<Pose<double>>& base_T_platform) {
   MetrologyData out;
   out.source = data.source;
+  out.reading_unit = data.reading_unit;
+  out.reading_symbol = data.reading_symbol;
+  out.reading_column = data.reading_column;
+  out.poses_from_targets = true;
   for (std::size_t k = 0; k < data.rows.size(); ++k) {
     MetrologyRow row;
     row.pose_id = data.rows[k].pose_id;
@@ -429,6 +468,16 @@ MetrologyData tracked_metrology_data(const TargetData& data,
     out.rows.push_back(row);
   }
   return out;
+}
+
+void check_reading_unit(const TargetData& data, const LegReadings& design_readings,
+                        const std::string& design_origin) {
+  MetrologyData columns;  // the pose form's check, on the same columns
+  columns.source = data.source;
+  columns.reading_unit = data.reading_unit;
+  columns.reading_symbol = data.reading_symbol;
+  columns.reading_column = data.reading_column;
+  check_reading_unit(columns, design_readings, design_origin);
 }
 
 }  // namespace hexapod::io

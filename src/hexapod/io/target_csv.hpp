@@ -28,6 +28,10 @@ struct TargetData {
   std::vector<TargetRow> rows;
   std::vector<TargetMeasurement> measurements;  // one per row
   int platform_targets = 0, base_targets = 0;   // T1..Tn, B1..Bm
+  // What the reading columns count and their unit's symbol, as in the pose form (MetrologyData).
+  ReadingUnit reading_unit = ReadingUnit::kLength;
+  std::string reading_symbol = "mm";
+  MetrologyColumn reading_column;
 };
 
 // True when the first line that is not blank or a comment names a target column (T1_x_mm, ...):
@@ -42,13 +46,21 @@ TargetData read_target_file(const std::string& path);
 TargetData read_target_text(const std::string& text, const std::string& display_name);
 
 // The data in the canonical form: each of `header_comments` as '#' lines, then pose_id, the
-// targets' T<j>_x_mm, T<j>_y_mm, T<j>_z_mm, the base targets' B<m>_..., L1_mm..L6_mm, weight,
+// targets' T<j>_x_mm, T<j>_y_mm, T<j>_z_mm, the base targets' B<m>_..., L1_mm..L6_mm (the
+// readings in the data's reading_symbol: L1_rev, ..., L1_count, ...), weight,
 // with 15 significant digits (each value to 5e-15 relative) and empty cells where a target was
 // not sighted.
 std::string target_csv(const TargetData& data, const std::vector<std::string>& header_comments);
 
-// Measurements as rows named by generated_pose_id (line 0).
-TargetData target_data(const std::string& source, const std::vector<TargetMeasurement>& measured);
+// Measurements as rows named by generated_pose_id (line 0), with readings in the unit of
+// `readings` (a design's).
+TargetData target_data(const std::string& source, const std::vector<TargetMeasurement>& measured,
+                       const LegReadings& readings);
+
+// Throws InputError unless the data's readings count what the design's do, as the pose form's
+// check_reading_unit does.
+void check_reading_unit(const TargetData& data, const LegReadings& design_readings,
+                        const std::string& design_origin);
 
 // The rows as the calibrate report names them (io/calibration_report.hpp), with the poses the
 // target bundle found (base frame), one per row.
