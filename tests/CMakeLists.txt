@@ -149,6 +149,7 @@ hexapod_add_tests(
           bad_input_files_cli_test.cpp
           bad_inputs_corpus_test.cpp
           calibrate_cli_test.cpp
+          calibrate_frames_cli_test.cpp
           calibrate_targets_cli_test.cpp
           calibration_options_cli_test.cpp
           check_cli_test.cpp
