@@ -119,12 +119,21 @@ TEST(DocsExamples, OptimizeParetoSweep) {
                     "hexapod optimize: DECam: the allowed actuator step");
 }
 
-TEST(DocsExamples, CalibrateOnSimulatedMetrology) {
-  // The doc's results/ directories, written here into a scratch directory instead.
+// A scratch directory for the doc's results/, empty, whose name has one length whatever the
+// process id (at most 7 digits), so that the report wraps its paths as the doc shows them.
+std::filesystem::path fixed_length_scratch(const std::string& tag) {
+  std::string pid = std::to_string(::getpid());
+  pid.insert(0, 7 - std::min<std::size_t>(7, pid.size()), '0');
   const std::filesystem::path scratch =
-      std::filesystem::temp_directory_path() / ("hexapod-docs-cal-" + std::to_string(::getpid()));
+      std::filesystem::temp_directory_path() / ("hexapod-docs-" + tag + "-" + pid);
   std::filesystem::remove_all(scratch);
   std::filesystem::create_directories(scratch);
+  return scratch;
+}
+
+TEST(DocsExamples, CalibrateOnSimulatedMetrology) {
+  // The doc's results/ directories, written here into a scratch directory instead.
+  const std::filesystem::path scratch = fixed_length_scratch("cal");
   const std::string dir = scratch.string();
   const std::string design = "configs/decam-configuration-2.yaml";
   ASSERT_EQ(run_hexapod("simulate-metrology " + design + " --poses 200 --seed 11 --out " + dir +
@@ -150,14 +159,7 @@ TEST(DocsExamples, CalibrateOnSimulatedMetrology) {
 }
 
 TEST(DocsExamples, CalibrateOnSimulatedTrackerData) {
-  // The scratch directory's name has one length whatever the process id (at most 7 digits), so
-  // that the report wraps its paths as the doc shows them.
-  std::string pid = std::to_string(::getpid());
-  pid.insert(0, 7 - std::min<std::size_t>(7, pid.size()), '0');
-  const std::filesystem::path scratch =
-      std::filesystem::temp_directory_path() / ("hexapod-docs-trk-" + pid);
-  std::filesystem::remove_all(scratch);
-  std::filesystem::create_directories(scratch);
+  const std::filesystem::path scratch = fixed_length_scratch("trk");
   const std::string dir = scratch.string();
   const std::string design = "configs/decam-configuration-2.yaml";
   const std::string tracker =
@@ -180,6 +182,31 @@ TEST(DocsExamples, CalibrateOnSimulatedTrackerData) {
                      {short_hash(scratch / "sim-tracker/data.csv"), "<hash>"},
                      {short_hash(scratch / "sim-tracker/targets.yaml"), "<hash>"},
                      {short_hash(scratch / "sim-tracker-fresh/data.csv"), "<hash>"}});
+  std::filesystem::remove_all(scratch);
+}
+
+TEST(DocsExamples, CalibrateWithTheMetrologysFrames) {
+  const std::filesystem::path scratch = fixed_length_scratch("frm");
+  const std::string dir = scratch.string();
+  const std::string design = "configs/decam-configuration-2-rev.yaml";
+  const std::string frames =
+      " --gain-error 0.1% --metrology-frame \"12 mm, -5 mm, 30 mm, 0.2 deg, -0.1 deg, 0.5 deg\" "
+      "--measured-frame \"0 mm, 0 mm, 100 mm, 0 deg, 0 deg, 90 deg\"";
+  ASSERT_EQ(run_hexapod("simulate-metrology " + design + " --poses 200 --seed 11" + frames +
+                        " --out " + dir + "/sim-frames")
+                .status,
+            0);
+  ASSERT_EQ(run_hexapod("simulate-metrology " + design + " --poses 50 --seed 11 --pose-seed 12" +
+                        frames + " --out " + dir + "/sim-frames-fresh")
+                .status,
+            0);
+  expect_documented("docs/calibration.md",
+                    "calibrate " + design + " " + dir + "/sim-frames/data.csv --fit-frames " +
+                        "--fit-gains --validate " + dir + "/sim-frames-fresh/data.csv",
+                    "hexapod calibrate: DECam configuration 2 (readings in revolutions)",
+                    {{dir, "results"},
+                     {short_hash(scratch / "sim-frames/data.csv"), "<hash>"},
+                     {short_hash(scratch / "sim-frames-fresh/data.csv"), "<hash>"}});
   std::filesystem::remove_all(scratch);
 }
 
