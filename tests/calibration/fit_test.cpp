@@ -464,7 +464,7 @@ TEST(CalibrationFrames, TheFramesAreFittedWithTheLegsInTheNominalJointsGauge) {
   EXPECT_GT(moved, 10 * kMm);
   ASSERT_TRUE(c.frames);
   EXPECT_TRUE(c.converged);
-  EXPECT_TRUE(c.frames->base_gauge && c.frames->platform_gauge);
+  EXPECT_TRUE(c.base_gauge && c.platform_gauge);
   // The residuals are the noise, and so the variance factor is about 1 (1158 degrees of freedom:
   // a relative spread of 4 %, the bounds at 5 of them).
   EXPECT_NEAR(c.variance_factor, 1.0, 0.2);
@@ -504,14 +504,14 @@ TEST(CalibrationFrames, WithJointPriorsOrHeldCoordinatesTheFramesAreFittedJointl
     EXPECT_TRUE(c.converged) << c.legs[0].status;
     EXPECT_NEAR(c.variance_factor, 1.0, 0.2);
     if (o.joint_prior_sigma > 0) {
-      EXPECT_TRUE(c.frames->base_gauge && c.frames->platform_gauge);
+      EXPECT_TRUE(c.base_gauge && c.platform_gauge);
       const GaugedTruth t = gauged(truth, nominal);
       for (const double e : frame_errors_in_sigmas(*c.frames, t)) EXPECT_LT(std::abs(e), kSigmas);
     } else {
       // The held a_z of leg 1 fixes one of the base side's six gauge freedoms: the other five
       // are near-null directions of the frames and the legs together, and reported.
-      EXPECT_FALSE(c.frames->base_gauge);
-      EXPECT_TRUE(c.frames->platform_gauge);
+      EXPECT_FALSE(c.base_gauge);
+      EXPECT_TRUE(c.platform_gauge);
       EXPECT_EQ(c.coupled_null_directions.size(), 5u);
     }
   }

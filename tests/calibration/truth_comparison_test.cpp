@@ -10,6 +10,8 @@
 
 #include "hexapod/calibration/calibration_run.hpp"
 #include "hexapod/calibration/simulated_metrology.hpp"
+#include "hexapod/core/rigid_fit.hpp"
+#include "hexapod/core/rotation.hpp"
 #include "support/note_designs.hpp"
 
 namespace hexapod::truth_comparison_test {
@@ -87,6 +89,41 @@ TEST(TruthComparison, HeldParametersAreLeftOut) {
   // A leg held at a wrong nominal shows it: the error is the as-built offset, many sigmas of the
   // others, which absorb it.
   EXPECT_GT(t.beyond, 0);
+}
+
+// With fitted frames the fit reports the joints in the gauge of the nominal joints' best fit: the
+// truth's joints are compared after the same rigid motions, so the errors are those of the
+// gauged truth and of order 1 in sigmas.
+TEST(TruthComparison, WithFramesTheTruthIsComparedInTheFitsGauge) {
+  SimulationOptions o;
+  o.poses = 200;
+  o.seed = 11;
+  o.base_T_metrology.translation = Vec3<double>(0.012, -0.005, 0.03);
+  o.base_T_metrology.rotation = tip_tilt_twist(0.003, -0.002, 0.008);
+  o.platform_T_measured.translation = Vec3<double>(0, 0, 0.1);
+  const Design nominal = support::note_design(2);
+  const SimulatedMetrology sim = simulate_metrology(nominal, o);
+  Design truth;
+  truth.geometry = sim.truth;
+  truth.readings = sim.truth_readings;
+  CalibrationOptions options;
+  options.fit_frames = true;
+  const CalibrationRun run = run_calibration(nominal, sim.measurements, options, std::nullopt);
+  ASSERT_TRUE(run.fit.base_gauge && run.fit.platform_gauge);
+  const TruthComparison t = compare_with_truth(run.fit, nominal, truth, false);
+  ASSERT_EQ(t.normalized_count, 42);
+  const auto points = [](const std::array<Vec3<double>, kLegs>& p) {
+    return std::vector<Vec3<double>>(p.begin(), p.end());
+  };
+  const Pose<double> g = *rigid_fit(points(sim.truth.a_base), points(nominal.geometry.a_base));
+  for (const TruthError& e : t.errors)
+    if (e.parameter < 3) {
+      const double gauged = (g * sim.truth.a_base[e.leg])[e.parameter];
+      EXPECT_NEAR(e.error, run.fit.legs[e.leg].a_base[e.parameter] - gauged, 1e-15);
+    }
+  ASSERT_TRUE(t.normalized_rms);
+  EXPECT_LT(*t.normalized_rms, 2.0);
+  EXPECT_EQ(t.beyond, 0) << "largest " << *t.largest->normalized;
 }
 
 }  // namespace

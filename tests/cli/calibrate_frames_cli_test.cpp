@@ -180,12 +180,19 @@ FramedData framed_data(const std::string& name, const std::string& design,
 
 TEST(CalibrateFramesCli, TheFramesAreFoundWithinTheirSigmas) {
   const FramedData d = framed_data("fit", kDesign);
-  const CommandResult r = run_hexapod("calibrate " + kDesign + " " + d.fit +
-                                      " --fit-frames --validate " + d.fresh + " --json");
+  const fs::path truth_file = d.dir / "fit" / "truth.yaml";
+  const CommandResult r =
+      run_hexapod("calibrate " + kDesign + " " + d.fit + " --fit-frames --validate " + d.fresh +
+                  " --truth " + truth_file.string() + " --json");
   ASSERT_EQ(r.status, 0) << r.err << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  const GaugedTruth truth = gauged_truth(d.simulated, d.dir / "fit" / "truth.yaml", kDesign);
+  const GaugedTruth truth = gauged_truth(d.simulated, truth_file, kDesign);
   expect_the_gauged_truth(j, truth);
+  // --truth moves the truth's joints into the fit's gauge itself: its 42 normalized errors have
+  // an RMS of 1 +- 0.11 (1.5 is over 4 standard deviations out; the truth as written, a rigid
+  // motion away on each side, gives about 2).
+  EXPECT_EQ(j["truth"]["count"].get<int>(), 42);
+  EXPECT_LT(j["truth"]["normalized_rms"].get<double>(), 1.5) << j["truth"].dump();
   // The sigmas are those of a measurement, not a bound that holds anything: under a millimetre
   // and a milliradian (the frames follow the fitted joints, uncertain by tenths of a millimetre
   // over this range).

@@ -674,8 +674,8 @@ Calibration calibrate(const Geometry<double>& nominal,
   if (frames) {
     fix_state_gauge(nominal, sides, &state);
     out.frames = frames_of(state);
-    out.frames->base_gauge = sides.base;
-    out.frames->platform_gauge = sides.platform;
+    out.base_gauge = sides.base;
+    out.platform_gauge = sides.platform;
   }
   const FrameFit* fitted_frames = out.frames ? &*out.frames : nullptr;
 
@@ -694,8 +694,7 @@ Calibration calibrate(const Geometry<double>& nominal,
       joints.push_back(block < kLegs && parameter < kOffset ? std::array<int, 2>{block, parameter}
                                                             : std::array<int, 2>{-1, 0});
     const JointUncertainty u = joint_uncertainty(
-        j,
-        gauge_constraints(nominal, {out.frames->base_gauge, out.frames->platform_gauge}, joints));
+        j, gauge_constraints(nominal, {out.base_gauge, out.platform_gauge}, joints));
     joint_uncertainty_into(u, columns, options, &out);
     cost_sum = cost;
     out.residual_rows = p.residual_rows;

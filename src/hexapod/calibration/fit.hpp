@@ -147,9 +147,6 @@ struct FrameEstimate {
 struct FrameFit {
   FrameEstimate metrology;  // base_T_metrology: the frame the poses are measured in
   FrameEstimate measured;   // platform_T_measured: the frame whose pose is measured
-  // Whether the gauge was fixed on that side (every joint coordinate of it free); otherwise the
-  // held coordinates fix it.
-  bool base_gauge = false, platform_gauge = false;
 };
 
 // The blocks of a near-null direction that spans several legs or the frames.
@@ -165,6 +162,12 @@ struct Calibration {
   Geometry<double> geometry;  // the nominal with the fitted joints (pose and reference points kept)
   std::array<double, kLegs> offsets, gains;
   std::optional<FrameFit> frames;  // with fit_frames
+  // The sides whose frame the data leaves free (the gauge: fitted frames, or for laser-tracker
+  // data a tracker frame without base targets and estimated targets) and that the fit fixed by
+  // moving the joints onto the nominal ones (frame_gauge.hpp): their joints are in the frame of
+  // the nominal joints' best fit. With frames, a side with a held joint coordinate is fixed by it
+  // instead.
+  bool base_gauge = false, platform_gauge = false;
   // 2 cost / (rows - free parameters) over every leg (and frame): the a-posteriori variance of a
   // residual at weight 1 in units of reading_sigma^2; +infinity without more rows than parameters.
   double variance_factor = 0;

@@ -766,6 +766,8 @@ TargetBundle target_bundle(const Geometry<double>& nominal, const LegReadings& r
   fit.residual_rows = out.residual_rows;
   fit.free_parameters = out.unknowns - out.gauge;
   fit.converged = out.converged;
+  fit.base_gauge = setup.base_gauge;
+  fit.platform_gauge = setup.platform_gauge;
   for (LegCalibration& leg : fit.legs) {
     if (leg.free_parameters == 0) continue;
     leg.variance_factor = out.variance_factor;

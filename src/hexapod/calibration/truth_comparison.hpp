@@ -7,7 +7,10 @@
 //
 // summarised by the RMS of the normalized errors, the largest in magnitude and how many lie
 // beyond kTruthSigmas: of order 1, the largest a few, and about 0.3 % beyond 3 when the reported
-// sigmas are right. Legs 0-based.
+// sigmas are right. Where the fit fixed a side's gauge (Calibration::base_gauge, platform_gauge:
+// the joints moved onto the nominal ones by a rigid fit), the truth's joints on that side are
+// moved the same way first, G = rigid_fit(truth -> nominal): the frames the data cannot see are
+// not errors. The fitted frames themselves are not compared (a design has none). Legs 0-based.
 #pragma once
 
 #include <optional>
@@ -36,7 +39,8 @@ struct TruthComparison {
   int beyond = 0;                        // |normalized| > kTruthSigmas
 };
 
-// `nominal` the design the fit started from (its gains), `a_priori` as reported_sigma takes it.
+// `nominal` the design the fit started from (its joints and gains), `a_priori` as reported_sigma
+// takes it. Throws std::invalid_argument when a gauged side's truth joints are on one line.
 TruthComparison compare_with_truth(const Calibration& fit, const Design& nominal,
                                    const Design& truth, bool a_priori);
 

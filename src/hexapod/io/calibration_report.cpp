@@ -193,43 +193,48 @@ void change_tables(const Design& nominal, const CalibrationRun& run,
 }
 
 // The two fitted frames and their 1 sigma: translation x y z, rotation Rx Ry Rz (the design's
-// platform_pose convention), one unit per kind.
-void frame_table(const FrameFit& frames, const CalibrationContext& context, std::ostream& out) {
+// platform_pose convention); the values in one unit per kind, the sigmas in their own (with the
+// unit in each cell: a frame's offset reads in mm, its uncertainty in um).
+void frame_table(const Calibration& fit, const CalibrationContext& context, std::ostream& out) {
+  constexpr int kCell = 13;  // 22 + 6 x 13 = 100 columns
+  const FrameFit& frames = *fit.frames;
   const std::array<const FrameEstimate*, 2> fitted = {&frames.metrology, &frames.measured};
   const char* names[] = {"metrology in base", "measured in platform"};
   std::array<Vec6<double>, 2> value, sigma;
-  std::vector<double> lengths, angles;
+  std::vector<double> lengths, angles, length_sigmas, angle_sigmas;
   for (int f = 0; f < 2; ++f) {
     value[f] << fitted[f]->pose.translation, tip_tilt_twist_angles(fitted[f]->pose.rotation);
     sigma[f] = context.a_priori_sigmas ? fitted[f]->sigma : fitted[f]->sigma_scaled;
     for (int j = 0; j < 6; ++j) (j < 3 ? lengths : angles).push_back(value[f][j]);
-    for (int j = 0; j < 6; ++j) (j < 3 ? lengths : angles).push_back(sigma[f][j]);
+    for (int j = 0; j < 6; ++j) (j < 3 ? length_sigmas : angle_sigmas).push_back(sigma[f][j]);
   }
   const DisplayColumn length = length_column(lengths), angle = angle_column(angles);
+  const DisplayColumn length_sigma = length_column(length_sigmas),
+                      angle_sigma = angle_column(angle_sigmas);
   out << "frames (fitted with the legs; the joints above are in the design's frames):\n"
       << std::string(22, ' ');
   for (int j = 0; j < 6; ++j)
     out << pad_left(
         std::string(frame_parameter_name(j)) + " [" + (j < 3 ? length : angle).unit.name + "]",
-        kParameterWidth + 2);
+        kCell);
   out << "\n";
   for (int f = 0; f < 2; ++f) {
-    for (const bool is_sigma : {false, true}) {
-      out << "  " << pad_right(is_sigma ? "  1 sigma" : names[f], 20);
-      for (int j = 0; j < 6; ++j)
-        out << pad_left((j < 3 ? length : angle).text(is_sigma ? sigma[f][j] : value[f][j]),
-                        kParameterWidth + 2);
-      out << "\n";
+    out << "  " << pad_right(names[f], 20);
+    for (int j = 0; j < 6; ++j) out << pad_left((j < 3 ? length : angle).text(value[f][j]), kCell);
+    out << "\n  " << pad_right("  1 sigma", 20);
+    for (int j = 0; j < 6; ++j) {
+      const DisplayColumn& c = j < 3 ? length_sigma : angle_sigma;
+      out << pad_left(c.text(sigma[f][j]) + " " + c.unit.name, kCell);
     }
+    out << "\n";
   }
-  if (!frames.base_gauge || !frames.platform_gauge)
-    out << wrap_text(
-        "held joint coordinates fix the " +
-            std::string(!frames.base_gauge && !frames.platform_gauge ? "base and platform"
-                        : !frames.base_gauge                         ? "base"
-                                                                     : "platform") +
-            " side's frame instead of the gauge",
-        "  ", "    ");
+  if (!fit.base_gauge || !fit.platform_gauge)
+    out << wrap_text("held joint coordinates fix the " +
+                         std::string(!fit.base_gauge && !fit.platform_gauge ? "base and platform"
+                                     : !fit.base_gauge                      ? "base"
+                                                                            : "platform") +
+                         " side's frame instead of the gauge",
+                     "  ", "    ");
   out << "\n";
 }
 
@@ -417,7 +422,7 @@ std::string calibration_text(const Design& nominal, const MetrologyData& data,
     out << warning_text(w, kTerminalWidth) << "\n";
   residual_table(run, out);
   change_tables(nominal, run, context, out);
-  if (run.fit.frames) frame_table(*run.fit.frames, context, out);
+  if (run.fit.frames) frame_table(run.fit, context, out);
   if (run.truth) out << truth_text(run.fit, *run.truth, context.truth) << "\n";
   const std::vector<std::string> outliers = down_weighted_lines(data, run);
   if (!outliers.empty()) {
