@@ -73,7 +73,11 @@ int calibrate_targets(const TargetCalibrateInput& in) {
     }
     r.run = calibration_run(design, r.bundle.calibration, r.bundle.residuals_before, validation);
   }
-  check_calibration_run(design, tracked_poses(r.bundle, data.measurements), in.checks, &r.run);
+  try {
+    check_calibration_run(design, tracked_poses(r.bundle, data.measurements), in.checks, &r.run);
+  } catch (const std::invalid_argument& e) {
+    throw io::InputError(in.data + ": " + e.what());
+  }
   if (in.truth_input) inputs.push_back(*in.truth_input);
   io::CalibrationContext context = in.context;
   context.provenance = this_run(inputs);
