@@ -29,16 +29,38 @@
 //                      frame held for the gauge as the bundle holds it), then the covariance as
 //                      the inverse of the whole bordered normal matrix (1260 x 1260, the gauge's
 //                      six constraints); one call per repetition, three repetitions
+// and for the pose form in an instrument's frames (fit_frames: B = base_T_metrology at 12 mm,
+// -5 mm, 30 mm, 0.2, -0.1, 0.5 deg and P = platform_T_measured at 0, 0, 100 mm, 90 deg about z;
+// the same 200 poses and legs; the poses M_k those of P in B, base_T_platform_k = B M_k P^-1):
+//   calibrate frames   calibrate() with fit_frames, gains held: 42 + 12 parameters; the frames
+//                      are pure gauge, so the legs one by one as calibrate 42, the frames from
+//                      the gauge fix, then the SVD of the whole 1200 x 54 Jacobian restricted to
+//                      the gauge-fixed subspace (the covariance): the target of "< 10 ms with
+//                      covariance" is this figure
+//   calibrate frames prior  the same with a joint prior of 0.5 mm and fit_gains: 48 + 12, one
+//                      problem, the frames alone first, then DENSE_SCHUR (legs eliminated onto
+//                      the 12 frame parameters), the same covariance
+//   naive frames       the naive way: one ceres::Problem with one block of every parameter (54,
+//                      or 60 with the prior) and one cost function of every residual (1200, or
+//                      1236 with the prior's rows), automatic differentiation (central
+//                      differences would step by 1e-6 |x|, nothing on a frame coordinate near
+//                      zero), LM with dense QR on the whole system from the nominal and the
+//                      identity frames, calibrate's tolerances; then calibrate's gauge fix and,
+//                      with covariance, the inverse of the bordered normal matrix (the gauge's
+//                      12 conditions)
 // main() checks once, untimed, that each naive fit agrees with its fast one (every parameter
-// within kParameterAgreement or kTrackerAgreement; every leg's covariance block within
-// kCovarianceAgreement or kTrackerCovarianceAgreement) and aborts if not. Results per call; each
+// within kParameterAgreement, kTrackerAgreement or kFramesAgreement, the frames after the same
+// gauge fix; every leg's covariance block within kCovarianceAgreement,
+// kTrackerCovarianceAgreement or kFramesCovarianceAgreement, and the frames' sigmas within the
+// last) and aborts if not. Results per call; each
 // call builds its problems from the data, as calibrate does. A new case: its setup beside
-// setup() and tracker(), a BM_ function and, if it has a baseline, a check in main().
+// setup(), framed() and tracker(), a BM_ function and, if it has a baseline, a check in main().
 #include <benchmark/benchmark.h>
 #include <ceres/ceres.h>
 #include <ceres/covariance.h>
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -47,6 +69,7 @@
 
 #include "hexapod/analysis/note_values.hpp"
 #include "hexapod/calibration/fit.hpp"
+#include "hexapod/calibration/frame_gauge.hpp"
 #include "hexapod/calibration/simulated_metrology.hpp"
 #include "hexapod/calibration/target_bundle.hpp"
 #include "hexapod/calibration/target_residuals.hpp"
@@ -54,6 +77,7 @@
 #include "hexapod/core/rigid_fit.hpp"
 #include "hexapod/core/ring_geometry.hpp"
 #include "hexapod/core/rotation.hpp"
+#include "hexapod/core/units.hpp"
 
 namespace hexapod {
 namespace {
@@ -81,6 +105,17 @@ constexpr double kCovarianceAgreement = 3e-6;  // 10x the measured
 // of each leg's largest entry, 10x that allowed.
 constexpr double kTrackerAgreement = 1e-11;
 constexpr double kTrackerCovarianceAgreement = 2e-5;
+constexpr double kReadingSigma = 1e-6;        // m, calibrate's default
+constexpr double kFramesJointPrior = 0.5e-3;  // m
+// The frames fits (exact Jacobians both) after the same gauge fix: measured 4.5e-9 (m; rad for
+// the frames' turns) with gains held, where the exact Gauss-Newton step from calibrate's fit is
+// 5.1e-9 m (leg 3's a_z, where that leg's solve stopped at calibrate's tolerances) and from
+// the naive one's 3.5e-13 m; 3.2e-10 with the joint prior (steps 3.4e-11 and 2.9e-10). 10x the
+// measured, 1/20 of the reading noise. Covariances: both invert at points 5e-9 m apart, the naive
+// one the normal equations (the condition squared): measured 3.0e-8 of a leg's largest entry and
+// 6.0e-9 relative for the frames' sigmas; 10x that allowed.
+constexpr double kFramesAgreement = 5e-8;
+constexpr double kFramesCovarianceAgreement = 3e-7;
 
 struct Setup {
   Design design;
@@ -212,6 +247,217 @@ void BM_NaiveDense42NumericDiffWithCovariance(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(naive(true));
 }
 BENCHMARK(BM_NaiveDense42NumericDiffWithCovariance)->Unit(benchmark::kMillisecond);
+
+// The same hexapod and poses measured in an instrument's frames: the poses are those of
+// platform_T_measured in base_T_metrology (file header).
+struct FramesSetup {
+  Design design;
+  std::vector<Measurement> data;
+};
+
+const FramesSetup& framed() {
+  static const FramesSetup f = [] {
+    FramesSetup f;
+    f.design = setup().design;
+    SimulationOptions o;
+    o.poses = kPoses;
+    o.seed = 1;
+    o.base_T_metrology = {tip_tilt_twist(0.2 * units::kDeg, -0.1 * units::kDeg, 0.5 * units::kDeg),
+                          Vec3<double>(12e-3, -5e-3, 30e-3)};
+    o.platform_T_measured = {tip_tilt_twist(0.0, 0.0, 90 * units::kDeg), Vec3<double>(0, 0, 0.1)};
+    f.data = simulate_metrology(f.design, o).measurements;
+    return f;
+  }();
+  return f;
+}
+
+// Path 1 (gains held, no prior) or path 2 (a joint prior, gains fitted).
+CalibrationOptions frames_options(bool prior) {
+  CalibrationOptions o;
+  o.fit_frames = true;
+  if (prior) {
+    o.joint_prior_sigma = kFramesJointPrior;
+    o.fit_gains = true;
+  }
+  return o;
+}
+
+Calibration run_frames(bool prior) {
+  const FramesSetup& f = framed();
+  return calibrate(f.design.geometry, f.design.readings.offset, f.design.readings.gain, f.data,
+                   frames_options(prior));
+}
+
+void BM_CalibrateFrames(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(run_frames(false));
+}
+BENCHMARK(BM_CalibrateFrames)->Unit(benchmark::kMillisecond);
+
+void BM_CalibrateFramesPrior(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(run_frames(true));
+}
+BENCHMARK(BM_CalibrateFramesPrior)->Unit(benchmark::kMillisecond);
+
+// The naive frames fit's one block: PerLeg parameters per leg (a_i, b_i, offset_i, and with 8 the
+// gain as its ratio to the nominal), then B and P as calibrate's frame blocks (translation m,
+// rotation vector rad).
+template <int PerLeg>
+constexpr int kFramedParameters = kLegs* PerLeg + 12;
+
+// All 1200 residuals (pose-major, leg-minor) through B M_k P^-1 in units of the 1 um reading
+// sigma, then with a prior its 36 rows (joint coordinate - nominal) / prior_sigma, leg-major.
+template <int PerLeg>
+struct FramedAllLegsResidual {
+  const std::vector<Measurement>* data;
+  const Design* nominal;
+  double prior_sigma;  // m; 0: no prior rows
+
+  template <typename T>
+  bool operator()(const T* p, T* residual) const {
+    const T* f = p + kLegs * PerLeg;
+    const Pose<T> base_T_metrology{rotation_from_vector(Vec3<T>(f[3], f[4], f[5])),
+                                   Vec3<T>(f[0], f[1], f[2])};
+    const Pose<T> measured_T_platform =
+        Pose<T>{rotation_from_vector(Vec3<T>(f[9], f[10], f[11])), Vec3<T>(f[6], f[7], f[8])}
+            .inverse();
+    int r = 0;
+    for (const Measurement& m : *data) {
+      const Pose<T> pose =
+          base_T_metrology * m.base_T_platform.template cast<T>() * measured_T_platform;
+      for (int i = 0; i < kLegs; ++i) {
+        const T* q = p + PerLeg * i;
+        const Vec3<T> a(q[0], q[1], q[2]), b(q[3], q[4], q[5]);
+        const T gain = PerLeg == kLegParameters ? q[kGain] : T(1);
+        const T length = (pose.translation + pose.rotation * b - a).norm();
+        residual[r++] =
+            (length - q[6] - gain * nominal->readings.gain[i] * m.readings[i]) / kReadingSigma;
+      }
+    }
+    if (prior_sigma == 0) return true;
+    for (int i = 0; i < kLegs; ++i)
+      for (int c = 0; c < 6; ++c) {
+        const double joint =
+            c < 3 ? nominal->geometry.a_base[i][c] : nominal->geometry.b_platform[i][c - 3];
+        residual[r++] = (p[PerLeg * i + c] - joint) / prior_sigma;
+      }
+    return true;
+  }
+};
+
+template <int PerLeg>
+struct NaiveFramesResult {
+  std::array<double, kFramedParameters<PerLeg>> p{};  // after the gauge fix
+  Pose<double> base_T_metrology, platform_T_measured;
+  Eigen::MatrixXd covariance;  // over p, in the gauge
+  bool converged = false;
+};
+
+// The naive frames fit (file header): from the nominal and the identity frames, LM with DENSE_QR
+// and calibrate's tolerances, then calibrate's gauge fix (frame_gauge.hpp) and, with covariance,
+// the top-left block of the inverse of the bordered normal matrix [J^T J, G^T; G, 0] at the fixed
+// fit, G the gauge's 12 linearised conditions (sum_i da_i = 0, sum_i (a0_i - c) x da_i = 0, the
+// same for the b_i) written out here.
+template <int PerLeg>
+NaiveFramesResult<PerLeg> naive_frames(bool covariance) {
+  constexpr int n = kFramedParameters<PerLeg>;
+  const FramesSetup& f = framed();
+  const Geometry<double>& g = f.design.geometry;
+  const bool prior = PerLeg == kLegParameters;
+  NaiveFramesResult<PerLeg> out;
+  for (int i = 0; i < kLegs; ++i) {
+    double* q = out.p.data() + PerLeg * i;
+    for (int c = 0; c < 3; ++c) {
+      q[c] = g.a_base[i][c];
+      q[3 + c] = g.b_platform[i][c];
+    }
+    q[6] = f.design.readings.offset[i];
+    if (prior) q[kGain] = 1;
+  }
+  const int residuals = kNaiveResiduals + (prior ? 6 * kLegs : 0);
+  ceres::Problem problem;
+  problem.AddResidualBlock(
+      new ceres::AutoDiffCostFunction<FramedAllLegsResidual<PerLeg>, ceres::DYNAMIC, n>(
+          new FramedAllLegsResidual<PerLeg>{&f.data, &f.design, prior ? kFramesJointPrior : 0},
+          residuals),
+      nullptr, out.p.data());
+  ceres::Solver::Options o;  // as calibration/fit.cpp, but for the linear solver
+  o.linear_solver_type = ceres::DENSE_QR;
+  o.max_num_iterations = 200;
+  o.function_tolerance = 1e-12;
+  o.parameter_tolerance = 1e-12;
+  o.gradient_tolerance = 1e-12;
+  o.num_threads = 1;
+  o.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(o, &problem, &summary);
+  out.converged = summary.termination_type == ceres::CONVERGENCE;
+  std::array<Vec3<double>, kLegs> a, b;
+  for (int i = 0; i < kLegs; ++i) {
+    a[i] = Vec3<double>(out.p.data() + PerLeg * i);
+    b[i] = Vec3<double>(out.p.data() + PerLeg * i + 3);
+  }
+  double* frames = out.p.data() + kLegs * PerLeg;
+  out.base_T_metrology = {rotation_from_vector(Vec3<double>(frames + 3)), Vec3<double>(frames)};
+  out.platform_T_measured = {rotation_from_vector(Vec3<double>(frames + 9)),
+                             Vec3<double>(frames + 6)};
+  fix_gauge(g, {true, true}, &a, &b, &out.base_T_metrology, &out.platform_T_measured);
+  for (int i = 0; i < kLegs; ++i)
+    for (int c = 0; c < 3; ++c) {
+      out.p[PerLeg * i + c] = a[i][c];
+      out.p[PerLeg * i + 3 + c] = b[i][c];
+    }
+  for (const auto& [pose, at] : {std::pair{&out.base_T_metrology, frames},
+                                 std::pair{&out.platform_T_measured, frames + 6}}) {
+    const Eigen::AngleAxisd turn(pose->rotation);
+    const Vec3<double> w = turn.angle() * turn.axis();
+    for (int c = 0; c < 3; ++c) {
+      at[c] = pose->translation[c];
+      at[3 + c] = w[c];
+    }
+  }
+  if (!covariance) return out;
+  ceres::CRSMatrix crs;
+  problem.Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &crs);
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int r = 0; r < crs.num_rows; ++r)
+    for (int q = crs.rows[r]; q < crs.rows[r + 1]; ++q) j(r, crs.cols[q]) = crs.values[q];
+  Eigen::MatrixXd bordered = Eigen::MatrixXd::Zero(n + 12, n + 12);
+  bordered.topLeftCorner(n, n) = j.transpose() * j;
+  Vec3<double> ca = Vec3<double>::Zero(), cb = Vec3<double>::Zero();
+  for (int i = 0; i < kLegs; ++i) {
+    ca += g.a_base[i] / kLegs;
+    cb += g.b_platform[i] / kLegs;
+  }
+  for (int i = 0; i < kLegs; ++i) {
+    bordered.block<3, 3>(n, PerLeg * i) = Mat3<double>::Identity();
+    bordered.block<3, 3>(n + 3, PerLeg * i) = skew(Vec3<double>(g.a_base[i] - ca));
+    bordered.block<3, 3>(n + 6, PerLeg * i + 3) = Mat3<double>::Identity();
+    bordered.block<3, 3>(n + 9, PerLeg * i + 3) = skew(Vec3<double>(g.b_platform[i] - cb));
+  }
+  bordered.topRightCorner(n, 12) = bordered.bottomLeftCorner(12, n).transpose();
+  out.covariance = bordered.partialPivLu().inverse().topLeftCorner(n, n);
+  return out;
+}
+
+void BM_NaiveFrames54AutoDiff(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(naive_frames<kNaivePerLeg>(false));
+}
+BENCHMARK(BM_NaiveFrames54AutoDiff)->Unit(benchmark::kMillisecond);
+
+void BM_NaiveFrames54AutoDiffWithCovariance(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(naive_frames<kNaivePerLeg>(true));
+}
+BENCHMARK(BM_NaiveFrames54AutoDiffWithCovariance)->Unit(benchmark::kMillisecond);
+
+void BM_NaiveFramesPrior60AutoDiff(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(naive_frames<kLegParameters>(false));
+}
+BENCHMARK(BM_NaiveFramesPrior60AutoDiff)->Unit(benchmark::kMillisecond);
+
+void BM_NaiveFramesPrior60AutoDiffWithCovariance(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(naive_frames<kLegParameters>(true));
+}
+BENCHMARK(BM_NaiveFramesPrior60AutoDiffWithCovariance)->Unit(benchmark::kMillisecond);
 
 // Laser-tracker data of the same hexapod and poses.
 struct TrackerSetup {
@@ -386,6 +632,57 @@ BENCHMARK(BM_NaiveTrackerDenseQRWithCovariance)
     ->Iterations(1)
     ->Repetitions(3);
 
+// The naive frames fit and calibrate agree (the same gauge), or the comparison is meaningless.
+template <int PerLeg>
+void check_frames_agreement() {
+  const bool prior = PerLeg == kLegParameters;
+  const Calibration c = run_frames(prior);
+  const NaiveFramesResult<PerLeg> n = naive_frames<PerLeg>(true);
+  const Design& d = framed().design;
+  double worst_p = 0, worst_cov = 0, worst_frame_sigma = 0;
+  for (int i = 0; i < kLegs; ++i) {
+    const LegCalibration& leg = c.legs[i];
+    const double* q = n.p.data() + PerLeg * i;
+    const double fitted[kLegParameters] = {
+        leg.a_base[0],     leg.a_base[1],     leg.a_base[2], leg.b_platform[0],
+        leg.b_platform[1], leg.b_platform[2], leg.offset,    leg.gain / d.readings.gain[i]};
+    for (int r = 0; r < PerLeg; ++r) worst_p = std::max(worst_p, std::abs(fitted[r] - q[r]));
+    const Eigen::MatrixXd mine = leg.covariance.topLeftCorner(PerLeg, PerLeg);
+    const Eigen::MatrixXd theirs = n.covariance.block(PerLeg * i, PerLeg * i, PerLeg, PerLeg);
+    worst_cov =
+        std::max(worst_cov, (mine - theirs).cwiseAbs().maxCoeff() / mine.cwiseAbs().maxCoeff());
+  }
+  const auto pose_difference = [](const Pose<double>& x, const Pose<double>& y) {
+    const Eigen::AngleAxisd turn(Mat3<double>(x.rotation * y.rotation.transpose()));
+    return std::max((x.translation - y.translation).cwiseAbs().maxCoeff(), std::abs(turn.angle()));
+  };
+  worst_p = std::max(worst_p, pose_difference(c.frames->metrology.pose, n.base_T_metrology));
+  worst_p = std::max(worst_p, pose_difference(c.frames->measured.pose, n.platform_T_measured));
+  const int frames0 = kLegs * PerLeg;
+  for (int side = 0; side < 2; ++side) {
+    const FrameEstimate& e = side == 0 ? c.frames->metrology : c.frames->measured;
+    for (int r = 0; r < 6; ++r) {
+      const double naive_sigma =
+          std::sqrt(n.covariance(frames0 + 6 * side + r, frames0 + 6 * side + r));
+      worst_frame_sigma =
+          std::max(worst_frame_sigma, std::abs(e.sigma[r] - naive_sigma) / e.sigma[r]);
+    }
+  }
+  std::fprintf(stderr,
+               "naive frames (%d parameters) vs calibrate: parameters within %.3g (tolerance "
+               "%.3g), leg covariance within %.3g of each leg's largest entry, frame sigmas within "
+               "%.3g (tolerance %.3g)\n",
+               kFramedParameters<PerLeg>, worst_p, kFramesAgreement, worst_cov, worst_frame_sigma,
+               kFramesCovarianceAgreement);
+  if (!n.converged || !c.converged || !(worst_p <= kFramesAgreement) ||
+      !(worst_cov <= kFramesCovarianceAgreement) ||
+      !(worst_frame_sigma <= kFramesCovarianceAgreement)) {
+    std::fprintf(stderr, "frames baseline disagrees (converged: naive %d, calibrate %d)\n",
+                 n.converged, c.converged);
+    std::abort();
+  }
+}
+
 // The naive tracker fit and the bundle agree, or the comparison is meaningless.
 void check_tracker_agreement() {
   const TargetBundle b = tracker_bundle();
@@ -465,6 +762,8 @@ void check_agreement() {
 int main(int argc, char** argv) {
   hexapod::check_agreement();
   hexapod::check_tracker_agreement();
+  hexapod::check_frames_agreement<hexapod::kNaivePerLeg>();
+  hexapod::check_frames_agreement<hexapod::kLegParameters>();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
