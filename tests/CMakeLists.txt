@@ -185,7 +185,7 @@ add_test(NAME InstallAndConsume
 # libFuzzer targets (HEXAPOD_BUILD_FUZZERS, clang): one per loader, run by .ci/fuzz.
 if(HEXAPOD_BUILD_FUZZERS)
   foreach(name design_loader_fuzz metrology_reader_fuzz problem_loader_fuzz
-               requirements_loader_fuzz)
+               requirements_loader_fuzz target_csv_reader_fuzz target_survey_loader_fuzz)
     add_executable(${name} fuzz/${name}.cpp)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
     target_link_libraries(${name} PRIVATE hexapod::io)
