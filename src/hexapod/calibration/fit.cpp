@@ -87,21 +87,22 @@ struct LegLengthResiduals {
   }
 };
 
-// With frames: B M_k P^-1, B and P the two frame blocks.
+// With frames: |B M_k P^-1 b - a| = |M_k (P^-1 b) - B^-1 a| (B is rigid), B and P the two frame
+// blocks: the joints are carried into the instrument's frames once per block, and each measured
+// pose stays in doubles (9 Jet-by-double products per pose, as without frames).
 struct FramedLegLengthResiduals {
   const FitData* data;
   int leg, begin, end;
 
   template <typename T>
   bool operator()(const T* p, const T* metrology, const T* measured, T* residual) const {
-    const Pose<T> base_T_metrology = frame_pose(metrology);
-    const Pose<T> measured_T_platform = frame_pose(measured).inverse();
+    const Vec3<T> a_metrology = frame_pose(metrology).inverse() * Vec3<T>(p[kAx], p[kAy], p[kAz]);
+    const Vec3<T> b_measured = frame_pose(measured).inverse() * Vec3<T>(p[kBx], p[kBy], p[kBz]);
+    const T q[kLegParameters] = {a_metrology[0], a_metrology[1], a_metrology[2], b_measured[0],
+                                 b_measured[1],  b_measured[2],  p[kOffset],     p[kGain]};
     leg_residuals(
-        *data, leg, begin, end, p,
-        [&](int k) {
-          return base_T_metrology * (*data->measured)[k].base_T_platform.template cast<T>() *
-                 measured_T_platform;
-        },
+        *data, leg, begin, end, q,
+        [&](int k) -> const Pose<double>& { return (*data->measured)[k].base_T_platform; },
         residual);
     return true;
   }
