@@ -52,9 +52,9 @@
 // within kParameterAgreement, kTrackerAgreement or kFramesAgreement, the frames after the same
 // gauge fix; every leg's covariance block within kCovarianceAgreement,
 // kTrackerCovarianceAgreement or kFramesCovarianceAgreement, and the frames' sigmas within the
-// last) and aborts if not. Results per call; each
-// call builds its problems from the data, as calibrate does. A new case: its setup beside
-// setup(), framed() and tracker(), a BM_ function and, if it has a baseline, a check in main().
+// last) and aborts if not. Results per call; each call builds its problems from the data, as
+// calibrate does. A new case: its setup beside setup(), framed() and tracker(), a BM_ function
+// and, if it has a baseline, a check in main().
 #include <benchmark/benchmark.h>
 #include <ceres/ceres.h>
 #include <ceres/covariance.h>
