@@ -71,14 +71,13 @@ hexapod_layer(
           series_csv.cpp
           sha256.cpp
           simulation_json.cpp
+          simulation_results.cpp
           target_csv.cpp
           target_report.cpp
           target_survey.cpp
           text_wrap.cpp
-          simulation_results.cpp
           truth_report.cpp
           yaml_aliases.cpp
-          text_wrap.cpp
           yaml_document.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/builtin_inputs.cpp
           ${build_revision_cpp}
