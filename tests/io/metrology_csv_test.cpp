@@ -479,8 +479,9 @@ TEST(MetrologyCsvTest, OutOfRangeMagnitudes) {
                        "m.csv:2: column rz_deg (column 7): '361' is out of range: the magnitude "
                        "may be at most 360 deg (one turn)"));
   EXPECT_TRUE(Contains(error_of(kHeader + with_cell(kRow, 14, "2e6")),
-                       "m.csv:2: column weight (column 14): '2e6' is out of range: the magnitude "
+                       "m.csv:2: column weight (column 14): '2e6' is out of range: the weight "
                        "may be at most 1e+06"));
+  EXPECT_NO_THROW(read(kHeader + with_cell(kRow, 14, "1e6")));
   // The limits themselves are accepted.
   EXPECT_NO_THROW(read(kHeader + with_cell(with_cell(kRow, 7, "-360"), 4, "1e5")));
   // Readings in revolutions and counts have their own.

@@ -3,13 +3,22 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <system_error>
 
+#include "hexapod/io/file_kinds.hpp"
 #include "hexapod/io/format.hpp"
 #include "hexapod/io/input_error.hpp"
+#include "hexapod/io/input_limits.hpp"
 #include "hexapod/io/quoted.hpp"
 
 namespace hexapod::io {
+namespace {
+
+// Weights are relative: 1e6 is more spread than any fit should see.
+constexpr double kMaxWeight = 1e6;
+
+}  // namespace
 
 CsvReader::CsvReader(const std::string& text, const std::string& source)
     : text_(text), source_(source) {
@@ -29,6 +38,36 @@ bool CsvReader::next_line(std::string_view* line) {
     return true;
   }
   return false;
+}
+
+std::string_view CsvReader::header_row() {
+  std::string_view line;
+  if (!next_line(&line))
+    fail_file("no header row (the file is empty or holds only blank and comment lines)");
+  // A first line "key: ..." is YAML: say which kind of file it is, if its keys tell.
+  if (!yaml_top_level_keys(line).empty()) {
+    if (const std::optional<FileKind> kind = yaml_kind_of(yaml_top_level_keys(text_)))
+      fail_line(wrong_kind_message(*kind, FileKind::kMetrology));
+  }
+  header_line_ = line_;
+  return line;
+}
+
+bool CsvReader::next_row(std::size_t columns, std::vector<std::string>* cells) {
+  std::string_view line;
+  if (!next_line(&line)) {
+    if (data_rows_ == 0) fail_at(header_line_, "no data rows after the header");
+    return false;
+  }
+  if (data_rows_ == kMaxPoses)
+    fail_line("more than " + std::to_string(kMaxPoses) +
+              " data rows, the most a metrology CSV may hold");
+  *cells = this->cells(line);
+  if (cells->size() != columns)
+    fail_line("expected " + std::to_string(columns) + " cells (one per header column), found " +
+              std::to_string(cells->size()));
+  ++data_rows_;
+  return true;
 }
 
 void CsvReader::fail_file(const std::string& message) const {
@@ -98,6 +137,26 @@ double CsvReader::number(int column, const std::string& name, const std::string&
     fail_cell(column, name, quote_value(cell) + " underflows a double (write 0)");
   }
   if (!std::isfinite(value)) fail_cell(column, name, quote_value(cell) + " is not finite");
+  return value;
+}
+
+std::string CsvReader::pose_id(int column, const std::string& name, const std::string& cell) {
+  if (cell.empty()) fail_cell(column, name, "empty cell");
+  const auto [earlier, added] = pose_id_lines_.emplace(cell, line_);
+  if (!added)
+    fail_cell(column, name,
+              "pose_id " + quote_value(cell) + " is already used on line " +
+                  std::to_string(earlier->second));
+  return cell;
+}
+
+double CsvReader::weight(int column, const std::string& name, const std::string& cell) const {
+  const double value = number(column, name, cell);
+  if (!(value > 0)) fail_cell(column, name, "the weight must be > 0, got " + quote_value(cell));
+  if (value > kMaxWeight)
+    fail_cell(column, name,
+              quote_value(cell) + " is out of range: the weight may be at most " +
+                  significant(kMaxWeight, 6));
   return value;
 }
 

@@ -2,11 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <map>
 #include <optional>
 #include <span>
 #include <sstream>
@@ -15,11 +12,10 @@
 
 #include "hexapod/core/rotation.hpp"
 #include "hexapod/core/units.hpp"
-#include "hexapod/io/file_kinds.hpp"
+#include "hexapod/io/csv_reader.hpp"
 #include "hexapod/io/format.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/input_file.hpp"
-#include "hexapod/io/input_limits.hpp"
 #include "hexapod/io/quoted.hpp"
 #include "hexapod/io/reading_units.hpp"
 #include "hexapod/io/yaml_document.hpp"
@@ -29,10 +25,9 @@ namespace {
 
 // The largest magnitudes accepted. Lengths: a hexapod and its metrology volume are metres across,
 // so 100 m only stops values in the wrong unit (612.5 written to an x_m column). Angles: one turn;
-// a larger one is a unit slip. Weights are relative: 1e6 is more spread than any fit should see.
+// a larger one is a unit slip. (Weights: io/csv_reader.hpp's CsvReader::weight.)
 constexpr double kMaxLength_m = 100.0;
 constexpr double kMaxAngle_rad = 2 * units::kPi;
-constexpr double kMaxWeight = 1e6;
 // Fifteen significant digits: a decimal of 15 digits survives the trip through a double
 // unchanged, so values read from a file are written back as they were.
 constexpr int kRoundTripDigits = 15;
@@ -64,7 +59,7 @@ constexpr int kGroups = 6;
 
 // A family of columns: its members' names before the unit ("x", "y", "z"), the units they may
 // take (none: a member's name is the column's), how messages name it, and the largest magnitude
-// of a value in SI.
+// of a value in SI (none for pose_id and weight, which CsvReader reads and checks).
 struct GroupSpec {
   Group group;
   std::vector<std::string_view> members;
@@ -89,7 +84,7 @@ const std::array<GroupSpec, kGroups>& group_specs() {
        kReadingUnits,
        "L1 to L6",
        kMaxLength_m},
-      {Group::kWeight, {"weight"}, {}, "weight", kMaxWeight},
+      {Group::kWeight, {"weight"}, {}, "weight", 0},
   }};
   return specs;
 }
@@ -172,89 +167,6 @@ std::string column_suggestion(std::string_view name) {
   return did_you_mean(name, known_column_names());
 }
 
-// A file's text, line by line, with the place of every message.
-class Reader {
- public:
-  Reader(const std::string& text, const std::string& source) : text_(text), source_(source) {
-    // A UTF-8 byte-order mark, as spreadsheets write it.
-    if (text_.starts_with("\xEF\xBB\xBF")) next_ = 3;
-  }
-
-  // The next line that is not a comment, without its line end; false at the end of the text.
-  bool next_line(std::string_view* line) {
-    while (next_ < text_.size()) {
-      const std::size_t end = std::min(text_.find('\n', next_), text_.size());
-      std::string_view text = std::string_view(text_).substr(next_, end - next_);
-      next_ = end + 1;
-      ++line_;
-      if (text.ends_with('\r')) text.remove_suffix(1);
-      const std::string_view content = trim(text);
-      if (content.empty() || content.starts_with('#')) continue;
-      *line = text;
-      return true;
-    }
-    return false;
-  }
-
-  int line() const { return line_; }
-
-  [[noreturn]] void fail_file(const std::string& message) const {
-    throw InputError(source_ + ": " + message);
-  }
-  [[noreturn]] void fail_line(const std::string& message) const { fail_at(line_, message); }
-  [[noreturn]] void fail_at(int line, const std::string& message) const {
-    throw InputError(source_ + ":" + std::to_string(line) + ": " + message);
-  }
-  [[noreturn]] void fail_cell(int column, const std::string& name,
-                              const std::string& message) const {
-    fail_line("column " + clipped(name) + " (column " + std::to_string(column + 1) +
-              "): " + message);
-  }
-
-  // The cells of `line`, trimmed and unquoted.
-  std::vector<std::string> cells(std::string_view line) const {
-    std::vector<std::string> out;
-    std::size_t at = 0;
-    while (true) {
-      const int column = static_cast<int>(out.size()) + 1;
-      const std::size_t start = line.find_first_not_of(" \t", at);
-      if (start != std::string_view::npos && line[start] == '"') {
-        std::string cell;
-        std::size_t i = start + 1;
-        while (true) {
-          if (i >= line.size())
-            fail_line("column " + std::to_string(column) + ": unterminated quote");
-          if (line[i] == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-            cell += '"';
-            i += 2;
-          } else if (line[i] == '"') {
-            break;
-          } else {
-            cell += line[i++];
-          }
-        }
-        const std::size_t comma = std::min(line.find(',', i + 1), line.size());
-        if (!trim(line.substr(i + 1, comma - i - 1)).empty())
-          fail_line("column " + std::to_string(column) + ": text after the closing quote");
-        out.push_back(cell);
-        at = comma;
-      } else {
-        const std::size_t comma = std::min(line.find(',', at), line.size());
-        out.emplace_back(trim(line.substr(at, comma - at)));
-        at = comma;
-      }
-      if (at >= line.size()) return out;
-      ++at;  // past the comma
-    }
-  }
-
- private:
-  const std::string& text_;
-  const std::string& source_;
-  std::size_t next_ = 0;
-  int line_ = 0;
-};
-
 // Which column holds what, from the header row.
 struct Layout {
   std::vector<std::string> names;  // the header cells
@@ -289,7 +201,7 @@ std::string other_units(const GroupSpec& spec) {
 }
 
 // The columns a required group lacks, as a header error.
-void require_complete(const Reader& reader, const GroupSpec& spec, const GroupColumns& group,
+void require_complete(const CsvReader& reader, const GroupSpec& spec, const GroupColumns& group,
                       const Layout& layout, const std::string& what) {
   const std::vector<std::string> names = group.missing(spec, layout);
   if (names.empty()) return;
@@ -299,7 +211,7 @@ void require_complete(const Reader& reader, const GroupSpec& spec, const GroupCo
   reader.fail_line(message + " (" + what + ")");
 }
 
-Layout read_header(const Reader& reader, std::string_view line) {
+Layout read_header(const CsvReader& reader, std::string_view line) {
   Layout layout;
   layout.names = reader.cells(line);
   std::array<GroupColumns, kGroups> found;
@@ -364,64 +276,32 @@ Layout read_header(const Reader& reader, std::string_view line) {
   return layout;
 }
 
-// The number a cell holds: the whole cell, decimal, finite.
-double cell_number(const Reader& reader, int column, const std::string& name,
-                   const std::string& cell) {
-  if (cell.empty()) reader.fail_cell(column, name, "empty cell");
-  std::string_view digits = cell;
-  // from_chars takes a leading '-' but not a '+'.
-  if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-') digits.remove_prefix(1);
-  double value = 0;
-  const char* const last = digits.data() + digits.size();
-  const auto [end, error] = std::from_chars(digits.data(), last, value);
-  if (error == std::errc::invalid_argument || end != last)
-    reader.fail_cell(column, name, quote_value(cell) + " is not a number");
-  if (error == std::errc::result_out_of_range) {
-    // from_chars reports overflow and underflow alike; strtod tells them apart.
-    if (std::isinf(std::strtod(cell.c_str(), nullptr)))
-      reader.fail_cell(column, name, quote_value(cell) + " is not finite (it overflows a double)");
-    reader.fail_cell(column, name, quote_value(cell) + " underflows a double (write 0)");
-  }
-  if (!std::isfinite(value)) reader.fail_cell(column, name, quote_value(cell) + " is not finite");
-  return value;
-}
-
 std::string general(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%g", v);
   return buffer;
 }
 
-MetrologyRow read_row(const Reader& reader, const Layout& layout, std::string_view line,
-                      int data_row, std::map<std::string, int>* pose_id_lines) {
-  const std::vector<std::string> cells = reader.cells(line);
-  if (cells.size() != layout.names.size()) {
-    reader.fail_line("expected " + std::to_string(layout.names.size()) +
-                     " cells (one per header column), found " + std::to_string(cells.size()));
-  }
+MetrologyRow read_row(CsvReader& reader, const Layout& layout,
+                      const std::vector<std::string>& cells) {
   MetrologyRow row;
   row.line = reader.line();
-  row.pose_id = std::to_string(data_row);
+  row.pose_id = std::to_string(reader.data_row());
   Eigen::Vector3d angles_rad = Eigen::Vector3d::Zero();
   Eigen::Vector4d quaternion = Eigen::Vector4d::Zero();  // w, x, y, z
   for (int k = 0; k < static_cast<int>(cells.size()); ++k) {
     const ColumnKind& kind = layout.kinds[k];
     const std::string& name = layout.names[k];
     if (kind.group == Group::kPoseId) {
-      if (cells[k].empty()) reader.fail_cell(k, name, "empty cell");
-      const auto [earlier, added] = pose_id_lines->emplace(cells[k], row.line);
-      if (!added) {
-        reader.fail_cell(k, name,
-                         "pose_id " + quote_value(cells[k]) + " is already used on line " +
-                             std::to_string(earlier->second));
-      }
-      row.pose_id = cells[k];
+      row.pose_id = reader.pose_id(k, name, cells[k]);
       continue;
     }
-    const double value = cell_number(reader, k, name, cells[k]);
+    if (kind.group == Group::kWeight) {
+      row.weight = reader.weight(k, name, cells[k]);
+      continue;
+    }
+    const double value = reader.number(k, name, cells[k]);
     const double si = kind.unit != nullptr ? value * kind.unit->si : value;
-    if (kind.group == Group::kWeight && !(si > 0))
-      reader.fail_cell(k, name, "the weight must be > 0, got " + quote_value(cells[k]));
     const GroupSpec& spec = spec_of(kind.group);
     const double max = max_si(spec, kind.unit);
     if (std::abs(si) > max) {
@@ -449,10 +329,8 @@ MetrologyRow read_row(const Reader& reader, const Layout& layout, std::string_vi
       case Group::kReadings:
         row.readings[kind.member] = si;
         break;
-      case Group::kWeight:
-        row.weight = si;
-        break;
       case Group::kPoseId:
+      case Group::kWeight:
         break;
     }
   }
@@ -475,31 +353,12 @@ MetrologyRow read_row(const Reader& reader, const Layout& layout, std::string_vi
   return row;
 }
 
-// A pose_id as a cell: quoted when it would otherwise read back differently.
-std::string pose_id_cell(const std::string& pose_id) {
-  const bool plain = pose_id.find_first_of(",\"") == std::string::npos &&
-                     trim(pose_id) == pose_id && !pose_id.starts_with('#');
-  if (plain) return pose_id;
-  std::string cell = "\"";
-  for (const char c : pose_id) cell += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return cell + '"';
-}
-
 }  // namespace
 
 MetrologyData read_metrology_text(const std::string& raw_text, const std::string& display_name) {
   const std::string text = input_text(raw_text, display_name, TextFormat::kCsv);
-  Reader reader(text, display_name);
-  std::string_view line;
-  if (!reader.next_line(&line)) {
-    reader.fail_file("no header row (the file is empty or holds only blank and comment lines)");
-  }
-  // A first line "key: ..." is YAML: say which kind of file it is, if its keys tell.
-  if (!yaml_top_level_keys(line).empty()) {
-    if (const std::optional<FileKind> kind = yaml_kind_of(yaml_top_level_keys(text)))
-      reader.fail_line(wrong_kind_message(*kind, FileKind::kMetrology));
-  }
-  const Layout layout = read_header(reader, line);
+  CsvReader reader(text, display_name);
+  const Layout layout = read_header(reader, reader.header_row());
   const int header_line = reader.line();
   MetrologyData data;
   data.source = display_name;
@@ -510,15 +369,9 @@ MetrologyData read_metrology_text(const std::string& raw_text, const std::string
   data.reading_unit = reading_unit_symbol(reading_suffix)->unit;
   data.reading_symbol = std::string(reading_suffix);
   data.reading_column = {layout.names[layout.first_reading], layout.first_reading + 1, header_line};
-  std::map<std::string, int> pose_id_lines;
-  while (reader.next_line(&line)) {
-    if (data.rows.size() == static_cast<std::size_t>(kMaxPoses))
-      reader.fail_line("more than " + std::to_string(kMaxPoses) +
-                       " data rows, the most a metrology CSV may hold");
-    data.rows.push_back(
-        read_row(reader, layout, line, static_cast<int>(data.rows.size()) + 1, &pose_id_lines));
-  }
-  if (data.rows.empty()) reader.fail_at(header_line, "no data rows after the header");
+  std::vector<std::string> cells;
+  while (reader.next_row(layout.names.size(), &cells))
+    data.rows.push_back(read_row(reader, layout, cells));
   return data;
 }
 
@@ -543,7 +396,7 @@ std::string metrology_csv(const MetrologyData& data,
   out << ",weight\n";
   for (const MetrologyRow& row : data.rows) {
     const Vec3<double> angles_rad = tip_tilt_twist_angles(row.base_T_platform.rotation);
-    out << pose_id_cell(row.pose_id);
+    out << csv_cell(row.pose_id);
     for (int k = 0; k < 3; ++k)
       out << ',' << significant(row.base_T_platform.translation[k] / units::kMm, kRoundTripDigits);
     for (int k = 0; k < 3; ++k)

@@ -1,6 +1,7 @@
 // Metrology data (CSV): the measured poses and leg readings that `hexapod calibrate` fits the joint
 // geometry and the reading offsets and gains to. The format, column by column, with its comment,
-// quoting and number rules and its limits: docs/formats.md, "Metrology data (CSV)".
+// quoting and number rules and its limits: docs/formats.md, "Metrology data (CSV)"; the rules
+// both forms share are read by io/csv_reader.hpp, the reader of this form and the target form's.
 //
 // The readers return the rows in file order, in SI (m, rad; the readings in their own unit, m for a
 // length, rev or count: io/reading_units.hpp). @throws io::InputError naming the
