@@ -9,21 +9,18 @@
 
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/csv_reader.hpp"
-#include "hexapod/io/file_kinds.hpp"
 #include "hexapod/io/format.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/input_file.hpp"
 #include "hexapod/io/input_limits.hpp"
 #include "hexapod/io/quoted.hpp"
 #include "hexapod/io/reading_units.hpp"
-#include "hexapod/io/yaml_document.hpp"
 
 namespace hexapod::io {
 namespace {
 
-// As the pose form: 100 m stops only values in the wrong unit; weights are relative.
+// As the pose form: 100 m stops only values in the wrong unit.
 constexpr double kTargetMaxLength_m = 100.0;
-constexpr double kTargetMaxWeight = 1e6;
 constexpr int kTargetRoundTripDigits = 15;  // a 15-digit decimal survives a double unchanged
 
 struct TargetUnit {
@@ -247,15 +244,10 @@ std::string target_limit_text(const TargetUnit& unit, bool length) {
 }
 
 // One data row: its targets (all three cells of a target, or none), readings, weight.
-TargetMeasurement read_target_row(const CsvReader& reader, const TargetLayout& layout,
-                                  std::string_view line, int data_row,
-                                  std::map<std::string, int>* pose_id_lines, TargetRow* row) {
-  const std::vector<std::string> cells = reader.cells(line);
-  if (cells.size() != layout.names.size())
-    reader.fail_line("expected " + std::to_string(layout.names.size()) +
-                     " cells (one per header column), found " + std::to_string(cells.size()));
+TargetMeasurement read_target_row(CsvReader& reader, const TargetLayout& layout,
+                                  const std::vector<std::string>& cells, TargetRow* row) {
   row->line = reader.line();
-  row->pose_id = std::to_string(data_row);
+  row->pose_id = std::to_string(reader.data_row());
   TargetMeasurement m;
   m.platform_tracker.resize(layout.platform.size());
   m.base_tracker.resize(layout.base.size());
@@ -293,24 +285,13 @@ TargetMeasurement read_target_row(const CsvReader& reader, const TargetLayout& l
     const TargetColumn& column = layout.columns[k];
     const std::string& name = layout.names[k];
     if (column.kind == TargetColumnKind::kPoseId) {
-      if (cells[k].empty()) reader.fail_cell(k, name, "empty cell");
-      const auto [earlier, added] = pose_id_lines->emplace(cells[k], row->line);
-      if (!added)
-        reader.fail_cell(k, name,
-                         "pose_id " + quote_value(cells[k]) + " is already used on line " +
-                             std::to_string(earlier->second));
-      row->pose_id = cells[k];
+      row->pose_id = reader.pose_id(k, name, cells[k]);
     } else if (column.kind == TargetColumnKind::kReading) {
       const TargetUnit& unit = kTargetReadingUnits[column.unit];
       m.readings[column.index] =
           value(k, unit, reading_unit_symbol(unit.suffix)->unit == ReadingUnit::kLength);
     } else if (column.kind == TargetColumnKind::kWeight) {
-      m.weight = reader.number(k, name, cells[k]);
-      if (!(m.weight > 0))
-        reader.fail_cell(k, name, "the weight must be > 0, got " + quote_value(cells[k]));
-      if (m.weight > kTargetMaxWeight)
-        reader.fail_cell(
-            k, name, quote_value(cells[k]) + " is out of range: the weight may be at most 1e+06");
+      m.weight = reader.weight(k, name, cells[k]);
     }
   }
   std::vector<std::string> sighted;
@@ -355,14 +336,7 @@ bool is_target_csv(std::string_view text) {
 TargetData read_target_text(const std::string& raw_text, const std::string& display_name) {
   const std::string text = input_text(raw_text, display_name, TextFormat::kCsv);
   CsvReader reader(text, display_name);
-  std::string_view line;
-  if (!reader.next_line(&line))
-    reader.fail_file("no header row (the file is empty or holds only blank and comment lines)");
-  if (!yaml_top_level_keys(line).empty()) {
-    if (const std::optional<FileKind> kind = yaml_kind_of(yaml_top_level_keys(text)))
-      reader.fail_line(wrong_kind_message(*kind, FileKind::kMetrology));
-  }
-  const TargetLayout layout = read_target_header(reader, line);
+  const TargetLayout layout = read_target_header(reader, reader.header_row());
   const int header_line = reader.line();
   TargetData data;
   data.source = display_name;
@@ -371,17 +345,12 @@ TargetData read_target_text(const std::string& raw_text, const std::string& disp
   data.reading_symbol = std::string(kTargetReadingUnits[layout.readings_unit].suffix);
   data.reading_unit = reading_unit_symbol(data.reading_symbol)->unit;
   data.reading_column = {layout.names[layout.first_reading], layout.first_reading + 1, header_line};
-  std::map<std::string, int> pose_id_lines;
-  while (reader.next_line(&line)) {
-    if (data.rows.size() == static_cast<std::size_t>(kMaxPoses))
-      reader.fail_line("more than " + std::to_string(kMaxPoses) +
-                       " data rows, the most a metrology CSV may hold");
+  std::vector<std::string> cells;
+  while (reader.next_row(layout.names.size(), &cells)) {
     TargetRow row;
-    data.measurements.push_back(read_target_row(
-        reader, layout, line, static_cast<int>(data.rows.size()) + 1, &pose_id_lines, &row));
+    data.measurements.push_back(read_target_row(reader, layout, cells, &row));
     data.rows.push_back(row);
   }
-  if (data.rows.empty()) reader.fail_at(header_line, "no data rows after the header");
   for (const char kind : {'T', 'B'}) {
     const int count = kind == 'T' ? data.platform_targets : data.base_targets;
     for (int j = 0; j < count; ++j) {
