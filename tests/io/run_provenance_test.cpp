@@ -1,7 +1,7 @@
 // The provenance record's four wordings: the terminal header (short hashes, the built-in default
 // named as built in with how to give an edited copy, every line within 100 columns), the "# "
-// comment lines, the Markdown section and the JSON object, each with every input, override,
-// the version and the revision.
+// comment lines (and the comment header of written files), the Markdown section and the JSON
+// object, each with every input, override, the version and the revision.
 #include "hexapod/io/run_provenance.hpp"
 
 #include <gtest/gtest.h>
@@ -61,6 +61,12 @@ TEST(RunProvenance, CommentLinesCarryFullHashesAndTheCommand) {
                           sha256_hex("rfi"));
   EXPECT_EQ(lines[4], "overrides: --set 'payload.mass=4500 kg'");
   EXPECT_EQ(provenance_comment_block(example()).rfind("# command: hexapod check", 0), 0u);
+}
+
+TEST(RunProvenance, CommentHeaderGivesEachLineOfEachComment) {
+  EXPECT_EQ(comment_header({}), "");
+  EXPECT_EQ(comment_header({"one", "two\n\nthree"}), "# one\n# two\n#\n# three\n");
+  EXPECT_EQ(comment_header({""}), "");  // an empty comment has no line
 }
 
 TEST(RunProvenance, MarkdownSection) {

@@ -18,6 +18,7 @@
 #include "hexapod/io/input_file.hpp"
 #include "hexapod/io/quoted.hpp"
 #include "hexapod/io/reading_units.hpp"
+#include "hexapod/io/run_provenance.hpp"
 #include "hexapod/io/yaml_document.hpp"
 
 namespace hexapod::io {
@@ -384,11 +385,7 @@ MetrologyData read_metrology_file(const std::string& path) {
 std::string metrology_csv(const MetrologyData& data,
                           const std::vector<std::string>& header_comments) {
   std::ostringstream out;
-  for (const std::string& comment : header_comments) {
-    std::istringstream lines(comment);
-    std::string line;
-    while (std::getline(lines, line)) out << (line.empty() ? "#" : "# " + line) << '\n';
-  }
+  out << comment_header(header_comments);
   const std::optional<ReadingUnitSymbol> reading = reading_unit_symbol(data.reading_symbol);
   if (!reading) throw std::invalid_argument("metrology_csv: unknown reading unit");
   out << "pose_id,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg";

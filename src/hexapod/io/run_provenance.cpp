@@ -115,6 +115,16 @@ std::vector<std::string> with_provenance(std::vector<std::string> header, const 
   return header;
 }
 
+std::string comment_header(const std::vector<std::string>& comments) {
+  std::string header;
+  for (const std::string& comment : comments) {
+    std::istringstream lines(comment);
+    for (std::string line; std::getline(lines, line);)
+      header += (line.empty() ? "#" : "# " + line) + "\n";
+  }
+  return header;
+}
+
 std::string provenance_comment_block(const RunProvenance& p) {
   std::string block;
   for (const std::string& line : provenance_comment_lines(p)) block += "# " + line + "\n";

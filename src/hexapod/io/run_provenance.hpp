@@ -59,6 +59,10 @@ std::vector<std::string> provenance_comment_lines(const RunProvenance& provenanc
 std::vector<std::string> with_provenance(std::vector<std::string> header,
                                          const RunProvenance& provenance);
 
+// Each of `comments` as '#' lines, "# " and its text: the comment header the metrology CSV and
+// survey writers put first. A comment of several lines gives several; an empty line is "#".
+std::string comment_header(const std::vector<std::string>& comments);
+
 // provenance_comment_lines as "# " lines: the first lines of a CSV file.
 std::string provenance_comment_block(const RunProvenance& provenance);
 

@@ -15,6 +15,7 @@
 #include "hexapod/io/input_limits.hpp"
 #include "hexapod/io/quoted.hpp"
 #include "hexapod/io/reading_units.hpp"
+#include "hexapod/io/run_provenance.hpp"
 
 namespace hexapod::io {
 namespace {
@@ -373,11 +374,7 @@ TargetData read_target_file(const std::string& path) {
 
 std::string target_csv(const TargetData& data, const std::vector<std::string>& header_comments) {
   std::ostringstream out;
-  for (const std::string& comment : header_comments) {
-    std::istringstream lines(comment);
-    std::string line;
-    while (std::getline(lines, line)) out << (line.empty() ? "#" : "# " + line) << '\n';
-  }
+  out << comment_header(header_comments);
   constexpr int kMm = 0;
   out << "pose_id";
   for (int j = 0; j < data.platform_targets; ++j)

@@ -8,6 +8,7 @@
 #include "hexapod/io/format.hpp"
 #include "hexapod/io/input_file.hpp"
 #include "hexapod/io/input_limits.hpp"
+#include "hexapod/io/run_provenance.hpp"
 #include "hexapod/io/yaml_document.hpp"
 
 namespace hexapod::io {
@@ -72,11 +73,7 @@ TargetSurvey read_survey_file(const std::string& path) {
 std::string survey_yaml(const TargetSurvey& survey,
                         const std::vector<std::string>& header_comments) {
   std::ostringstream out;
-  for (const std::string& comment : header_comments) {
-    std::istringstream lines(comment);
-    std::string line;
-    while (std::getline(lines, line)) out << (line.empty() ? "#" : "# " + line) << '\n';
-  }
+  out << comment_header(header_comments);
   const auto block = [&](const char* key, const std::vector<Vec3<double>>& points, char kind) {
     if (points.empty()) return;
     out << key << ":\n";
