@@ -100,6 +100,7 @@ hexapod_add_tests(
           check_report_test.cpp
           check_results_test.cpp
           check_row_text_test.cpp
+          csv_reader_test.cpp
           design_elastic_loader_test.cpp
           design_loader_test.cpp
           design_writer_test.cpp
