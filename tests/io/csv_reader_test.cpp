@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hexapod/io/input_limits.hpp"
@@ -62,7 +63,7 @@ TEST(CsvReader, CellsAreTrimmedAndUnquoted) {
 TEST(CsvReader, CsvCellReadsBackAsItIs) {
   CsvReader reader(kOneLine, kFile);
   reader.header_row();  // the messages name line 1
-  for (const std::string& cell : {"P1", "a,b", "say \"hi\"", "#1", " x", "y\t", ""}) {
+  for (const std::string cell : {"P1", "a,b", "say \"hi\"", "#1", " x", "y\t", ""}) {
     EXPECT_EQ(reader.cells(csv_cell(cell)), Cells{cell}) << csv_cell(cell);
   }
   EXPECT_EQ(csv_cell("P1"), "P1");
@@ -104,17 +105,18 @@ TEST(CsvReader, NumbersAreWholeFiniteDecimalCells) {
   reader.header_row();  // the messages name line 1
   EXPECT_EQ(reader.number(0, "x_mm", "+2"), 2.0);
   EXPECT_EQ(reader.number(0, "x_mm", "-1e-3"), -1e-3);
-  const auto message = [&](const std::string& cell) {
-    return support::input_error_of([&] { reader.number(1, "x_mm", cell); });
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"", "empty cell"},
+      {"1 2", "'1 2' is not a number"},
+      {"+-1", "'+-1' is not a number"},
+      {"inf", "'inf' is not finite"},
+      {"1e400", "'1e400' is not finite (it overflows a double)"},
+      {"1e-400", "'1e-400' underflows a double (write 0)"},
   };
-  EXPECT_EQ(message(""), "f.csv:1: column x_mm (column 2): empty cell");
-  EXPECT_EQ(message("1 2"), "f.csv:1: column x_mm (column 2): '1 2' is not a number");
-  EXPECT_EQ(message("+-1"), "f.csv:1: column x_mm (column 2): '+-1' is not a number");
-  EXPECT_EQ(message("inf"), "f.csv:1: column x_mm (column 2): 'inf' is not finite");
-  EXPECT_EQ(message("1e400"),
-            "f.csv:1: column x_mm (column 2): '1e400' is not finite (it overflows a double)");
-  EXPECT_EQ(message("1e-400"),
-            "f.csv:1: column x_mm (column 2): '1e-400' underflows a double (write 0)");
+  for (const auto& [cell, message] : bad) {
+    EXPECT_EQ(support::input_error_of([&] { reader.number(1, "x_mm", cell); }),
+              "f.csv:1: column x_mm (column 2): " + message);
+  }
 }
 
 TEST(CsvReader, PoseIdsAreGivenAndUnique) {
