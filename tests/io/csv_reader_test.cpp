@@ -18,7 +18,6 @@ namespace {
 
 using Cells = std::vector<std::string>;
 
-// The reader keeps a reference to its source's name, which must outlive it.
 const std::string kFile = "f.csv";
 const std::string kOneLine = "h\n";
 

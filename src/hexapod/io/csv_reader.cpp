@@ -1,14 +1,17 @@
 #include "hexapod/io/csv_reader.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <optional>
 #include <system_error>
+#include <utility>
 
 #include "hexapod/io/file_kinds.hpp"
 #include "hexapod/io/format.hpp"
 #include "hexapod/io/input_error.hpp"
+#include "hexapod/io/input_file.hpp"
 #include "hexapod/io/input_limits.hpp"
 #include "hexapod/io/quoted.hpp"
 
@@ -20,18 +23,17 @@ constexpr double kMaxWeight = 1e6;
 
 }  // namespace
 
-CsvReader::CsvReader(const std::string& text, const std::string& source)
-    : text_(text), source_(source) {
+CsvReader::CsvReader(std::string_view text, std::string source)
+    : source_(std::move(source)), text_(input_text(text, source_, TextFormat::kCsv)) {
   if (text_.starts_with("\xEF\xBB\xBF")) next_ = 3;  // as spreadsheets write it
 }
 
 bool CsvReader::next_line(std::string_view* line) {
   while (next_ < text_.size()) {
     const std::size_t end = std::min(text_.find('\n', next_), text_.size());
-    std::string_view text = std::string_view(text_).substr(next_, end - next_);
+    const std::string_view text = std::string_view(text_).substr(next_, end - next_);
     next_ = end + 1;
     ++line_;
-    if (text.ends_with('\r')) text.remove_suffix(1);
     const std::string_view content = trim(text);
     if (content.empty() || content.starts_with('#')) continue;
     *line = text;

@@ -19,8 +19,9 @@ namespace hexapod::io {
 
 class CsvReader {
  public:
-  // `text` (LF line ends, as io/input_file.hpp's input_text gives) and `source` must outlive it.
-  CsvReader(const std::string& text, const std::string& source);
+  // `text` as io/input_file.hpp's input_text checks it (and makes its line ends LF); `source`
+  // names it in messages.
+  CsvReader(std::string_view text, std::string source);
 
   // The next line that is not a comment, without its line end; false at the end of the text.
   bool next_line(std::string_view* line);
@@ -54,8 +55,8 @@ class CsvReader {
   double weight(int column, const std::string& name, const std::string& cell) const;
 
  private:
-  const std::string& text_;
-  const std::string& source_;
+  std::string source_;
+  std::string text_;
   std::size_t next_ = 0;
   int line_ = 0;
   int header_line_ = 0;

@@ -357,8 +357,7 @@ MetrologyRow read_row(CsvReader& reader, const Layout& layout,
 }  // namespace
 
 MetrologyData read_metrology_text(const std::string& raw_text, const std::string& display_name) {
-  const std::string text = input_text(raw_text, display_name, TextFormat::kCsv);
-  CsvReader reader(text, display_name);
+  CsvReader reader(raw_text, display_name);
   const Layout layout = read_header(reader, reader.header_row());
   const int header_line = reader.line();
   MetrologyData data;

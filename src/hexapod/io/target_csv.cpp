@@ -335,8 +335,7 @@ bool is_target_csv(std::string_view text) {
 }
 
 TargetData read_target_text(const std::string& raw_text, const std::string& display_name) {
-  const std::string text = input_text(raw_text, display_name, TextFormat::kCsv);
-  CsvReader reader(text, display_name);
+  CsvReader reader(raw_text, display_name);
   const TargetLayout layout = read_target_header(reader, reader.header_row());
   const int header_line = reader.line();
   TargetData data;
