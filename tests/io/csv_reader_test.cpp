@@ -113,7 +113,8 @@ TEST(CsvReader, NumbersAreWholeFiniteDecimalCells) {
       {"1e-400", "'1e-400' underflows a double (write 0)"},
   };
   for (const auto& [cell, message] : bad) {
-    EXPECT_EQ(support::input_error_of([&] { reader.number(1, "x_mm", cell); }),
+    const std::string& text_cell = cell;  // clang before 16 cannot capture a binding
+    EXPECT_EQ(support::input_error_of([&] { reader.number(1, "x_mm", text_cell); }),
               "f.csv:1: column x_mm (column 2): " + message);
   }
 }
