@@ -172,7 +172,9 @@ TEST(OptimizeCli, EveryLineFitsOneHundredColumns) {
 
 TEST(OptimizeCli, BadProblemsExitTwoAndWriteNothing) {
   const fs::path dir = fresh_dir("bad");
-  const fs::path problem = fs::temp_directory_path() / "hexapod-optimize-bad.yaml";
+  // One file per process: test runs side by side must not write each other's problem.
+  const fs::path problem =
+      fs::temp_directory_path() / ("hexapod-optimize-bad-" + std::to_string(::getpid()) + ".yaml");
   const std::string head = "name: bad\ndesign: " + kSource +
                            "/configs/decam-configuration-2.yaml\nrequirements: " + kSource +
                            "/configs/requirements/decam-rfi.yaml\n";
