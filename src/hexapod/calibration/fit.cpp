@@ -16,6 +16,7 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 
 #include "hexapod/calibration/frame_gauge.hpp"
 #include "hexapod/core/kinematics.hpp"
@@ -377,6 +378,12 @@ void check_calibration_input(const std::vector<Measurement>& data,
   }
 }
 
+double robust_spread_of(std::vector<double> magnitudes) {
+  std::nth_element(magnitudes.begin(), magnitudes.begin() + magnitudes.size() / 2,
+                   magnitudes.end());
+  return kMadToSigma * magnitudes[magnitudes.size() / 2];
+}
+
 double calibration_prior_sigma(const CalibrationOptions& options, int parameter) {
   if (parameter == kOffset) return options.offset_prior_sigma;
   if (parameter == kGain) return options.gain_prior_sigma;
@@ -488,8 +495,7 @@ double robust_spread(const FitData& d, const FitState& state, const FrameFit* fr
       e.push_back(std::sqrt(m.weight) *
                   std::abs(model_residual(d, static_cast<int>(k), i, state.legs[i], pose)));
   }
-  std::nth_element(e.begin(), e.begin() + e.size() / 2, e.end());
-  return kMadToSigma * e[e.size() / 2];
+  return robust_spread_of(std::move(e));
 }
 
 FrameFit frames_of(const FitState& state) {

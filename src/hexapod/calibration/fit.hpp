@@ -55,6 +55,8 @@ enum class Loss { kNone, kHuber, kCauchy };
 
 // The robust spread of residuals: 1.4826 median |e|, the standard deviation for normal errors.
 inline constexpr double kMadToSigma = 1.4826;
+// kMadToSigma times the median of `magnitudes` (|e| sqrt(weight), m); @pre not empty.
+double robust_spread_of(std::vector<double> magnitudes);
 // The default loss scale, in robust spreads of the least-squares residuals: a loss bending there
 // leaves normal noise at full weight and down-weights a residual of twice that below 1/2.
 inline constexpr double kLossScaleSpreads = 2.5;

@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "hexapod/calibration/calibration_run.hpp"
 #include "hexapod/calibration/schur_covariance.hpp"
@@ -224,8 +225,7 @@ double leg_spread(const BundleState& s, const std::vector<TargetMeasurement>& da
     for (int i = 0; i < kLegs; ++i)
       e.push_back(std::sqrt(data[k].weight) *
                   std::abs(leg_model_residual(s, data[k], static_cast<int>(k), i)));
-  std::nth_element(e.begin(), e.begin() + e.size() / 2, e.end());
-  return kMadToSigma * e[e.size() / 2];
+  return robust_spread_of(std::move(e));
 }
 
 ceres::Solver::Summary solve_bundle(BundleProblem* bp, const CalibrationOptions& options) {
