@@ -229,17 +229,13 @@ void add_deflection_rows(const Requirements& req, const Design& design, const Ch
   const DeflectionRequirement& d = *req.deflection;
   const std::optional<DesignDatum> missing =
       first_missing(design, {DesignDatum::kLegs, DesignDatum::kPayloadMass});
+  const AxisValues limits = deflection_limits(req);
   for (int k = 0; k < 6; ++k) {
-    std::optional<double> limit = d.limit[k];
-    Correction correction = Correction::kNone;
-    if (d.corrected && !limit && req.range_of_motion && req.range_of_motion->axes[k]) {
-      const AxisRange& range = *req.range_of_motion->axes[k];
-      limit = std::min(-range.min, range.max);
-      correction = Correction::kWithinRange;
-    } else if (d.corrected && limit) {
-      correction = Correction::kWithinCorrectionRange;
-    }
+    const std::optional<double>& limit = limits[k];
     if (!limit) continue;
+    const Correction correction = !d.corrected ? Correction::kNone
+                                  : d.limit[k] ? Correction::kWithinCorrectionRange
+                                               : Correction::kWithinRange;
     std::string id = (d.corrected ? "correction." : "deflection.") + std::string(kAxisNames[k]);
     const DisplayUnit unit = d.corrected ? coarse_unit(k) : fine_unit(k);
     if (missing) {
@@ -263,14 +259,11 @@ void add_focus_rows(const Requirements& req, const Design& design, const CheckRe
   const FocusMoveRequirement& f = *req.focus_move;
   const std::optional<DesignDatum> missing =
       first_missing(design, {DesignDatum::kLegs, DesignDatum::kPayloadMass});
+  const AxisValues limits = focus_move_limits(req);
   for (int k = 0; k < 6; ++k) {
-    std::optional<double> limit = f.limit[k];
-    Provenance provenance = f.provenance;
-    if (!limit && req.tolerances && req.tolerances->half_width[k]) {
-      limit = req.tolerances->half_width[k];
-      provenance = req.tolerances->provenance;
-    }
+    const std::optional<double>& limit = limits[k];
     if (!limit) continue;
+    const Provenance& provenance = f.limit[k] ? f.provenance : req.tolerances->provenance;
     std::string id = "focus_move." + std::string(kAxisNames[k]);
     if (missing) {
       rows->push_back(not_evaluated_row(std::move(id), provenance, Sense::kAtMost, *limit,

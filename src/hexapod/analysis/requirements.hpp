@@ -119,4 +119,11 @@ struct Requirements {
   std::optional<FirstModeRequirement> first_mode;
 };
 
+// The limit of each axis's deflection row, as `check` and the optimizer's deflection and
+// correction constraints draw it: the given limit or, for a corrected deflection without one, the
+// smaller side of the range of motion on that axis; unset where the axis has no row.
+AxisValues deflection_limits(const Requirements& r);
+// The same for the focus move: the given limit or else the tolerance half width.
+AxisValues focus_move_limits(const Requirements& r);
+
 }  // namespace hexapod
