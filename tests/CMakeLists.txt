@@ -27,6 +27,7 @@ hexapod_add_tests(
   SOURCES compliance_test.cpp
           condition_test.cpp
           deflection_test.cpp
+          deflection_worst_test.cpp
           forward_kinematics_test.cpp
           geometry_test.cpp
           joint_angles_test.cpp

@@ -55,18 +55,23 @@ DeflectionMatrix<T> deflection_matrix_at(const Geometry<T>& g, const Pose<T>& ba
                               k.force_vectors(), weight_newton);
 }
 
+// The nominal pose moved by d along the camera axis (the platform's z), about the plane's point.
+template <typename T>
+Pose<T> focus_moved_pose(const Geometry<T>& g, ReferencePoint plane, const T& focus_move_m) {
+  const Vec3<T> camera_axis_base = g.base_T_platform_nominal.rotation * Vec3<T>::UnitZ();
+  return pose_about(g, g.reference(plane), (focus_move_m * camera_axis_base).eval(),
+                    Mat3<T>::Identity().eval());
+}
+
 // The focus-move matrix V(moved by d along the camera axis) - V(nominal).
 template <typename T>
 DeflectionMatrix<T> focus_move_deflection_matrix(const Geometry<T>& g,
                                                  const std::array<LegCompliance<T>, kLegs>& legs,
                                                  ReferencePoint plane, const T& weight_newton,
                                                  const T& focus_move_m = T(10 * units::kMm)) {
-  const Pose<T>& nominal = g.base_T_platform_nominal;
-  const Vec3<T> camera_axis_base = nominal.rotation * Vec3<T>::UnitZ();
-  const Pose<T> moved = pose_about(g, g.reference(plane), (focus_move_m * camera_axis_base).eval(),
-                                   Mat3<T>::Identity().eval());
-  return deflection_matrix_at(g, moved, legs, plane, weight_newton) -
-         deflection_matrix_at(g, nominal, legs, plane, weight_newton);
+  return deflection_matrix_at(g, focus_moved_pose(g, plane, focus_move_m), legs, plane,
+                              weight_newton) -
+         deflection_matrix_at(g, g.base_T_platform_nominal, legs, plane, weight_newton);
 }
 
 // The extremes of one axis of dx over an orientation range.
