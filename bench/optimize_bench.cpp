@@ -8,6 +8,12 @@
 //   solve             the SLSQP solve of that problem from configuration 2 (the solver alone)
 //   optimize          the whole run as the command does it: the solve, the exact re-evaluation
 //                     and the check of the start and the optimum (full range-of-motion sample)
+//   deflection        one evaluation with gradients of problems/decam-min-deflection.yaml: the
+//                     same constraints plus the correction and focus-move families and the
+//                     lateral deflection objective (its baseline: the min-force evaluation)
+//   min deflection    the whole run of that problem, as `optimize` does it
+//   deflection front  problems/decam-pareto-deflection-force.yaml: six Ipopt solves, each
+//                     re-evaluated and checked
 //   global free       problems/decam-free-global.yaml: the free parametrization's 16 ring
 //                     variables, 32 SLSQP starts (configuration 2 and 31 Sobol points) on all
 //                     cores
@@ -90,6 +96,32 @@ void BM_EvaluationNaiveCentralDifferences(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_EvaluationNaiveCentralDifferences)->Unit(benchmark::kMicrosecond);
+
+const OptimizationInput& min_deflection() {
+  static const OptimizationInput in = input("decam-min-deflection");
+  return in;
+}
+
+void BM_EvaluationWithGradientsDeflection(benchmark::State& state) {
+  static const DesignNlp nlp(min_deflection().spec, min_deflection().design,
+                             min_deflection().requirements);
+  NlpEvaluation e;
+  for (auto _ : state) benchmark::DoNotOptimize(nlp.evaluate(nlp.start().data(), true, &e));
+  state.counters["constraints"] = nlp.constraints();
+}
+BENCHMARK(BM_EvaluationWithGradientsDeflection)->Unit(benchmark::kMicrosecond);
+
+void BM_OptimizeSymmetricMinDeflection(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(optimize(min_deflection()));
+}
+BENCHMARK(BM_OptimizeSymmetricMinDeflection)->Unit(benchmark::kMillisecond);
+
+void BM_ParetoDeflectionForce(benchmark::State& state) {
+  static const OptimizationInput in = input("decam-pareto-deflection-force");
+  for (auto _ : state) benchmark::DoNotOptimize(pareto_sweep(in));
+  state.counters["points"] = in.spec.pareto->points;
+}
+BENCHMARK(BM_ParetoDeflectionForce)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_SolveSymmetricMinForce(benchmark::State& state) {
   const DesignNlp nlp(min_force().spec, min_force().design, min_force().requirements,

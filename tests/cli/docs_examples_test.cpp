@@ -119,6 +119,11 @@ TEST(DocsExamples, OptimizeParetoSweep) {
                     "hexapod optimize: DECam: the allowed actuator step");
 }
 
+TEST(DocsExamples, OptimizeDeflectionForceFront) {
+  expect_documented("docs/optimization.md", optimize_arguments("decam-pareto-deflection-force"),
+                    "hexapod optimize: DECam: the lateral gravity deflection");
+}
+
 // A scratch directory for the doc's results/, empty, whose name has one length whatever the
 // process id (at most 7 digits), so that the report wraps its paths as the doc shows them.
 std::filesystem::path fixed_length_scratch(const std::string& tag) {

@@ -6,11 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
 
 #include "hexapod/analysis/analysis.hpp"
+#include "hexapod/analysis/check.hpp"
 #include "hexapod/analysis/elastic.hpp"
 #include "hexapod/analysis/range_of_motion.hpp"
 #include "hexapod/core/condition.hpp"
@@ -30,6 +32,7 @@ constexpr double kSameComputation = 1e-10;
 // (1e-7 where the smoothed |x| of h_a has curvature 1 / kAbsSmoothing), rounding eps / h ~ 1e-10.
 constexpr double kStep = 1e-6;
 constexpr double kCentralDifference = 2e-6;
+constexpr double kDeflectionRounding = 1e-7;  // of the value, for the deflection measures
 
 struct Fixture {
   Design design = io::load_design_file(kSource + "/configs/decam-configuration-2.yaml");
@@ -40,12 +43,14 @@ struct Fixture {
 TermSetup everything(Parametrization p, const Fixture& f) {
   ProblemSpec spec;
   spec.parametrization = p;
-  spec.objective.terms = {{Metric::kMaxForcePerWeight, 1},
-                          {Metric::kAllowedStep, 1},
-                          {Metric::kFirstMode, 1},
-                          {Metric::kStrokeUse, 1},
-                          {Metric::kIsotropyDefect, 1}};
-  for (int k = 0; k < 7; ++k) spec.constraints.push_back(static_cast<ConstraintFamily>(k));
+  spec.objective.terms = {{Metric::kMaxForcePerWeight, 1}, {Metric::kAllowedStep, 1},
+                          {Metric::kFirstMode, 1},         {Metric::kStrokeUse, 1},
+                          {Metric::kIsotropyDefect, 1},    {Metric::kMaxDeflection, 1},
+                          {Metric::kFocusMoveChange, 1},   {Metric::kConditioning, 1}};
+  // The DECam deflection is corrected: the correction constraint, not the deflection one.
+  for (int k = 0; k <= static_cast<int>(ConstraintFamily::kFocusMove); ++k)
+    if (static_cast<ConstraintFamily>(k) != ConstraintFamily::kDeflection)
+      spec.constraints.push_back(static_cast<ConstraintFamily>(k));
   return term_setup(spec, f.design, f.requirements);
 }
 
@@ -122,6 +127,9 @@ void expect_gradients_match(const TermSetup& s, const std::vector<double>& value
   TermPieces<double> plain;
   ASSERT_TRUE(evaluate_terms<double>(s, values, &plain));
   const int n = static_cast<int>(values.size());
+  double deflection = 0;  // |V| as the largest max_deflection piece (the measure's kind)
+  for (double piece : plain[TermGroup::kMaxDeflection])
+    deflection = std::max(deflection, std::abs(piece));
   for (int g = 0; g < kTermGroups; ++g)
     for (std::size_t q = 0; q < plain.groups[g].size(); ++q)
       EXPECT_NEAR(d.values.groups[g][q], plain.groups[g][q],
@@ -139,16 +147,127 @@ void expect_gradients_match(const TermSetup& s, const std::vector<double>& value
         const double numeric = (hi.groups[g][q] - lo.groups[g][q]) / (2 * kStep);
         const double exact = d.gradients[g][q * n + j];
         const double scale = std::max(1.0, std::abs(plain.groups[g][q]));
-        // allowed_step is in m (~1e-6): compare relative to its value.
+        // allowed_step is in m (~1e-6): compare relative to its value. The deflection measures
+        // (m or rad, 1e-9 to 1e-3) come out of the LU solves behind V with a relative rounding
+        // error of about 1e-14 of V, so the differences carry 1e-14 |V| / h = 1e-8 |V| (the
+        // focus-move change is a difference of two V): allow ten times that.
+        const bool measure = g == static_cast<int>(TermGroup::kMaxDeflection) ||
+                             g == static_cast<int>(TermGroup::kFocusMoveChange);
         const double tolerance =
-            (g == static_cast<int>(TermGroup::kAllowedStep) ? 1e-6 * scale : scale) *
-            kCentralDifference;
+            measure ? kDeflectionRounding * std::max(std::abs(plain.groups[g][q]), deflection)
+                    : (g == static_cast<int>(TermGroup::kAllowedStep) ? 1e-6 * scale : scale) *
+                          kCentralDifference;
         EXPECT_NEAR(exact, numeric, std::max(tolerance, kCentralDifference * std::abs(numeric)))
             << what << ": group " << g << " piece " << q << " d/d "
             << design_variables(s.parametrization)[j].name;
       }
     }
   }
+}
+
+// The check row `id`'s achieved value.
+double achieved(const CheckResult& check, const std::string& id) {
+  for (const CheckRow& row : check.rows)
+    if (row.id == id) return row.achieved.value();
+  ADD_FAILURE() << "no check row " << id;
+  return 0;
+}
+
+double worst_of(const std::vector<double>& pieces) {
+  return *std::max_element(pieces.begin(), pieces.end());
+}
+
+// The deflection groups against the check's rows: the largest of each axis's two pieces times
+// its limit is the row's value; a one-axis measure is the same number; the lateral and tilt
+// measures are the worst length on a fine grid of orientations, from above within the grid's
+// error.
+void expect_deflection_terms_equal_the_check(const Fixture& f, ConstraintFamily family,
+                                             const std::string& row_prefix) {
+  ProblemSpec spec;
+  spec.objective.terms = {{Metric::kMaxDeflection, 1}, {Metric::kFocusMoveChange, 1}};
+  spec.constraints = {family, ConstraintFamily::kFocusMove};
+  const CheckResult check = run_check(f.design, f.requirements);
+  const std::vector<double> values =
+      values_from_rings(Parametrization::kSymmetric, *f.design.rings);
+  for (int k = 0; k < 6; ++k) {
+    spec.deflection.axes = DeflectionAxes::kWeighted;
+    spec.deflection.weights = {};
+    spec.deflection.weights[k] = 1;
+    TermSetup s = term_setup(spec, f.design, f.requirements);
+    s.exact = true;
+    TermPieces<double> pieces;
+    ASSERT_TRUE(evaluate_terms<double>(s, values, &pieces));
+    const std::vector<double>& limited = pieces[family_group(family)];
+    int q = 0;
+    for (int a = 0; a < k; ++a) q += s.deflection_limit[a] ? 2 : 0;
+    if (s.deflection_limit[k]) {
+      const double row = achieved(check, row_prefix + kAxisNames[k]);
+      EXPECT_NEAR(std::max(limited[q], limited[q + 1]) * *s.deflection_limit[k] / row, 1,
+                  kSameComputation)
+          << kAxisNames[k];
+      EXPECT_NEAR(worst_of(pieces[TermGroup::kMaxDeflection]) / row, 1, kSameComputation)
+          << kAxisNames[k];
+    }
+    q = 0;
+    for (int a = 0; a < k; ++a) q += s.focus_limit[a] ? 2 : 0;
+    if (s.focus_limit[k]) {
+      const std::vector<double>& focus = pieces[TermGroup::kFocusMove];
+      const double row = achieved(check, std::string("focus_move.") + kAxisNames[k]);
+      EXPECT_NEAR(std::max(focus[q], focus[q + 1]) * *s.focus_limit[k] / row, 1, kSameComputation)
+          << kAxisNames[k];
+      EXPECT_NEAR(worst_of(pieces[TermGroup::kFocusMoveChange]) / row, 1, kSameComputation)
+          << kAxisNames[k];
+    }
+  }
+  // The pairs on a grid of 0.25 deg in theta and gamma.
+  const ElasticAnalysis e = analyze_elastic(f.design);
+  const Vec3<double> g_ref = gravity_direction(f.requirements.deflection->aligned_theta,
+                                               f.requirements.deflection->aligned_gamma);
+  for (const DeflectionAxes axes : {DeflectionAxes::kLateral, DeflectionAxes::kTilt}) {
+    spec.deflection.axes = axes;
+    TermSetup s = term_setup(spec, f.design, f.requirements);
+    s.exact = true;
+    TermPieces<double> pieces;
+    ASSERT_TRUE(evaluate_terms<double>(s, values, &pieces));
+    const int a = axes == DeflectionAxes::kTilt ? 3 : 0;
+    double grid = 0;
+    const DeflectionMatrix<double>& v = e.gravity->matrix;
+    for (int i = 0; i <= 360; ++i)
+      for (int j = 0; j < 1440; ++j) {
+        const Vec3<double> g = gravity_direction(i * 0.25 * units::kDeg, j * 0.25 * units::kDeg);
+        const Vec6<double> dx = v * (g - g_ref);
+        grid = std::max(grid, std::hypot(dx[a], dx[a + 1]));
+      }
+    const double worst = pieces[TermGroup::kMaxDeflection].back();
+    EXPECT_EQ(worst, worst_of(pieces[TermGroup::kMaxDeflection])) << "the last piece is the worst";
+    // The grid misses the worst by at most |grad| x the half diagonal, 2 x |V| x 0.18 deg.
+    EXPECT_GE(worst, grid * (1 - 1e-12));
+    EXPECT_LE(worst, grid + 2 * v.row(a).norm() * 0.18 * units::kDeg +
+                         2 * v.row(a + 1).norm() * 0.18 * units::kDeg);
+  }
+}
+
+TEST(DesignTerms, DeflectionTermsEqualTheCheckRows) {
+  Fixture f;  // corrected: the correction rows, limits from the range of motion
+  expect_deflection_terms_equal_the_check(f, ConstraintFamily::kCorrection, "correction.");
+  f.requirements.deflection->corrected = false;
+  f.requirements.deflection->limit = {100e-6, 100e-6, 20e-6, 10e-6, 10e-6, std::nullopt};
+  f.requirements.deflection->aligned_theta = 30 * units::kDeg;  // not at the zenith
+  f.requirements.deflection->aligned_gamma = 50 * units::kDeg;
+  f.requirements.focus_move->limit[2] = 3e-6;
+  expect_deflection_terms_equal_the_check(f, ConstraintFamily::kDeflection, "deflection.");
+}
+
+TEST(DesignTerms, ConditioningMetricIsTheConstraintUnscaled) {
+  const Fixture f;
+  TermSetup s = everything(Parametrization::kSymmetric, f);
+  TermPieces<double> pieces;
+  ASSERT_TRUE(evaluate_terms<double>(
+      s, values_from_rings(Parametrization::kSymmetric, *f.design.rings), &pieces));
+  const std::vector<double>& metric = pieces[TermGroup::kConditionNumber];
+  ASSERT_EQ(metric.size(), s.displacements.size());
+  for (std::size_t k = 0; k < metric.size(); ++k)
+    EXPECT_EQ(metric[k] / s.max_condition, pieces[TermGroup::kConditioning][k]) << k;
 }
 
 TEST(DesignTerms, SymmetricGradientsEqualCentralDifferences) {
@@ -171,6 +290,26 @@ TEST(DesignTerms, FreeGradientsEqualCentralDifferences) {
   std::uniform_real_distribution<double> jitter(-0.02, 0.02);
   for (int j = 4; j < 16; ++j) values[j] += jitter(random);  // break the symmetry
   expect_gradients_match(s, values, "an asymmetric design");
+}
+
+TEST(DesignTerms, DeflectionMeasureGradientsEqualCentralDifferences) {
+  Fixture f;  // uncorrected, aligned away from the zenith
+  f.requirements.deflection->corrected = false;
+  f.requirements.deflection->limit = {100e-6, 100e-6, 20e-6, 10e-6, 10e-6, std::nullopt};
+  f.requirements.deflection->aligned_theta = 30 * units::kDeg;
+  f.requirements.deflection->aligned_gamma = 50 * units::kDeg;
+  ProblemSpec spec;
+  spec.parametrization = Parametrization::kFree;
+  spec.objective.terms = {{Metric::kMaxDeflection, 1}, {Metric::kFocusMoveChange, 1}};
+  spec.constraints = {ConstraintFamily::kDeflection, ConstraintFamily::kFocusMove};
+  std::vector<double> values = values_from_rings(Parametrization::kFree, *f.design.rings);
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+  for (int j = 4; j < 16; ++j) values[j] += jitter(random);
+  spec.deflection.axes = DeflectionAxes::kTilt;
+  expect_gradients_match(term_setup(spec, f.design, f.requirements), values, "tilt");
+  spec.deflection = {DeflectionAxes::kWeighted, {2, 0, 1, 0, 0, 0}, true};
+  expect_gradients_match(term_setup(spec, f.design, f.requirements), values, "2 |x|, |z| absolute");
 }
 
 TEST(DesignTerms, GradientsWithRespectToASubsetAreThoseColumns) {

@@ -79,7 +79,8 @@ constexpr double kObjectivesAgree = 1e-6;
 constexpr double kVariablesAgree = 1e-3;
 
 TEST(Optimization, IpoptAndNloptAgreeOnTheDecamProblemsFromTheSameStart) {
-  for (const std::string name : {"decam-min-force", "decam-max-step", "decam-max-first-mode"}) {
+  for (const std::string name :
+       {"decam-min-force", "decam-max-step", "decam-max-first-mode", "decam-min-deflection"}) {
     OptimizationInput in = problem(name);
     in.solver.algorithm = Algorithm::kSlsqp;
     const OptimizationResult nlopt = optimize(in);
@@ -171,7 +172,8 @@ TEST(Optimization, ParetoSweepMovesAlongTheFront) {
   ASSERT_EQ(static_cast<int>(points.size()), in.spec.pareto->points);
   double previous = 0;
   for (const ParetoPoint& p : points) {
-    ASSERT_TRUE(p.result.success()) << p.bound << " Hz: " << io::optimize_verdict(in, p.result);
+    ASSERT_TRUE(p.result.success())
+        << p.bound << " Hz: " << io::optimize_verdict(pareto_point_input(in, p.bound), p.result);
     const double mode = *p.result.optimum.metrics[metric_index(Metric::kFirstMode)];
     const double step = *p.result.optimum.metrics[metric_index(Metric::kAllowedStep)];
     EXPECT_GE(mode, p.bound * (1 - 1e-6));
@@ -181,6 +183,35 @@ TEST(Optimization, ParetoSweepMovesAlongTheFront) {
     }
     previous = step;
   }
+}
+
+// The front of lateral deflection against the largest load runs between the two single-objective
+// optima: its loosest point is the smallest-load design (its deflection is under the bound), and
+// no point is stiffer than the stiffest design; the load rises as the bound tightens.
+TEST(Optimization, DeflectionForceFrontRunsBetweenTheTwoOptima) {
+  const OptimizationInput in = problem("decam-pareto-deflection-force");
+  const OptimizationResult min_force = optimize(problem("decam-min-force"));
+  const OptimizationResult stiffest = optimize(problem("decam-min-deflection"));
+  ASSERT_TRUE(min_force.success() && stiffest.success());
+  const auto metric = [](const OptimizationResult& r, Metric m) {
+    return *r.optimum.metrics[metric_index(m)];
+  };
+  const std::vector<ParetoPoint> points = pareto_sweep(in);
+  double previous = 0;
+  for (const ParetoPoint& p : points) {
+    ASSERT_TRUE(p.result.success())
+        << p.bound << " m: " << io::optimize_verdict(pareto_point_input(in, p.bound), p.result);
+    const double force = metric(p.result, Metric::kMaxForcePerWeight);
+    const double deflection = metric(p.result, Metric::kMaxDeflection);
+    EXPECT_LE(deflection, p.bound * (1 + 1e-6));
+    EXPECT_GE(deflection, metric(stiffest, Metric::kMaxDeflection) * (1 - 1e-6));
+    EXPECT_GE(force, metric(min_force, Metric::kMaxForcePerWeight) * (1 - 1e-6));
+    EXPECT_GE(force, previous * (1 - 1e-6));
+    previous = force;
+  }
+  EXPECT_NEAR(metric(points.front().result, Metric::kMaxForcePerWeight),
+              metric(min_force, Metric::kMaxForcePerWeight),
+              1e-4 * metric(min_force, Metric::kMaxForcePerWeight));
 }
 
 }  // namespace

@@ -26,11 +26,14 @@ struct Fixture {
       io::load_requirements_file(kSource + "/configs/requirements/decam-rfi.yaml");
 };
 
-ProblemSpec everything() {
+// Every metric and every constraint family but `left_out` (deflection and correction need the
+// requirement set's one deflection block uncorrected and corrected).
+ProblemSpec everything(ConstraintFamily left_out) {
   ProblemSpec spec;
   for (const MetricInfo& info : metric_infos()) spec.objective.terms.push_back({info.metric, 1});
   for (const TermFamily<double>& family : term_families<double>())
-    if (family.constraint) spec.constraints.push_back(*family.constraint);
+    if (family.constraint && *family.constraint != left_out)
+      spec.constraints.push_back(*family.constraint);
   return spec;
 }
 
@@ -57,7 +60,7 @@ TEST(TermFamilies, OneEntryPerGroupMetricAndConstraintFamily) {
     }
   }
   EXPECT_EQ(metrics, static_cast<int>(metric_infos().size()));
-  EXPECT_EQ(constraints, static_cast<int>(ConstraintFamily::kFirstMode) + 1);
+  EXPECT_EQ(constraints, static_cast<int>(ConstraintFamily::kFocusMove) + 1);
 }
 
 TEST(TermFamilies, TheSetupNamesTheFirstMissingDatumOfAnEntry) {
@@ -83,23 +86,39 @@ TEST(TermFamilies, TheSetupNamesTheFirstMissingDatumOfAnEntry) {
   }
 }
 
-TEST(TermFamilies, EveryPieceHasALabelAndEveryConstraintPieceAnInterval) {
-  const Fixture f;
-  const TermSetup s = term_setup(everything(), f.design, f.requirements);
+void expect_labels_and_intervals(const ProblemSpec& spec, const Fixture& f,
+                                 const std::string& what) {
+  const TermSetup s = term_setup(spec, f.design, f.requirements);
   TermPieces<double> pieces;
   ASSERT_TRUE(evaluate_terms<double>(
       s, values_from_rings(Parametrization::kSymmetric, *f.design.rings), &pieces));
   for (const TermFamily<double>& family : term_families<double>()) {
+    if (!s.wanted[static_cast<int>(family.group)]) continue;
     const std::vector<double>& values = pieces[family.group];
-    EXPECT_FALSE(values.empty()) << family.name;
+    EXPECT_FALSE(values.empty()) << what << ": " << family.name;
     std::set<std::string> labels;
     for (int q = 0; q < static_cast<int>(values.size()); ++q) {
-      EXPECT_TRUE(labels.insert(family.label(s, q)).second) << family.name << " piece " << q;
+      EXPECT_TRUE(labels.insert(family.label(s, q)).second)
+          << what << ": " << family.name << " piece " << q << " " << family.label(s, q);
       if (!family.bounds) continue;
       const PieceBounds b = family.bounds(s, q);
-      EXPECT_LT(b.lower, b.upper) << family.name << " piece " << q;
+      EXPECT_LT(b.lower, b.upper) << what << ": " << family.name << " piece " << q;
     }
   }
+}
+
+TEST(TermFamilies, EveryPieceHasALabelAndEveryConstraintPieceAnInterval) {
+  Fixture f;  // the DECam deflection is corrected
+  ProblemSpec spec = everything(ConstraintFamily::kDeflection);
+  expect_labels_and_intervals(spec, f, "lateral");
+  spec.deflection.axes = DeflectionAxes::kTilt;
+  expect_labels_and_intervals(spec, f, "tilt");
+  spec.deflection.axes = DeflectionAxes::kWeighted;
+  spec.deflection.weights = {0, 0, 0, 1, 0, 2};
+  expect_labels_and_intervals(spec, f, "weighted rotations");
+  f.requirements.deflection->corrected = false;
+  f.requirements.deflection->limit = {100e-6, 100e-6, std::nullopt, 10e-6, 10e-6, std::nullopt};
+  expect_labels_and_intervals(everything(ConstraintFamily::kCorrection), f, "uncorrected");
 }
 
 }  // namespace

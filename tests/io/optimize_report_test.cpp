@@ -36,11 +36,14 @@ TEST(OptimizeReport, TextShowsStartAgainstOptimumWithUnits) {
         "objective: minimize "
         "max_force_per_weight",
         "solver: slsqp, 1 start; the best converged after", "motion_ring_radius       612.500 mm",
-        "fixed_ring_radius", "at a bound", "max_force_per_weight     0.5825", "objective",
-        "first_mode            35.588 Hz", "allowed_step           3.257 um", "resolution.theta_x",
-        "PASS", "OPTIMAL: the solver"})
+        "fixed_ring_radius", "at a bound", "max_force_per_weight      0.5825", "objective",
+        "first_mode             35.588 Hz", "allowed_step            3.257 um",
+        "max_deflection        226.963 um", "focus_move_change       4.755 um",
+        "conditioning              3.2806", "resolution.theta_x", "PASS", "OPTIMAL: the solver"})
     EXPECT_NE(text.find(fragment), std::string::npos) << fragment << "\n" << text;
   EXPECT_EQ(text.find("nan"), std::string::npos);
+  // Neither max_deflection nor focus_move_change is in the problem: no measure line.
+  EXPECT_EQ(text.find("deflection measure:"), std::string::npos) << text;
   // The solver's own words only when verbose.
   EXPECT_EQ(text.find("FTOL_REACHED"), std::string::npos) << text;
   OptimizeContext verbose = kContext;
@@ -67,6 +70,46 @@ TEST(OptimizeReport, TextShowsStartAgainstOptimumWithUnits) {
   EXPECT_NE(markdown.find("| motion_ring_radius | 612.500 mm |"), std::string::npos) << markdown;
   EXPECT_NE(markdown.find("![C](convergence.png)"), std::string::npos);
   EXPECT_NE(markdown.find("**OPTIMAL:"), std::string::npos);
+}
+
+TEST(OptimizeReport, TheDeflectionMeasureIsWordedAndSetsTheUnit) {
+  OptimizationInput in = input("decam-min-deflection");
+  in.solver.max_evaluations = 1;  // the words, not the optimum
+  const OptimizationResult lateral = optimize(in);
+  std::string text = optimize_text(in, lateral, kContext);
+  EXPECT_NE(text.find("deflection measure: the lateral deflection |(x, y)|, from the alignment "
+                      "orientation (theta 0.0 deg,"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("max_deflection        226.963 um"), std::string::npos) << text;
+  in.spec.deflection = {DeflectionAxes::kTilt, {}, true};
+  const OptimizationResult tilt = optimize(in);
+  text = optimize_text(in, tilt, kContext);
+  EXPECT_NE(text.find("deflection measure: the tilt |(theta_x, theta_y)|, absolute"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("max_deflection"), std::string::npos);
+  EXPECT_NE(text.find(" arcsec "), std::string::npos);
+  in.spec.deflection = {DeflectionAxes::kWeighted, {0, 0, 2, 0, 0, 0}, false};
+  text = optimize_text(in, optimize(in), kContext);
+  EXPECT_NE(text.find("deflection measure: the largest of 2 |z|, from the alignment"),
+            std::string::npos)
+      << text;
+}
+
+// A point that cannot meet its sweep bound is worded against that bound (the point's own
+// problem, pareto_point_input), in the measure's unit.
+TEST(OptimizeReport, AParetoPointShortOfItsBoundSaysSo) {
+  OptimizationInput in = input("decam-pareto-deflection-force");
+  in.spec.pareto = ParetoSweep{Metric::kMaxDeflection, 60e-6, 50e-6, 2};  // below the stiffest
+  in.solver.max_evaluations = 20;
+  const std::vector<ParetoPoint> points = pareto_sweep(in);
+  ASSERT_EQ(points.size(), 2u);
+  const OptimizationInput last = pareto_point_input(in, points[1].bound);
+  ASSERT_FALSE(points[1].result.feasible);
+  const std::string verdict = optimize_verdict(last, points[1].result);
+  EXPECT_NE(verdict.find("allowed <= 50.000 um"), std::string::npos) << verdict;
+  EXPECT_NE(pareto_text(in, points, kContext).find("50.000 um"), std::string::npos);
 }
 
 TEST(OptimizeReport, ParetoTableAndCsvHaveOneRowPerPoint) {

@@ -246,6 +246,89 @@ TEST(ProblemShippedTest, DecamParetoStepMode) {
   EXPECT_EQ(p.spec.pareto->points, 6);
 }
 
+TEST(ProblemShippedTest, DecamMinDeflection) {
+  const LoadedProblem p = load_problem_file(kProblems + "/decam-min-deflection.yaml");
+  expect_decam_variables(p.spec);
+  EXPECT_FALSE(p.spec.objective.maximize);
+  ASSERT_EQ(p.spec.objective.terms.size(), 1u);
+  EXPECT_EQ(p.spec.objective.terms[0].metric, Metric::kMaxDeflection);
+  EXPECT_EQ(p.spec.deflection.axes, DeflectionAxes::kLateral);
+  EXPECT_FALSE(p.spec.deflection.absolute);
+  EXPECT_EQ(p.spec.constraints,
+            (std::vector<ConstraintFamily>{kResolution, kLoad, kStroke, kJointAngle, kClearance,
+                                           kConditioning, kFirstMode, kCorrection, kFocusMove}));
+}
+
+TEST(ProblemShippedTest, DecamParetoDeflectionForce) {
+  const LoadedProblem p = load_problem_file(kProblems + "/decam-pareto-deflection-force.yaml");
+  expect_decam_variables(p.spec);
+  EXPECT_EQ(p.spec.objective.terms[0].metric, Metric::kMaxForcePerWeight);
+  ASSERT_TRUE(p.spec.pareto.has_value());
+  EXPECT_EQ(p.spec.pareto->metric, Metric::kMaxDeflection);
+  EXPECT_DOUBLE_EQ(p.spec.pareto->from, 125 * kUm);
+  EXPECT_DOUBLE_EQ(p.spec.pareto->to, 102 * kUm);
+  EXPECT_EQ(p.solver.algorithm, Algorithm::kIpopt);
+}
+
+// --- The deflection measure -------------------------------------------------------------------
+
+// kBase with max_deflection minimized; `measure` (from line 8) and `rest` after it.
+std::string measured(const std::string& measure, const std::string& rest = "") {
+  return kHead + kVariables + "objective:\n  minimize: max_deflection\n" + measure + rest;
+}
+
+TEST(ProblemLoaderTest, DeflectionMeasureForms) {
+  EXPECT_EQ(load(measured("")).spec.deflection.axes, DeflectionAxes::kLateral);
+  const DeflectionMeasure tilt =
+      load(measured("deflection_measure: {axes: tilt, absolute: true}\n")).spec.deflection;
+  EXPECT_EQ(tilt.axes, DeflectionAxes::kTilt);
+  EXPECT_TRUE(tilt.absolute);
+  EXPECT_TRUE(tilt.rotational());
+  const DeflectionMeasure z = load(measured("deflection_measure: {axes: z}\n")).spec.deflection;
+  EXPECT_EQ(z.axes, DeflectionAxes::kWeighted);
+  EXPECT_EQ(z.weights, (std::array<double, 6>{0, 0, 1, 0, 0, 0}));
+  const DeflectionMeasure weighted =
+      load(measured("deflection_measure: {axes: {theta_x: 1, theta_z: 0.5}}\n")).spec.deflection;
+  EXPECT_EQ(weighted.weights, (std::array<double, 6>{0, 0, 0, 1, 0, 0.5}));
+  EXPECT_TRUE(weighted.rotational());
+  // A bound on a rotational measure is an angle.
+  const LoadedProblem bounded =
+      load(kHead + kVariables + kObjective + "deflection_measure: {axes: tilt}\n" +
+           "constraints: [{metric: max_deflection, max: 10 arcsec}]\n");
+  EXPECT_DOUBLE_EQ(*bounded.spec.metric_bounds[0].max, 10 * units::kArcsec);
+}
+
+TEST(ProblemLoaderErrorTest, BadDeflectionMeasure) {
+  EXPECT_EQ(error_of(measured("deflection_measure: {axes: lateal}\n")),
+            "p.yaml:8:28: deflection_measure.axes: unknown deflection axes 'lateal', did you mean "
+            "'lateral'? (lateral, tilt, an axis or {axis: weight}: lateral, tilt, x, y, z, "
+            "theta_x, theta_y, theta_z)");
+  EXPECT_EQ(error_of(measured("deflection_measure: {axes: {x: 1, theta_y: 1}}\n")),
+            "p.yaml:8:22: deflection_measure.axes: the weights mix translations (x, y, z) and "
+            "rotations (theta_x, theta_y, theta_z), whose deflections have different units: "
+            "weight one kind");
+  EXPECT_EQ(error_of(measured("deflection_measure: {axes: {x: -1}}\n")),
+            "p.yaml:8:32: deflection_measure.axes.x: a weight must be positive, got '-1'");
+  EXPECT_EQ(error_of(measured("deflection_measure: {axes: {ex: 1}}\n")),
+            "p.yaml:8:29: deflection_measure.axes.ex: unknown axis 'ex' (axes: x, y, z, theta_x, "
+            "theta_y, theta_z)");
+  EXPECT_EQ(error_of(measured("deflection_measure: {axes: {}}\n")),
+            "p.yaml:8:22: deflection_measure.axes: give at least one axis weight (x, y, z, "
+            "theta_x, theta_y, theta_z)");
+  EXPECT_EQ(error_of(measured("deflection_measure: {absolute: maybe}\n")),
+            "p.yaml:8:32: deflection_measure.absolute: expected true or false, got 'maybe'");
+  EXPECT_TRUE(Contains(error_of(measured("deflection_measure: {axis: x}\n")),
+                       "p.yaml:8:22: deflection_measure.axis: unknown key, did you mean 'axes'?"));
+  EXPECT_EQ(error_of(kBase + "deflection_measure: {axes: tilt}\n"),
+            "p.yaml:8:1: deflection_measure: deflection_measure is given but nothing uses it: it "
+            "says what max_deflection and focus_move_change measure, and neither is in the "
+            "objective, the constraints or the pareto sweep");
+  // A length bound on an angle measure.
+  EXPECT_TRUE(Contains(error_of(kBase + "deflection_measure: {axes: tilt}\n" +
+                                "constraints: [{metric: max_deflection, max: 10 um}]\n"),
+                       "p.yaml:9:45: constraints[1].max: unit 'um' is a length, not an angle"));
+}
+
 // --- Every form of the format ----------------------------------------------------------------
 
 TEST(ProblemLoaderTest, MinimalProblemTakesTheDefaults) {
@@ -619,7 +702,7 @@ TEST(ProblemLoaderErrorTest, UnknownMetric) {
   EXPECT_EQ(error_of(kHead + kVariables + "objective:\n  maximize: first_mod\n"),
             "p.yaml:7:13: objective.maximize: unknown metric 'first_mod', did you mean "
             "'first_mode'? (metrics: max_force_per_weight, allowed_step, first_mode, stroke_use, "
-            "isotropy_defect)");
+            "isotropy_defect, max_deflection, focus_move_change, conditioning)");
 }
 
 TEST(ProblemLoaderErrorTest, BothOrNeitherDirection) {
@@ -683,10 +766,12 @@ TEST(ProblemLoaderErrorTest, BadWeightedSums) {
 // --- Errors: constraints ----------------------------------------------------------------------
 
 TEST(ProblemLoaderErrorTest, UnknownConstraintFamily) {
-  EXPECT_TRUE(Contains(error_of(kBase + "constraints:\n  - load\n  - resolutoin\n"),
-                       "p.yaml:10:5: constraints[2]: unknown constraint family 'resolutoin', did "
-                       "you mean 'resolution'? (families: resolution, load, stroke, joint_angle, "
-                       "clearance, conditioning, first_mode; or a metric bound"));
+  EXPECT_TRUE(Contains(
+      error_of(kBase + "constraints:\n  - load\n  - resolutoin\n"),
+      "p.yaml:10:5: constraints[2]: unknown constraint family 'resolutoin', did "
+      "you mean 'resolution'? (families: resolution, load, stroke, joint_angle, "
+      "clearance, conditioning, first_mode, deflection, correction, focus_move; or a metric "
+      "bound"));
   EXPECT_EQ(error_of(kBase + "constraints:\n  - max_force_per_weight\n"),
             "p.yaml:9:5: constraints[1]: max_force_per_weight is a metric, not a constraint "
             "family: bound it as {metric: max_force_per_weight, min: ..., max: ...}");
@@ -797,6 +882,27 @@ TEST_F(NeedsTest, FirstModeFamily) {
           in_design("payload.inertia (or payload.cylinder)"));
   EXPECT_EQ(error_with(kPayload, mode, "constraints: [first_mode]\n"),
             "p.yaml:8:15: constraints[1]: the first_mode constraint" + in_design("legs"));
+}
+
+TEST_F(NeedsTest, DeflectionFamilies) {
+  const std::string corrected =
+      "deflection: {source: rfi, basis: b, corrected: true, max: {x: 5 mm}}\n";
+  const std::string uncorrected = "deflection: {source: rfi, basis: b, max: {x: 100 um}}\n";
+  EXPECT_EQ(error_with(kFullDesign, corrected, "constraints: [deflection]\n"),
+            "p.yaml:8:15: constraints[1]: the deflection constraint" +
+                in_requirements("deflection (without corrected: true; a corrected one is the "
+                                "correction constraint)"));
+  EXPECT_EQ(error_with(kFullDesign, uncorrected, "constraints: [correction]\n"),
+            "p.yaml:8:15: constraints[1]: the correction constraint" +
+                in_requirements("deflection with corrected: true (an uncorrected one is the "
+                                "deflection constraint)"));
+  EXPECT_EQ(error_with(kLegsBlock, uncorrected, "constraints: [deflection]\n"),
+            "p.yaml:8:15: constraints[1]: the deflection constraint" + in_design("payload.mass"));
+  EXPECT_EQ(
+      error_with(kPayload, "", "constraints: [focus_move]\n"),
+      "p.yaml:8:15: constraints[1]: the focus_move constraint" + in_requirements("focus_move"));
+  EXPECT_EQ(error_with(kPayload, "", "constraints: [{metric: max_deflection, max: 1 mm}]\n"),
+            "p.yaml:8:24: constraints[1].metric: the metric max_deflection" + in_design("legs"));
 }
 
 TEST_F(NeedsTest, MetricsInTheObjectiveBoundsAndPareto) {

@@ -116,7 +116,7 @@ YAML::Node load_thing(const std::string& text) {
 
 const std::string kProblemKeyList =
     "name, description, design, requirements, parametrization, variables, objective, "
-    "constraints, pareto, solver";
+    "constraints, pareto, solver, deflection_measure";
 
 TEST(YamlDocumentTest, LoadMappingDocument) {
   const YAML::Node root = load_thing("name: x\nsolver: 2\n");

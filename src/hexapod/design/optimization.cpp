@@ -110,6 +110,7 @@ DesignEvaluation evaluate_design(const OptimizationInput& input, const std::vect
   for (const MetricInfo& info : metric_infos()) {
     ProblemSpec one;
     one.parametrization = input.spec.parametrization;
+    one.deflection = input.spec.deflection;
     one.objective.terms = {{info.metric, 1}};
     std::optional<double> value;
     try {
@@ -133,20 +134,26 @@ OptimizationResult optimize(const OptimizationInput& input,
   return optimize_from(input, true, progress);
 }
 
+OptimizationInput pareto_point_input(const OptimizationInput& input, double bound) {
+  if (!input.spec.pareto) throw std::invalid_argument("pareto_point_input: no sweep");
+  const Metric metric = input.spec.pareto->metric;
+  OptimizationInput point = input;
+  point.spec.pareto.reset();
+  MetricBound b{metric, std::nullopt, std::nullopt};
+  (metric_info(metric).aggregate == Aggregate::kMin ? b.min : b.max) = bound;
+  point.spec.metric_bounds.push_back(b);
+  return point;
+}
+
 std::vector<ParetoPoint> pareto_sweep(const OptimizationInput& input,
                                       const DesignProgressCallback& progress) {
   if (!input.spec.pareto) throw std::invalid_argument("pareto_sweep: the problem has no sweep");
   const ParetoSweep& sweep = *input.spec.pareto;
-  const bool lower_bound = metric_info(sweep.metric).aggregate == Aggregate::kMin;
   std::vector<ParetoPoint> points;
   OptimizationInput step = input;
   for (int k = 0; k < sweep.points; ++k) {
     const double bound = sweep.from + (sweep.to - sweep.from) * k / (sweep.points - 1);
-    step.spec = input.spec;
-    step.spec.pareto.reset();
-    MetricBound b{sweep.metric, std::nullopt, std::nullopt};
-    (lower_bound ? b.min : b.max) = bound;
-    step.spec.metric_bounds.push_back(b);
+    step.spec = pareto_point_input(input, bound).spec;
     // The first point starts from the problem's design, each next one from the last optimum.
     OptimizationResult result = optimize_from(step, false, progress);
     if (result.solve.best >= 0) step.design = result.optimum.design;

@@ -126,6 +126,10 @@ struct ParetoPoint {
   OptimizationResult result;
 };
 
+// The problem of one point of input.spec.pareto: the sweep removed, its metric bounded by `bound`
+// (SI) as the last metric bound; what a point's result is reported against.
+OptimizationInput pareto_point_input(const OptimizationInput& input, double bound);
+
 // The epsilon-constraint sweep of input.spec.pareto (which must be set).
 std::vector<ParetoPoint> pareto_sweep(const OptimizationInput& input,
                                       const DesignProgressCallback& progress = {});

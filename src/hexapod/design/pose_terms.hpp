@@ -4,6 +4,9 @@
 //   h_a        sum_j |(J_p^-1)_aj| per toleranced axis a, m/m or rad/m (allowed step, resolution)
 //   |F_i / w|  the worst over the orientations per leg (force per weight, load)
 //   f_k        the eigenfrequencies, Hz (frequency, first mode)
+//   V          the gravity deflection matrix at the plane, dx = V g (max deflection, deflection,
+//              correction), and the focus-move matrix V(moved) - V (focus-move change, focus move)
+//   kappa_2    of J_p diag(I, I / l) (conditioning, the metric and the constraint)
 // |x| inside h_a is smoothed as sqrt(x^2 + eps^2), eps = kAbsSmoothing, unless the setup is exact.
 #pragma once
 
@@ -13,6 +16,7 @@
 #include <vector>
 
 #include "hexapod/core/compliance.hpp"
+#include "hexapod/core/deflection.hpp"
 #include "hexapod/core/geometry.hpp"
 #include "hexapod/core/joint_angles.hpp"
 #include "hexapod/core/kinematics.hpp"
@@ -49,6 +53,22 @@ template <typename T>
 LegCompliance<T> cast_leg(const LegCompliance<double>& leg) {
   return {T(leg.modulus), T(leg.area), T(leg.axial_stiffness), T(leg.joint_compliance),
           T(leg.actuator_compliance)};
+}
+
+template <typename T>
+std::array<LegCompliance<T>, kLegs> cast_legs(
+    const std::array<LegCompliance<double>, kLegs>& legs) {
+  std::array<LegCompliance<T>, kLegs> cast;
+  for (int i = 0; i < kLegs; ++i) cast[i] = cast_leg<T>(legs[i]);
+  return cast;
+}
+
+template <typename T>
+bool all_finite(const DeflectionMatrix<T>& v) {
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 3; ++b)
+      if (!std::isfinite(value_of(v(a, b)))) return false;
+  return true;
 }
 
 }  // namespace detail
@@ -124,6 +144,50 @@ class PoseTerms {
     return worst_forces_ ? &*worst_forces_ : nullptr;
   }
 
+  // V = -w D_p diag(c) U^T (core/deflection.hpp) at this pose; null where J_cm is singular.
+  const DeflectionMatrix<T>* deflection() {
+    if (!deflection_ && inverted()) {
+      const Vec6<T> compliances =
+          leg_compliances(detail::cast_legs<T>(setup.legs), kinematics.legs.lengths);
+      // D_p from J_p's own LU, as the analysis computes it.
+      deflection_ = deflection_matrix<T>(kinematics.jacobian_p.inverse(), compliances,
+                                         kinematics.force_vectors(), T(setup.weight));
+    }
+    return deflection_ ? &*deflection_ : nullptr;
+  }
+
+  // V at the pose moved by the focus distance along the camera axis, less V here (the nominal
+  // pose); null where either is undefined.
+  const DeflectionMatrix<T>* focus_move_deflection() {
+    if (!focus_move_tried_) {
+      focus_move_tried_ = true;
+      const DeflectionMatrix<T>* here = deflection();
+      if (!here) return nullptr;
+      const Geometry<T>& g = design.geometry;
+      const DeflectionMatrix<T> moved =
+          deflection_matrix_at<T>(g, focus_moved_pose(g, setup.plane, T(setup.focus_distance)),
+                                  detail::cast_legs<T>(setup.legs), setup.plane, T(setup.weight));
+      if (detail::all_finite(moved)) focus_move_deflection_ = (moved - *here).eval();
+    }
+    return focus_move_deflection_ ? &*focus_move_deflection_ : nullptr;
+  }
+
+  // kappa_2(J_p diag(I, I / l)), from the eigenvalues of the Gram matrix; null where it is
+  // singular.
+  const T* condition() {
+    if (!condition_tried_) {
+      condition_tried_ = true;
+      using std::sqrt;
+      Mat6<T> j_h = kinematics.jacobian_p;
+      j_h.template rightCols<3>() /= design.condition_length;
+      Vec6<T> lambda;
+      if (pencil_eigenvalues<T>(Mat6<T>(j_h.transpose() * j_h), Mat6<T>::Identity(), &lambda) &&
+          value_of(lambda[0]) > 0)
+        condition_ = sqrt(lambda[5] / lambda[0]);
+    }
+    return condition_ ? &*condition_ : nullptr;
+  }
+
   // f_k = sqrt(lambda_k) / (2 pi), K_cm v = lambda M_cm v, k_i = 1 / c_i(L_i), ascending; null
   // where K_cm or M_cm is not positive definite.
   const Vec6<T>* frequencies() {
@@ -158,7 +222,9 @@ class PoseTerms {
 
   std::optional<bool> inverted_;
   std::optional<Vec6<T>> sensitivities_, worst_forces_, frequencies_;
-  bool frequencies_tried_ = false;
+  std::optional<DeflectionMatrix<T>> deflection_, focus_move_deflection_;
+  std::optional<T> condition_;
+  bool frequencies_tried_ = false, focus_move_tried_ = false, condition_tried_ = false;
 };
 
 }  // namespace hexapod

@@ -13,11 +13,16 @@
 //   stroke_use            max over legs and range poses of the leg-length change over its limit
 //   isotropy_defect       || J_t^T J_t / 2 - I ||_F^2, J_t the translation columns of J: zero for
 //                         legs along three mutually orthogonal directions (the cube arrangement)
+//   max_deflection        the worst gravity deflection of the plane over the orientations, as the
+//                         problem's DeflectionMeasure takes it (nominal pose), um or arcsec
+//   focus_move_change     the worst change of that deflection for the focus move, um or arcsec
+//   conditioning          max over the range poses of kappa_2 of the scaled Jacobian
 // clang-format on
 // A max-type metric can only be minimized, a min-type one only maximized (the epigraph form of
 // design/design_nlp.hpp needs it); isotropy_defect is minimized.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -27,7 +32,16 @@
 
 namespace hexapod {
 
-enum class Metric { kMaxForcePerWeight, kAllowedStep, kFirstMode, kStrokeUse, kIsotropyDefect };
+enum class Metric {
+  kMaxForcePerWeight,
+  kAllowedStep,
+  kFirstMode,
+  kStrokeUse,
+  kIsotropyDefect,
+  kMaxDeflection,
+  kFocusMoveChange,
+  kConditioning
+};
 enum class Aggregate { kMax, kMin };
 
 struct MetricInfo {
@@ -44,6 +58,25 @@ const MetricInfo& metric_info(Metric m);
 // The position of a metric in metric_infos().
 std::size_t metric_index(Metric m);
 
+// What max_deflection and focus_move_change take of the deflection dx = V g (core/deflection.hpp)
+// over the orientations: per-axis weights (max_k w_k |dx_k|, the axes all translations or all
+// rotations), or the length of the lateral pair (x, y) or the tilt pair (theta_x, theta_y);
+// max_deflection from the alignment orientation of the requirement set's deflection block (the
+// zenith without one) unless absolute. The focus-move change is absolute, as `check` takes it.
+enum class DeflectionAxes { kLateral, kTilt, kWeighted };
+struct DeflectionMeasure {
+  DeflectionAxes axes = DeflectionAxes::kLateral;
+  std::array<double, 6> weights{};  // kWeighted, per axis; 0 leaves the axis out
+  bool absolute = false;
+  bool rotational() const;
+};
+
+struct ProblemSpec;
+// Whether max_deflection or focus_move_change is in the objective, a bound or the sweep.
+bool uses_deflection_measure(const ProblemSpec& spec);
+// metric_info with the display unit of the problem's measure: arcsec for a rotational one.
+MetricInfo metric_info(const ProblemSpec& spec, Metric m);
+
 // The constraint families, named as the check rows they keep (analysis/check.hpp); each needs a
 // requirement block (and design data) that the loader checks for; each is one entry of
 // term_families.hpp (its name, needs, bounds and pieces).
@@ -55,6 +88,9 @@ std::size_t metric_index(Metric m);
 //   clearance    every leg gap >= the minimum at every range pose   clearance, range_of_motion
 //   conditioning kappa_2 <= the maximum at every range pose         conditioning
 //   first_mode   every eigenfrequency >= the minimum                first_mode, mass, inertia, legs
+//   deflection   |gravity deflection from the alignment| <= limit  deflection, mass, legs
+//   correction   the same for a corrected deflection (the range)   deflection (corrected), ...
+//   focus_move   |change of the deflection for the move| <= limit  focus_move, mass, legs
 // clang-format on
 // The range poses are the corners of the required box and the nominal pose; the final design is
 // re-checked on the full sample by `check` (analysis/check.hpp).
@@ -65,7 +101,10 @@ enum class ConstraintFamily {
   kJointAngle,
   kClearance,
   kConditioning,
-  kFirstMode
+  kFirstMode,
+  kDeflection,
+  kCorrection,
+  kFocusMove
 };
 const char* constraint_family_name(ConstraintFamily f);
 bool constraint_family_from_name(const std::string& name, ConstraintFamily* f);
@@ -109,6 +148,7 @@ struct ProblemSpec {
   std::vector<ConstraintFamily> constraints;
   std::vector<MetricBound> metric_bounds;
   std::optional<ParetoSweep> pareto;
+  DeflectionMeasure deflection;  // what max_deflection and focus_move_change measure
 };
 
 }  // namespace hexapod

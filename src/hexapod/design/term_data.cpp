@@ -24,6 +24,12 @@ const char* term_datum_name(TermDatum d) {
       return "conditioning";
     case TermDatum::kFirstMode:
       return "first_mode";
+    case TermDatum::kUncorrectedDeflection:
+      return "deflection (without corrected: true; a corrected one is the correction constraint)";
+    case TermDatum::kCorrectedDeflection:
+      return "deflection with corrected: true (an uncorrected one is the deflection constraint)";
+    case TermDatum::kFocusMove:
+      return "focus_move";
     case TermDatum::kPayloadMass:
       return "payload.mass";
     case TermDatum::kPayloadInertia:
@@ -58,6 +64,12 @@ bool is_given(TermDatum d, const Design& design, const Requirements& r) {
       return r.conditioning.has_value();
     case TermDatum::kFirstMode:
       return r.first_mode.has_value();
+    case TermDatum::kUncorrectedDeflection:
+      return r.deflection && !r.deflection->corrected;
+    case TermDatum::kCorrectedDeflection:
+      return r.deflection && r.deflection->corrected;
+    case TermDatum::kFocusMove:
+      return r.focus_move.has_value();
     case TermDatum::kPayloadMass:
       return design.payload.mass.has_value();
     case TermDatum::kPayloadInertia:

@@ -18,6 +18,9 @@ enum class TermDatum {
   kClearance,
   kConditioning,
   kFirstMode,
+  kUncorrectedDeflection,
+  kCorrectedDeflection,
+  kFocusMove,
   // The design.
   kPayloadMass,
   kPayloadInertia,

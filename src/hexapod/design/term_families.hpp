@@ -8,6 +8,7 @@
 
 #include "hexapod/analysis/elastic.hpp"
 #include "hexapod/core/units.hpp"
+#include "hexapod/design/deflection_pieces.hpp"
 #include "hexapod/design/term_family.hpp"
 #include "hexapod/design/term_labels.hpp"
 #include "hexapod/design/term_pieces.hpp"
@@ -34,6 +35,27 @@ inline void take_dynamics(const Design& d, const Requirements&, TermSetup* s) {
   s->mass = *d.payload.mass;
   s->inertia_cm = payload_inertia(d)->first;
   s->legs = *d.legs;
+}
+
+// The payload's weight and the legs' compliances: what a gravity deflection needs.
+inline void take_elastic(const Design& d, const Requirements&, TermSetup* s) {
+  s->weight = *d.payload.mass * units::kStandardGravity;
+  s->legs = *d.legs;
+}
+
+inline void take_deflection_limits(const Design& d, const Requirements& r, TermSetup* s) {
+  take_elastic(d, r, s);
+  s->deflection_limit = deflection_limits(r);
+}
+
+inline void take_focus_move(const Design& d, const Requirements& r, TermSetup* s) {
+  take_elastic(d, r, s);
+  if (r.focus_move) s->focus_distance = r.focus_move->distance;
+  s->focus_limit = focus_move_limits(r);
+}
+
+inline void take_condition_length(const Design&, const Requirements& r, TermSetup* s) {
+  if (r.conditioning) s->condition_length = r.conditioning->length_scale;
 }
 
 }  // namespace detail
@@ -188,6 +210,60 @@ const std::array<TermFamily<T>, kTermGroups>& term_families() {
            },
        .label = mode_label,
        .evaluate = first_mode_pieces<T>},
+      {.group = TermGroup::kMaxDeflection,
+       .name = metric_info(Metric::kMaxDeflection).name,
+       .metric = Metric::kMaxDeflection,
+       .needs = {D::kPayloadMass, D::kLegs},
+       .poses = TermPoses::kNominal,
+       .fill = detail::take_elastic,
+       .bounds = nullptr,
+       .label = measure_label,
+       .evaluate = max_deflection_pieces<T>},
+      {.group = TermGroup::kFocusMoveChange,
+       .name = metric_info(Metric::kFocusMoveChange).name,
+       .metric = Metric::kFocusMoveChange,
+       .needs = {D::kPayloadMass, D::kLegs},
+       .poses = TermPoses::kNominal,
+       .fill = detail::take_focus_move,
+       .bounds = nullptr,
+       .label = measure_label,
+       .evaluate = focus_move_change_pieces<T>},
+      {.group = TermGroup::kConditionNumber,
+       .name = metric_info(Metric::kConditioning).name,
+       .metric = Metric::kConditioning,
+       .needs = {},
+       .poses = TermPoses::kEvery,
+       .fill = detail::take_condition_length,
+       .bounds = nullptr,
+       .label = pose_only_label,
+       .evaluate = condition_number_pieces<T>},
+      {.group = TermGroup::kDeflection,
+       .name = "deflection",
+       .constraint = ConstraintFamily::kDeflection,
+       .needs = {D::kUncorrectedDeflection, D::kPayloadMass, D::kLegs},
+       .poses = TermPoses::kNominal,
+       .fill = detail::take_deflection_limits,
+       .bounds = detail::at_most_one,
+       .label = deflection_label,
+       .evaluate = deflection_limit_pieces<T>},
+      {.group = TermGroup::kCorrection,
+       .name = "correction",
+       .constraint = ConstraintFamily::kCorrection,
+       .needs = {D::kCorrectedDeflection, D::kPayloadMass, D::kLegs},
+       .poses = TermPoses::kNominal,
+       .fill = detail::take_deflection_limits,
+       .bounds = detail::at_most_one,
+       .label = deflection_label,
+       .evaluate = deflection_limit_pieces<T>},
+      {.group = TermGroup::kFocusMove,
+       .name = "focus_move",
+       .constraint = ConstraintFamily::kFocusMove,
+       .needs = {D::kFocusMove, D::kPayloadMass, D::kLegs},
+       .poses = TermPoses::kNominal,
+       .fill = detail::take_focus_move,
+       .bounds = detail::at_most_one,
+       .label = focus_move_label,
+       .evaluate = focus_move_pieces<T>},
   }};
   return families;
 }

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "hexapod/analysis/analysis.hpp"
+#include "hexapod/core/deflection_worst.hpp"
 
 namespace hexapod {
 namespace {
@@ -14,6 +15,19 @@ std::vector<int> toleranced_axes(const TermSetup& s) {
   for (int a = 0; a < 6; ++a)
     if (s.half_width[a]) axes.push_back(a);
   return axes;
+}
+
+// "x, positive": piece q of two per axis that `axes` selects.
+template <typename Selected>
+std::string signed_axis_label(Selected selected, int q) {
+  int axis = 0;
+  for (int seen = -1; axis < 6; ++axis)
+    if (selected(axis) && ++seen == q / 2) break;
+  return std::string(kAxisNames[axis]) + (q % 2 == 0 ? ", positive" : ", negative");
+}
+
+std::string limited_axis_label(const AxisValues& limit, int q) {
+  return signed_axis_label([&](int k) { return limit[k].has_value(); }, q);
 }
 
 }  // namespace
@@ -55,6 +69,22 @@ std::string leg_pair_pose_label(const TermSetup&, int q) {
 std::string stroke_use_label(const TermSetup&, int q) {
   return leg((q % 12) / 2) + (q % 2 == 0 ? " extending, " : " retracting, ") +
          pose_label(q / 12 + 1);
+}
+
+std::string measure_label(const TermSetup& s, int q) {
+  if (s.measure.axes == DeflectionAxes::kWeighted)
+    return signed_axis_label([&](int k) { return s.measure.weights[k] != 0; }, q);
+  const std::string pair = s.measure.axes == DeflectionAxes::kTilt ? "tilt" : "lateral";
+  if (q == kPairSamples) return pair + ", worst direction";
+  return pair + ", " + std::to_string(q * 360 / kPairSamples) + " deg";
+}
+
+std::string deflection_label(const TermSetup& s, int q) {
+  return limited_axis_label(s.deflection_limit, q);
+}
+
+std::string focus_move_label(const TermSetup& s, int q) {
+  return limited_axis_label(s.focus_limit, q);
 }
 
 }  // namespace hexapod

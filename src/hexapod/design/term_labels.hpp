@@ -21,6 +21,9 @@ std::string leg_pose_label(const TermSetup& s, int q);       // 6 per pose:     
 std::string joint_pose_label(const TermSetup& s, int q);     // 12 per pose:    "leg 2 base joint, corner 3"
 std::string leg_pair_pose_label(const TermSetup& s, int q);  // 15 per pose:    "legs 1-2, corner 3"
 std::string stroke_use_label(const TermSetup& s, int q);     // 12 per corner:  "leg 2 extending, corner 3"
+std::string measure_label(const TermSetup& s, int q);        // the measure:    "x, positive", "lateral, 40 deg", "lateral, worst"
+std::string deflection_label(const TermSetup& s, int q);     // 2 per limited axis: "theta_x, negative"
+std::string focus_move_label(const TermSetup& s, int q);     // 2 per limited axis: "z, positive"
 // clang-format on
 
 }  // namespace hexapod

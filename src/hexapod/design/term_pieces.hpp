@@ -142,17 +142,21 @@ bool clearance_pieces(PoseTerms<T>& pose, std::vector<T>* out) {
   return true;
 }
 
-// kappa_2(J_p diag(I, I / l)) / max <= 1, from the eigenvalues of the Gram matrix.
+// kappa_2 / max <= 1.
 template <typename T>
 bool conditioning_pieces(PoseTerms<T>& pose, std::vector<T>* out) {
-  using std::sqrt;
-  Mat6<T> j_h = pose.kinematics.jacobian_p;
-  j_h.template rightCols<3>() /= pose.design.condition_length;
-  Vec6<T> lambda;
-  if (!pencil_eigenvalues<T>(Mat6<T>(j_h.transpose() * j_h), Mat6<T>::Identity(), &lambda))
-    return false;
-  if (!(value_of(lambda[0]) > 0)) return false;
-  out->push_back(sqrt(lambda[5] / lambda[0]) / T(pose.setup.max_condition));
+  const T* kappa = pose.condition();
+  if (!kappa) return false;
+  out->push_back(*kappa / T(pose.setup.max_condition));
+  return true;
+}
+
+// kappa_2 itself (the metric).
+template <typename T>
+bool condition_number_pieces(PoseTerms<T>& pose, std::vector<T>* out) {
+  const T* kappa = pose.condition();
+  if (!kappa) return false;
+  out->push_back(*kappa);
   return true;
 }
 

@@ -14,6 +14,10 @@ TermSetup term_setup(const ProblemSpec& spec, const Design& design,
   s.parametrization = spec.parametrization;
   s.plane = requirements.plane;
   s.orientations = requirements.orientations.range;
+  s.measure = spec.deflection;
+  if (requirements.deflection)
+    s.aligned_gravity = gravity_direction(requirements.deflection->aligned_theta,
+                                          requirements.deflection->aligned_gamma);
   s.displacements.push_back(Vec6<double>::Zero());
   if (requirements.range_of_motion) {
     int corners = 0, axis_ends = 0;

@@ -32,8 +32,14 @@ enum class TermGroup {
   kClearance,       // constraint, 15 per pose
   kConditioning,    // constraint, 1 per pose
   kFirstMode,       // constraint, 6
+  kMaxDeflection,   // metric max_deflection, m or rad: the measure's pieces (deflection_pieces.hpp)
+  kFocusMoveChange,  // metric focus_move_change, m or rad: the same for the focus-move matrix
+  kConditionNumber,  // metric conditioning, 1 per pose
+  kDeflection,       // constraint, 2 per limited axis
+  kCorrection,       // constraint, 2 per limited axis
+  kFocusMove,        // constraint, 2 per limited axis
 };
-inline constexpr int kTermGroups = 12;
+inline constexpr int kTermGroups = 18;
 
 // What stays fixed while the design values change: the parametrisation and the requirements'
 // numbers (SI). A group is computed only when `wanted`; each group's entry fills its part.
@@ -45,7 +51,7 @@ struct TermSetup {
   std::array<bool, kTermGroups> wanted{};
   AxisValues half_width;                    // tolerances (allowed step, resolution)
   double step = 0;                          // S_L, m (resolution)
-  double weight = 0;                        // payload weight, N (load)
+  double weight = 0;                        // payload weight, N (load, deflection)
   double load_rating = 0;                   // N
   std::optional<StrokeRequirement> stroke;  // stroke, stroke use
   double cone_half_angle = 0;               // rad
@@ -53,12 +59,19 @@ struct TermSetup {
   std::array<double, kLegs> leg_diameter{};  // m (clearance)
   double min_gap = 0;                        // m
   double max_condition = 0;
-  std::optional<double> condition_length;          // m; unset: the mean joint distance
-  double mass = 0;                                 // kg (frequencies)
-  Mat3<double> inertia_cm = Mat3<double>::Zero();  // kg m^2, base frame
-  std::array<LegCompliance<double>, kLegs> legs{};
-  double min_frequency = 0;  // Hz
-  bool exact = false;        // |x| exactly (re-evaluation), not smoothed (optimization)
+  std::optional<double> condition_length;           // m; unset: the mean joint distance
+  double mass = 0;                                  // kg (frequencies)
+  Mat3<double> inertia_cm = Mat3<double>::Zero();   // kg m^2, base frame
+  std::array<LegCompliance<double>, kLegs> legs{};  // frequencies, deflection
+  double min_frequency = 0;                         // Hz
+  DeflectionMeasure measure;                        // max_deflection, focus_move_change
+  // The gravity direction at the alignment orientation (the zenith unless the requirement set's
+  // deflection block says otherwise), base frame.
+  Vec3<double> aligned_gravity{0, 0, -1};
+  AxisValues deflection_limit;    // m or rad per axis (deflection, correction)
+  double focus_distance = 0.010;  // m (the requirement set's focus move, else the note's 10 mm)
+  AxisValues focus_limit;         // m or rad per axis (focus_move)
+  bool exact = false;             // |x| exactly (re-evaluation), not smoothed (optimization)
 };
 
 template <typename T>

@@ -24,8 +24,8 @@ inline constexpr std::string_view kRequirementKeys[] = {
     "actuator",     "range_of_motion", "stroke",     "joint_cone",   "clearance",
     "conditioning", "deflection",      "focus_move", "first_mode"};
 inline constexpr std::string_view kProblemKeys[] = {
-    "name",      "description", "design",      "requirements", "parametrization",
-    "variables", "objective",   "constraints", "pareto",       "solver"};
+    "name",      "description", "design", "requirements", "parametrization",   "variables",
+    "objective", "constraints", "pareto", "solver",       "deflection_measure"};
 
 inline constexpr std::string_view kTargetSurveyKeys[] = {"platform_targets", "base_targets"};
 

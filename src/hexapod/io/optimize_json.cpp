@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "hexapod/analysis/analysis.hpp"
 #include "hexapod/design/parametrization.hpp"
 #include "hexapod/io/check_report.hpp"
 #include "hexapod/io/run_provenance.hpp"
@@ -17,6 +18,19 @@ nlohmann::json optional_value(const std::optional<double>& value) {
   return value ? finite_or_null(*value) : nlohmann::json(nullptr);
 }
 
+// What max_deflection and focus_move_change measure: "lateral", "tilt" or {axis: weight}.
+nlohmann::json measure_entry(const DeflectionMeasure& m) {
+  nlohmann::json axes;
+  if (m.axes == DeflectionAxes::kWeighted) {
+    axes = nlohmann::json::object();
+    for (int k = 0; k < 6; ++k)
+      if (m.weights[k] != 0) axes[kAxisNames[k]] = m.weights[k];
+  } else {
+    axes = m.axes == DeflectionAxes::kTilt ? "tilt" : "lateral";
+  }
+  return {{"axes", axes}, {"absolute", m.absolute}};
+}
+
 nlohmann::json problem_entry(const LoadedProblem& problem, const OptimizeContext& context) {
   nlohmann::json overrides = nlohmann::json::array();
   for (const Override& o : problem.design_overrides) overrides.push_back(o.text);
@@ -24,7 +38,8 @@ nlohmann::json problem_entry(const LoadedProblem& problem, const OptimizeContext
           {"file", context.problem_origin},
           {"design", context.design_origin},
           {"design_overrides", overrides},
-          {"requirements", context.requirements_origin}};
+          {"requirements", context.requirements_origin},
+          {"deflection_measure", measure_entry(problem.spec.deflection)}};
 }
 
 nlohmann::json solver_entry(const SolveResult& solve) {
@@ -59,14 +74,14 @@ nlohmann::json result_entry(const LoadedProblem& problem, const OptimizationInpu
                          {"optimum", result.optimum.values.at(k)}});
   }
   nlohmann::json metrics = nlohmann::json::array();
-  const std::vector<MetricInfo>& infos = metric_infos();
-  for (std::size_t m = 0; m < infos.size(); ++m) {
+  for (std::size_t m = 0; m < metric_infos().size(); ++m) {
+    const MetricInfo info = metric_info(input.spec, metric_infos()[m].metric);
     const auto value = [&](const DesignEvaluation& e) {
       return m < e.metrics.size() ? optional_value(e.metrics[m]) : nlohmann::json(nullptr);
     };
-    metrics.push_back({{"name", infos[m].name},
-                       {"display_unit_si", infos[m].unit_si},
-                       {"display_unit", infos[m].unit},
+    metrics.push_back({{"name", info.name},
+                       {"display_unit_si", info.unit_si},
+                       {"display_unit", info.unit},
                        {"start", value(result.start)},
                        {"optimum", value(result.optimum)}});
   }
@@ -102,7 +117,7 @@ nlohmann::json pareto_json(const LoadedProblem& problem, const OptimizationInput
   nlohmann::json list = nlohmann::json::array();
   for (const ParetoPoint& p : points) {
     nlohmann::json point = {{"bound", p.bound}};
-    point.update(result_entry(problem, input, p.result, context));
+    point.update(result_entry(problem, pareto_point_input(input, p.bound), p.result, context));
     list.push_back(point);
   }
   return {{"problem", problem_entry(problem, context)},

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "hexapod/analysis/analysis.hpp"
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/check_row_text.hpp"
 #include "hexapod/io/format.hpp"
@@ -48,6 +49,31 @@ std::string objective_words(const OptimizationInput& input) {
     if (terms.size() > 1) words += " / start";
   }
   return words;
+}
+
+// "the lateral deflection |(x, y)|, from the alignment orientation": what max_deflection and
+// focus_move_change measure (the focus-move change is absolute).
+std::string measure_words(const OptimizationInput& input) {
+  const DeflectionMeasure& m = input.spec.deflection;
+  std::string words;
+  if (m.axes == DeflectionAxes::kWeighted) {
+    for (int k = 0; k < 6; ++k) {
+      if (m.weights[k] == 0) continue;
+      words += std::string(words.empty() ? "" : ", ") +
+               (m.weights[k] == 1 ? "" : significant(m.weights[k], 4) + " ") + "|" + kAxisNames[k] +
+               "|";
+    }
+    words = "the largest of " + words;
+  } else {
+    words = m.axes == DeflectionAxes::kTilt ? "the tilt |(theta_x, theta_y)|"
+                                            : "the lateral deflection |(x, y)|";
+  }
+  if (m.absolute) return words + ", absolute";
+  const Requirements& r = input.requirements;
+  const double theta = r.deflection ? r.deflection->aligned_theta : 0;
+  const double gamma = r.deflection ? r.deflection->aligned_gamma : 0;
+  return words + ", from the alignment orientation (theta " + fixed(theta / units::kDeg, 1) +
+         " deg, gamma " + fixed(gamma / units::kDeg, 1) + " deg)";
 }
 
 // The solver's own words (its status, the best start) only when verbose.
@@ -107,7 +133,7 @@ std::vector<std::string> violation_words(const OptimizationInput& input,
   }
   for (const int b : r.violations.metric_bounds) {
     const MetricBound& bound = input.spec.metric_bounds[b];
-    const MetricInfo& info = metric_info(bound.metric);
+    const MetricInfo info = metric_info(input.spec, bound.metric);
     const std::optional<double>& value = r.optimum.metrics[metric_index(bound.metric)];
     std::string text = std::string(info.name) + " " + metric_text(info, value);
     if (bound.min) text += ", required >= " + metric_text(info, bound.min);
@@ -176,7 +202,7 @@ Table variable_table(const OptimizationInput& input, const OptimizationResult& r
 Table metric_table(const OptimizationInput& input, const OptimizationResult& r) {
   Table t{{{"metric", "start", "optimum", "change", ""}}};
   for (std::size_t k = 0; k < metric_infos().size(); ++k) {
-    const MetricInfo& info = metric_infos()[k];
+    const MetricInfo info = metric_info(input.spec, metric_infos()[k].metric);
     if (!r.start.metrics[k] && !r.optimum.metrics[k]) continue;
     t.rows.push_back({info.name, metric_text(info, r.start.metrics[k]),
                       metric_text(info, r.optimum.metrics[k]),
@@ -272,7 +298,7 @@ std::string progress_line(const OptimizationInput& input, const DesignProgress& 
   if (verbose) out << "start " << p.solver.start + 1 << "/" << p.solver.starts << "  ";
   out << "iteration " << p.solver.iteration << ": ";
   if (p.metric) {
-    const MetricInfo& info = metric_info(input.spec.objective.terms.front().metric);
+    const MetricInfo info = metric_info(input.spec, input.spec.objective.terms.front().metric);
     out << info.name << " " << metric_text(info, p.metric);
   } else {
     out << "weighted objective " << fixed(p.solver.objective, 4) << " (each metric 1 at the start)";
@@ -295,6 +321,9 @@ std::string optimize_text(const OptimizationInput& input, const OptimizationResu
       << provenance_text(context.provenance, "") << wrapped("start: " + input.design.name, "")
       << wrapped("requirement set: " + input.requirements.name, "")
       << "objective: " << objective_words(input) << "\n"
+      << (uses_deflection_measure(input.spec)
+              ? wrapped("deflection measure: " + measure_words(input), "")
+              : std::string())
       << wrapped("solver: " + solver_words(input, r, context.verbose), "") << "\n"
       << variable_table(input, r).text() << "\n"
       << metric_table(input, r).text() << "\n"
@@ -373,13 +402,17 @@ std::string optimize_markdown(const OptimizationInput& input, const Optimization
 std::string pareto_text(const OptimizationInput& input, const std::vector<ParetoPoint>& points,
                         const OptimizeContext& context) {
   const ParetoSweep& sweep = *input.spec.pareto;
-  const MetricInfo& swept = metric_info(sweep.metric);
-  const MetricInfo& objective = metric_info(input.spec.objective.terms.front().metric);
+  const MetricInfo swept = metric_info(input.spec, sweep.metric);
+  const MetricInfo objective = metric_info(input.spec, input.spec.objective.terms.front().metric);
   std::ostringstream out;
   out << wrapped("hexapod optimize: " + context.problem_name, "")
       << provenance_text(context.provenance, "") << "Pareto sweep: " << objective_words(input)
       << " with " << swept.name << (swept.aggregate == Aggregate::kMin ? " >= " : " <= ")
-      << "each bound\n\n";
+      << "each bound\n"
+      << (uses_deflection_measure(input.spec)
+              ? wrapped("deflection measure: " + measure_words(input), "")
+              : std::string())
+      << "\n";
   Table t{{{"bound", objective.name, swept.name, "converged", "feasible", "check"}}};
   for (const ParetoPoint& p : points) {
     t.rows.push_back(
@@ -394,8 +427,8 @@ std::string pareto_text(const OptimizationInput& input, const std::vector<Pareto
 }
 
 std::string pareto_csv(const OptimizationInput& input, const std::vector<ParetoPoint>& points) {
-  const MetricInfo& swept = metric_info(input.spec.pareto->metric);
-  const MetricInfo& objective = metric_info(input.spec.objective.terms.front().metric);
+  const MetricInfo swept = metric_info(input.spec, input.spec.pareto->metric);
+  const MetricInfo objective = metric_info(input.spec, input.spec.objective.terms.front().metric);
   const auto column = [](const MetricInfo& info) {
     return std::string(info.name) + (std::string(info.unit).empty() ? "" : "_") + info.unit;
   };
@@ -420,8 +453,8 @@ std::string pareto_csv(const OptimizationInput& input, const std::vector<ParetoP
 
 Figure pareto_figure(const OptimizationInput& input, const std::vector<ParetoPoint>& points,
                      const FigureDesign& design) {
-  const MetricInfo& swept = metric_info(input.spec.pareto->metric);
-  const MetricInfo& objective = metric_info(input.spec.objective.terms.front().metric);
+  const MetricInfo swept = metric_info(input.spec, input.spec.pareto->metric);
+  const MetricInfo objective = metric_info(input.spec, input.spec.objective.terms.front().metric);
   const auto label = [](const MetricInfo& info) {
     return std::string(info.name) + (std::string(info.unit).empty() ? "" : " (") + info.unit +
            (std::string(info.unit).empty() ? "" : ")");

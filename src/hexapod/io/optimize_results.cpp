@@ -64,12 +64,13 @@ void write_pareto_results(OutputDirectory& dir, const LoadedProblem& problem,
   dir.write("pareto.txt", text);
   for (std::size_t k = 0; k < points.size(); ++k) {
     const std::string name = "pareto-" + std::to_string(k + 1);
+    const OptimizationInput point = pareto_point_input(input, points[k].bound);
     dir.write(name + ".yaml", optimized_design_yaml(
                                   problem, points[k].result.optimum,
                                   "Pareto point " + std::to_string(k + 1) + ": " +
-                                      optimized_design_line(input, points[k].result, problem.path),
+                                      optimized_design_line(point, points[k].result, problem.path),
                                   context));
-    dir.write(name + ".txt", optimize_text(input, points[k].result, context));
+    dir.write(name + ".txt", optimize_text(point, points[k].result, context));
   }
   dir.write("report.md", "# " + problem.spec.name + "\n\n" +
                              provenance_markdown(context.provenance) + "```\n" + text + "```\n\n" +

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hexapod/analysis/analysis.hpp"
 #include "hexapod/core/units.hpp"
 #include "hexapod/design/term_family.hpp"
 #include "hexapod/io/design_loader.hpp"
@@ -36,7 +37,9 @@ constexpr std::string_view kSolverKeys[] = {
 constexpr std::string_view kPositiveVariables[] = {"motion_ring_radius", "fixed_ring_radius",
                                                    "plate_separation", "joint_plane_separation"};
 
-constexpr ConstraintFamily kLastFamily = ConstraintFamily::kFirstMode;
+constexpr ConstraintFamily kLastFamily = ConstraintFamily::kFocusMove;
+constexpr std::string_view kMeasureKeys[] = {"axes", "absolute"};
+constexpr std::string_view kPairMeasures[] = {"lateral", "tilt"};  // DeflectionAxes
 constexpr Algorithm kLastAlgorithm = Algorithm::kIsres;
 
 std::vector<std::string_view> metric_names() {
@@ -111,11 +114,12 @@ int read_int(const Document& doc, const Value& value, int min, int max) {
   return static_cast<int>(read_integer(doc, value, min, max));
 }
 
-// The dimension of a metric's values in files, from its display unit.
-Dimension metric_dimension(Metric m) {
-  const std::string_view unit = metric_info(m).unit;
+// The dimension of a metric's values in files, from its display unit in the problem.
+Dimension metric_dimension(const ProblemSpec& spec, Metric m) {
+  const std::string_view unit = metric_info(spec, m).unit;
   if (unit.empty()) return Dimension::kDimensionless;
   if (unit == "um") return Dimension::kLength;
+  if (unit == "arcsec") return Dimension::kAngle;
   if (unit == "Hz") return Dimension::kFrequency;
   throw std::logic_error("metric_dimension: no dimension for the unit '" + std::string(unit) + "'");
 }
@@ -261,6 +265,55 @@ Objective read_objective(const Document& doc, const Value& value, const LoadedPr
   return objective;
 }
 
+// axes: lateral, tilt, one axis or {axis: weight, ...} (one kind); absolute: true or false.
+DeflectionMeasure read_deflection_measure(const Document& doc, const Value& value) {
+  const Mapping map(doc, value);
+  map.check_known(kMeasureKeys);
+  DeflectionMeasure measure;
+  const std::vector<std::string_view> axis_names(std::begin(kAxisNames), std::end(kAxisNames));
+  if (const std::optional<Value> axes = map.optional("axes")) {
+    if (axes->node.IsMap()) {
+      measure.axes = DeflectionAxes::kWeighted;
+      const Mapping weights(doc, *axes);
+      if (weights.entries().empty())
+        doc.fail(axes->place, "give at least one axis weight (" + join(axis_names) + ")");
+      for (const Mapping::Entry& entry : weights.entries()) {
+        const auto found = std::find(axis_names.begin(), axis_names.end(), entry.key);
+        if (found == axis_names.end())
+          doc.fail({entry.value.place.path, entry.key_mark},
+                   "unknown axis " + quote_value(entry.key) + did_you_mean(entry.key, axis_names) +
+                       " (axes: " + join(axis_names) + ")");
+        const double weight = read_quantity(doc, entry.value, Dimension::kDimensionless);
+        if (!(weight > 0))
+          doc.fail(entry.value.place,
+                   "a weight must be positive, got " + describe(entry.value.node));
+        measure.weights[found - axis_names.begin()] = weight;
+      }
+      bool translation = false, rotation = false;
+      for (int k = 0; k < 6; ++k) (k < 3 ? translation : rotation) |= measure.weights[k] != 0;
+      if (translation && rotation)
+        doc.fail(axes->place,
+                 "the weights mix translations (x, y, z) and rotations (theta_x, theta_y, "
+                 "theta_z), whose deflections have different units: weight one kind");
+    } else {
+      const std::string text = read_text(doc, *axes);
+      const auto axis = std::find(axis_names.begin(), axis_names.end(), text);
+      if (axis != axis_names.end()) {
+        measure.axes = DeflectionAxes::kWeighted;
+        measure.weights[axis - axis_names.begin()] = 1;
+      } else {
+        std::vector<std::string_view> names(std::begin(kPairMeasures), std::end(kPairMeasures));
+        names.insert(names.end(), axis_names.begin(), axis_names.end());
+        measure.axes = static_cast<DeflectionAxes>(read_name(
+            doc, *axes, names, "deflection axes", "lateral, tilt, an axis or {axis: weight}"));
+      }
+    }
+  }
+  if (const std::optional<Value> absolute = map.optional("absolute"))
+    measure.absolute = read_bool(doc, *absolute);
+  return measure;
+}
+
 MetricBound read_metric_bound(const Document& doc, const Value& value,
                               const LoadedProblem& problem) {
   const Mapping map(doc, value);
@@ -268,7 +321,7 @@ MetricBound read_metric_bound(const Document& doc, const Value& value,
   const Value metric_value = map.required("metric");
   MetricBound bound{read_metric(doc, metric_value), std::nullopt, std::nullopt};
   check_needs(doc, metric_value.place, problem, term_family(bound.metric));
-  const Dimension dimension = metric_dimension(bound.metric);
+  const Dimension dimension = metric_dimension(problem.spec, bound.metric);
   const std::optional<Value> min = map.optional("min");
   const std::optional<Value> max = map.optional("max");
   if (!min && !max) doc.fail(value.place, "missing required key 'min' (or max, or both)");
@@ -335,7 +388,7 @@ ParetoSweep read_pareto(const Document& doc, const Value& value, const LoadedPro
                name + " is bounded in constraints: the sweep sets its bound, leave that out");
   }
   check_needs(doc, metric_value.place, problem, term_family(sweep.metric));
-  const Dimension dimension = metric_dimension(sweep.metric);
+  const Dimension dimension = metric_dimension(problem.spec, sweep.metric);
   sweep.from = read_quantity(doc, map.required("from"), dimension);
   const Value to = map.required("to");
   sweep.to = read_quantity(doc, to, dimension);
@@ -445,11 +498,18 @@ LoadedProblem read_problem(const Document& doc, const YAML::Node& root, const st
   spec.variables =
       read_variables(doc, top.required("variables"), spec.parametrization, &problem.start_values);
 
+  const std::optional<Value> measure = top.optional("deflection_measure");
+  if (measure) spec.deflection = read_deflection_measure(doc, *measure);
   spec.objective = read_objective(doc, top.required("objective"), problem);
   if (const std::optional<Value> constraints = top.optional("constraints"))
     read_constraints(doc, *constraints, problem, &spec);
   if (const std::optional<Value> pareto = top.optional("pareto"))
     spec.pareto = read_pareto(doc, *pareto, problem);
+  if (measure && !uses_deflection_measure(spec))
+    doc.fail(measure->place,
+             "deflection_measure is given but nothing uses it: it says what max_deflection and "
+             "focus_move_change measure, and neither is in the objective, the constraints or the "
+             "pareto sweep");
   if (const std::optional<Value> solver = top.optional("solver")) {
     const bool constrained =
         !spec.constraints.empty() || !spec.metric_bounds.empty() || spec.pareto.has_value();

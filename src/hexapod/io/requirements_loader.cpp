@@ -55,13 +55,6 @@ int read_choice(const Document& doc, const Value& value, Keys names, std::string
            "unknown " + std::string(what) + " " + quote_value(text) + " (" + join(names) + ")");
 }
 
-bool read_bool(const Document& doc, const Value& value) {
-  const std::string text = read_text(doc, value);
-  if (text == "true") return true;
-  if (text == "false") return false;
-  doc.fail(value.place, "expected true or false, got " + describe(value.node));
-}
-
 double read_nonnegative(const Document& doc, const Value& value, Dimension dimension) {
   const double si = read_quantity(doc, value, dimension);
   if (!(si >= 0)) doc.fail(value.place, "must not be negative, got " + describe(value.node));

@@ -150,6 +150,13 @@ std::string read_text(const Document& doc, const Value& value) {
   return value.node.Scalar();
 }
 
+bool read_bool(const Document& doc, const Value& value) {
+  const std::string text = read_text(doc, value);
+  if (text == "true") return true;
+  if (text == "false") return false;
+  doc.fail(value.place, "expected true or false, got " + describe(value.node));
+}
+
 double read_quantity(const Document& doc, const Value& value, Dimension dimension) {
   if (!value.node.IsScalar() && !value.node.IsNull())
     doc.fail(value.place, "expected " + std::string(dimension_name(dimension)) + ", got " +

@@ -182,6 +182,7 @@ class Mapping {
 };
 
 std::string read_text(const Document& doc, const Value& value);
+bool read_bool(const Document& doc, const Value& value);  // true or false
 double read_quantity(const Document& doc, const Value& value, Dimension dimension);
 double read_positive(const Document& doc, const Value& value, Dimension dimension);
 double read_positive_length(const Document& doc, const Value& value);
