@@ -64,6 +64,15 @@ TEST(Format, PaddingAlignsColumns) {
   EXPECT_EQ(pad_left("abcdef", 3), "abcdef");  // never truncated
 }
 
+TEST(Format, RotationsArePrintedInZeroTo360) {
+  EXPECT_EQ(turn_degrees_text(-90 * units::kDeg, 1), "270.0");
+  EXPECT_EQ(turn_degrees_text(450 * units::kDeg, 2), "90.00");
+  // Just below a full turn: rounds to 360, printed as 0.
+  EXPECT_EQ(turn_degrees_text(359.97 * units::kDeg, 1), "0.0");
+  EXPECT_EQ(turn_degrees_text(359.97 * units::kDeg, 2), "359.97");
+  EXPECT_EQ(turn_degrees_text(2 * units::kPi, 0), "0");
+}
+
 TEST(Format, MotionsInTheFieldsUnits) {
   EXPECT_DOUBLE_EQ(motion_display(0, 2 * units::kUm), 2.0);
   EXPECT_DOUBLE_EQ(motion_display(4, 3 * units::kArcsec), 3.0);

@@ -4,7 +4,11 @@
 
 #include <fstream>
 #include <sstream>
+#include <string>
 
+#include "hexapod/analysis/analysis.hpp"
+#include "hexapod/analysis/note_values.hpp"
+#include "hexapod/core/ring_geometry.hpp"
 #include "hexapod/io/reproduction.hpp"
 
 namespace hexapod::io::reproduction_doc_test {
@@ -29,6 +33,23 @@ TEST(ReproductionDoc, ListsEveryEquation) {
     EXPECT_NE(doc.find(eq), std::string::npos) << eq;
   EXPECT_EQ(doc.find("NOT in the documented list"), std::string::npos);
   EXPECT_EQ(doc.find("nan"), std::string::npos);
+}
+
+// The note's "about 2/3 of the camera weight" is the largest |F/w| over the variants of Tables 3
+// and 4 (R = r of configuration 1: 0.667), above both nominal designs; the doc says which.
+TEST(ReproductionDoc, TheNotesTwoThirdsIsTheWorstVariant) {
+  double largest = 0;
+  std::string label;
+  for (const auto& table : {note::table3_variants(), note::table4_variants()})
+    for (const note::Variant& v : table) {
+      const double worst = analyze(ring_geometry(v.parameters)).forces.max_abs_per_weight;
+      if (worst > largest) largest = worst, label = v.label;
+    }
+  EXPECT_NEAR(largest, 2.0 / 3.0, 0.001);  // 0.6671: the note's 2/3 within 5e-4
+  EXPECT_EQ(label, "5.6: R = r = 612.5 mm");
+  for (const int c : {1, 2})
+    EXPECT_LT(analyze(ring_geometry(note::configuration(c))).forces.max_abs_per_weight, 0.61);
+  EXPECT_NE(reproduction_markdown().find("is 0.6671 (5.6: R = r = 612.5 mm)"), std::string::npos);
 }
 
 }  // namespace

@@ -66,7 +66,7 @@ void analysis_forces_section(std::ostream& out, const ForceAnalysis& f) {
     const LegForceExtremum& e = f.by_leg[i];
     markdown_row(out, {std::to_string(i + 1), fixed(f.zenith_per_weight[i], 4),
                        fixed(e.max_abs_per_weight, 4), force_sense(e.compression),
-                       fixed(degrees(e.theta), 2), fixed(turn_degrees(e.gamma), 2)});
+                       fixed(degrees(e.theta), 2), turn_degrees_text(e.gamma, 2)});
   }
   out << "\n";
 }
@@ -133,7 +133,7 @@ void elastic_sections(std::ostream& out, const ElasticAnalysis& e) {
         << " kg (note Section 5, Figure 8); exact extremes over the orientations. *From "
            "aligned*: the largest change from where the camera is aligned, theta = "
         << fixed(degrees(d.aligned_theta), 1)
-        << " deg, gamma = " << fixed(turn_degrees(d.aligned_gamma), 1) << " deg.\n\n";
+        << " deg, gamma = " << turn_degrees_text(d.aligned_gamma, 1) << " deg.\n\n";
     deflection_table(out, d, true);
   }
   if (e.focus_move) {
@@ -173,7 +173,7 @@ void analysis_summary(std::ostream& out, const DesignAnalysis& r) {
   out << "- Largest actuator force: **" << fixed(f.max_abs_per_weight, 4)
       << "** of the payload weight (leg " << f.worst_leg + 1 << ", "
       << force_sense(worst.compression) << ", theta = " << fixed(degrees(worst.theta), 2)
-      << " deg, gamma = " << fixed(turn_degrees(worst.gamma), 2) << " deg).\n";
+      << " deg, gamma = " << turn_degrees_text(worst.gamma, 2) << " deg).\n";
   if (r.elastic.gravity) {
     const DeflectionAnalysis& d = *r.elastic.gravity;
     int lateral = 0, tilt = 3;

@@ -181,11 +181,11 @@ std::string analysis_text(const Design& design, const Analysis& a, const ReportC
   out << "\n  " << pad_right("  at theta [deg]", 16);
   for (int i = 0; i < kLegs; ++i) out << pad_left(fixed(degrees(f.by_leg[i].theta), 2), 12);
   out << "\n  " << pad_right("  at gamma [deg]", 16);
-  for (int i = 0; i < kLegs; ++i) out << pad_left(fixed(turn_degrees(f.by_leg[i].gamma), 2), 12);
+  for (int i = 0; i < kLegs; ++i) out << pad_left(turn_degrees_text(f.by_leg[i].gamma, 2), 12);
   const LegForceExtremum& worst = f.by_leg[f.worst_leg];
   out << "\n  maximum |F/w| = " << fixed(f.max_abs_per_weight, 4) << " (leg " << f.worst_leg + 1
       << ", " << sense(worst.compression) << ", theta = " << fixed(degrees(worst.theta), 2)
-      << " deg, gamma = " << fixed(turn_degrees(worst.gamma), 2) << " deg)\n";
+      << " deg, gamma = " << turn_degrees_text(worst.gamma, 2) << " deg)\n";
 
   const StepAnalysis& s = a.steps;
   out << "\nAllowed actuator step S_L at the " << reference_point_words(s.tolerances.plane)

@@ -27,10 +27,8 @@ std::string leg_name(int leg) { return "leg " + std::to_string(leg + 1); }
 std::string at_text(const Vec6<double>& d) { return " at " + describe_displacement(d); }
 
 std::string orientation_at(double theta, double gamma) {
-  const double turn = 2 * units::kPi;
-  const double gamma_wrapped = gamma - turn * std::floor(gamma / turn);  // [0, 360) deg
   return "theta " + printf_text("%.1f", theta / units::kDeg) + " deg, gamma " +
-         printf_text("%.1f", gamma_wrapped / units::kDeg) + " deg";
+         turn_degrees_text(gamma, 1) + " deg";
 }
 
 std::string scale_driver(const ScaleResult& s) {

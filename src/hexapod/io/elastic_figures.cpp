@@ -98,7 +98,7 @@ std::string band_note(const DeflectionAnalysis& d, const std::optional<Deflectio
     if (band)
       return ".\nGreen band: " + bands->description + ",\nabout the motion at the alignment " +
              "orientation (" + theta_label(d.aligned_theta) +
-             ", γ = " + fixed(turn_degrees(d.aligned_gamma), 0) +
+             ", γ = " + turn_degrees_text(d.aligned_gamma, 0) +
              "°), from which the motion is limited; a band far wider than the curves fills its "
              "panel";
   return "";

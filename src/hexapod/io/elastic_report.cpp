@@ -140,7 +140,7 @@ std::string elastic_text(const ElasticAnalysis& e) {
     print_extremes(out, d, true);
     out << "  from aligned: the largest change from where the camera is aligned,\n  at theta = "
         << fixed(degrees(d.aligned_theta), 1)
-        << " deg, gamma = " << fixed(turn_degrees(d.aligned_gamma), 1) << " deg\n";
+        << " deg, gamma = " << turn_degrees_text(d.aligned_gamma, 1) << " deg\n";
   }
   if (e.focus_move) {
     out << "\nFocus move of " << length_text(e.focus_move_distance)

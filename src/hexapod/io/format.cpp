@@ -56,6 +56,11 @@ double turn_degrees(double rad) {
   return std::abs(d - 360) < 1e-9 ? 0.0 : d;
 }
 
+std::string turn_degrees_text(double rad, int decimals) {
+  const std::string text = fixed(turn_degrees(rad), decimals);
+  return text == fixed(360, decimals) ? fixed(0, decimals) : text;
+}
+
 double motion_display(int axis, double value_si) {
   return value_si / (axis < 3 ? units::kUm : units::kArcsec);
 }

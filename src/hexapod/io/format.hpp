@@ -24,6 +24,9 @@ std::string_view trim(std::string_view text);
 // Angles for display: degrees, and a rotation gamma wrapped into [0, 360) deg.
 double degrees(double rad);
 double turn_degrees(double rad);
+// turn_degrees as text with `decimals` decimals, in [0, 360) as printed: a value that rounds to
+// 360 (359.97 at one decimal) is printed as 0.
+std::string turn_degrees_text(double rad, int decimals);
 
 // A motion along axis 0..5 (x, y, z, theta_x, theta_y, theta_z) in the field's units: um for
 // translations, arcsec for rotations.

@@ -73,7 +73,7 @@ std::string measure_words(const OptimizationInput& input) {
   const double theta = r.deflection ? r.deflection->aligned_theta : 0;
   const double gamma = r.deflection ? r.deflection->aligned_gamma : 0;
   return words + ", from the alignment orientation (theta " + fixed(theta / units::kDeg, 1) +
-         " deg, gamma " + fixed(gamma / units::kDeg, 1) + " deg)";
+         " deg, gamma " + turn_degrees_text(gamma, 1) + " deg)";
 }
 
 // The solver's own words (its status, the best start) only when verbose.

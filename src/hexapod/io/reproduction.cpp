@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "hexapod/analysis/analysis.hpp"
 #include "hexapod/analysis/elastic.hpp"
@@ -184,13 +186,51 @@ void forces_section(std::ostringstream& out) {
     out << "| largest \\|F/w\\| on the note's five curves, configuration " << c << " | | "
         << fixed(on_curves, 4) << " | |\n";
   }
-  out << "| rule of thumb: maximum force / camera weight | about 2/3 | see above | |\n\n"
+  out << "| rule of thumb: maximum force / camera weight | about 2/3 | see Tables 3 and 4 "
+         "below | |\n\n"
       << "The note reads its maximum off curves at θ = 0, 30, 45, 60 and 90° (ours on them: γ "
          "every 1°); the exact maximum "
          "lies between them (θ ≈ 67°), and is 0.60 as the note says. The vertical forces are "
          "the z row of the inverse Jacobian (Eq. 44), so they equal the printed z rows of "
          "Eqs. 9 and 13 to their rounding; all six legs carry the same load because the "
          "designs are three-fold symmetric.\n\n";
+}
+
+// Tables 3 and 4 (Figures 5 and 6): every variant's figures of merit, and the note's "about 2/3"
+// against the largest of them.
+void variants_section(std::ostringstream& out) {
+  out << "## The design variants: Tables 3 and 4\n\n"
+      << "The note draws leg 1 for each variant (Figures 5 and 6) and concludes that the forces "
+         "change little; here every variant's figures: the largest |F/w| over the orientations "
+         "(exact) and where, the zenith F/w, the mean leg length, and h/S_L for x and θx at the "
+         "focal plane.\n\n"
+      << "| variant | max \\|F/w\\| | leg, sense | at θ, γ | zenith F/w | mean L [mm] | "
+         "h_x/S_L | h_θx/S_L [arcsec/um] |\n|---|---|---|---|---|---|---|---|\n";
+  double largest = 0;
+  std::string largest_label;
+  for (const std::vector<note::Variant>& table : {note::table3_variants(), note::table4_variants()})
+    for (const note::Variant& v : table) {
+      const Analysis a = analyze(ring_geometry(v.parameters));
+      const LegForceExtremum& w = a.forces.by_leg[a.forces.worst_leg];
+      if (a.forces.max_abs_per_weight > largest)
+        largest = a.forces.max_abs_per_weight, largest_label = v.label;
+      out << "| " << v.label << " | " << fixed(a.forces.max_abs_per_weight, 4) << " | "
+          << a.forces.worst_leg + 1 << ", " << (w.compression ? "compression" : "tension") << " | "
+          << fixed(w.theta / units::kDeg, 1) << "°, " << turn_degrees_text(w.gamma, 1) << "° | "
+          << fixed(a.forces.zenith_per_weight.mean(), 4) << " | "
+          << fixed(a.leg_lengths.mean() / units::kMm, 1) << " | "
+          << fixed(a.focal_plane.h_per_S_L[0], 3) << " | " << fixed(a.focal_plane.h_per_S_L[3], 3)
+          << " |\n";
+    }
+  const double nominal_1 = analyze(ring_geometry(note::configuration(1))).forces.max_abs_per_weight;
+  const double nominal_2 = analyze(ring_geometry(note::configuration(2))).forces.max_abs_per_weight;
+  out << "\nThe largest |F/w| over the twelve variants is " << fixed(largest, 4) << " ("
+      << largest_label << "): the note's \"about 2/3 of the camera weight\" is the worst variant; "
+      << "the two nominal designs stay below it (" << fixed(nominal_1, 4) << " and "
+      << fixed(nominal_2, 4)
+      << "). Raising the centre of mass (B) raises the largest force and the lateral h, and "
+         "leaves the zenith forces and the tip/tilt h alone; closer joint planes (A, A') raise "
+         "the zenith forces and every h and shorten the legs.\n\n";
 }
 
 void steps_section(std::ostringstream& out) {
@@ -416,6 +456,7 @@ std::string reproduction_markdown() {
   std::ostringstream vectors, rest;
   vector_section(vectors);
   forces_section(rest);
+  variants_section(rest);
   steps_section(rest);
   text_numbers_section(rest);
   elastic_section(rest);
