@@ -244,6 +244,30 @@ TEST(Check, FirstMode) {
             DesignDatum::kPayloadInertia);
 }
 
+TEST(Check, JointBindingAgainstTheOneStepForce) {
+  Requirements req = base();
+  req.actuator = ActuatorRequirement{assumed(), 3 * kUm, std::nullopt};
+  req.joint_binding = JointBindingRequirement{assumed(), 300, std::nullopt, std::nullopt};
+  const Design d = configuration2();
+  const CheckResult r = run_check(d, req, fast());
+  const CheckRow& b = row(r, "joint_binding");
+  // A bare steel bar: k = E A / L, the one-step force k S_L (configuration 2: 446 N).
+  const double area = units::kPi * note::kLegDiameter * note::kLegDiameter / 4;
+  const Vec6<double> lengths = r.nominal.leg_lengths;
+  EXPECT_NEAR(b.achieved.value(), note::kLegModulus * area / lengths.maxCoeff() * 3 * kUm,
+              1e-9 * b.achieved.value());
+  EXPECT_EQ(b.unit, "N");
+  EXPECT_EQ(b.sense, Sense::kAtLeast);
+  expect_edge(d, req, "joint_binding",
+              [](Requirements& q, double f) { q.joint_binding->breakaway_force = f; });
+  Design no_legs = d;
+  no_legs.legs.reset();
+  const CheckResult without = run_check(no_legs, req, fast());
+  const CheckRow& n = row(without, "joint_binding");
+  EXPECT_EQ(n.status, CheckStatus::kNotEvaluated);
+  EXPECT_EQ(std::get<MissingDesignData>(n.not_evaluated_because.value()).datum, DesignDatum::kLegs);
+}
+
 TEST(Check, VerdictIsTheConjunction) {
   Requirements req = base();
   EXPECT_TRUE(run_check(configuration2(), req, fast()).rows.empty());

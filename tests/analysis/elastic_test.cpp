@@ -83,6 +83,19 @@ TEST(Elastic, ModesWithACylinderEstimate) {
   EXPECT_TRUE(found_vertical);
 }
 
+TEST(Elastic, OneStepForceIsTheStepOverTheCompliance) {
+  ElasticOptions options;
+  options.actuator_step = 2e-6;
+  const ElasticAnalysis e = analyze_elastic(configuration2_with_inertia(), options);
+  ASSERT_TRUE(e.one_step_forces.has_value());
+  EXPECT_EQ(e.actuator_step, 2e-6);
+  for (int i = 0; i < kLegs; ++i)
+    EXPECT_NEAR((*e.one_step_forces)[i] * (*e.compliances)[i], 2e-6, 1e-20) << i;
+  Design no_legs = configuration2_with_inertia();
+  no_legs.legs.reset();
+  EXPECT_FALSE(analyze_elastic(no_legs).one_step_forces.has_value());
+}
+
 TEST(Elastic, StifferLegsRaiseEveryFrequency) {
   Design stiff = configuration2_with_inertia();
   for (LegCompliance<double>& leg : *stiff.legs) leg.modulus *= 4;

@@ -329,6 +329,48 @@ TEST(RequirementsLoaderTest, ConditioningLengthScale) {
   expect_axis(r.conditioning->length_scale, 900 * kMm, "length_scale");
 }
 
+// The actuator step the one-step force needs (and the tolerances the step needs); lines 1-4.
+const std::string kWithStep =
+    "name: t\ntolerances: {source: rfi, basis: b, x: 25 um}\n"
+    "actuator: {source: rfi, basis: b, step: 3 um}\njoint_binding:\n";
+
+TEST(RequirementsLoaderTest, JointBindingAsAForceOrATorqueAtALeverArm) {
+  const Requirements force =
+      load(kWithStep + "  source: assumption\n  basis: b\n  breakaway_force: 0.3 kN\n");
+  ASSERT_TRUE(force.joint_binding.has_value());
+  EXPECT_DOUBLE_EQ(force.joint_binding->breakaway_force, 300);
+  EXPECT_FALSE(force.joint_binding->torque.has_value());
+  const Requirements torque = load(
+      kWithStep + "  source: spec\n  basis: b\n  breakaway_torque: 15 N m\n  lever_arm: 50 mm\n");
+  EXPECT_DOUBLE_EQ(torque.joint_binding->breakaway_force, 300);
+  EXPECT_DOUBLE_EQ(*torque.joint_binding->torque, 15);
+  EXPECT_DOUBLE_EQ(*torque.joint_binding->lever_arm, 0.05);
+  EXPECT_DOUBLE_EQ(
+      load(kWithStep + "  source: spec\n  basis: b\n  breakaway_torque: 15000 N*mm\n  lever_arm: "
+                       "50 mm\n")
+          .joint_binding->breakaway_force,
+      300);
+}
+
+TEST(RequirementsErrorTest, JointBindingNeedsOneBreakawayAndTheStep) {
+  const std::string head = kWithStep + "  source: spec\n  basis: b\n";
+  EXPECT_EQ(error_of(head + "  breakaway_force: 300 N\n  breakaway_torque: 15 N m\n"),
+            "req.yaml:8:21: joint_binding.breakaway_torque: give either breakaway_force or "
+            "breakaway_torque with its lever_arm, not both");
+  EXPECT_EQ(error_of(head + "  breakaway_torque: 15 N m\n"),
+            "req.yaml:7:21: joint_binding.breakaway_torque: a breakaway_torque needs its "
+            "lever_arm (a length)");
+  EXPECT_EQ(error_of(head + "  lever_arm: 5 cm\n"),
+            "req.yaml:4:1: joint_binding: a lever_arm needs its breakaway_torque");
+  EXPECT_TRUE(Contains(error_of(head + "  breakaway_force: 15 N m\n"),
+                       "req.yaml:7:20: joint_binding.breakaway_force: unit 'N m' is a torque, "
+                       "not a force"));
+  EXPECT_TRUE(Contains(error_of(head + "  breakaway_force: -1 N\n"), "must be positive"));
+  EXPECT_EQ(error_of("name: t\njoint_binding: {source: spec, basis: b, breakaway_force: 1 N}\n"),
+            "req.yaml:2:1: joint_binding: the one-step force is the actuator step times the "
+            "leg stiffness: give actuator.step");
+}
+
 TEST(RequirementsLoaderTest, DeflectionWithMaxAndAlignment) {
   const Requirements r = load(
       "name: t\n"
@@ -707,7 +749,7 @@ TEST(RequirementsErrorTest, SequenceOrScalarWhereAMappingIsExpected) {
   EXPECT_EQ(error_of("- name: t\n"),
             "req.yaml:1:1: expected a mapping with the keys name, source, plane, orientations, "
             "tolerances, actuator, range_of_motion, stroke, joint_cone, clearance, conditioning, "
-            "deflection, focus_move, first_mode, got a sequence");
+            "deflection, focus_move, first_mode, joint_binding, got a sequence");
 }
 
 TEST(RequirementsErrorTest, UnknownPlane) {

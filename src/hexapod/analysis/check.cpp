@@ -279,6 +279,24 @@ void add_focus_rows(const Requirements& req, const Design& design, const CheckRe
   }
 }
 
+// The smallest one-step force S_L / c_i over the legs against the joints' breakaway force.
+void add_binding_row(const Requirements& req, const CheckResult& r, std::vector<CheckRow>* rows) {
+  if (!req.joint_binding) return;
+  const JointBindingRequirement& b = *req.joint_binding;
+  JointBindingDetail detail{0, *req.actuator->step, 0, b.lever_arm.value_or(0)};
+  if (!r.elastic.one_step_forces) {
+    rows->push_back(not_evaluated_row("joint_binding", b.provenance, Sense::kAtLeast,
+                                      b.breakaway_force, kNewton, detail,
+                                      MissingDesignData{DesignDatum::kLegs}));
+    return;
+  }
+  const Vec6<double>& forces = *r.elastic.one_step_forces;
+  forces.minCoeff(&detail.leg);
+  detail.stiffness = 1 / (*r.elastic.compliances)[detail.leg];
+  rows->push_back(make_row("joint_binding", b.provenance, Sense::kAtLeast, b.breakaway_force,
+                           forces[detail.leg], kNewton, detail));
+}
+
 void add_mode_row(const Requirements& req, const Design& design, const CheckResult& r,
                   std::vector<CheckRow>* rows) {
   if (!req.first_mode) return;
@@ -320,8 +338,9 @@ CheckResult run_check(const Design& design, const Requirements& req, const Check
   if (req.range_of_motion)
     r.range = analyze_range_of_motion(evaluator, *req.range_of_motion, req.plane, options.range);
 
-  if (req.deflection || req.focus_move || req.first_mode) {
+  if (req.deflection || req.focus_move || req.first_mode || req.joint_binding) {
     ElasticOptions elastic;
+    if (req.actuator && req.actuator->step) elastic.actuator_step = *req.actuator->step;
     elastic.orientations = req.orientations.range;
     elastic.plane = req.plane;
     if (req.focus_move) elastic.focus_move = req.focus_move->distance;
@@ -347,6 +366,7 @@ CheckResult run_check(const Design& design, const Requirements& req, const Check
   add_deflection_rows(req, design, r, &r.rows);
   add_focus_rows(req, design, r, &r.rows);
   add_mode_row(req, design, r, &r.rows);
+  add_binding_row(req, r, &r.rows);
   const auto any = [&](CheckStatus status) {
     return std::any_of(r.rows.begin(), r.rows.end(),
                        [&](const CheckRow& row) { return row.status == status; });

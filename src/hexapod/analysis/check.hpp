@@ -85,13 +85,20 @@ struct FocusMoveDetail {
   double distance = 0;          // m, the focus move
   double theta = 0, gamma = 0;  // rad, the worst orientation (gamma unwrapped)
 };
+struct JointBindingDetail {
+  int leg = 0;           // the leg with the smallest one-step force
+  double step = 0;       // m, the actuator step S_L
+  double stiffness = 0;  // N/m, that leg's 1 / c_i
+  double lever_arm = 0;  // m, when the breakaway was given as a torque; else 0
+};
 struct FirstModeDetail {
   std::string mode;  // the mode's name (core describe_mode)
   InertiaSource inertia;
 };
-using CheckDetail = std::variant<ResolutionDetail, LoadDetail, RangeDetail, StrokeDetail,
-                                 JointAngleDetail, ClearanceDetail, ConditioningDetail,
-                                 DeflectionDetail, FocusMoveDetail, FirstModeDetail>;
+using CheckDetail =
+    std::variant<ResolutionDetail, LoadDetail, RangeDetail, StrokeDetail, JointAngleDetail,
+                 ClearanceDetail, ConditioningDetail, DeflectionDetail, FocusMoveDetail,
+                 FirstModeDetail, JointBindingDetail>;
 
 enum class CheckStatus { kPass, kFail, kNotEvaluated };
 

@@ -48,6 +48,8 @@ ElasticAnalysis analyze_elastic(const Design& design, const ElasticOptions& opti
 
   const std::array<LegCompliance<double>, kLegs>& legs = *design.legs;
   e.compliances = leg_compliances(legs, leg_lengths(g, g.base_T_platform_nominal));
+  e.actuator_step = options.actuator_step;
+  e.one_step_forces = (options.actuator_step * e.compliances->cwiseInverse()).eval();
   if (!design.payload.mass) return e;
 
   const double weight = *design.payload.mass * units::kStandardGravity;

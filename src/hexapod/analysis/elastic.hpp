@@ -3,7 +3,8 @@
 //   gravity deflection of a plane dx = V g over the orientation range, its zenith value, exact
 //   extremes, peak-to-peak range and largest |dx|, absolute and from the zenith (Figure 8);
 //   the change of that deflection when the camera moves along its axis (Figure 9);
-//   stiffness K = J^T diag(k) J and the vibration modes K v = omega^2 M v (Eqs. 45-51).
+//   stiffness K = J^T diag(k) J and the vibration modes K v = omega^2 M v (Eqs. 45-51);
+//   the one-step force of each leg, S_L / c_i (Section 4's conclusions on the joints).
 // Each part needs data the design may not give (payload mass, inertia, legs): what is missing is
 // listed instead. Internal values SI (m, rad, N, kg).
 #pragma once
@@ -28,6 +29,9 @@ struct ElasticOptions {
   // in rad; the zenith by default.
   double aligned_theta = 0;
   double aligned_gamma = 0;
+  // m: the actuator step S_L whose one-step force F_i = S_L / c_i is reported (the note's
+  // conclusion, Section 4: 3 um).
+  double actuator_step = 3e-6;
 };
 
 struct DeflectionAnalysis {
@@ -56,6 +60,11 @@ struct ModalAnalysis {
 
 struct ElasticAnalysis {
   std::optional<Vec6<double>> compliances;  // m/N at the nominal pose, when legs are given
+  // N: the force one actuator step S_L puts on the joints and plates of each leg when the rest of
+  // the structure holds, k_i S_L = S_L / c_i (the note's conclusions: the joints must let one
+  // step move the system, and the stiffer the legs, the larger this force); with compliances.
+  std::optional<Vec6<double>> one_step_forces;
+  double actuator_step = 0;  // m, options.actuator_step
   std::optional<DeflectionAnalysis> gravity;
   std::optional<DeflectionAnalysis> focus_move;  // the change for options.focus_move
   double focus_move_distance = 0;                // m

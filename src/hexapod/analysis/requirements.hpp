@@ -97,6 +97,15 @@ struct FocusMoveRequirement {
   AxisValues limit;         // unset axes take the tolerance half widths
 };
 
+// The joints must let one actuator step move the system: the force of one step on a leg's joints,
+// S_L / c_i (analysis/elastic.hpp), at least the joints' breakaway force, given as a force or as a
+// torque at a lever arm (force = torque / arm).
+struct JointBindingRequirement {
+  Provenance provenance;
+  double breakaway_force;                   // N
+  std::optional<double> torque, lever_arm;  // N m and m, when it was given as a torque
+};
+
 struct FirstModeRequirement {
   Provenance provenance;
   double min_frequency;  // Hz
@@ -117,6 +126,7 @@ struct Requirements {
   std::optional<DeflectionRequirement> deflection;
   std::optional<FocusMoveRequirement> focus_move;
   std::optional<FirstModeRequirement> first_mode;
+  std::optional<JointBindingRequirement> joint_binding;
 };
 
 // The limit of each axis's deflection row, as `check` and the optimizer's deflection and

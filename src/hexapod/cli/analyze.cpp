@@ -65,6 +65,7 @@ int run_analyze(const AnalyzeOptions& o) {
     context.tolerance_source = io::tolerance_source_text(q, req.origin);
     context.provenance.inputs.push_back(req.input);
     if (q.tolerances) results.band_source = source_kind_name(q.tolerances->provenance.kind);
+    if (q.actuator && q.actuator->step) elastic.actuator_step = *q.actuator->step;
   }
   DesignAnalysis r;
   try {
@@ -109,8 +110,9 @@ void setup_analyze(CLI::App& app, Command* command) {
                   "counts is the change from there")
       ->capture_default_str();
   sub->add_option("--requirements", options->requirements,
-                  "take the tolerances (at the set's plane) and the telescope's orientation range "
-                  "from this requirement set (YAML) instead of the note's RFI and its 0-90 deg");
+                  "take the tolerances (at the set's plane), the telescope's orientation range "
+                  "and the actuator step from this requirement set (YAML) instead of the note's "
+                  "RFI, its 0-90 deg and 3 um");
   sub->add_option("--deflection-plane", options->plane,
                   "the plane whose deflection is reported: focal_plane, motion_plate or "
                   "centre_of_mass")

@@ -85,6 +85,11 @@ struct RequirementWords {
            printf_text("%g", d.distance / units::kMm) + " mm focus move";
   }
   std::string operator()(const FirstModeDetail&) const { return "first eigenfrequency"; }
+  std::string operator()(const JointBindingDetail& d) const {
+    return "force of one actuator step on the joints (breakaway" +
+           std::string(d.lever_arm > 0 ? " torque / lever arm " + length_text(d.lever_arm) : "") +
+           ")";
+  }
 };
 
 struct DriverWords {
@@ -129,6 +134,11 @@ struct DriverWords {
   }
   std::string operator()(const FirstModeDetail& d) const {
     return d.mode + " (Appendix C; inertia " + inertia_source_text(d.inertia) + ")";
+  }
+  std::string operator()(const JointBindingDetail& d) const {
+    return leg_name(d.leg) + ", the least stiff: k " +
+           printf_text("%.1f", d.stiffness * units::kUm) + " N/um times the step " +
+           length_text(d.step) + " (Section 4)";
   }
 };
 

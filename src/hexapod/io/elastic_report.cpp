@@ -85,7 +85,12 @@ void add_elastic_json(const ElasticAnalysis& e, json& report) {
       compliance.push_back((*e.compliances)[i] / units::kUm * 1e3);
       stiffness.push_back(1 / (*e.compliances)[i] * units::kUm);
     }
-    report["legs"] = {{"compliance_um_per_kN", compliance}, {"stiffness_N_per_um", stiffness}};
+    json one_step = json::array();
+    for (int i = 0; i < kLegs; ++i) one_step.push_back((*e.one_step_forces)[i]);
+    report["legs"] = {{"compliance_um_per_kN", compliance},
+                      {"stiffness_N_per_um", stiffness},
+                      {"actuator_step_um", e.actuator_step / units::kUm},
+                      {"one_step_force_N", one_step}};
   }
   if (e.gravity) report["deflection"] = deflection_json(*e.gravity);
   if (e.focus_move) {
@@ -130,7 +135,12 @@ std::string elastic_text(const ElasticAnalysis& e) {
     out << "\n  " << pad_right("k [N/um]", 16);
     for (int i = 0; i < kLegs; ++i)
       out << pad_left(fixed(1 / (*e.compliances)[i] * units::kUm, 1), 10);
-    out << '\n';
+    out << "\n  " << pad_right("k S_L [N]", 16);
+    for (int i = 0; i < kLegs; ++i) out << pad_left(fixed((*e.one_step_forces)[i], 0), 10);
+    out << "\n  k S_L: the force of one actuator step (S_L = "
+        << significant(e.actuator_step / units::kUm, 4)
+        << " um) on a leg's joints while the others hold;\n  the joints must break away below it "
+           "for one step to move the platform (Section 4)\n";
   }
   if (e.gravity) {
     const DeflectionAnalysis& d = *e.gravity;

@@ -22,7 +22,7 @@ inline constexpr std::string_view kDesignKeys[] = {"name",    "source", "geometr
 inline constexpr std::string_view kRequirementKeys[] = {
     "name",         "source",          "plane",      "orientations", "tolerances",
     "actuator",     "range_of_motion", "stroke",     "joint_cone",   "clearance",
-    "conditioning", "deflection",      "focus_move", "first_mode"};
+    "conditioning", "deflection",      "focus_move", "first_mode",   "joint_binding"};
 inline constexpr std::string_view kProblemKeys[] = {
     "name",      "description", "design", "requirements", "parametrization",   "variables",
     "objective", "constraints", "pareto", "solver",       "deflection_measure"};

@@ -71,6 +71,10 @@ constexpr Unit kUnits[] = {
     {"kg m2", kInertia, 1, 1},
     {"kg mm^2", kInertia, 1, 1e6},
     {"kg*mm^2", kInertia, 1, 1e6},
+    {"N m", kTorque, 1, 1},
+    {"N*m", kTorque, 1, 1},
+    {"N mm", kTorque, 1, 1e3},
+    {"N*mm", kTorque, 1, 1e3},
     {"rev", kRevolutions, 1, 1},
     {"count", kCounts, 1, 1},
     {"m/rev", kLengthPerRevolution, 1, 1},
@@ -105,6 +109,8 @@ std::string_view quantity_example(Dimension dimension) {
       return "150 N/um";
     case kInertia:
       return "900 kg m^2";
+    case kTorque:
+      return "2 N m";
     case kRevolutions:
       return "12.5 rev";
     case kCounts:
@@ -198,6 +204,8 @@ std::string_view dimension_name(Dimension dimension) {
       return "a stiffness";
     case kInertia:
       return "a moment of inertia";
+    case kTorque:
+      return "a torque";
     case kRevolutions:
       return "a number of revolutions";
     case kCounts:

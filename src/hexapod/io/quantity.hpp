@@ -21,6 +21,7 @@ enum class Dimension {
   kFrequency,
   kStiffness,
   kInertia,
+  kTorque,
   kRevolutions,          // a reading in motor revolutions: rev
   kCounts,               // a reading in encoder counts: count
   kLengthPerRevolution,  // a gain for readings in rev: m/rev

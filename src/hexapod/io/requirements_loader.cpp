@@ -30,6 +30,8 @@ constexpr std::string_view kDeflectionKeys[] = {"source", "basis", "max", "corre
                                                 "aligned_at"};
 constexpr std::string_view kFocusKeys[] = {"source", "basis", "distance", "max"};
 constexpr std::string_view kModeKeys[] = {"source", "basis", "min_frequency"};
+constexpr std::string_view kBindingKeys[] = {"source", "basis", "breakaway_force",
+                                             "breakaway_torque", "lever_arm"};
 constexpr std::string_view kSourceKinds[] = {"rfi", "spec", "note", "assumption"};  // SourceKind
 constexpr std::string_view kPlanes[] = {"motion_plate", "centre_of_mass", "focal_plane"};
 constexpr std::string_view kAxesConventions[] = {"nominal_leg", "plate_normal"};
@@ -316,6 +318,33 @@ Requirements read_requirements(const Document& doc, const YAML::Node& root) {
     const Mapping block = read_block(doc, *v, kModeKeys, &m.provenance);
     m.min_frequency = read_positive(doc, block.required("min_frequency"), Dimension::kFrequency);
     r.first_mode = m;
+  }
+  if (const std::optional<Value> v = top.optional("joint_binding")) {
+    JointBindingRequirement b;
+    const Mapping block = read_block(doc, *v, kBindingKeys, &b.provenance);
+    const std::optional<Value> force = block.optional("breakaway_force");
+    const std::optional<Value> torque = block.optional("breakaway_torque");
+    const std::optional<Value> arm = block.optional("lever_arm");
+    if (force && (torque || arm))
+      doc.fail((torque ? torque : arm)->place,
+               "give either breakaway_force or breakaway_torque with its lever_arm, not both");
+    if (force) {
+      b.breakaway_force = read_positive(doc, *force, Dimension::kForce);
+    } else if (torque) {
+      if (!arm) doc.fail(torque->place, "a breakaway_torque needs its lever_arm (a length)");
+      b.torque = read_positive(doc, *torque, Dimension::kTorque);
+      b.lever_arm = read_positive(doc, *arm, Dimension::kLength);
+      b.breakaway_force = *b.torque / *b.lever_arm;
+    } else {
+      doc.fail(v->place, arm ? "a lever_arm needs its breakaway_torque"
+                             : "missing required key 'breakaway_force' (or breakaway_torque "
+                               "with lever_arm)");
+    }
+    if (!r.actuator || !r.actuator->step)
+      doc.fail(v->place,
+               "the one-step force is the actuator step times the leg stiffness: give "
+               "actuator.step");
+    r.joint_binding = b;
   }
   if (r.actuator && r.actuator->step && !r.tolerances)
     doc.fail(top.required("actuator").place,
