@@ -2,35 +2,18 @@
 
 #include <cmath>
 #include <limits>
-#include <random>
 
 #include "hexapod/analysis/errors.hpp"
 #include "hexapod/core/kinematics.hpp"
 #include "hexapod/core/leg_readings.hpp"
 #include "hexapod/core/rotation.hpp"
+#include "hexapod/core/seeded_draws.hpp"
 #include "hexapod/core/units.hpp"
 
 namespace hexapod {
 namespace {
 
-// Uniform on [0, 1) from 53 random bits, and standard normal by Box-Muller (the cosine branch
-// only, so each normal draw uses exactly two uniforms): the same numbers on every platform.
-class Draws {
- public:
-  explicit Draws(std::uint64_t seed) : engine_(seed) {}
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double symmetric(double half_range) { return (2 * uniform() - 1) * half_range; }
-  double normal(double sigma) {
-    const double u1 = 1 - uniform();  // (0, 1]: the logarithm stays finite
-    const double u2 = uniform();
-    return sigma * std::sqrt(-2 * std::log(u1)) * std::cos(2 * units::kPi * u2);
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
-
-Vec3<double> noisy(const Vec3<double>& v, double sigma, Draws& draw) {
+Vec3<double> noisy(const Vec3<double>& v, double sigma, SeededDraws& draw) {
   Vec3<double> out = v;
   for (int c = 0; c < 3; ++c) out[c] += draw.normal(sigma);
   return out;
@@ -62,9 +45,9 @@ std::vector<Vec3<double>> default_base_targets(const Geometry<double>& nominal, 
 }
 
 SimulatedMetrology simulate_metrology(const Design& design, const SimulationOptions& o) {
-  Draws draw(o.seed);
-  Draws pose_draw(o.pose_seed.value_or(o.seed) ^ 0x9e3779b97f4a7c15ULL);    // another stream
-  Draws target_draw(o.pose_seed.value_or(o.seed) ^ 0xd1b54a32d192ed03ULL);  // and a third
+  SeededDraws draw(o.seed);
+  SeededDraws pose_draw(o.pose_seed.value_or(o.seed) ^ 0x9e3779b97f4a7c15ULL);    // another stream
+  SeededDraws target_draw(o.pose_seed.value_or(o.seed) ^ 0xd1b54a32d192ed03ULL);  // and a third
   SimulatedMetrology s;
   s.survey.platform = o.target_positions.empty()
                           ? default_platform_targets(design.geometry, o.targets)
