@@ -20,8 +20,6 @@ constexpr double kHeadroom = 1.25;  // the y range beyond the largest value show
 constexpr const char* kPassColor = kGreen;
 constexpr const char* kFailColor = kRed;
 constexpr double kScaleBarWidth = 0.6;  // of the unit spacing of the slots
-// The axes as the tic labels name them.
-constexpr const char* kAxisLabels[6] = {"x", "y", "z", "θx", "θy", "θz"};
 
 }  // namespace
 
@@ -83,7 +81,7 @@ Figure check_scales_figure(const RangeOfMotionAnalysis& range, const FigureDesig
               {1, 2, 3, 4, 5, 6, 7},
               {},
               {}};
-  for (int k = 0; k < 6; ++k) panel.x_tic_labels.push_back(kAxisLabels[k]);
+  for (int k = 0; k < 6; ++k) panel.x_tic_labels.push_back(kAxisSymbols[k]);
   panel.x_tic_labels.push_back("all");
   std::array<std::optional<ScaleResult>, kSlots> scales;
   for (int k = 0; k < 6; ++k) scales[k] = range.axis_scale[k];

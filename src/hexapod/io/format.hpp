@@ -29,6 +29,8 @@ double turn_degrees(double rad);
 // translations, arcsec for rotations.
 double motion_display(int axis, double value_si);
 const char* motion_unit(int axis);
+// The axes' symbols in Markdown and figures: x, y, z, θx, θy, θz.
+inline constexpr const char* kAxisSymbols[6] = {"x", "y", "z", "θx", "θy", "θz"};
 std::string pad_left(const std::string& text, int width);
 std::string pad_right(const std::string& text, int width);
 

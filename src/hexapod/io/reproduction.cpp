@@ -27,8 +27,6 @@ namespace {
 constexpr double kMatrixTolerance = 0.002;
 constexpr double kVectorTolerance = 0.02;
 
-const char* const kAxes[6] = {"x", "y", "z", "θx", "θy", "θz"};
-
 std::string signed_fixed(double v, int decimals) {
   const std::string text = fixed(v, decimals);
   return text[0] == '-' || text.find_first_not_of("0.") == std::string::npos ? text : "+" + text;
@@ -63,7 +61,8 @@ void matrix_section(std::ostringstream& out, const note::Matrix& m) {
       << " Each cell: note / ours.\n\n|   |";
   for (int j = 0; j < 6; ++j)
     out << ' '
-        << (m.is_inverse ? std::string("L").append(std::to_string(j + 1)) : std::string(kAxes[j]))
+        << (m.is_inverse ? std::string("L").append(std::to_string(j + 1))
+                         : std::string(kAxisSymbols[j]))
         << " |";
   out << "\n|---|";
   for (int j = 0; j < 6; ++j) out << "---|";
@@ -73,7 +72,7 @@ void matrix_section(std::ostringstream& out, const note::Matrix& m) {
   std::ostringstream exceptions, missing;
   for (int i = 0; i < 6; ++i) {
     out << "| "
-        << (m.is_inverse ? std::string(kAxes[i])
+        << (m.is_inverse ? std::string(kAxisSymbols[i])
                          : std::string("leg ").append(std::to_string(i + 1)))
         << " |";
     for (int j = 0; j < 6; ++j) {
@@ -205,8 +204,8 @@ void steps_section(std::ostringstream& out) {
   for (int k = 0; k < 5; ++k) {
     const bool angle = k >= 3;
     const double tol = *s.tolerances.half_width[k] / (angle ? units::kArcsec : units::kUm);
-    out << "| " << kAxes[k] << " | ±" << fixed(tol, 0) << (angle ? " arcsec" : " um") << " | "
-        << fixed(s.h_per_S_L[k], 4) << " | " << note_text[k] << " | "
+    out << "| " << kAxisSymbols[k] << " | ±" << fixed(tol, 0) << (angle ? " arcsec" : " um")
+        << " | " << fixed(s.h_per_S_L[k], 4) << " | " << note_text[k] << " | "
         << fixed(*s.allowed_step[k] / units::kUm, 2) << " um |\n";
   }
   out << "| required (smallest) | | | 3 um (tip and tilt) | "
@@ -283,10 +282,11 @@ void elastic_section(std::ostringstream& out) {
   for (int k = 0; k < 6; ++k) {
     const double tol = tolerance_display(k);
     const double change = motion_display(k, g.from_alignment[k].max_abs);
-    out << "| " << kAxes[k] << " | " << fixed(motion_display(k, g.zenith[k]), 2) << unit(k) << " | "
-        << fixed(motion_display(k, g.absolute[k].range), 2) << unit(k) << " | " << fixed(change, 2)
-        << unit(k) << " | " << (tol > 0 ? "±" + fixed(tol, 0) + unit(k) : std::string("none"))
-        << " | " << (tol > 0 ? fixed(change / tol, 1) : std::string("")) << " |\n";
+    out << "| " << kAxisSymbols[k] << " | " << fixed(motion_display(k, g.zenith[k]), 2) << unit(k)
+        << " | " << fixed(motion_display(k, g.absolute[k].range), 2) << unit(k) << " | "
+        << fixed(change, 2) << unit(k) << " | "
+        << (tol > 0 ? "±" + fixed(tol, 0) + unit(k) : std::string("none")) << " | "
+        << (tol > 0 ? fixed(change / tol, 1) : std::string("")) << " |\n";
   }
   const double mean_shortening =
       (*e2.compliances).cwiseProduct(analyze_forces(d2.geometry, {}).zenith_per_weight).mean() *
@@ -329,7 +329,7 @@ void elastic_section(std::ostringstream& out) {
     const double full1 = motion_display(k, e1.focus_move->absolute[k].max_abs);
     const double full2 = motion_display(k, e2.focus_move->absolute[k].max_abs);
     if (tol > 0) worst_fraction = std::max({worst_fraction, full1 / tol, full2 / tol});
-    out << "| " << kAxes[k] << " | " << fixed(full1, 3) << unit(k) << " | "
+    out << "| " << kAxisSymbols[k] << " | " << fixed(full1, 3) << unit(k) << " | "
         << fixed(motion_display(k, recipe_max(recipe1, k)), 3) << unit(k) << " | "
         << fixed(full2, 3) << unit(k) << " | "
         << fixed(motion_display(k, recipe_max(recipe2, k)), 3) << unit(k) << " | "
