@@ -13,4 +13,5 @@ hexapod_layer(
           reference_pose.cpp
           requirements.cpp
           series.cpp
+          whole_steps.cpp
   PUBLIC hexapod::core)

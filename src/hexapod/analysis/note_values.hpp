@@ -81,6 +81,8 @@ inline constexpr double kStepFocusUm = 6;     // "6 um (10/1.36)"
 inline constexpr double kStepTipTiltUm = 3;   // "3 um (2/0.6)"
 // Section 4 after Eq. 8: dx = 10 um changes the legs of configuration 1 by these um.
 inline constexpr std::array<double, 6> kEq8ExampleDlUm = {2.64, -6.86, 4.23, 4.23, -6.86, 2.64};
+// The same changes in whole steps of 1 um (Section 4, after Eq. 8).
+inline constexpr std::array<int, 6> kEq8ExampleSteps = {3, -7, 4, 4, -7, 3};
 // After Eq. 9: dL_1 = 10 um moves configuration 1 by (dx, dy, dz) um, (theta_x, _y, _z) arcsec.
 inline constexpr std::array<double, 6> kEq9ExampleMotion = {0.0, -5.2, 2.3, 0.6, -1.6, -0.9};
 
