@@ -54,6 +54,7 @@ hexapod_add_tests(
           placement_limits_test.cpp
           range_of_motion_test.cpp
           reference_pose_test.cpp
+          step_rounding_statistics_test.cpp
           whole_steps_test.cpp
   LINK hexapod::analysis)
 hexapod_add_tests(

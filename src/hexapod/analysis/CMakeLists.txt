@@ -13,5 +13,6 @@ hexapod_layer(
           reference_pose.cpp
           requirements.cpp
           series.cpp
+          step_rounding_statistics.cpp
           whole_steps.cpp
   PUBLIC hexapod::core)
