@@ -1,9 +1,9 @@
-// The worked examples in README.md (check, optimize, ik), docs/check.md, docs/optimization.md and
-// docs/calibration.md are real output: each fenced block that starts with a command's first line
-// must equal what that command prints now, but for one word: the header's "revision REV" names the
-// commit the binary was built from, which changes with every commit, so the docs show
-// "revision <rev>" and the binary's own revision (from `hexapod --version`) is replaced by that
-// placeholder here.
+// The worked examples in README.md (check, optimize, ik, ik --step), docs/check.md,
+// docs/optimization.md and docs/calibration.md are real output: each fenced block that starts with
+// a command's first line must equal what that command prints now, but for one word: the header's
+// "revision REV" names the commit the binary was built from, which changes with every commit, so
+// the docs show "revision <rev>" and the binary's own revision (from `hexapod --version`) is
+// replaced by that placeholder here.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -81,6 +81,11 @@ constexpr const char* kRubinArguments =
 TEST(DocsExamples, IkBeyondTheStroke) {
   expect_documented("README.md", "ik --z 500mm --requirements configs/requirements/decam-rfi.yaml",
                     "hexapod ik: DECam configuration 2");
+}
+
+TEST(DocsExamples, IkInWholeSteps) {
+  expect_documented("README.md", "ik configs/decam-configuration-1.yaml --x 10um --step 1um",
+                    "hexapod ik: DECam configuration 1");
 }
 
 TEST(DocsExamples, CheckOfTheDefault) {

@@ -130,6 +130,36 @@ TEST(KinematicsCli, AViolatedLimitWarnsAndExitsOne) {
   EXPECT_EQ(unchecked.out.find("warning"), std::string::npos);
 }
 
+// The note's example (Section 4): dx = 10 um at the motion plate of configuration 1 in 1 um steps.
+TEST(KinematicsCli, IkInWholeSteps) {
+  const CommandResult ik =
+      run_hexapod("ik configs/decam-configuration-1.yaml --json --x 10um --step 1um");
+  ASSERT_EQ(ik.status, 0) << ik.err;
+  const nlohmann::json j = nlohmann::json::parse(ik.out);
+  EXPECT_EQ(j.at("steps"), nlohmann::json::parse("[3, -7, 4, 4, -7, 3]"));
+  EXPECT_EQ(j.at("step_um").get<double>(), 1);
+  const nlohmann::json& e = j.at("rounded_pose_error_um_arcsec");
+  for (const char* key : {"x", "y", "z", "theta_x", "theta_y", "theta_z"})
+    EXPECT_TRUE(e.at(key).is_number()) << key;
+  const CommandResult text =
+      run_hexapod("ik configs/decam-configuration-1.yaml --x 10um --step 1um");
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("pose error of the rounded move"), std::string::npos) << text.out;
+  const CommandResult plain = run_hexapod("ik --json --x 10um");
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_FALSE(nlohmann::json::parse(plain.out).contains("steps"));
+}
+
+TEST(KinematicsCli, BadStepsAreNamed) {
+  for (const char* step : {"0um", "-1um", "1", "1m", "0.1nm", "abc", "1arcsec"}) {
+    const CommandResult ik = run_hexapod(std::string("ik --x 10um --step ") + step);
+    EXPECT_EQ(ik.status, 2) << step;
+    EXPECT_NE(ik.err.find(std::string("--step ") + step + ":"), std::string::npos)
+        << step << ": " << ik.err;
+    EXPECT_TRUE(ik.out.empty()) << step;
+  }
+}
+
 TEST(KinematicsCli, AValueSplitOverTwoArgumentsIsNamed) {
   const CommandResult ik = run_hexapod("ik --x 25 um");
   EXPECT_EQ(ik.status, 2);

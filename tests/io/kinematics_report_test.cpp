@@ -1,6 +1,7 @@
 // Tests of io/kinematics_report.hpp: ik's and fk's text (header, units, one row per leg) and JSON
 // (the same numbers in um, arcsec and mm, with the readings) for configuration 2; large motions
-// in mm and deg; a violated limit as a warning.
+// in mm and deg; a violated limit as a warning; ik --step's step counts and pose error, or why
+// the error could not be found.
 #include "hexapod/io/kinematics_report.hpp"
 
 #include <gtest/gtest.h>
@@ -108,6 +109,60 @@ TEST(KinematicsReport, FkTextAndJsonReadWell) {
   EXPECT_EQ(j.at("rotation_convention"), "R = Rx(theta_x) Ry(theta_y) Rz(theta_z) (note Eq. 33)");
   EXPECT_DOUBLE_EQ(j.at("length_changes_um")[0].get<double>(),
                    (fk.lengths[0] - fk.nominal_lengths[0]) / kUm);
+}
+
+// ik --step: a steps column, then the step and the pose error in um and arcsec; the JSON's counts
+// are integers and its error keyed by axis. Without steps neither appears.
+TEST(KinematicsReport, WholeStepsShowTheirCountsAndThePoseError) {
+  const Design d = note::design(1);
+  const LegLengthsForDisplacement ik = leg_lengths_for_displacement(
+      d, ReferencePoint::kMotionPlate, Vec3<double>(10 * kUm, 0, 0), Vec3<double>::Zero(), false);
+  const WholeSteps steps = whole_steps(d.geometry, ReferencePoint::kMotionPlate, ik, kUm);
+  ASSERT_TRUE(steps.pose_error.has_value());
+  KinematicsContext context = kContext;
+  context.about = ReferencePoint::kMotionPlate;
+  const std::vector<std::string> lines = lines_of(ik_text(d, ik, context, steps));
+  ASSERT_EQ(lines.size(), 16u);
+  EXPECT_EQ(lines[5], "  leg        length [mm]     change [um]      reading [mm]       steps");
+  EXPECT_EQ(lines[6].substr(lines[6].size() - 12), "           3");
+  EXPECT_EQ(lines[7].substr(lines[7].size() - 12), "          -7");
+  EXPECT_EQ(lines[12],
+            "  steps of 1.000 um: each leg's change rounded to the nearest whole step (halves away "
+            "from zero)");
+  EXPECT_EQ(lines[14].rfind("    dx = ", 0), 0u) << lines[14];
+  EXPECT_NE(lines[14].find(" um, dy = "), std::string::npos) << lines[14];
+  EXPECT_EQ(lines[15].rfind("    theta_x = ", 0), 0u) << lines[15];
+  EXPECT_NE(lines[15].find(" arcsec, theta_y = "), std::string::npos) << lines[15];
+  for (const std::string& line : lines) EXPECT_LE(line.size(), 100u) << line;
+
+  const nlohmann::json j = ik_json(d, ik, context, steps);
+  EXPECT_EQ(j.at("step_um").get<double>(), 1);
+  ASSERT_EQ(j.at("steps").size(), 6u);
+  EXPECT_TRUE(j.at("steps")[1].is_number_integer());
+  EXPECT_EQ(j.at("steps")[1].get<int>(), -7);
+  const nlohmann::json& e = j.at("rounded_pose_error_um_arcsec");
+  ASSERT_EQ(e.size(), 6u);
+  EXPECT_EQ(e.at("x").get<double>(), (*steps.pose_error)[0] / kUm);
+  EXPECT_EQ(e.at("theta_z").get<double>(), (*steps.pose_error)[5] / kArcsec);
+  for (const char* key : {"y", "z", "theta_x", "theta_y"}) EXPECT_TRUE(e.contains(key)) << key;
+
+  const nlohmann::json without = ik_json(d, ik, context);
+  EXPECT_FALSE(without.contains("steps"));
+  EXPECT_FALSE(without.contains("rounded_pose_error_um_arcsec"));
+  EXPECT_EQ(lines_of(ik_text(d, ik, context)).size(), 12u);
+}
+
+TEST(KinematicsReport, AnErrorForwardKinematicsCouldNotFindIsNull) {
+  const Design d = note::design(1);
+  const LegLengthsForDisplacement ik = leg_lengths_for_displacement(
+      d, ReferencePoint::kMotionPlate, Vec3<double>(10 * kUm, 0, 0), Vec3<double>::Zero(), false);
+  WholeSteps steps = whole_steps(d.geometry, ReferencePoint::kMotionPlate, ik, kUm);
+  steps.fk.status = FkStatus::kNoProgress;
+  steps.pose_error.reset();
+  const std::vector<std::string> lines = lines_of(ik_text(d, ik, kContext, steps));
+  EXPECT_EQ(lines.back(), std::string("    not computed: fk of the rounded lengths failed: ") +
+                              fk_status_message(FkStatus::kNoProgress));
+  EXPECT_TRUE(ik_json(d, ik, kContext, steps).at("rounded_pose_error_um_arcsec").is_null());
 }
 
 // A large motion reads in mm and deg, never as 123836.2409 um or 30793.3515 arcsec.

@@ -1,18 +1,22 @@
 // hexapod ik [CONFIG]: leg lengths and actuator readings for a pose given about a reference point
 // (note Eq. 3, 5-6: analysis/reference_pose.hpp), reported by io/kinematics_report.hpp; with
 // --requirements FILE the pose is checked against its stroke, joint cone and clearance limits
-// (exit status 1 when one is violated).
+// (exit status 1 when one is violated); with --step S each leg's change in whole steps of S and
+// the pose error the rounded move leaves (analysis/whole_steps.hpp).
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
 #include "hexapod/analysis/reference_pose.hpp"
+#include "hexapod/analysis/whole_steps.hpp"
 #include "hexapod/cli/commands.hpp"
 #include "hexapod/cli/design_options.hpp"
 #include "hexapod/cli/kinematics_options.hpp"
 #include "hexapod/cli/run_record.hpp"
+#include "hexapod/io/input_error.hpp"
 #include "hexapod/io/kinematics_report.hpp"
 #include "hexapod/io/quantity.hpp"
 
@@ -26,12 +30,24 @@ struct IkOptions {
   std::string rx = "0 arcsec", ry = "0 arcsec", rz = "0 arcsec";
   bool small_angle = false;
   std::string requirements;  // empty: no limits checked
+  std::string step;          // empty: the lengths are not rounded to whole steps
   bool json = false;
 };
 
+constexpr int kLength = static_cast<int>(io::Dimension::kLength);
+
+WholeSteps rounded_to_steps(const std::string& text, const Geometry<double>& g,
+                            ReferencePoint about, const LegLengthsForDisplacement& ik) {
+  const double step = option_quantity("--step", text, kLength);
+  try {
+    return whole_steps(g, about, ik, step);
+  } catch (const std::invalid_argument& e) {
+    throw io::InputError("--step " + text + ": " + e.what());
+  }
+}
+
 int run_ik(const IkOptions& o) {
   const LoadedDesign loaded = load_design(o.design);
-  constexpr int kLength = static_cast<int>(io::Dimension::kLength);
   constexpr int kAngle = static_cast<int>(io::Dimension::kAngle);
   const Vec3<double> dt(option_quantity("--x", o.x, kLength), option_quantity("--y", o.y, kLength),
                         option_quantity("--z", o.z, kLength));
@@ -41,6 +57,8 @@ int run_ik(const IkOptions& o) {
   const ReferencePoint about = reference_point(o.reference);
   const LegLengthsForDisplacement ik =
       leg_lengths_for_displacement(loaded.design, about, dt, angles, o.small_angle);
+  std::optional<WholeSteps> steps;
+  if (!o.step.empty()) steps = rounded_to_steps(o.step, loaded.design.geometry, about, ik);
   Vec6<double> displacement;
   displacement << dt, angles;
   std::optional<io::KinematicsLimits> limits =
@@ -50,9 +68,9 @@ int run_ik(const IkOptions& o) {
   const io::KinematicsContext context{loaded.origin, about, this_run(inputs, o.design.overrides),
                                       std::move(limits)};
   if (o.json)
-    std::cout << io::ik_json(loaded.design, ik, context).dump(2) << '\n';
+    std::cout << io::ik_json(loaded.design, ik, context, steps).dump(2) << '\n';
   else
-    std::cout << io::ik_text(loaded.design, ik, context);
+    std::cout << io::ik_text(loaded.design, ik, context, steps);
   return limits_status(context);
 }
 
@@ -78,6 +96,10 @@ void setup_ik(CLI::App& app, Command* command) {
   sub->add_option("--rz", options->rz, "twist: rotation about z, with unit")->capture_default_str();
   sub->add_flag("--small-angle", options->small_angle,
                 "use the note's first-order rotation (Eq. 36) instead of the exact Rx Ry Rz");
+  sub->add_option("--step", options->step,
+                  "actuator step, with unit (e.g. 1um; 1 nm to 10 mm): each leg's change rounded "
+                  "to the nearest whole step, the step counts and the pose error the rounded "
+                  "move leaves");
   add_limits_option(*sub, options->requirements);
   sub->add_flag("--json", options->json, "print JSON");
   sub->callback([options, command] { *command = [options] { return run_ik(*options); }; });

@@ -4,6 +4,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hexapod/analysis/analysis.hpp"
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/display_units.hpp"
 #include "hexapod/io/format.hpp"
@@ -14,6 +15,10 @@ namespace {
 
 // Significant digits of the pose values: 0.1 nm on a 1 mm move, 0.1 narcsec on 1 deg.
 constexpr int kPoseDigits = 7;
+// And of the pose error of a rounded move: 0.1 pm on a 1 um error, beyond what fk resolves.
+constexpr int kErrorDigits = 4;
+
+const char* const kDisplacementNames[6] = {"dx", "dy", "dz", "theta_x", "theta_y", "theta_z"};
 
 nlohmann::json design_entry(const Design& design, const KinematicsContext& context) {
   return {{"name", design.name}, {"file", context.design_origin}};
@@ -60,9 +65,10 @@ std::string leg_column(const Vec6<double>& values, int leg, const DisplayUnit& u
 }
 
 // The leg table: length in mm, change from nominal and reading each in its column's unit (a
-// reading that is not a length in its own: rev, count).
+// reading that is not a length in its own: rev, count); with `steps`, their counts.
 std::string leg_table(const Vec6<double>& lengths, const Vec6<double>& nominal,
-                      const Vec6<double>& readings, ReadingUnit unit) {
+                      const Vec6<double>& readings, ReadingUnit unit,
+                      const WholeSteps* steps = nullptr) {
   const Vec6<double> changes = lengths - nominal;
   const DisplayUnit mm{"mm", units::kMm};
   const DisplayUnit change_unit = length_unit_for(std::span<const double>(changes.data(), kLegs));
@@ -73,11 +79,13 @@ std::string leg_table(const Vec6<double>& lengths, const Vec6<double>& nominal,
   std::ostringstream out;
   out << "  " << pad_right("leg", 6) << pad_left("length [mm]", 16)
       << pad_left(std::string("change [") + change_unit.name + "]", 16)
-      << pad_left(std::string("reading [") + reading_unit.name + "]", 18) << '\n';
+      << pad_left(std::string("reading [") + reading_unit.name + "]", 18)
+      << (steps ? pad_left("steps", 12) : "") << '\n';
   for (int i = 0; i < kLegs; ++i)
     out << "  " << pad_right(std::to_string(i + 1), 6) << pad_left(leg_column(lengths, i, mm), 16)
         << pad_left(leg_column(changes, i, change_unit), 16)
-        << pad_left(leg_column(readings, i, reading_unit), 18) << '\n';
+        << pad_left(leg_column(readings, i, reading_unit), 18)
+        << (steps ? pad_left(std::to_string(steps->counts[i]), 12) : "") << '\n';
   return out.str();
 }
 
@@ -153,6 +161,41 @@ std::string limits_block(const std::optional<KinematicsLimits>& limits) {
   return limits ? placement_text(*limits) : "";
 }
 
+// "    dx = 25.00000 um, dy = 0 um, dz = 0 um" and the same for theta_x, theta_y, theta_z: a
+// motion's six components (m, rad) in units that read well.
+std::string motion_lines(const Vec6<double>& motion, int digits) {
+  std::string out;
+  for (int k = 0; k < 6; ++k)
+    out += (k % 3 == 0 ? "    " : ", ") + std::string(kDisplacementNames[k]) + " = " +
+           io::motion_text(k, motion[k], digits) + (k % 3 == 2 ? "\n" : "");
+  return out;
+}
+
+// The step, how the changes were rounded, and the pose error the rounded move leaves (or why
+// forward kinematics could not find it).
+std::string whole_steps_text(const WholeSteps& steps) {
+  std::string out = "  steps of " + io::length_text(steps.step) +
+                    ": each leg's change rounded to the nearest whole step (halves away from "
+                    "zero)\n  pose error of the rounded move (fk of the rounded lengths, from the "
+                    "requested pose, minus it):\n";
+  if (!steps.pose_error)
+    return out + "    not computed: fk of the rounded lengths failed: " +
+           fk_status_message(steps.fk.status) + "\n";
+  return out + motion_lines(*steps.pose_error, kErrorDigits);
+}
+
+nlohmann::json whole_steps_json(const WholeSteps& steps) {
+  nlohmann::json error = nullptr;
+  if (steps.pose_error) {
+    error = nlohmann::json::object();
+    for (int k = 0; k < 6; ++k)
+      error[kAxisNames[k]] = (*steps.pose_error)[k] / (k < 3 ? units::kUm : units::kArcsec);
+  }
+  return {{"step_um", steps.step / units::kUm},
+          {"steps", steps.counts},
+          {"rounded_pose_error_um_arcsec", error}};
+}
+
 }  // namespace
 
 std::string placement_text(const KinematicsLimits& limits) {
@@ -167,27 +210,24 @@ std::string placement_text(const KinematicsLimits& limits) {
 }
 
 std::string ik_text(const Design& design, const LegLengthsForDisplacement& ik,
-                    const KinematicsContext& context) {
+                    const KinematicsContext& context, const std::optional<WholeSteps>& steps) {
   std::ostringstream out;
+  Vec6<double> requested;
+  requested << ik.translation, ik.angles;
   out << "hexapod ik: " << design.name << '\n'
       << provenance_text(context.provenance, "  ") << "  pose about the "
-      << reference_point_name(context.about) << ":";
-  const char* names[6] = {"dx", "dy", "dz", "theta_x", "theta_y", "theta_z"};
-  for (int k = 0; k < 6; ++k) {
-    const double value = k < 3 ? ik.translation[k] : ik.angles[k - 3];
-    out << (k % 3 == 0 ? "\n    " : ", ") << names[k] << " = "
-        << io::motion_text(k, value, kPoseDigits);
-  }
-  out << "\n  ("
+      << reference_point_name(context.about) << ":\n"
+      << motion_lines(requested, kPoseDigits) << "  ("
       << (ik.small_angle ? "small-angle rotation, note Eq. 36" : "exact Rx Ry Rz, note Eq. 33")
       << "; readings from the design's offsets and gains)\n"
-      << leg_table(ik.lengths, ik.nominal_lengths, ik.readings, design.readings.unit)
-      << limits_block(context.limits);
+      << leg_table(ik.lengths, ik.nominal_lengths, ik.readings, design.readings.unit,
+                   steps ? &*steps : nullptr)
+      << (steps ? whole_steps_text(*steps) : "") << limits_block(context.limits);
   return out.str();
 }
 
 nlohmann::json ik_json(const Design& design, const LegLengthsForDisplacement& ik,
-                       const KinematicsContext& context) {
+                       const KinematicsContext& context, const std::optional<WholeSteps>& steps) {
   nlohmann::json out = {
       {"design", design_entry(design, context)},
       {"provenance", provenance_json(context.provenance)},
@@ -199,6 +239,7 @@ nlohmann::json ik_json(const Design& design, const LegLengthsForDisplacement& ik
       {"leg_lengths_mm", six_in(ik.lengths, units::kMm)},
       {"length_changes_um", six_in(ik.lengths - ik.nominal_lengths, units::kUm)}};
   out.update(readings_entry(design, ik.readings));
+  if (steps) out.update(whole_steps_json(*steps));
   out["limits"] = limits_json(context.limits);
   return out;
 }

@@ -15,6 +15,7 @@
 
 #include "hexapod/analysis/placement_limits.hpp"
 #include "hexapod/analysis/reference_pose.hpp"
+#include "hexapod/analysis/whole_steps.hpp"
 #include "hexapod/core/design.hpp"
 #include "hexapod/io/run_provenance.hpp"
 
@@ -33,10 +34,15 @@ struct KinematicsContext {
   std::optional<KinematicsLimits> limits;  // checked only when a requirement set was given
 };
 
+// With `steps` (ik --step) also each leg's step count, and the pose error the rounded move
+// leaves: in the text a column and lines below the table, in the JSON `step_um`, `steps` and
+// `rounded_pose_error_um_arcsec` (null when forward kinematics failed).
 std::string ik_text(const Design& design, const LegLengthsForDisplacement& ik,
-                    const KinematicsContext& context);
+                    const KinematicsContext& context,
+                    const std::optional<WholeSteps>& steps = std::nullopt);
 nlohmann::json ik_json(const Design& design, const LegLengthsForDisplacement& ik,
-                       const KinematicsContext& context);
+                       const KinematicsContext& context,
+                       const std::optional<WholeSteps>& steps = std::nullopt);
 
 // @pre fk.fk.status == FkStatus::kConverged.
 std::string fk_text(const Design& design, const DisplacementForLengths& fk,
