@@ -23,9 +23,9 @@ TEST(ReproductionDoc, IsCurrent) {
 
 TEST(ReproductionDoc, ListsEveryEquation) {
   const std::string doc = reproduction_markdown();
-  for (const char* eq :
-       {"Eq. 8", "Eq. 9", "Eq. 10", "Eq. 11", "Eq. 12", "Eq. 13", "Eq. 14", "Eq. 15", "Eq. 16",
-        "Eq. 17", "Eq. 18", "Eq. 19", "Table 5", "Eq. 20", "Step sizes after Eq. 19"})
+  for (const char* eq : {"Eq. 8", "Eq. 9", "Eq. 10", "Eq. 11", "Eq. 12", "Eq. 13", "Eq. 14",
+                         "Eq. 15", "Eq. 16", "Eq. 17", "Eq. 18", "Eq. 19", "Table 5", "Eq. 20",
+                         "Step sizes after Eq. 19", "Whole actuator steps"})
     EXPECT_NE(doc.find(eq), std::string::npos) << eq;
   EXPECT_EQ(doc.find("NOT in the documented list"), std::string::npos);
   EXPECT_EQ(doc.find("nan"), std::string::npos);

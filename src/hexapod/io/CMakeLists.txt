@@ -65,6 +65,7 @@ hexapod_layer(
           quoted.cpp
           reading_units.cpp
           reproduction.cpp
+          reproduction_steps.cpp
           reproduction_results.cpp
           requirements_loader.cpp
           run_provenance.cpp

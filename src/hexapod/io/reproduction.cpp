@@ -16,6 +16,7 @@
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/format.hpp"
 #include "hexapod/io/markdown_width.hpp"
+#include "hexapod/io/reproduction_steps.hpp"
 #include "hexapod/io/text_wrap.hpp"
 
 namespace hexapod::io {
@@ -418,6 +419,7 @@ std::string reproduction_markdown() {
   forces_section(rest);
   steps_section(rest);
   text_numbers_section(rest);
+  rest << '\n' << whole_steps_markdown();
   elastic_section(rest);
   figures_section(rest);
   return fit_markdown(out.str(), kTerminalWidth) + fit_markdown(vectors.str(), kTerminalWidth, 4) +
