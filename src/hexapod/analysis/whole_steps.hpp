@@ -23,9 +23,10 @@
 
 namespace hexapod {
 
-// The steps whole_steps accepts. Below 1 nm the rounding error would approach what forward
-// kinematics resolves (7e-14 m on a 0.7 m leg, core/forward_kinematics.hpp); above 10 mm it is no
-// actuator's step but a coarse stroke.
+// The steps whole_steps accepts. From 1 nm the rounding error (S_L / sqrt(12) rms) stays over a
+// thousand times what forward kinematics resolves (7e-14 m on a 0.7 m leg,
+// core/forward_kinematics.hpp), so the pose error is the step's, not the solver's; above 10 mm it
+// is no actuator's step but a coarse stroke.
 inline constexpr double kMinActuatorStep = 1e-9;  // m
 inline constexpr double kMaxActuatorStep = 1e-2;  // m
 

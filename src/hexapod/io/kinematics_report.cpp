@@ -15,7 +15,7 @@ namespace {
 
 // Significant digits of the pose values: 0.1 nm on a 1 mm move, 0.1 narcsec on 1 deg.
 constexpr int kPoseDigits = 7;
-// And of the pose error of a rounded move: 0.1 pm on a 1 um error, beyond what fk resolves.
+// And of the pose error of a rounded move: 1 nm on a 1 um error, 1 pm on a 1 nm one.
 constexpr int kErrorDigits = 4;
 
 const char* const kDisplacementNames[6] = {"dx", "dy", "dz", "theta_x", "theta_y", "theta_z"};

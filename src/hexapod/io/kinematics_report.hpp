@@ -4,9 +4,10 @@
 // unit per column (readings that are not lengths in theirs: rev, count); fk adds its Newton
 // iterations and the largest leg residual. With a requirement set's placement limits
 // (analysis/placement_limits.hpp: stroke, joint cone, clearance) a "warning:" line per violated
-// limit, or one line saying the pose is within them. The JSON keeps fixed units named in its keys
-// (um, arcsec, mm; the readings' and gains' as io/reading_units.hpp names them; docs/formats.md,
-// "ik and fk JSON").
+// limit, or one line saying the pose is within them; with ik --step the step counts per leg and
+// the pose error of the rounded move (analysis/whole_steps.hpp). The JSON keeps fixed units named
+// in its keys (um, arcsec, mm; the readings' and gains' as io/reading_units.hpp names them;
+// docs/formats.md, "ik and fk JSON").
 #pragma once
 
 #include <nlohmann/json.hpp>
