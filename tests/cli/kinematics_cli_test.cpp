@@ -150,6 +150,45 @@ TEST(KinematicsCli, IkInWholeSteps) {
   EXPECT_FALSE(nlohmann::json::parse(plain.out).contains("steps"));
 }
 
+// Eq. 29: Rx(t) = R(3 pi / 2, t, -3 pi / 2); the Euler form gives the tip's lengths, and fk of
+// them reports those Euler angles back (to the 1e-12 mm the lengths are printed with).
+TEST(KinematicsCli, EulerAnglesAreAPoseInput) {
+  const CommandResult euler = run_hexapod("ik --json --euler 270deg,20arcsec,-270deg --z 5um");
+  const CommandResult tip = run_hexapod("ik --json --rx 20arcsec --z 5um");
+  ASSERT_EQ(euler.status, 0) << euler.err;
+  ASSERT_EQ(tip.status, 0) << tip.err;
+  const nlohmann::json a = nlohmann::json::parse(euler.out), b = nlohmann::json::parse(tip.out);
+  std::string list;
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(a["leg_lengths_mm"][i].get<double>(), b["leg_lengths_mm"][i].get<double>(), 1e-12)
+        << i;
+    char item[64];
+    std::snprintf(item, sizeof item, "%s%.12fmm", i ? "," : "",
+                  b["leg_lengths_mm"][i].get<double>());
+    list += item;
+  }
+  EXPECT_NEAR(a["rotation_arcsec"][0].get<double>(), 20, 1e-9);
+  const CommandResult fk = run_hexapod("fk --json --lengths " + list);
+  ASSERT_EQ(fk.status, 0) << fk.err;
+  const nlohmann::json e = nlohmann::json::parse(fk.out)["euler_zyz_deg"];
+  EXPECT_NEAR(e[0].get<double>(), -90, 1e-4);  // phi, defined to 1e-12 mm / (20 arcsec lever)
+  EXPECT_NEAR(e[1].get<double>() * 3600, 20, 1e-5);
+  EXPECT_NEAR(e[2].get<double>(), 90, 1e-4);
+  EXPECT_NE(
+      run_hexapod("ik --euler -90deg,20arcsec,90deg")
+          .out.find(
+              "Euler angles (note Eq. 27): phi = -90.0000 deg, theta = 20.00000 arcsec, gamma "
+              "= 90.0000 deg"),
+      std::string::npos);
+  for (const char* bad :
+       {"--euler 1deg,2deg", "--euler 1deg,2,3deg", "--euler 0deg,0deg,0deg --rx 1arcsec",
+        "--euler 0deg,0deg,0deg --small-angle"}) {
+    const CommandResult r = run_hexapod(std::string("ik ") + bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_TRUE(r.out.empty()) << bad;
+  }
+}
+
 TEST(KinematicsCli, BadStepsAreNamed) {
   for (const char* step : {"0um", "-1um", "1", "1m", "0.1nm", "abc", "1arcsec"}) {
     const CommandResult ik = run_hexapod(std::string("ik --x 10um --step ") + step);

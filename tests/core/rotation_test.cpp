@@ -155,6 +155,28 @@ TEST(RotationTest, TipTiltTwistAnglesInvertsTipTiltTwist) {
   }
 }
 
+TEST(RotationTest, EulerZyzAnglesInvertEulerZyz) {
+  std::mt19937 rng(35);
+  std::uniform_real_distribution<double> turn(-kPi, kPi), tilt(1e-6, kPi - 1e-6);
+  for (int k = 0; k < 1000; ++k) {
+    const Vec3<double> expected(turn(rng), tilt(rng), turn(rng));
+    const Vec3<double> got = euler_zyz_angles(euler_zyz(expected.x(), expected.y(), expected.z()));
+    // atan2 of the sine-scaled entries: rounding over sin(theta).
+    const double tolerance = kRoundoff / std::sin(expected.y());
+    EXPECT_LT((got - expected).cwiseAbs().maxCoeff(), tolerance) << expected.transpose();
+  }
+  // Eq. 29 and 30: Rx(t) = R(3 pi / 2, t, -3 pi / 2), Ry(t) = R(0, t, 0).
+  const double t = 1e-3;
+  EXPECT_LT((euler_zyz_angles(rot_x(t)) - Vec3<double>(-kPi / 2, t, kPi / 2)).norm(), kRoundoff);
+  EXPECT_LT((euler_zyz_angles(rot_y(t)) - Vec3<double>(0, t, 0)).norm(), kRoundoff);
+  // theta = 0 and pi: only phi + gamma (or phi - gamma) is defined; the angles give R back.
+  for (const double theta : {0.0, kPi}) {
+    const Mat3<double> r = euler_zyz(0.3, theta, 0.5);
+    const Vec3<double> a = euler_zyz_angles(r);
+    EXPECT_LT(max_abs_diff(euler_zyz(a.x(), a.y(), a.z()), r), kRoundoff) << theta;
+  }
+}
+
 TEST(RotationTest, RotationFromVectorIsOrthonormal) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> component(-2.0, 2.0);

@@ -93,13 +93,14 @@ TEST(KinematicsReport, FkTextAndJsonReadWell) {
       displacement_for_legs(d, kContext.about, changes, LegInput::kChanges);
   ASSERT_EQ(fk.fk.status, FkStatus::kConverged);
   const std::vector<std::string> lines = lines_of(fk_text(d, fk, kContext));
-  ASSERT_EQ(lines.size(), 16u);
+  ASSERT_EQ(lines.size(), 17u);
   EXPECT_EQ(lines[0], "hexapod fk: " + d.name);
   EXPECT_EQ(lines[1], "  pose about the focal_plane (R = Rx Ry Rz, note Eq. 33):");
   EXPECT_EQ(lines[2].rfind("    dx = ", 0), 0u);
   EXPECT_EQ(lines[5].rfind("    theta_x = ", 0), 0u);
-  EXPECT_EQ(lines[8], "  leg        length [mm]     change [um]      reading [mm]");
-  EXPECT_EQ(lines[15].rfind("  converged in " + std::to_string(fk.fk.iterations) +
+  EXPECT_EQ(lines[8].rfind("    Euler angles (note Eq. 27): phi = ", 0), 0u) << lines[8];
+  EXPECT_EQ(lines[9], "  leg        length [mm]     change [um]      reading [mm]");
+  EXPECT_EQ(lines[16].rfind("  converged in " + std::to_string(fk.fk.iterations) +
                                 " Newton iterations; largest leg residual ",
                             0),
             0u);
@@ -122,17 +123,17 @@ TEST(KinematicsReport, WholeStepsShowTheirCountsAndThePoseError) {
   KinematicsContext context = kContext;
   context.about = ReferencePoint::kMotionPlate;
   const std::vector<std::string> lines = lines_of(ik_text(d, ik, context, steps));
-  ASSERT_EQ(lines.size(), 16u);
-  EXPECT_EQ(lines[5], "  leg        length [mm]     change [um]      reading [mm]       steps");
-  EXPECT_EQ(lines[6].substr(lines[6].size() - 12), "           3");
-  EXPECT_EQ(lines[7].substr(lines[7].size() - 12), "          -7");
-  EXPECT_EQ(lines[12],
+  ASSERT_EQ(lines.size(), 17u);
+  EXPECT_EQ(lines[6], "  leg        length [mm]     change [um]      reading [mm]       steps");
+  EXPECT_EQ(lines[7].substr(lines[7].size() - 12), "           3");
+  EXPECT_EQ(lines[8].substr(lines[8].size() - 12), "          -7");
+  EXPECT_EQ(lines[13],
             "  steps of 1.000 um: each leg's change rounded to the nearest whole step (halves away "
             "from zero)");
-  EXPECT_EQ(lines[14].rfind("    dx = ", 0), 0u) << lines[14];
-  EXPECT_NE(lines[14].find(" um, dy = "), std::string::npos) << lines[14];
-  EXPECT_EQ(lines[15].rfind("    theta_x = ", 0), 0u) << lines[15];
-  EXPECT_NE(lines[15].find(" arcsec, theta_y = "), std::string::npos) << lines[15];
+  EXPECT_EQ(lines[15].rfind("    dx = ", 0), 0u) << lines[15];
+  EXPECT_NE(lines[15].find(" um, dy = "), std::string::npos) << lines[15];
+  EXPECT_EQ(lines[16].rfind("    theta_x = ", 0), 0u) << lines[16];
+  EXPECT_NE(lines[16].find(" arcsec, theta_y = "), std::string::npos) << lines[16];
   for (const std::string& line : lines) EXPECT_LE(line.size(), 100u) << line;
 
   const nlohmann::json j = ik_json(d, ik, context, steps);
@@ -149,7 +150,7 @@ TEST(KinematicsReport, WholeStepsShowTheirCountsAndThePoseError) {
   const nlohmann::json without = ik_json(d, ik, context);
   EXPECT_FALSE(without.contains("steps"));
   EXPECT_FALSE(without.contains("rounded_pose_error_um_arcsec"));
-  EXPECT_EQ(lines_of(ik_text(d, ik, context)).size(), 12u);
+  EXPECT_EQ(lines_of(ik_text(d, ik, context)).size(), 13u);
 }
 
 TEST(KinematicsReport, AnErrorForwardKinematicsCouldNotFindIsNull) {
@@ -197,12 +198,12 @@ TEST(KinematicsReport, AViolatedLimitIsAWarning) {
                        check_placement(d.geometry, placement_limits(d.geometry, r), kContext.about,
                                        ik.base_T_platform, displacement)};
   const std::vector<std::string> lines = lines_of(ik_text(d, ik, context));
-  ASSERT_EQ(lines.size(), 16u);
-  EXPECT_EQ(lines[12], "  limits of rfi.yaml:");
-  EXPECT_EQ(lines[13], "    checked: leg stroke");
-  EXPECT_EQ(lines[14].rfind("    warning: leg stroke: leg ", 0), 0u) << lines[14];
-  EXPECT_NE(lines[14].find("outside its stroke"), std::string::npos);
-  EXPECT_EQ(lines[15].rfind("      also outside their stroke: legs ", 0), 0u) << lines[15];
+  ASSERT_EQ(lines.size(), 17u);
+  EXPECT_EQ(lines[13], "  limits of rfi.yaml:");
+  EXPECT_EQ(lines[14], "    checked: leg stroke");
+  EXPECT_EQ(lines[15].rfind("    warning: leg stroke: leg ", 0), 0u) << lines[15];
+  EXPECT_NE(lines[15].find("outside its stroke"), std::string::npos);
+  EXPECT_EQ(lines[16].rfind("      also outside their stroke: legs ", 0), 0u) << lines[16];
   for (const std::string& line : lines) EXPECT_LE(line.size(), 100u) << line;
   const nlohmann::json j = ik_json(d, ik, context);
   EXPECT_FALSE(j.at("limits").at("pass").get<bool>());

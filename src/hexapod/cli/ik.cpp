@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "hexapod/cli/design_options.hpp"
 #include "hexapod/cli/kinematics_options.hpp"
 #include "hexapod/cli/run_record.hpp"
+#include "hexapod/core/rotation.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/kinematics_report.hpp"
 #include "hexapod/io/quantity.hpp"
@@ -29,12 +31,31 @@ struct IkOptions {
   std::string x = "0 um", y = "0 um", z = "0 um";
   std::string rx = "0 arcsec", ry = "0 arcsec", rz = "0 arcsec";
   bool small_angle = false;
+  std::string euler;         // "PHI,THETA,GAMMA": the rotation as Euler angles (note Eq. 27)
   std::string requirements;  // empty: no limits checked
   std::string step;          // empty: the lengths are not rounded to whole steps
   bool json = false;
 };
 
 constexpr int kLength = static_cast<int>(io::Dimension::kLength);
+
+// R = Rz(phi) Ry(theta) Rz(gamma) from "PHI,THETA,GAMMA", each with its unit.
+Mat3<double> euler_rotation(const std::string& text) {
+  std::vector<std::string> parts(1);
+  for (const char c : text) {
+    if (c == ',')
+      parts.emplace_back();
+    else
+      parts.back().push_back(c);
+  }
+  if (parts.size() != 3)
+    throw io::InputError("--euler " + text +
+                         ": expected PHI,THETA,GAMMA with units, such as 0deg,30arcsec,90deg");
+  constexpr int kAngle = static_cast<int>(io::Dimension::kAngle);
+  return euler_zyz(option_quantity("--euler (phi)", parts[0], kAngle),
+                   option_quantity("--euler (theta)", parts[1], kAngle),
+                   option_quantity("--euler (gamma)", parts[2], kAngle));
+}
 
 WholeSteps rounded_to_steps(const std::string& text, const Geometry<double>& g,
                             ReferencePoint about, const LegLengthsForDisplacement& ik) {
@@ -51,9 +72,10 @@ int run_ik(const IkOptions& o) {
   constexpr int kAngle = static_cast<int>(io::Dimension::kAngle);
   const Vec3<double> dt(option_quantity("--x", o.x, kLength), option_quantity("--y", o.y, kLength),
                         option_quantity("--z", o.z, kLength));
-  const Vec3<double> angles(option_quantity("--rx", o.rx, kAngle),
-                            option_quantity("--ry", o.ry, kAngle),
-                            option_quantity("--rz", o.rz, kAngle));
+  const Vec3<double> angles = o.euler.empty() ? Vec3<double>(option_quantity("--rx", o.rx, kAngle),
+                                                             option_quantity("--ry", o.ry, kAngle),
+                                                             option_quantity("--rz", o.rz, kAngle))
+                                              : tip_tilt_twist_angles(euler_rotation(o.euler));
   const ReferencePoint about = reference_point(o.reference);
   const LegLengthsForDisplacement ik =
       leg_lengths_for_displacement(loaded.design, about, dt, angles, o.small_angle);
@@ -90,12 +112,24 @@ void setup_ik(CLI::App& app, Command* command) {
       ->capture_default_str();
   sub->add_option("--y", options->y, "translation along y, with unit")->capture_default_str();
   sub->add_option("--z", options->z, "translation along z, with unit")->capture_default_str();
-  sub->add_option("--rx", options->rx, "tip: rotation about x, with unit (e.g. 1arcsec)")
-      ->capture_default_str();
-  sub->add_option("--ry", options->ry, "tilt: rotation about y, with unit")->capture_default_str();
-  sub->add_option("--rz", options->rz, "twist: rotation about z, with unit")->capture_default_str();
-  sub->add_flag("--small-angle", options->small_angle,
-                "use the note's first-order rotation (Eq. 36) instead of the exact Rx Ry Rz");
+  CLI::Option* rx =
+      sub->add_option("--rx", options->rx, "tip: rotation about x, with unit (e.g. 1arcsec)")
+          ->capture_default_str();
+  CLI::Option* ry = sub->add_option("--ry", options->ry, "tilt: rotation about y, with unit")
+                        ->capture_default_str();
+  CLI::Option* rz = sub->add_option("--rz", options->rz, "twist: rotation about z, with unit")
+                        ->capture_default_str();
+  CLI::Option* small =
+      sub->add_flag("--small-angle", options->small_angle,
+                    "use the note's first-order rotation (Eq. 36) instead of the exact Rx Ry Rz");
+  sub->add_option("--euler", options->euler,
+                  "the rotation as Euler angles PHI,THETA,GAMMA with units, R = Rz(phi) Ry(theta) "
+                  "Rz(gamma) (note Eq. 27; e.g. -90deg,1arcsec,90deg is --rx 1arcsec), instead "
+                  "of --rx, --ry, --rz")
+      ->excludes(rx)
+      ->excludes(ry)
+      ->excludes(rz)
+      ->excludes(small);
   sub->add_option("--step", options->step,
                   "actuator step, with unit (e.g. 1um; 1 nm to 10 mm): each leg's change rounded "
                   "to the nearest whole step, the step counts and the pose error the rounded "

@@ -90,6 +90,23 @@ Mat3<T> rotation_from_vector(const Vec3<T>& v) {
   return Mat3<T>::Identity() + (sin(angle) / angle) * k + ((T(1) - cos(angle)) / angle_sq) * k * k;
 }
 
+// Inverse of euler_zyz: (phi, theta, gamma) with R = Rz(phi) Ry(theta) Rz(gamma), theta in
+// [0, pi], phi and gamma in [-pi, pi]. From the product of Eq. 27: R(0,2) = c_phi s_theta,
+// R(1,2) = s_phi s_theta, R(2,0) = -s_theta c_gamma, R(2,1) = s_theta s_gamma, R(2,2) = c_theta.
+// Where s_theta vanishes only phi + gamma (theta = 0) or phi - gamma (theta = pi) is defined:
+// gamma is then 0.
+template <typename T>
+Vec3<T> euler_zyz_angles(const Mat3<T>& r) {
+  using std::atan2;
+  using std::sqrt;
+  const T sin_theta = sqrt(r(0, 2) * r(0, 2) + r(1, 2) * r(1, 2));
+  const T theta = atan2(sin_theta, r(2, 2));
+  if (sin_theta > T(1e-12))
+    return Vec3<T>(atan2(r(1, 2), r(0, 2)), theta, atan2(r(2, 1), -r(2, 0)));
+  if (r(2, 2) > T(0)) return Vec3<T>(atan2(r(1, 0), r(0, 0)), theta, T(0));  // Rz(phi + gamma)
+  return Vec3<T>(atan2(-r(1, 0), -r(0, 0)), theta, T(0));  // Rz(phi) Ry(pi) Rz(gamma)
+}
+
 // Inverse of tip_tilt_twist: (theta_x, theta_y, theta_z) with R = Rx Ry Rz, theta_y in
 // [-pi/2, pi/2]. R(0,2) = sin(ty), R(1,2) = -sin(tx) cos(ty), R(2,2) = cos(tx) cos(ty),
 // R(0,1) = -cos(ty) sin(tz), R(0,0) = cos(ty) cos(tz).

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "hexapod/analysis/analysis.hpp"
+#include "hexapod/core/rotation.hpp"
 #include "hexapod/core/units.hpp"
 #include "hexapod/io/display_units.hpp"
 #include "hexapod/io/format.hpp"
@@ -171,6 +172,21 @@ std::string motion_lines(const Vec6<double>& motion, int digits) {
   return out;
 }
 
+// "    Euler angles (note Eq. 27): phi = -90.0000 deg, theta = 1.00000 arcsec, gamma = 90.0000 deg"
+// for the rotation R = Rx Ry Rz of `angles`, R = Rz(phi) Ry(theta) Rz(gamma): phi and gamma in
+// degrees, theta as a rotation reads.
+std::string euler_line(const Vec3<double>& angles) {
+  const Vec3<double> e = euler_zyz_angles(tip_tilt_twist(angles.x(), angles.y(), angles.z()));
+  return "    Euler angles (note Eq. 27): phi = " + fixed(e.x() / units::kDeg, 4) +
+         " deg, theta = " + io::motion_text(3, e.y(), kPoseDigits) +
+         ", gamma = " + fixed(e.z() / units::kDeg, 4) + " deg\n";
+}
+
+nlohmann::json euler_json(const Vec3<double>& angles) {
+  const Vec3<double> e = euler_zyz_angles(tip_tilt_twist(angles.x(), angles.y(), angles.z()));
+  return {e.x() / units::kDeg, e.y() / units::kDeg, e.z() / units::kDeg};
+}
+
 // The step, how the changes were rounded, and the pose error the rounded move leaves (or why
 // forward kinematics could not find it).
 std::string whole_steps_text(const WholeSteps& steps) {
@@ -217,7 +233,8 @@ std::string ik_text(const Design& design, const LegLengthsForDisplacement& ik,
   out << "hexapod ik: " << design.name << '\n'
       << provenance_text(context.provenance, "  ") << "  pose about the "
       << reference_point_name(context.about) << ":\n"
-      << motion_lines(requested, kPoseDigits) << "  ("
+      << motion_lines(requested, kPoseDigits) << (ik.small_angle ? "" : euler_line(ik.angles))
+      << "  ("
       << (ik.small_angle ? "small-angle rotation, note Eq. 36" : "exact Rx Ry Rz, note Eq. 33")
       << "; readings from the design's offsets and gains)\n"
       << leg_table(ik.lengths, ik.nominal_lengths, ik.readings, design.readings.unit,
@@ -236,6 +253,7 @@ nlohmann::json ik_json(const Design& design, const LegLengthsForDisplacement& ik
                                   : "exact Rx Ry Rz (note Eq. 33)"},
       {"translation_um", um_triple(ik.translation)},
       {"rotation_arcsec", arcsec_triple(ik.angles)},
+      {"euler_zyz_deg", ik.small_angle ? nlohmann::json(nullptr) : euler_json(ik.angles)},
       {"leg_lengths_mm", six_in(ik.lengths, units::kMm)},
       {"length_changes_um", six_in(ik.lengths - ik.nominal_lengths, units::kUm)}};
   out.update(readings_entry(design, ik.readings));
@@ -257,7 +275,8 @@ std::string fk_text(const Design& design, const DisplacementForLengths& fk,
   for (int k = 0; k < 3; ++k)
     out << "    theta_" << names[k] << " = " << io::motion_text(k + 3, fk.angles[k], kPoseDigits)
         << '\n';
-  out << leg_table(fk.lengths, fk.nominal_lengths, fk.readings, design.readings.unit)
+  out << euler_line(fk.angles)
+      << leg_table(fk.lengths, fk.nominal_lengths, fk.readings, design.readings.unit)
       << "  converged in " << fk.fk.iterations << " Newton iterations; largest leg residual "
       << fixed(fk.fk.max_residual / 1e-9, 6) << " nm\n"
       << limits_block(context.limits);
@@ -273,6 +292,7 @@ nlohmann::json fk_json(const Design& design, const DisplacementForLengths& fk,
       {"translation_um", um_triple(fk.translation)},
       {"rotation_arcsec", arcsec_triple(fk.angles)},
       {"rotation_convention", "R = Rx(theta_x) Ry(theta_y) Rz(theta_z) (note Eq. 33)"},
+      {"euler_zyz_deg", euler_json(fk.angles)},
       {"leg_lengths_mm", six_in(fk.lengths, units::kMm)},
       {"length_changes_um", six_in(fk.lengths - fk.nominal_lengths, units::kUm)},
       {"iterations", fk.fk.iterations},

@@ -74,8 +74,8 @@ struct StartResult {
 };
 
 struct SolveResult {
-  Algorithm algorithm;
-  std::vector<StartResult> starts;  // in start order
+  Algorithm algorithm = Algorithm::kIpopt;  // solve() sets the one it ran
+  std::vector<StartResult> starts;          // in start order
   // Index into starts; -1 when no start could be evaluated. Among evaluated starts: converged and
   // feasible first, then the lowest objective, then the lowest index.
   int best = -1;
