@@ -35,15 +35,11 @@ ElasticOptions elastic_options(const AnalyzeOptions& o) {
   ElasticOptions elastic;
   elastic.focus_move =
       option_quantity("--focus-move", o.focus_move, static_cast<int>(io::Dimension::kLength));
-  const std::size_t comma = o.aligned_at.find(',');
-  if (comma == std::string::npos)
-    throw io::InputError("--aligned-at " + o.aligned_at +
-                         ": expected THETA,GAMMA with units, such as 30deg,0deg");
-  constexpr int kAngle = static_cast<int>(io::Dimension::kAngle);
-  elastic.aligned_theta =
-      option_quantity("--aligned-at (theta)", o.aligned_at.substr(0, comma), kAngle);
-  elastic.aligned_gamma =
-      option_quantity("--aligned-at (gamma)", o.aligned_at.substr(comma + 1), kAngle);
+  const std::vector<double> aligned =
+      comma_quantities("--aligned-at", o.aligned_at, {"theta", "gamma"},
+                       static_cast<int>(io::Dimension::kAngle), "30deg,0deg");
+  elastic.aligned_theta = aligned[0];
+  elastic.aligned_gamma = aligned[1];
   elastic.plane = reference_point(o.plane);
   return elastic;
 }

@@ -1,5 +1,7 @@
 #include "hexapod/cli/design_options.hpp"
 
+#include <cctype>
+
 #include "hexapod/io/builtin_inputs.hpp"
 #include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/input_error.hpp"
@@ -72,6 +74,31 @@ double option_quantity(const std::string& option, const std::string& text, int d
   } catch (const io::QuantityError& e) {
     throw io::InputError(option + " " + text + ": " + e.what());
   }
+}
+
+std::vector<double> comma_quantities(const std::string& option, const std::string& text,
+                                     const std::vector<std::string>& names, int dimension,
+                                     const std::string& example) {
+  std::vector<std::string> parts(1);
+  for (const char c : text) {
+    if (c == ',')
+      parts.emplace_back();
+    else
+      parts.back().push_back(c);
+  }
+  if (parts.size() != names.size()) {
+    std::string form;
+    for (const std::string& name : names) {
+      form += form.empty() ? "" : ",";
+      for (const char c : name) form += static_cast<char>(std::toupper(c));
+    }
+    throw io::InputError(option + " " + text + ": expected " + form + " with units, such as " +
+                         example);
+  }
+  std::vector<double> values;
+  for (std::size_t k = 0; k < names.size(); ++k)
+    values.push_back(option_quantity(option + " (" + names[k] + ")", parts[k], dimension));
+  return values;
 }
 
 }  // namespace hexapod::cli

@@ -56,4 +56,11 @@ ReferencePoint reference_point(const std::string& name);
 // Parses an option's quantity ("10um"); throws io::InputError naming the option.
 double option_quantity(const std::string& option, const std::string& text, int dimension);
 
+// The quantities of "A,B,...", one per name in `names` ("theta", "gamma"), each with its unit;
+// throws io::InputError naming the option: "--aligned-at 30deg: expected THETA,GAMMA with units,
+// such as 30deg,0deg" (`example`), or the entry with a bad quantity ("--aligned-at (gamma) ...").
+std::vector<double> comma_quantities(const std::string& option, const std::string& text,
+                                     const std::vector<std::string>& names, int dimension,
+                                     const std::string& example);
+
 }  // namespace hexapod::cli

@@ -41,20 +41,10 @@ constexpr int kLength = static_cast<int>(io::Dimension::kLength);
 
 // R = Rz(phi) Ry(theta) Rz(gamma) from "PHI,THETA,GAMMA", each with its unit.
 Mat3<double> euler_rotation(const std::string& text) {
-  std::vector<std::string> parts(1);
-  for (const char c : text) {
-    if (c == ',')
-      parts.emplace_back();
-    else
-      parts.back().push_back(c);
-  }
-  if (parts.size() != 3)
-    throw io::InputError("--euler " + text +
-                         ": expected PHI,THETA,GAMMA with units, such as 0deg,30arcsec,90deg");
-  constexpr int kAngle = static_cast<int>(io::Dimension::kAngle);
-  return euler_zyz(option_quantity("--euler (phi)", parts[0], kAngle),
-                   option_quantity("--euler (theta)", parts[1], kAngle),
-                   option_quantity("--euler (gamma)", parts[2], kAngle));
+  const std::vector<double> e =
+      comma_quantities("--euler", text, {"phi", "theta", "gamma"},
+                       static_cast<int>(io::Dimension::kAngle), "0deg,30arcsec,90deg");
+  return euler_zyz(e[0], e[1], e[2]);
 }
 
 WholeSteps rounded_to_steps(const std::string& text, const Geometry<double>& g,

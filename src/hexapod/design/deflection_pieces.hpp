@@ -38,6 +38,15 @@ Vec3<T> row_of(const DeflectionMatrix<T>& m, int k) {
   return m.row(k).transpose();
 }
 
+// w(V_k) and w(-V_k): the worst of axis k on its positive and its negative side.
+template <typename T>
+std::array<T, 2> axis_worsts(const DeflectionMatrix<T>& m, int k, const Vec3<double>& g_ref,
+                             const TermSetup& s) {
+  const Vec3<T> row = row_of(m, k);
+  return {worst_along_from<T>(row, s.orientations, g_ref, !s.exact),
+          worst_along_from<T>((-row).eval(), s.orientations, g_ref, !s.exact)};
+}
+
 template <typename T>
 void measure_pieces(const DeflectionMatrix<T>& m, const Vec3<double>& g_ref, const TermSetup& s,
                     std::vector<T>* out) {
@@ -46,10 +55,8 @@ void measure_pieces(const DeflectionMatrix<T>& m, const Vec3<double>& g_ref, con
   if (measure.axes == DeflectionAxes::kWeighted) {
     for (int k = 0; k < 6; ++k) {
       if (measure.weights[k] == 0) continue;
-      const Vec3<T> row = row_of(m, k);
-      const T weight(measure.weights[k]);
-      out->push_back(weight * worst_along_from<T>(row, s.orientations, g_ref, smooth));
-      out->push_back(weight * worst_along_from<T>((-row).eval(), s.orientations, g_ref, smooth));
+      for (const T& worst : axis_worsts(m, k, g_ref, s))
+        out->push_back(T(measure.weights[k]) * worst);
     }
     return;
   }
@@ -69,10 +76,7 @@ void limit_pieces(const DeflectionMatrix<T>& m, const Vec3<double>& g_ref, const
                   const TermSetup& s, std::vector<T>* out) {
   for (int k = 0; k < 6; ++k) {
     if (!limit[k]) continue;
-    const Vec3<T> row = row_of(m, k);
-    out->push_back(worst_along_from<T>(row, s.orientations, g_ref, !s.exact) / T(*limit[k]));
-    out->push_back(worst_along_from<T>((-row).eval(), s.orientations, g_ref, !s.exact) /
-                   T(*limit[k]));
+    for (const T& worst : axis_worsts(m, k, g_ref, s)) out->push_back(worst / T(*limit[k]));
   }
 }
 
