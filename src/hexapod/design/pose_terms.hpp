@@ -193,10 +193,8 @@ class PoseTerms {
   const Vec6<T>* frequencies() {
     if (!frequencies_tried_) {
       frequencies_tried_ = true;
-      Vec6<T> stiffness;
-      for (int i = 0; i < kLegs; ++i)
-        stiffness[i] =
-            T(1) / leg_compliance(detail::cast_leg<T>(setup.legs[i]), kinematics.legs.lengths[i]);
+      const Vec6<T> stiffness =
+          leg_compliances(detail::cast_legs<T>(setup.legs), kinematics.legs.lengths).cwiseInverse();
       const Mat6<T> k_cm = stiffness_matrix<T>(kinematics.jacobian_cm, stiffness);
       Mat6<T> m_cm = Mat6<T>::Zero();
       m_cm.template topLeftCorner<3, 3>() = Mat3<T>::Identity() * T(setup.mass);
