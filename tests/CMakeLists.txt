@@ -66,6 +66,7 @@ hexapod_add_tests(
   design
   SOURCES design_nlp_test.cpp
           design_terms_jet_test.cpp
+          joint_parametrization_test.cpp
           optimization_test.cpp
           parametrization_test.cpp
           problem_spec_test.cpp

@@ -159,7 +159,7 @@ void expect_gradients_match(const TermSetup& s, const std::vector<double>& value
                           kCentralDifference;
         EXPECT_NEAR(exact, numeric, std::max(tolerance, kCentralDifference * std::abs(numeric)))
             << what << ": group " << g << " piece " << q << " d/d "
-            << design_variables(s.parametrization)[j].name;
+            << design_variables(s.basis.parametrization)[j].name;
       }
     }
   }
@@ -290,6 +290,29 @@ TEST(DesignTerms, FreeGradientsEqualCentralDifferences) {
   std::uniform_real_distribution<double> jitter(-0.02, 0.02);
   for (int j = 4; j < 16; ++j) values[j] += jitter(random);  // break the symmetry
   expect_gradients_match(s, values, "an asymmetric design");
+}
+
+TEST(DesignTerms, JointGradientsEqualCentralDifferences) {
+  // The ring design taken as its joints: every joint coordinate and the nominal position, moved
+  // off the rings by a few mm so that no symmetry hides a wrong column.
+  const Fixture f;
+  const TermSetup s = everything(Parametrization::kJoints, f);
+  std::vector<double> values = values_of_design(Parametrization::kJoints, f.design);
+  ASSERT_EQ(values.size(), design_variables(Parametrization::kJoints).size());
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> jitter(-0.004, 0.004);  // m
+  for (double& v : values) v += jitter(random);
+  expect_gradients_match(s, values, "an asymmetric joint design");
+}
+
+TEST(DesignTerms, SymmetricJointGradientsEqualCentralDifferences) {
+  const Fixture f;
+  const TermSetup s = everything(Parametrization::kSymmetricJoints, f);
+  std::vector<double> values = values_of_design(Parametrization::kSymmetricJoints, f.design);
+  std::mt19937 random(9);
+  std::uniform_real_distribution<double> jitter(-0.004, 0.004);  // m
+  for (double& v : values) v += jitter(random);
+  expect_gradients_match(s, values, "a perturbed three-fold symmetric joint design");
 }
 
 TEST(DesignTerms, DeflectionMeasureGradientsEqualCentralDifferences) {

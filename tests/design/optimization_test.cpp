@@ -119,6 +119,40 @@ TEST(Optimization, IpoptAndNloptAgreeOnTheDecamProblemsFromTheSameStart) {
   }
 }
 
+// An explicit-joint design optimized in its joint coordinates: SLSQP (the shipped solver) and
+// Ipopt from the built Rubin joints reach the same optimum (kObjectivesAgree, kVariablesAgree as
+// above); the stroke use falls by more than a fifth, the optimum is explicit joints with legs 3-6
+// the turned legs 1-2, and it still fails the stroke and range-box rows, which no flexure move
+// within the box repairs (docs/optimization.md).
+TEST(Optimization, RubinJointsOptimizeWithBothSolvers) {
+  OptimizationInput in = problem("rubin-camera-min-stroke");
+  ASSERT_EQ(in.spec.parametrization, Parametrization::kSymmetricJoints);
+  const OptimizationResult slsqp = optimize(in);
+  ASSERT_GE(slsqp.solve.best, 0);
+  EXPECT_TRUE(slsqp.converged) << slsqp.solve.best_start().status;
+  in.solver.algorithm = Algorithm::kIpopt;
+  const OptimizationResult ipopt = optimize(in);
+  ASSERT_GE(ipopt.solve.best, 0);
+  EXPECT_TRUE(ipopt.converged) << ipopt.solve.best_start().status;
+  const std::size_t k = metric_index(Metric::kStrokeUse);
+  EXPECT_NEAR(*ipopt.optimum.metrics[k], *slsqp.optimum.metrics[k],
+              kObjectivesAgree * *slsqp.optimum.metrics[k]);
+  for (const VariableBound& v : in.spec.variables)
+    EXPECT_NEAR(ipopt.optimum.values[v.index], slsqp.optimum.values[v.index],
+                kVariablesAgree * (v.upper - v.lower))
+        << design_variables(in.spec.parametrization)[v.index].name;
+  EXPECT_LT(*slsqp.optimum.metrics[k], 0.8 * *slsqp.start.metrics[k]);
+
+  const Design& optimum = slsqp.optimum.design;
+  EXPECT_FALSE(optimum.rings);
+  const double turn = -2 * units::kPi / 3;  // Rubin's pairs run clockwise
+  const Vec3<double> a1 = optimum.geometry.a_base[0], a3 = optimum.geometry.a_base[2];
+  EXPECT_NEAR(a3.x(), std::cos(turn) * a1.x() - std::sin(turn) * a1.y(), 1e-12);
+  EXPECT_NEAR(a3.y(), std::sin(turn) * a1.x() + std::cos(turn) * a1.y(), 1e-12);
+  EXPECT_EQ(slsqp.optimum.check.verdict, CheckVerdict::kFail);
+  EXPECT_FALSE(slsqp.success());
+}
+
 TEST(Optimization, LocalSolverRefusesAnInfeasibleStart) {
   OptimizationInput in = problem("decam-min-force");
   in.spec.metric_bounds.push_back({Metric::kFirstMode, 60.0, std::nullopt});  // 35.6 Hz at start

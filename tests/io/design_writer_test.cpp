@@ -106,6 +106,22 @@ TEST(DesignWriter, ADesignWithoutReferencePointsIsWrittenWithoutThem) {
                   .reference_points_given);
 }
 
+// A value that rounds to zero is written 0, never -0 (the identity rotation recovered from a
+// matrix has angles of -0 or -1e-17).
+TEST(DesignWriter, NoNegativeZeros) {
+  Design start = load_design_file(kConfig);
+  start.geometry.base_T_platform_nominal.rotation = tip_tilt_twist(-1e-17, -0.0, -1e-13);
+  start.geometry.a_base[0].z() = -1e-16;
+  start.geometry.b_platform[0].z() = -2e-12;  // m: -2e-9 mm, two units of the last decimal
+  const std::string text = joints_design_yaml(support::read_file(kConfig), "calibrated", "test",
+                                              start.geometry, start.readings, {});
+  EXPECT_EQ(text.find("-0.000000000 "), std::string::npos) << text;
+  EXPECT_NE(text.find("rotation: [0.000000000 deg, 0.000000000 deg, 0.000000000 deg]"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("-0.000000002 mm"), std::string::npos) << "a small value keeps its sign";
+}
+
 // Gains are written with 12 significant digits: relative 5e-12 at most.
 constexpr double kGainRelativePrecision = 5e-12;
 

@@ -165,8 +165,7 @@ TEST(ProblemShippedTest, EveryShippedFileLoads) {
       EXPECT_FALSE(p.spec.name.empty());
       EXPECT_FALSE(p.spec.variables.empty());
       EXPECT_FALSE(p.spec.objective.terms.empty());
-      ASSERT_TRUE(p.design.rings.has_value());
-      EXPECT_EQ(p.start_values, values_from_rings(p.spec.parametrization, *p.design.rings));
+      EXPECT_EQ(p.start_values, values_of_design(p.spec.parametrization, p.design));
     } catch (const InputError& e) {
       ADD_FAILURE() << e.what();
     }
@@ -424,6 +423,69 @@ TEST(ProblemLoaderTest, EveryFieldInSi) {
   EXPECT_DOUBLE_EQ(p.start_values[15], 310 * kDeg);
 }
 
+// The joint forms: any design (here an explicit-joint one), groups of variables freed within a
+// box about the design's values, single coordinates with absolute bounds.
+TEST(ProblemLoaderTest, JointVariablesByGroupAndByName) {
+  const std::string head =
+      "name: t\ndesign: rubin-camera-hexapod.yaml\n"
+      "requirements: requirements/rubin-camera-hexapod.yaml\n";
+  const LoadedProblem p = load(head +
+                               "parametrization: joints\n"
+                               "variables:\n"
+                               "  platform_joints[2]: 10 mm\n"
+                               "  base_joints[4].z: [-5 mm, 20 mm]\n"
+                               "  platform_pose.translation.z: 1 cm\n"
+                               "objective: {minimize: stroke_use}\n");
+  EXPECT_EQ(p.spec.parametrization, Parametrization::kJoints);
+  ASSERT_EQ(p.start_values.size(), 39u);
+  ASSERT_EQ(p.spec.variables.size(), 5u);
+  // platform_joints[2].x|y|z are values 21-23, at (472.917, 512.146, 0) mm.
+  expect_bound(p.spec.variables[0], 21, 462.917 * kMm, 482.917 * kMm);
+  expect_bound(p.spec.variables[2], 23, -10 * kMm, 10 * kMm);
+  expect_bound(p.spec.variables[3], 11, -5 * kMm, 20 * kMm);
+  expect_bound(p.spec.variables[4], 38, 393.918 * kMm, 413.918 * kMm);
+
+  const LoadedProblem all =
+      load(head + "parametrization: symmetric_joints\nvariables: {joints: 5 mm}\n" +
+           "objective: {minimize: stroke_use}\n");
+  EXPECT_EQ(all.spec.variables.size(), 12u) << "both joint sides of legs 1-2, not the height";
+
+  // A box on a ring variable is the same as its bounds written out.
+  const LoadedProblem ring = load(kHead + "variables:\n  motion_ring_radius: 20 mm\n" + kObjective);
+  expect_bound(ring.spec.variables[0], 0, ring.start_values[0] - 20 * kMm,
+               ring.start_values[0] + 20 * kMm);
+}
+
+TEST(ProblemLoaderTest, BadJointVariablesSayWhy) {
+  const std::string head =
+      "name: t\ndesign: rubin-camera-hexapod.yaml\n"
+      "requirements: requirements/rubin-camera-hexapod.yaml\n";
+  const std::string objective = "objective: {minimize: stroke_use}\n";
+  EXPECT_TRUE(Contains(error_of(head + "variables: {plate_separation: 1 mm}\n" + objective),
+                       "p.yaml:2:9: design: the symmetric parametrization needs a ring design"));
+  EXPECT_TRUE(Contains(
+      error_of(head + "parametrization: joints\nvariables:\n  base_joints: [1 mm, 2 mm]\n" +
+               objective),
+      "base_joints names 18 variables: give a half-width"));
+  EXPECT_TRUE(Contains(error_of(head +
+                                "parametrization: joints\nvariables:\n  base_joints: 5 mm\n"
+                                "  base_joints[2].y: 1 mm\n" +
+                                objective),
+                       "p.yaml:7:3: variables.base_joints[2].y: base_joints[2].y is already freed "
+                       "by 'base_joints'"));
+  EXPECT_TRUE(Contains(
+      error_of(head + "parametrization: symmetric_joints\nvariables:\n  base_joints[3].x: 5 mm\n" +
+               objective),
+      "base_joints[3].x is a variable of the joints parametrization (this problem's is "
+      "symmetric_joints)"));
+  EXPECT_TRUE(Contains(
+      error_of(head + "parametrization: joints\nvariables:\n  base_joint[1].x: 5 mm\n" + objective),
+      "unknown variable 'base_joint[1].x', did you mean 'base_joints[1].x'?"));
+  EXPECT_TRUE(Contains(
+      error_of(head + "parametrization: joints\nvariables:\n  base_joints: -5 mm\n" + objective),
+      "base_joints"));
+}
+
 TEST(ProblemLoaderTest, EveryAlgorithmAndParametrizationByName) {
   const std::vector<std::pair<std::string, Algorithm>> algorithms = {
       {"ipopt", Algorithm::kIpopt},   {"slsqp", Algorithm::kSlsqp},   {"mma", Algorithm::kMma},
@@ -576,12 +638,15 @@ TEST(ProblemLoaderErrorTest, ErrorInsideTheDesignNamesBothPlaces) {
                 "readings)");
 }
 
-TEST(ProblemLoaderErrorTest, ExplicitJointsCannotBeOptimized) {
+TEST(ProblemLoaderErrorTest, ExplicitJointsNeedAJointParametrization) {
   EXPECT_EQ(error_of("name: t\ndesign: decam-configuration-2-joints.yaml\n"
                      "requirements: requirements/decam-rfi.yaml\n" +
                      kVariables + kObjective),
-            "p.yaml:2:9: design: optimization needs a ring design (geometry.type: rings); " +
-                kConfigs + "/decam-configuration-2-joints.yaml gives explicit joints");
+            "p.yaml:2:9: design: the symmetric parametrization needs a ring design "
+            "(geometry.type: rings); " +
+                kConfigs +
+                "/decam-configuration-2-joints.yaml gives explicit joints (parametrization: "
+                "joints or symmetric_joints frees the joint coordinates of any design)");
 }
 
 TEST(ProblemLoaderErrorTest, DesignThatBreaksTheSymmetricPattern) {
@@ -592,7 +657,9 @@ TEST(ProblemLoaderErrorTest, DesignThatBreaksTheSymmetricPattern) {
   const std::string problem_head = head(design, shipped_requirements());
   EXPECT_EQ(error_of(problem_head + "parametrization: symmetric\n" + kVariables + kObjective),
             "p.yaml:4:18: parametrization: the design does not fit: fixed_ring_angles[3] breaks "
-            "the three-fold symmetric pattern (parametrization: free frees every ring angle)");
+            "the three-fold symmetric pattern (parametrization: free frees every ring angle, "
+            "joints every "
+            "joint coordinate)");
   EXPECT_TRUE(Contains(error_of(problem_head + kVariables + kObjective),
                        "p.yaml:2:9: design: the design does not fit the default symmetric "
                        "parametrization: fixed_ring_angles[3] breaks the three-fold symmetric "
@@ -604,9 +671,10 @@ TEST(ProblemLoaderErrorTest, DesignThatBreaksTheSymmetricPattern) {
 }
 
 TEST(ProblemLoaderErrorTest, UnknownParametrization) {
-  EXPECT_TRUE(Contains(error_of(kHead + "parametrization: symetric\n" + kVariables + kObjective),
-                       "p.yaml:4:18: parametrization: unknown parametrization 'symetric', did you "
-                       "mean 'symmetric'? (parametrizations: symmetric, free)"));
+  EXPECT_TRUE(
+      Contains(error_of(kHead + "parametrization: symetric\n" + kVariables + kObjective),
+               "p.yaml:4:18: parametrization: unknown parametrization 'symetric', did you "
+               "mean 'symmetric'? (parametrizations: symmetric, free, joints, symmetric_joints)"));
 }
 
 // --- Errors: variables ------------------------------------------------------------------------
@@ -643,7 +711,7 @@ TEST(ProblemLoaderErrorTest, VariableListedTwice) {
 
 TEST(ProblemLoaderErrorTest, NoVariables) {
   EXPECT_TRUE(Contains(error_of(kHead + "variables: {}\n" + kObjective),
-                       "p.yaml:4:1: variables: give at least one variable to free "
+                       "p.yaml:4:1: variables: give at least one variable or group to free "
                        "(motion_ring_radius,"));
 }
 
@@ -663,9 +731,13 @@ TEST(ProblemLoaderErrorTest, BoundsOfTheWrongForm) {
   EXPECT_TRUE(Contains(with("  motion_ring_radius: [450 mm]\n"),
                        "p.yaml:5:23: variables.motion_ring_radius: expected 2 bounds [lower, "
                        "upper], got 1"));
-  EXPECT_TRUE(Contains(with("  motion_ring_radius: 450 mm\n"),
-                       "p.yaml:5:23: variables.motion_ring_radius: expected 2 bounds [lower, "
-                       "upper] in a sequence, got '450 mm'"));
+  EXPECT_TRUE(Contains(with("  motion_ring_radius: 700 mm\n"),
+                       "p.yaml:5:23: variables.motion_ring_radius: motion_ring_radius must stay "
+                       "positive: the lower bound -87.5 mm must be above 0 (the box is +-700 mm "
+                       "about the design's 612.5 mm)"));
+  EXPECT_TRUE(Contains(with("  motion_ring_radius: {lower: 450 mm}\n"),
+                       "p.yaml:5:3: variables.motion_ring_radius: expected 2 bounds [lower, "
+                       "upper] in a sequence, got a mapping"));
 }
 
 TEST(ProblemLoaderErrorTest, LowerAboveUpper) {

@@ -1,8 +1,8 @@
-// hexapod optimize PROBLEM: search a ring design for the best value of the problem's objective
-// under its constraints (design/optimization.hpp), re-evaluate the optimum exactly and check it
-// against the requirement set. Progress on stderr; the table of start against optimum, the check
-// and the verdict on stdout (io/optimize_report.hpp), or with --json the result as JSON
-// (io/optimize_json.hpp); --set KEY=VALUE overrides the starting design the problem names.
+// hexapod optimize PROBLEM: search a design (its rings or its joints) for the best value of the
+// problem's objective under its constraints (design/optimization.hpp), re-evaluate the optimum
+// exactly and check it against the requirement set. Progress on stderr; the table of start against
+// optimum, the check and the verdict on stdout (io/optimize_report.hpp), or with --json the result
+// as JSON (io/optimize_json.hpp); --set KEY=VALUE overrides the starting design the problem names.
 // results/<problem>/ (or --out; missing parents are made) gets the optimized design,
 // history.csv, optimize.txt, optimize.json and report.md with the convergence figure, or for a
 // Pareto sweep pareto.csv, pareto.json, its figure and one design per point
@@ -124,7 +124,8 @@ void setup_optimize(CLI::App& app, Command* command) {
   auto options = std::make_shared<OptimizeCliOptions>();
   CLI::App* sub = app.add_subcommand(
       "optimize",
-      "Optimize a ring design for a problem file (problems/*.yaml): the objective under the "
+      "Optimize a design (its rings or its joints) for a problem file (problems/*.yaml): the "
+      "objective under the "
       "constraints drawn from its requirements, with exact gradients; then the optimum is "
       "re-evaluated and checked. Exit status 0 when it converged, is feasible and passes the "
       "check, 1 otherwise, 2 on bad input.\nExample: hexapod optimize "

@@ -34,8 +34,7 @@ double worst_piece(Metric m, const std::vector<double>& pieces) {
 DesignNlp::DesignNlp(ProblemSpec spec, const Design& design, const Requirements& requirements,
                      double backoff)
     : spec_(std::move(spec)), setup_(term_setup(spec_, design, requirements)) {
-  if (!design.rings) throw DesignError("optimization needs a design given as rings");
-  base_values_ = values_from_rings(spec_.parametrization, *design.rings);
+  base_values_ = values_of_design(spec_.parametrization, design);
   lower_.assign(spec_.variables.size(), 0.0);
   upper_.assign(spec_.variables.size(), 1.0);
   for (const VariableBound& v : spec_.variables) free_indices_.push_back(v.index);

@@ -10,7 +10,7 @@ namespace hexapod {
 bool evaluate_terms_with_gradients(const TermSetup& setup, const std::vector<double>& values,
                                    const std::vector<int>& wrt, TermDerivatives* out) {
   using Jet = ceres::Jet<double, kJetWidth>;
-  if (values.size() != design_variables(setup.parametrization).size())
+  if (values.size() != design_variables(setup.basis.parametrization).size())
     throw std::invalid_argument("evaluate_terms_with_gradients: wrong number of values");
   const int n = static_cast<int>(wrt.size());
   if (n == 0) return evaluate_terms<double>(setup, values, &out->values);

@@ -103,10 +103,9 @@ DesignEvaluation evaluate_design(const OptimizationInput& input, const std::vect
                                  const std::string& name) {
   DesignEvaluation e;
   e.values = values;
-  e.design = input.design;
+  e.design =
+      design_at(design_basis(input.spec.parametrization, input.design), input.design, values);
   e.design.name = name;
-  e.design.rings = rings_from_values(input.spec.parametrization, values);
-  e.design.geometry = ring_geometry(*e.design.rings);
   for (const MetricInfo& info : metric_infos()) {
     ProblemSpec one;
     one.parametrization = input.spec.parametrization;

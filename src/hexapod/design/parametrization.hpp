@@ -1,7 +1,8 @@
-// The design vector of a ring hexapod: the variables an optimizer may free, and the ring
-// parameters (core/ring_geometry.hpp, note Eqs. 1-2) they give, templated on the scalar so that
-// ceres::Jet carries exact derivatives through every metric (docs/optimization.md, "The problem as
-// a nonlinear program").
+// The design vector: the variables an optimizer may free and the geometry they give, templated on
+// the scalar so that ceres::Jet carries exact derivatives through every metric
+// (docs/optimization.md, "The problem as a nonlinear program"). The ring forms give the ring
+// parameters (core/ring_geometry.hpp, note Eqs. 1-2); the joint forms, any design's joint
+// coordinates (design/joint_parametrization.hpp).
 //
 // clang-format off
 //   free (19 values)       r, R, A, A', alpha_1..6, beta_1..6, delta0, B, C: every ring value
@@ -20,15 +21,21 @@
 #include <string>
 #include <vector>
 
+#include "hexapod/core/design.hpp"
 #include "hexapod/core/ring_geometry.hpp"
 #include "hexapod/core/units.hpp"
+#include "hexapod/design/joint_parametrization.hpp"
 
 namespace hexapod {
 
-enum class Parametrization { kSymmetric, kFree };
+enum class Parametrization { kSymmetric, kFree, kJoints, kSymmetricJoints };
+
+inline bool joint_form(Parametrization p) {
+  return p == Parametrization::kJoints || p == Parametrization::kSymmetricJoints;
+}
 
 struct DesignVariable {
-  std::string name;  // "plate_separation", "motion_ring_angles[3]", "motion_pair_half_angle"
+  std::string name;  // "plate_separation", "motion_ring_angles[3]", "base_joints[2].z"
   bool angle;        // rad (else m)
 };
 
@@ -54,7 +61,25 @@ inline const std::vector<DesignVariable>& design_variables(Parametrization p) {
     v.push_back({"focal_plane_above_cm", false});
     return v;
   }();
-  return p == Parametrization::kSymmetric ? symmetric : free;
+  static const auto joints = [](bool symmetric_joints) {
+    std::vector<DesignVariable> v;
+    for (std::string& name : joint_variable_names(symmetric_joints))
+      v.push_back({std::move(name), false});
+    return v;
+  };
+  static const std::vector<DesignVariable> free_joints = joints(false);
+  static const std::vector<DesignVariable> symmetric_joints = joints(true);
+  switch (p) {
+    case Parametrization::kSymmetric:
+      return symmetric;
+    case Parametrization::kFree:
+      return free;
+    case Parametrization::kJoints:
+      return free_joints;
+    case Parametrization::kSymmetricJoints:
+      return symmetric_joints;
+  }
+  throw std::invalid_argument("design_variables: unknown parametrization");
 }
 
 // The ring parameters of a value vector (design_variables order).
@@ -134,6 +159,55 @@ inline std::vector<double> values_from_rings(Parametrization p, const RingParame
   }
   v.insert(v.end(), {r.delta0, r.cm_above_plate, r.focal_above_cm});
   return v;
+}
+
+// What a value vector is laid over: the parametrization and, for the joint forms, the design's
+// geometry (and pair turn) the values replace parts of.
+struct DesignBasis {
+  Parametrization parametrization = Parametrization::kSymmetric;
+  JointBasis joints;
+};
+
+// The basis of a design; throws std::invalid_argument when the design does not fit the form (a
+// ring form without rings, a symmetric form of an asymmetric design).
+inline DesignBasis design_basis(Parametrization p, const Design& design) {
+  if (!joint_form(p)) {
+    if (!design.rings)
+      throw std::invalid_argument(
+          "the ring parametrizations need a ring design (geometry.type: rings)");
+    return {p, {}};
+  }
+  return {p, joint_basis(design, p == Parametrization::kSymmetricJoints)};
+}
+
+// The values of a design (design_variables order), for a design that fits (design_basis).
+inline std::vector<double> values_of_design(Parametrization p, const Design& design) {
+  if (joint_form(p)) return joint_values(design, p == Parametrization::kSymmetricJoints);
+  if (!design.rings)
+    throw std::invalid_argument(
+        "the ring parametrizations need a ring design (geometry.type: rings)");
+  return values_from_rings(p, *design.rings);
+}
+
+// The geometry at the values.
+template <typename T>
+Geometry<T> design_geometry(const DesignBasis& basis, const std::vector<T>& values) {
+  if (joint_form(basis.parametrization))
+    return joint_geometry(basis.joints, basis.parametrization == Parametrization::kSymmetricJoints,
+                          values);
+  return ring_geometry(rings_from_values(basis.parametrization, values));
+}
+
+// The design at the values: the ring forms set its rings, the joint forms only its geometry.
+inline Design design_at(const DesignBasis& basis, Design design,
+                        const std::vector<double>& values) {
+  if (joint_form(basis.parametrization)) {
+    design.rings.reset();
+  } else {
+    design.rings = rings_from_values(basis.parametrization, values);
+  }
+  design.geometry = design_geometry(basis, values);
+  return design;
 }
 
 }  // namespace hexapod

@@ -77,7 +77,7 @@ bool all_finite(const DeflectionMatrix<T>& v) {
 template <typename T>
 struct TermDesign {
   TermDesign(const TermSetup& s, const std::vector<T>& values)
-      : geometry(ring_geometry(rings_from_values(s.parametrization, values))),
+      : geometry(design_geometry(s.basis, values)),
         p_platform(geometry.reference(s.plane)),
         nominal(pose_legs(geometry, geometry.base_T_platform_nominal)),
         axes(joint_axes(geometry, s.joint_axes)),

@@ -1,5 +1,6 @@
 #include "hexapod/design/term_setup.hpp"
 
+#include <stdexcept>
 #include <vector>
 
 #include "hexapod/analysis/errors.hpp"
@@ -11,7 +12,11 @@ namespace hexapod {
 TermSetup term_setup(const ProblemSpec& spec, const Design& design,
                      const Requirements& requirements) {
   TermSetup s;
-  s.parametrization = spec.parametrization;
+  try {
+    s.basis = design_basis(spec.parametrization, design);
+  } catch (const std::invalid_argument& e) {
+    throw DesignError(e.what());
+  }
   s.plane = requirements.plane;
   s.orientations = requirements.orientations.range;
   s.measure = spec.deflection;

@@ -41,10 +41,10 @@ enum class TermGroup {
 };
 inline constexpr int kTermGroups = 18;
 
-// What stays fixed while the design values change: the parametrisation and the requirements'
+// What stays fixed while the design values change: the design basis and the requirements'
 // numbers (SI). A group is computed only when `wanted`; each group's entry fills its part.
 struct TermSetup {
-  Parametrization parametrization = Parametrization::kSymmetric;
+  DesignBasis basis;  // the parametrization and what its values are laid over
   ReferencePoint plane = ReferencePoint::kFocalPlane;
   OrientationRange orientations;
   std::vector<Vec6<double>> displacements;  // the nominal pose (zero) first, then the corners

@@ -14,24 +14,21 @@
 namespace hexapod::io {
 namespace {
 
-std::string yaml_length_text(double m) {
+// `value` with `decimals` decimals and `unit`; a value that rounds to zero is written 0, not -0.
+std::string fixed_yaml_text(double value, int decimals, const char* unit) {
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.6f mm", m / units::kMm);
-  return buffer;
+  std::snprintf(buffer, sizeof buffer, "%.*f %s", decimals, value, unit);
+  std::string text = buffer;
+  if (text[0] == '-' && text.find_first_not_of("0.", 1) == text.find(' ')) text.erase(0, 1);
+  return text;
 }
+
+std::string yaml_length_text(double m) { return fixed_yaml_text(m / units::kMm, 6, "mm"); }
 
 // Joint coordinates and offsets: 9 decimals in mm (1 pm), below any calibration's uncertainty.
-std::string fine_yaml_length_text(double m) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.9f mm", m / units::kMm);
-  return buffer;
-}
+std::string fine_yaml_length_text(double m) { return fixed_yaml_text(m / units::kMm, 9, "mm"); }
 
-std::string yaml_angle_text(double rad) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.9f deg", rad / units::kDeg);
-  return buffer;
-}
+std::string yaml_angle_text(double rad) { return fixed_yaml_text(rad / units::kDeg, 9, "deg"); }
 
 YAML::Node angle_list(const std::array<double, kLegs>& angles) {
   YAML::Node list(YAML::NodeType::Sequence);

@@ -15,13 +15,18 @@ std::string optimized_design_yaml(const LoadedProblem& problem, const DesignEval
                                   const std::string& verdict_line, const OptimizeContext& context) {
   std::string start = problem.design_path;
   for (const Override& o : problem.design_overrides) start += " --set " + o.text;
-  return ring_design_yaml(design_text_with_overrides(problem.design_text, problem.design_path,
-                                                     problem.design_overrides),
-                          e.design.name, "hexapod optimize " + problem.path, *e.design.rings,
-                          with_provenance({verdict_line, "from the starting design " + start,
-                                           "against the requirements " + problem.requirements_path,
-                                           "payload and legs as in the starting design"},
-                                          context.provenance));
+  const std::string start_yaml = design_text_with_overrides(
+      problem.design_text, problem.design_path, problem.design_overrides);
+  const std::string source = "hexapod optimize " + problem.path;
+  const std::vector<std::string> header =
+      with_provenance({verdict_line, "from the starting design " + start,
+                       "against the requirements " + problem.requirements_path,
+                       "payload and legs as in the starting design"},
+                      context.provenance);
+  if (e.design.rings)
+    return ring_design_yaml(start_yaml, e.design.name, source, *e.design.rings, header);
+  return joints_design_yaml(start_yaml, e.design.name, source, e.design.geometry, e.design.readings,
+                            header, e.design.reference_points_given);
 }
 
 // Renders the figure into the directory when gnuplot is installed and lists it for report.md.

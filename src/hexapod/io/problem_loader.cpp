@@ -25,7 +25,9 @@
 namespace hexapod::io {
 namespace {
 
-constexpr std::string_view kParametrizations[] = {"symmetric", "free"};  // Parametrization
+constexpr std::string_view kParametrizations[] = {"symmetric", "free", "joints",
+                                                  "symmetric_joints"};  // Parametrization
+constexpr int kParametrizationCount = 4;
 constexpr std::string_view kObjectiveKeys[] = {"minimize", "maximize"};
 constexpr std::string_view kTermKeys[] = {"metric", "weight"};
 constexpr std::string_view kBoundKeys[] = {"metric", "min", "max"};
@@ -162,54 +164,108 @@ Loaded load_named_file(const Document& doc, const Value& value, const std::strin
   }
 }
 
+// The variables a key of `variables` names: the one of that name, or a group: every variable
+// whose name continues the key with "[" or "." ("base_joints", "platform_joints[2]",
+// "motion_ring_angles"), and "joints" for both joint sides.
+std::vector<int> selected_variables(const std::vector<std::string_view>& names,
+                                    const std::string& key) {
+  std::vector<int> selected;
+  const auto continues = [](std::string_view name, std::string_view prefix) {
+    return name.size() > prefix.size() && name.substr(0, prefix.size()) == prefix &&
+           (name[prefix.size()] == '[' || name[prefix.size()] == '.');
+  };
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == key || continues(names[i], key) ||
+        (key == "joints" &&
+         (continues(names[i], "base_joints") || continues(names[i], "platform_joints"))))
+      selected.push_back(static_cast<int>(i));
+  return selected;
+}
+
+// Fails at an unknown variable key, naming the parametrization that has it if one does.
+[[noreturn]] void fail_unknown_variable(const Document& doc, const Place& place,
+                                        const std::string& key, Parametrization p) {
+  for (int other = 0; other < kParametrizationCount; ++other) {
+    const Parametrization q = static_cast<Parametrization>(other);
+    if (q != p && !selected_variables(variable_names(q), key).empty())
+      doc.fail(place, key + " is a variable of the " + parametrization_name(q) +
+                          " parametrization (this problem's is " + parametrization_name(p) + ")");
+  }
+  const std::vector<std::string_view> names = variable_names(p);
+  doc.fail(place, "unknown variable " + quote_value(key) + did_you_mean(key, names) +
+                      " (variables of the " + parametrization_name(p) +
+                      " parametrization: " + join(names) + ")");
+}
+
+// Each entry frees a variable within [lower, upper], or a variable or group within a box
+// "+-half-width" about the design's values.
 std::vector<VariableBound> read_variables(const Document& doc, const Value& value,
                                           Parametrization p, std::vector<double>* start) {
   const Mapping map(doc, value);
   const std::vector<DesignVariable>& variables = design_variables(p);
   const std::vector<std::string_view> names = variable_names(p);
   if (map.entries().empty())
-    doc.fail(value.place, "give at least one variable to free (" + join(names) + ")");
+    doc.fail(value.place, "give at least one variable or group to free (" + join(names) + ")");
   std::vector<VariableBound> bounds;
+  std::vector<std::string> freed_by(names.size());
   for (const Mapping::Entry& entry : map.entries()) {
     const Place key_place = {entry.value.place.path, entry.key_mark};
-    const auto found = std::find(names.begin(), names.end(), entry.key);
-    if (found == names.end()) {
-      const Parametrization other =
-          p == Parametrization::kSymmetric ? Parametrization::kFree : Parametrization::kSymmetric;
-      const std::vector<std::string_view> other_names = variable_names(other);
-      if (std::find(other_names.begin(), other_names.end(), entry.key) != other_names.end())
-        doc.fail(key_place, entry.key + " is a variable of the " + parametrization_name(other) +
-                                " parametrization (this problem's is " + parametrization_name(p) +
-                                ")");
-      doc.fail(key_place, "unknown variable " + quote_value(entry.key) +
-                              did_you_mean(entry.key, names) + " (variables of the " +
-                              parametrization_name(p) + " parametrization: " + join(names) + ")");
+    const std::vector<int> selected = selected_variables(names, entry.key);
+    if (selected.empty()) fail_unknown_variable(doc, key_place, entry.key, p);
+    const bool box = entry.value.node.IsScalar();
+    if (!box && selected.size() > 1)
+      doc.fail(entry.value.place, entry.key + " names " + std::to_string(selected.size()) +
+                                      " variables: give a half-width (\"" + entry.key +
+                                      ": 5 mm\" frees each within +-5 mm of the design's value) "
+                                      "or bound each variable by its own name");
+    for (const int index : selected) {
+      const std::string name(names[index]);
+      if (!freed_by[index].empty())
+        doc.fail(key_place, name + " is already freed by " + quote_value(freed_by[index]));
+      freed_by[index] = entry.key;
+      const bool angle = variables[index].angle;
+      const Dimension dimension = angle ? Dimension::kAngle : Dimension::kLength;
+      double& x = (*start)[index];
+      VariableBound bound{index, 0, 0};
+      std::string lower, upper;
+      Place lower_place = entry.value.place;
+      if (box) {
+        const double half_width = read_positive(doc, entry.value, dimension);
+        bound.lower = x - half_width;
+        bound.upper = x + half_width;
+        lower = variable_text(bound.lower, angle);
+        upper = variable_text(bound.upper, angle);
+      } else {
+        const std::vector<Value> items = read_items(doc, entry.value, 2, "bounds [lower, upper]");
+        bound.lower = read_quantity(doc, items[0], dimension);
+        bound.upper = read_quantity(doc, items[1], dimension);
+        lower = items[0].node.Scalar();
+        lower_place = items[0].place;
+        upper = items[1].node.Scalar();
+        if (bound.lower > bound.upper)
+          doc.fail(entry.value.place,
+                   "lower bound " + lower + " is above the upper bound " + upper);
+        if (bound.lower == bound.upper)
+          doc.fail(entry.value.place, "lower and upper bound are both " + lower +
+                                          ": a fixed variable: leave it out of variables");
+      }
+      if (std::find(std::begin(kPositiveVariables), std::end(kPositiveVariables), name) !=
+              std::end(kPositiveVariables) &&
+          !(bound.lower > 0))
+        doc.fail(lower_place,
+                 name + " must stay positive: the lower bound " +
+                     (box ? lower + " must be above 0 (the box is +-" + entry.value.node.Scalar() +
+                                " about the design's " + variable_text(x, angle) + ")"
+                          : "must be above 0"));
+      const double slack =
+          kBoundRounding * std::max({1.0, std::abs(bound.lower), std::abs(bound.upper)});
+      if (x < bound.lower - slack || x > bound.upper + slack)
+        doc.fail(entry.value.place, name + " starts at " + variable_text(x, angle) +
+                                        " (the design's value), outside the bounds [" + lower +
+                                        ", " + upper + "]");
+      x = std::clamp(x, bound.lower, bound.upper);
+      bounds.push_back(bound);
     }
-    const int index = static_cast<int>(found - names.begin());
-    const bool angle = variables[index].angle;
-    const Dimension dimension = angle ? Dimension::kAngle : Dimension::kLength;
-    const std::vector<Value> items = read_items(doc, entry.value, 2, "bounds [lower, upper]");
-    const VariableBound bound = {index, read_quantity(doc, items[0], dimension),
-                                 read_quantity(doc, items[1], dimension)};
-    const std::string lower = items[0].node.Scalar(), upper = items[1].node.Scalar();
-    if (bound.lower > bound.upper)
-      doc.fail(entry.value.place, "lower bound " + lower + " is above the upper bound " + upper);
-    if (bound.lower == bound.upper)
-      doc.fail(entry.value.place, "lower and upper bound are both " + lower +
-                                      ": a fixed variable: leave it out of variables");
-    if (std::find(std::begin(kPositiveVariables), std::end(kPositiveVariables), entry.key) !=
-            std::end(kPositiveVariables) &&
-        !(bound.lower > 0))
-      doc.fail(items[0].place, entry.key + " must stay positive: the lower bound must be above 0");
-    double& x = (*start)[index];
-    const double slack =
-        kBoundRounding * std::max({1.0, std::abs(bound.lower), std::abs(bound.upper)});
-    if (x < bound.lower - slack || x > bound.upper + slack)
-      doc.fail(entry.value.place, entry.key + " starts at " + variable_text(x, angle) +
-                                      " (the design's value), outside the bounds [" + lower + ", " +
-                                      upper + "]");
-    x = std::clamp(x, bound.lower, bound.upper);
-    bounds.push_back(bound);
   }
   return bounds;
 }
@@ -482,18 +538,27 @@ LoadedProblem read_problem(const Document& doc, const YAML::Node& root, const st
   if (parametrization)
     spec.parametrization = static_cast<Parametrization>(
         read_name(doc, *parametrization, kParametrizations, "parametrization", "parametrizations"));
-  if (!problem.design.rings)
-    doc.fail(design.place, "optimization needs a ring design (geometry.type: rings); " +
-                               problem.design_path + " gives explicit joints");
+  if (!joint_form(spec.parametrization) && !problem.design.rings)
+    doc.fail(parametrization ? parametrization->place : design.place,
+             "the " + parametrization_name(spec.parametrization) +
+                 " parametrization needs a ring design (geometry.type: rings); " +
+                 problem.design_path +
+                 " gives explicit joints (parametrization: joints or symmetric_joints frees the "
+                 "joint coordinates of any design)");
   try {
-    problem.start_values = values_from_rings(spec.parametrization, *problem.design.rings);
+    design_basis(spec.parametrization, problem.design);
+    problem.start_values = values_of_design(spec.parametrization, problem.design);
   } catch (const std::invalid_argument& e) {
-    if (parametrization)
-      doc.fail(parametrization->place, std::string("the design does not fit: ") + e.what() +
-                                           " (parametrization: free frees every ring angle)");
-    doc.fail(design.place, std::string("the design does not fit the default symmetric "
-                                       "parametrization: ") +
-                               e.what() + " (give parametrization: free)");
+    if (!parametrization)
+      doc.fail(design.place, std::string("the design does not fit the default symmetric "
+                                         "parametrization: ") +
+                                 e.what() + " (give parametrization: free)");
+    doc.fail(parametrization->place,
+             std::string("the design does not fit: ") + e.what() +
+                 (joint_form(spec.parametrization)
+                      ? " (parametrization: joints frees every joint coordinate)"
+                      : " (parametrization: free frees every ring angle, joints every joint "
+                        "coordinate)"));
   }
   spec.variables =
       read_variables(doc, top.required("variables"), spec.parametrization, &problem.start_values);
