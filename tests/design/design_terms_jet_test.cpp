@@ -16,6 +16,7 @@
 #include "hexapod/analysis/elastic.hpp"
 #include "hexapod/analysis/range_of_motion.hpp"
 #include "hexapod/core/condition.hpp"
+#include "hexapod/core/resolution.hpp"
 #include "hexapod/design/design_nlp.hpp"
 #include "hexapod/design/design_terms.hpp"
 #include "hexapod/io/design_loader.hpp"
@@ -268,6 +269,107 @@ TEST(DesignTerms, ConditioningMetricIsTheConstraintUnscaled) {
   ASSERT_EQ(metric.size(), s.displacements.size());
   for (std::size_t k = 0; k < metric.size(); ++k)
     EXPECT_EQ(metric[k] / s.max_condition, pieces[TermGroup::kConditioning][k]) << k;
+}
+
+// The metrics of one axis or one mode and the leg lengths (every part: each group computes all).
+ProblemSpec axis_and_mode_metrics(Parametrization p, bool spacing) {
+  ProblemSpec spec;
+  spec.parametrization = p;
+  spec.objective.terms = {{Metric::h_per_step(0), 1},
+                          {Metric::sigma_per_step(3), 1},
+                          {Metric::mode_frequency(2), 1},
+                          {Metric::kMaxLegLength, 1}};
+  if (spacing) spec.objective.terms.push_back({Metric::kModeSpacing, 1});
+  return spec;
+}
+
+TEST(DesignTerms, AxisAndModeMetricsEqualTheAnalysis) {
+  const Fixture f;
+  TermSetup s = term_setup(axis_and_mode_metrics(Parametrization::kSymmetric, true), f.design,
+                           f.requirements);
+  s.exact = true;
+  ASSERT_EQ(s.plane, ReferencePoint::kFocalPlane);
+  TermPieces<double> pieces;
+  ASSERT_TRUE(evaluate_terms<double>(
+      s, values_from_rings(Parametrization::kSymmetric, *f.design.rings), &pieces));
+  const std::vector<double>& h = pieces[TermGroup::kHPerStep];
+  const std::vector<double>& sigma = pieces[TermGroup::kSigmaPerStep];
+  const std::vector<double>& length = pieces[TermGroup::kMaxLegLength];
+  ASSERT_EQ(h.size(), 6 * s.displacements.size());
+  ASSERT_EQ(sigma.size(), 6 * s.displacements.size());
+  ASSERT_EQ(length.size(), 6 * s.displacements.size());
+
+  // The nominal pose against analyze's focal plane (the note's um/um and arcsec/um: the rotation
+  // rows times (1 arcsec in rad) / (1 um in m) are rad/m).
+  const Analysis a = analyze(f.design.geometry, AnalysisOptions{});
+  for (int k = 0; k < 6; ++k) {
+    const double to_si = k < 3 ? 1.0 : kUmPerArcsecPerM;
+    EXPECT_NEAR(h[k] / (a.focal_plane.h_per_S_L[k] * to_si), 1, kSameComputation) << k;
+    EXPECT_NEAR(sigma[k] / (a.focal_plane.sigma_per_sigma_L[k] * to_si), 1, kSameComputation) << k;
+    EXPECT_NEAR(length[k], a.leg_lengths[k], kSameComputation) << k;
+  }
+  // Every corner against the range-of-motion evaluator of check.
+  const MotionEvaluator evaluator(
+      f.design.geometry, s.plane,
+      motion_limits(f.design.geometry, f.requirements, f.design.payload.mass));
+  double worst_theta_x = 0, longest = 0;
+  for (std::size_t k = 0; k < s.displacements.size(); ++k) {
+    const PoseEvaluation pose = evaluator.evaluate(s.displacements[k]);
+    for (int i = 0; i < 6; ++i) {
+      EXPECT_NEAR(h[6 * k + i] / pose.h_per_S_L[i], 1, kSameComputation) << "corner " << k;
+      EXPECT_NEAR(length[6 * k + i], pose.leg_lengths[i], kSameComputation) << "corner " << k;
+      longest = std::max(longest, pose.leg_lengths[i]);
+    }
+    worst_theta_x = std::max(worst_theta_x, pose.h_per_S_L[3]);
+  }
+  // The metric h_per_S_L.theta_x is the worst of its axis's pieces over the poses.
+  const std::vector<double> theta_x = metric_pieces(Metric::h_per_step(3), s, pieces);
+  ASSERT_EQ(theta_x.size(), s.displacements.size());
+  EXPECT_NEAR(worst_piece(Metric::h_per_step(3), theta_x) / worst_theta_x, 1, kSameComputation);
+  EXPECT_NEAR(worst_piece(Metric::kMaxLegLength, length), longest, kSameComputation);
+
+  // The modes against analyze_elastic: each frequency, and the relative gaps between them (the
+  // symmetric design's lateral and tilt pairs are degenerate: those gaps are zero, to rounding).
+  const ElasticAnalysis e = analyze_elastic(f.design);
+  const Vec6<double>& hz = e.modal->modes.frequencies_hz;
+  const std::vector<double>& frequency = pieces[TermGroup::kModeFrequency];
+  const std::vector<double>& gap = pieces[TermGroup::kModeSpacing];
+  ASSERT_EQ(gap.size(), 5u);
+  for (int m = 0; m < 6; ++m) EXPECT_NEAR(frequency[m] / hz[m], 1, kSameComputation) << m;
+  for (int m = 0; m < 5; ++m)
+    EXPECT_NEAR(gap[m], (hz[m + 1] - hz[m]) / hz[m], kSameComputation) << "modes " << m + 1;
+  const std::vector<double> third = metric_pieces(Metric::mode_frequency(2), s, pieces);
+  ASSERT_EQ(third.size(), 1u);
+  EXPECT_NEAR(third[0] / hz[2], 1, kSameComputation);
+  EXPECT_NEAR(*std::min_element(gap.begin(), gap.end()), 0, 1e-8)
+      << "a degenerate pair: the smallest gap is 0";
+}
+
+TEST(DesignTerms, AxisAndModeGradientsEqualCentralDifferences) {
+  const Fixture f;
+  // Without mode_spacing on the symmetric designs: their degenerate mode pairs have no gap
+  // derivative (docs/optimization.md); h, sigma, the frequencies and the lengths are smooth.
+  const TermSetup symmetric = term_setup(axis_and_mode_metrics(Parametrization::kSymmetric, false),
+                                         f.design, f.requirements);
+  std::vector<double> values = values_from_rings(Parametrization::kSymmetric, *f.design.rings);
+  expect_gradients_match(symmetric, values, "configuration 2");
+  values[0] *= 0.93;
+  values[3] *= 1.07;
+  values[4] += 0.05;
+  expect_gradients_match(symmetric, values, "a perturbed symmetric design");
+  // Every new metric, mode_spacing included, where no two modes coincide: the asymmetric design
+  // splits the pairs (its smallest relative gap is checked to be well above the cluster width).
+  const TermSetup free = term_setup(axis_and_mode_metrics(Parametrization::kFree, true), f.design,
+                                    f.requirements);
+  std::vector<double> asymmetric = values_from_rings(Parametrization::kFree, *f.design.rings);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+  for (int j = 4; j < 16; ++j) asymmetric[j] += jitter(random);
+  TermPieces<double> pieces;
+  ASSERT_TRUE(evaluate_terms<double>(free, asymmetric, &pieces));
+  const std::vector<double>& gap = pieces[TermGroup::kModeSpacing];
+  EXPECT_GT(*std::min_element(gap.begin(), gap.end()), 1e-4);
+  expect_gradients_match(free, asymmetric, "an asymmetric design");
 }
 
 TEST(DesignTerms, SymmetricGradientsEqualCentralDifferences) {

@@ -50,16 +50,27 @@ TEST(TermFamilies, OneEntryPerGroupMetricAndConstraintFamily) {
     EXPECT_NE(family.evaluate, nullptr);
     if (family.metric) {
       ++metrics;
-      EXPECT_STREQ(family.name, metric_info(*family.metric).name);
+      const PartKind parts = metric_parts(family.metric->kind);
+      EXPECT_EQ(family.part_of != nullptr, parts != PartKind::kNone) << family.name;
+      if (parts == PartKind::kNone) {
+        EXPECT_EQ(family.name, metric_info(*family.metric).name);
+      } else {  // "h_per_S_L" of h_per_S_L.x, ...
+        const Metric first{family.metric->kind, 0};
+        EXPECT_EQ(std::string(family.name) + "." + part_suffix(parts, 0), metric_info(first).name);
+      }
       EXPECT_EQ(metric_group(*family.metric), family.group);
     } else {
+      EXPECT_EQ(family.part_of != nullptr, family_parts(*family.constraint) != PartKind::kNone)
+          << family.name;
       ++constraints;
       EXPECT_TRUE(family_names.insert(family.name).second) << family.name;
       EXPECT_EQ(family_group(*family.constraint), family.group);
       EXPECT_STREQ(constraint_family_name(*family.constraint), family.name);
     }
   }
-  EXPECT_EQ(metrics, static_cast<int>(metric_infos().size()));
+  std::set<int> kinds;  // the parameterised metrics have one entry per kind, not per part
+  for (const MetricInfo& info : metric_infos()) kinds.insert(static_cast<int>(info.metric.kind));
+  EXPECT_EQ(metrics, static_cast<int>(kinds.size()));
   EXPECT_EQ(constraints, static_cast<int>(ConstraintFamily::kFocusMove) + 1);
 }
 

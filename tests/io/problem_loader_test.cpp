@@ -190,7 +190,7 @@ TEST(ProblemShippedTest, DecamMinForce) {
   EXPECT_EQ(p.spec.objective.terms[0].metric, Metric::kMaxForcePerWeight);
   EXPECT_EQ(p.spec.objective.terms[0].weight, 1);
   EXPECT_EQ(p.spec.constraints,
-            (std::vector<ConstraintFamily>{kResolution, kLoad, kStroke, kJointAngle, kClearance,
+            (std::vector<ConstraintChoice>{kResolution, kLoad, kStroke, kJointAngle, kClearance,
                                            kConditioning, kFirstMode}));
   EXPECT_TRUE(p.spec.metric_bounds.empty());
   EXPECT_FALSE(p.spec.pareto.has_value());
@@ -213,7 +213,7 @@ TEST(ProblemShippedTest, DecamMaxStep) {
   ASSERT_EQ(p.spec.objective.terms.size(), 1u);
   EXPECT_EQ(p.spec.objective.terms[0].metric, Metric::kAllowedStep);
   EXPECT_EQ(p.spec.constraints,
-            (std::vector<ConstraintFamily>{kLoad, kStroke, kJointAngle, kClearance, kConditioning,
+            (std::vector<ConstraintChoice>{kLoad, kStroke, kJointAngle, kClearance, kConditioning,
                                            kFirstMode}));
   EXPECT_TRUE(p.spec.metric_bounds.empty());
   EXPECT_FALSE(p.spec.pareto.has_value());
@@ -226,7 +226,7 @@ TEST(ProblemShippedTest, DecamMaxFirstMode) {
   ASSERT_EQ(p.spec.objective.terms.size(), 1u);
   EXPECT_EQ(p.spec.objective.terms[0].metric, Metric::kFirstMode);
   EXPECT_EQ(p.spec.constraints,
-            (std::vector<ConstraintFamily>{kResolution, kLoad, kStroke, kJointAngle, kClearance,
+            (std::vector<ConstraintChoice>{kResolution, kLoad, kStroke, kJointAngle, kClearance,
                                            kConditioning}));
   ASSERT_EQ(p.spec.metric_bounds.size(), 1u);
   EXPECT_EQ(p.spec.metric_bounds[0].metric, Metric::kMaxForcePerWeight);
@@ -255,7 +255,7 @@ TEST(ProblemShippedTest, DecamMinDeflection) {
   EXPECT_EQ(p.spec.deflection.axes, DeflectionAxes::kLateral);
   EXPECT_FALSE(p.spec.deflection.absolute);
   EXPECT_EQ(p.spec.constraints,
-            (std::vector<ConstraintFamily>{kResolution, kLoad, kStroke, kJointAngle, kClearance,
+            (std::vector<ConstraintChoice>{kResolution, kLoad, kStroke, kJointAngle, kClearance,
                                            kConditioning, kFirstMode, kCorrection, kFocusMove}));
 }
 
@@ -395,7 +395,7 @@ TEST(ProblemLoaderTest, EveryFieldInSi) {
   EXPECT_EQ(s.objective.terms[0].weight, 2);
   EXPECT_EQ(s.objective.terms[1].metric, Metric::kFirstMode);
   EXPECT_EQ(s.objective.terms[1].weight, 1);
-  EXPECT_EQ(s.constraints, std::vector<ConstraintFamily>{kLoad});
+  EXPECT_EQ(s.constraints, std::vector<ConstraintChoice>{kLoad});
   ASSERT_EQ(s.metric_bounds.size(), 3u);
   EXPECT_EQ(s.metric_bounds[0].metric, Metric::kAllowedStep);
   EXPECT_DOUBLE_EQ(*s.metric_bounds[0].min, 3 * kUm);
@@ -702,7 +702,86 @@ TEST(ProblemLoaderErrorTest, UnknownMetric) {
   EXPECT_EQ(error_of(kHead + kVariables + "objective:\n  maximize: first_mod\n"),
             "p.yaml:7:13: objective.maximize: unknown metric 'first_mod', did you mean "
             "'first_mode'? (metrics: max_force_per_weight, allowed_step, first_mode, stroke_use, "
-            "isotropy_defect, max_deflection, focus_move_change, conditioning)");
+            "isotropy_defect, max_deflection, focus_move_change, conditioning, mode_spacing, "
+            "max_leg_length, h_per_S_L.<axis>, sigma_per_sigma_L.<axis>, mode_frequency.<1-6>)");
+  EXPECT_TRUE(Contains(error_of(kHead + kVariables + "objective:\n  minimize: h_per_S_L.theta\n"),
+                       "p.yaml:7:13: objective.minimize: unknown metric 'h_per_S_L.theta', did "
+                       "you mean 'h_per_S_L.theta_x'?"));
+  EXPECT_TRUE(
+      Contains(error_of(kHead + kVariables + "objective:\n  maximize: mode_frequency.7\n"),
+               "p.yaml:7:13: objective.maximize: unknown metric 'mode_frequency.7', did you mean "
+               "'mode_frequency.1'?"));
+}
+
+// --- The metrics and constraints of one axis or one mode --------------------------------------
+
+TEST(ProblemLoaderTest, AxisAndModeMetricsInEveryPlace) {
+  const LoadedProblem p = load(kHead + kVariables +
+                               "objective:\n  minimize: h_per_S_L.theta_x\n"
+                               "constraints:\n"
+                               "  - {metric: sigma_per_sigma_L.z, max: 0.8}\n"
+                               "  - {metric: h_per_S_L.theta_y, max: 2 arcsec/um}\n"
+                               "  - {metric: mode_frequency.2, min: 30 Hz}\n"
+                               "  - {metric: mode_spacing, min: 0.01}\n"
+                               "  - {metric: max_leg_length, max: 900 mm}\n"
+                               "pareto: {metric: mode_frequency.6, from: 80 Hz, to: 90 Hz, "
+                               "points: 2}\n");
+  const ProblemSpec& s = p.spec;
+  EXPECT_EQ(s.objective.terms.front().metric, Metric::h_per_step(3));
+  ASSERT_EQ(s.metric_bounds.size(), 5u);
+  EXPECT_EQ(s.metric_bounds[0].metric, Metric::sigma_per_step(2));
+  EXPECT_EQ(s.metric_bounds[0].max, 0.8);
+  EXPECT_EQ(s.metric_bounds[1].metric, Metric::h_per_step(4));
+  EXPECT_DOUBLE_EQ(*s.metric_bounds[1].max, 2 * units::kArcsec / units::kUm);  // rad/m
+  EXPECT_EQ(s.metric_bounds[2].metric, Metric::mode_frequency(1));
+  EXPECT_EQ(s.metric_bounds[2].min, 30);
+  EXPECT_EQ(s.metric_bounds[3].metric, Metric::kModeSpacing);
+  EXPECT_EQ(s.metric_bounds[4].metric, Metric::kMaxLegLength);
+  EXPECT_DOUBLE_EQ(*s.metric_bounds[4].max, 0.9);
+  EXPECT_EQ(s.pareto->metric, Metric::mode_frequency(5));
+}
+
+TEST(ProblemLoaderTest, ConstraintsOfOneAxisOrOneMode) {
+  const LoadedProblem p =
+      load(kBase + "constraints:\n  - resolution.theta_x\n  - resolution.z\n  - first_mode.2\n"
+                   "  - load\n");
+  EXPECT_EQ(p.spec.constraints,
+            (std::vector<ConstraintChoice>{{ConstraintFamily::kResolution, 3},
+                                           {ConstraintFamily::kResolution, 2},
+                                           {ConstraintFamily::kFirstMode, 1},
+                                           ConstraintFamily::kLoad}));
+  EXPECT_EQ(constraint_name(p.spec.constraints[0]), "resolution.theta_x");
+  EXPECT_EQ(constraint_name(p.spec.constraints[2]), "first_mode.2");
+}
+
+TEST(ProblemLoaderErrorTest, BadAxisAndModeConstraints) {
+  // DECam's requirement set tolerances x, y, z, theta_x and theta_y, not theta_z.
+  EXPECT_EQ(error_of(kBase + "constraints:\n  - resolution.theta_z\n"),
+            "p.yaml:9:5: constraints[1]: resolution.theta_z needs a tolerance on theta_z in the "
+            "requirement set " +
+                kConfigs + "/requirements/decam-rfi.yaml (its tolerances give x, y, z, theta_x, "
+                           "theta_y)");
+  EXPECT_TRUE(Contains(error_of(kBase + "constraints:\n  - resolution.theta\n"),
+                       "p.yaml:9:5: constraints[1]: unknown constraint family "
+                       "'resolution.theta', did you mean 'resolution.theta_x'? (families: "
+                       "resolution, load,"));
+  EXPECT_TRUE(Contains(error_of(kBase + "constraints:\n  - load.x\n"),
+                       "unknown constraint family 'load.x', did you mean 'load'?"));
+  EXPECT_TRUE(Contains(error_of(kBase + "constraints:\n  - first_mode.0\n"),
+                       "unknown constraint family 'first_mode.0', did you mean 'first_mode.1'?"));
+  EXPECT_EQ(error_of(kBase + "constraints:\n  - resolution.x\n  - resolution.x\n"),
+            "p.yaml:10:5: constraints[2]: resolution.x is listed twice (first at line 9)");
+  EXPECT_EQ(error_of(kBase + "constraints:\n  - first_mode.1\n  - first_mode\n"),
+            "p.yaml:10:5: constraints[2]: first_mode and first_mode.1 overlap (first at line 9): "
+            "first_mode keeps every part; list it alone or only its parts");
+  EXPECT_EQ(error_of(kBase + "constraints:\n  - h_per_S_L.x\n"),
+            "p.yaml:9:5: constraints[1]: h_per_S_L.x is a metric, not a constraint family: bound "
+            "it as {metric: h_per_S_L.x, min: ..., max: ...}");
+  EXPECT_TRUE(Contains(
+      error_of(kBase + "constraints:\n  - {metric: h_per_S_L.theta_x, max: 2 arcsec}\n"),
+      "p.yaml:9:40: constraints[1].max: unit 'arcsec' is an angle, not an angle per length"));
+  EXPECT_TRUE(Contains(error_of(kHead + kVariables + "objective:\n  minimize: mode_frequency.1\n"),
+                       "mode_frequency.1 is a lowest value: it can only be maximized"));
 }
 
 TEST(ProblemLoaderErrorTest, BothOrNeitherDirection) {

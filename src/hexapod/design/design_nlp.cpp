@@ -31,6 +31,15 @@ double worst_piece(Metric m, const std::vector<double>& pieces) {
              : *std::min_element(pieces.begin(), pieces.end());
 }
 
+std::vector<double> metric_pieces(Metric m, const TermSetup& s, const TermPieces<double>& pieces) {
+  const TermFamily<double>& family = term_family(m);
+  const std::vector<double>& group = pieces[family.group];
+  std::vector<double> selected;
+  for (int q : part_pieces(family, s, static_cast<int>(group.size()), m.part))
+    selected.push_back(group[q]);
+  return selected;
+}
+
 DesignNlp::DesignNlp(ProblemSpec spec, const Design& design, const Requirements& requirements,
                      double backoff)
     : spec_(std::move(spec)), setup_(term_setup(spec_, design, requirements)) {
@@ -45,16 +54,21 @@ DesignNlp::DesignNlp(ProblemSpec spec, const Design& design, const Requirements&
         "the starting design cannot be evaluated (a singular Jacobian or a "
         "degenerate geometry)");
   const auto group_of = [&](TermGroup g) -> const std::vector<double>& { return pieces[g]; };
+  // The indices of the pieces of a metric or a family's part.
+  const auto pieces_of = [&](const TermFamily<double>& family, int part) {
+    return part_pieces(family, setup_, static_cast<int>(group_of(family.group).size()), part);
+  };
 
   for (const ObjectiveTerm& term : spec_.objective.terms) {
     const MetricInfo& info = metric_info(term.metric);
     const TermGroup group = metric_group(term.metric);
-    const std::vector<double>& values = group_of(group);
+    const std::vector<double> values = metric_pieces(term.metric, setup_, pieces);
     if (values.empty())
       throw DesignError(std::string(info.name) + " has nothing to evaluate in this problem");
     const double worst = worst_piece(term.metric, values);
-    ObjectivePart part{group, info.aggregate, term.weight,
-                       std::abs(worst) > 0 ? std::abs(worst) : 1.0, -1};
+    ObjectivePart part{group,       pieces_of(term_family(term.metric), term.metric.part),
+                       info.aggregate, term.weight, std::abs(worst) > 0 ? std::abs(worst) : 1.0,
+                       -1};
     if (values.size() > 1) {
       part.epigraph = static_cast<int>(lower_.size());
       lower_.push_back(0);
@@ -72,12 +86,12 @@ DesignNlp::DesignNlp(ProblemSpec spec, const Design& design, const Requirements&
     g_lower_.push_back(lo);
     g_upper_.push_back(hi);
   };
-  for (ConstraintFamily f : spec_.constraints) {
-    const TermFamily<double>& family = term_family(f);
-    const int n = static_cast<int>(group_of(family.group).size());
-    for (int q = 0; q < n; ++q) {
+  for (std::size_t c = 0; c < spec_.constraints.size(); ++c) {
+    const TermFamily<double>& family = term_family(spec_.constraints[c].family);
+    for (int q : pieces_of(family, spec_.constraints[c].part)) {
       const PieceBounds bounds = family.bounds(setup_, q);
-      add_row({Row::kFamily, family.group, q, 1.0, -1, -1}, bounds.lower, bounds.upper);
+      add_row({Row::kFamily, family.group, q, 1.0, -1, static_cast<int>(c)}, bounds.lower,
+              bounds.upper);
     }
   }
   for (std::size_t b = 0; b < spec_.metric_bounds.size(); ++b) {
@@ -86,16 +100,14 @@ DesignNlp::DesignNlp(ProblemSpec spec, const Design& design, const Requirements&
     const double scale =
         std::max(bound.min ? std::abs(*bound.min) : 0.0, bound.max ? std::abs(*bound.max) : 0.0);
     const double s = scale > 0 ? scale : 1.0;
-    const int n = static_cast<int>(group_of(group).size());
-    for (int q = 0; q < n; ++q)
+    for (int q : pieces_of(term_family(bound.metric), bound.metric.part))
       add_row({Row::kBound, group, q, s, -1, static_cast<int>(b)},
               bound.min ? *bound.min / s : -kInfinity, bound.max ? *bound.max / s : kInfinity);
   }
   for (std::size_t c = 0; c < objective_.size(); ++c) {
     const ObjectivePart& part = objective_[c];
     if (part.epigraph < 0) continue;
-    const int n = static_cast<int>(group_of(part.group).size());
-    for (int q = 0; q < n; ++q) {
+    for (int q : part.pieces) {
       if (part.aggregate == Aggregate::kMax)
         add_row(
             {Row::kEpigraph, part.group, q, part.normalizer, part.epigraph, static_cast<int>(c)},
@@ -130,13 +142,13 @@ DesignNlp::ConstraintOrigin DesignNlp::constraint_origin(int i) const {
   const Row& row = rows_.at(i);
   switch (row.kind) {
     case Row::kFamily:
-      return {ConstraintKind::kFamily, row.group, -1};
+      return {ConstraintKind::kFamily, row.group, -1, row.metric};
     case Row::kBound:
-      return {ConstraintKind::kBound, row.group, row.metric};
+      return {ConstraintKind::kBound, row.group, row.metric, -1};
     case Row::kEpigraph:
       break;
   }
-  return {ConstraintKind::kEpigraph, row.group, -1};
+  return {ConstraintKind::kEpigraph, row.group, -1, -1};
 }
 
 std::optional<double> DesignNlp::objective_metric(double objective) const {
@@ -158,7 +170,9 @@ std::vector<double> DesignNlp::design_values(const double* x) const {
 void DesignNlp::set_epigraph(const TermPieces<double>& pieces, double* x) const {
   for (const ObjectivePart& part : objective_) {
     if (part.epigraph < 0) continue;
-    const std::vector<double>& values = pieces[part.group];
+    const std::vector<double>& group = pieces[part.group];
+    std::vector<double> values;
+    for (int q : part.pieces) values.push_back(group[q]);
     const double worst = part.aggregate == Aggregate::kMax
                              ? *std::max_element(values.begin(), values.end())
                              : *std::min_element(values.begin(), values.end());
@@ -210,10 +224,11 @@ bool DesignNlp::evaluate(const double* x, bool derivatives, NlpEvaluation* out) 
       out->objective += sign * part.weight * x[part.epigraph];
       if (derivatives) out->gradient[part.epigraph] += sign * part.weight;
     } else {
-      out->objective += sign * part.weight * terms.values[part.group][0] / part.normalizer;
+      const int q = part.pieces.front();
+      out->objective += sign * part.weight * terms.values[part.group][q] / part.normalizer;
       if (derivatives) {
         std::vector<double> row(free, 0.0);
-        piece_gradient(part.group, 0, part.normalizer, row.data());
+        piece_gradient(part.group, q, part.normalizer, row.data());
         for (int j = 0; j < free; ++j) out->gradient[j] += sign * part.weight * row[j];
       }
     }

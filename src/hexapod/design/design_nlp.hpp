@@ -31,6 +31,8 @@ inline constexpr double kEpigraphUpper = 100;  // t_c: the worst piece over its 
 
 // The worst piece of a metric's group (max or min, metric_info(m).aggregate).
 double worst_piece(Metric m, const std::vector<double>& pieces);
+// The pieces of its group that a metric takes: all, or its part's (term_family.hpp, part_pieces).
+std::vector<double> metric_pieces(Metric m, const TermSetup& s, const TermPieces<double>& pieces);
 
 class DesignNlp : public Nlp {
  public:
@@ -59,6 +61,7 @@ class DesignNlp : public Nlp {
     ConstraintKind kind;
     TermGroup group;
     int metric_bound;  // into spec().metric_bounds (kBound), else -1
+    int constraint;    // into spec().constraints (kFamily), else -1
   };
   ConstraintOrigin constraint_origin(int i) const;
 
@@ -83,14 +86,16 @@ class DesignNlp : public Nlp {
     int piece;     // index in the group's pieces
     double scale;  // the piece is divided by this
     int epigraph;  // the t variable (kEpigraph), else -1
-    int metric;    // index into spec_.metric_bounds (kBound) or objective terms (kEpigraph)
+    int metric;    // index into spec_.constraints (kFamily), spec_.metric_bounds (kBound) or the
+                   // objective terms (kEpigraph)
   };
   struct ObjectivePart {
     TermGroup group;
+    std::vector<int> pieces;  // the metric's pieces in the group
     Aggregate aggregate;
     double weight;
     double normalizer;  // |metric| at the start
-    int epigraph;       // the t variable, or -1 for a one-piece metric
+    int epigraph;       // the t variable, or -1 for a one-piece metric (pieces[0])
   };
 
   void set_epigraph(const TermPieces<double>& pieces, double* x) const;

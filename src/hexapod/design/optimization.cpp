@@ -87,7 +87,7 @@ Violations design_violations(const DesignNlp& nlp, const std::vector<double>& g,
     if (!(g[i] < nlp.constraint_lower()[i] || g[i] > nlp.constraint_upper()[i])) continue;
     const DesignNlp::ConstraintOrigin origin = nlp.constraint_origin(i);
     if (origin.kind == DesignNlp::ConstraintKind::kFamily) {
-      const ConstraintFamily f = *term_family(origin.group).constraint;
+      const ConstraintChoice& f = nlp.spec().constraints[origin.constraint];
       if (std::find(out.families.begin(), out.families.end(), f) == out.families.end())
         out.families.push_back(f);
     } else if (origin.kind == DesignNlp::ConstraintKind::kBound) {
@@ -107,21 +107,30 @@ DesignEvaluation evaluate_design(const OptimizationInput& input, const std::vect
   e.design.name = name;
   e.design.rings = rings_from_values(input.spec.parametrization, values);
   e.design.geometry = ring_geometry(*e.design.rings);
+  // One evaluation per kind: the parts of a kind are the same group's pieces.
+  std::optional<MetricKind> evaluated;
+  std::optional<TermSetup> setup;
+  TermPieces<double> pieces;
+  bool defined = false;
   for (const MetricInfo& info : metric_infos()) {
-    ProblemSpec one;
-    one.parametrization = input.spec.parametrization;
-    one.deflection = input.spec.deflection;
-    one.objective.terms = {{info.metric, 1}};
+    if (evaluated != info.metric.kind) {
+      evaluated = info.metric.kind;
+      ProblemSpec one;
+      one.parametrization = input.spec.parametrization;
+      one.deflection = input.spec.deflection;
+      one.objective.terms = {{info.metric, 1}};
+      try {
+        setup = term_setup(one, e.design, input.requirements);
+        setup->exact = true;
+        defined = evaluate_terms<double>(*setup, values, &pieces);
+      } catch (const DesignError&) {
+        defined = false;  // the design or the requirements lack this metric's data: not reported
+      }
+    }
     std::optional<double> value;
-    try {
-      TermSetup setup = term_setup(one, e.design, input.requirements);
-      setup.exact = true;
-      TermPieces<double> pieces;
-      if (evaluate_terms<double>(setup, values, &pieces) &&
-          !pieces[metric_group(info.metric)].empty())
-        value = worst_piece(info.metric, pieces[metric_group(info.metric)]);
-    } catch (const DesignError&) {
-      // The design or the requirements lack this metric's data: not reported.
+    if (defined) {
+      const std::vector<double> selected = metric_pieces(info.metric, *setup, pieces);
+      if (!selected.empty()) value = worst_piece(info.metric, selected);
     }
     e.metrics.push_back(value);
   }

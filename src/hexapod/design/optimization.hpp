@@ -64,7 +64,7 @@ struct ConstraintViolation {
 struct Violations {
   std::vector<ConstraintViolation> worst;
   int total = 0;
-  std::vector<ConstraintFamily> families;
+  std::vector<ConstraintChoice> families;
   std::vector<int> metric_bounds;  // into ProblemSpec::metric_bounds
 };
 

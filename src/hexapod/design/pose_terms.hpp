@@ -7,6 +7,7 @@
 //   V          the gravity deflection matrix at the plane, dx = V g (max deflection, deflection,
 //              correction), and the focus-move matrix V(moved) - V (focus-move change, focus move)
 //   kappa_2    of J_p diag(I, I / l) (conditioning, the metric and the constraint)
+// and J_p^-1 itself (h_per_S_L, sigma_per_sigma_L of every axis).
 // |x| inside h_a is smoothed as sqrt(x^2 + eps^2), eps = kAbsSmoothing, unless the setup is exact.
 #pragma once
 
@@ -118,14 +119,18 @@ class PoseTerms {
       const Mat6<T>& inverse_p = kinematics.inverse_p;
       for (int a = 0; a < 6; ++a) {
         if (!setup.half_width[a]) continue;
-        for (int j = 0; j < 6; ++j)
-          h[a] += setup.exact ? detail::abs_value(inverse_p(a, j))
-                              : detail::smooth_abs(inverse_p(a, j));
+        for (int j = 0; j < 6; ++j) h[a] += abs_entry(inverse_p(a, j));
       }
       sensitivities_ = h;
     }
     return sensitivities_ ? &*sensitivities_ : nullptr;
   }
+
+  // J_p^-1, the pose change at the plane per leg-length change; null where J_cm is singular.
+  const Mat6<T>* inverse_p() { return inverted() ? &kinematics.inverse_p : nullptr; }
+
+  // |x| as h_a takes it: smoothed unless the setup is exact.
+  T abs_entry(const T& x) const { return setup.exact ? detail::abs_value(x) : detail::smooth_abs(x); }
 
   // The worst |F_i / w| over the orientations per leg; null where J_cm is singular.
   const Vec6<T>* worst_forces() {

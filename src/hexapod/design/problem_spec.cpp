@@ -2,13 +2,39 @@
 
 #include <stdexcept>
 
+#include "hexapod/analysis/analysis.hpp"
 #include "hexapod/core/units.hpp"
 #include "hexapod/design/term_family.hpp"
 
 namespace hexapod {
 
+namespace {
+
+// The parameterised metrics, one entry per part: h and sigma per axis (um/um for a translation,
+// arcsec/um for a rotation), the eigenfrequencies per mode.
+void add_parts(std::vector<MetricInfo>* infos) {
+  constexpr double kArcsecPerUm = units::kArcsec / units::kUm;
+  for (int a = 0; a < 6; ++a)
+    infos->push_back({Metric::h_per_step(a), "h_per_S_L." + part_suffix(PartKind::kAxis, a),
+                      "worst pose error interval per actuator step on one axis (range poses)",
+                      Aggregate::kMax, a < 3 ? "um/um" : "arcsec/um", a < 3 ? 1.0 : kArcsecPerUm});
+  for (int a = 0; a < 6; ++a)
+    infos->push_back(
+        {Metric::sigma_per_step(a), "sigma_per_sigma_L." + part_suffix(PartKind::kAxis, a),
+         "worst rms pose error per rms actuator error on one axis (range poses)", Aggregate::kMax,
+         a < 3 ? "um/um" : "arcsec/um", a < 3 ? 1.0 : kArcsecPerUm});
+  for (int k = 0; k < 6; ++k)
+    infos->push_back({Metric::mode_frequency(k),
+                      "mode_frequency." + part_suffix(PartKind::kMode, k),
+                      "one eigenfrequency, by its place in ascending order", Aggregate::kMin, "Hz",
+                      1.0});
+}
+
+}  // namespace
+
 const std::vector<MetricInfo>& metric_infos() {
-  static const std::vector<MetricInfo> infos = {
+  static const std::vector<MetricInfo> infos = [] {
+    std::vector<MetricInfo> list = {
       {Metric::kMaxForcePerWeight, "max_force_per_weight",
        "largest |F/w| over the orientations (nominal pose)", Aggregate::kMax, "", 1.0},
       {Metric::kAllowedStep, "allowed_step",
@@ -28,8 +54,28 @@ const std::vector<MetricInfo>& metric_infos() {
        units::kUm},
       {Metric::kConditioning, "conditioning",
        "largest condition number of the scaled Jacobian (range poses)", Aggregate::kMax, "", 1.0},
-  };
+      {Metric::kModeSpacing, "mode_spacing",
+       "smallest relative gap (f_k+1 - f_k) / f_k between adjacent eigenfrequencies",
+       Aggregate::kMin, "", 1.0},
+      {Metric::kMaxLegLength, "max_leg_length", "longest leg over the range poses", Aggregate::kMax,
+       "mm", units::kMm},
+    };
+    add_parts(&list);
+    return list;
+  }();
   return infos;
+}
+
+PartKind metric_parts(MetricKind kind) {
+  switch (kind) {
+    case MetricKind::kHPerStep:
+    case MetricKind::kSigmaPerStep:
+      return PartKind::kAxis;
+    case MetricKind::kModeFrequency:
+      return PartKind::kMode;
+    default:
+      return PartKind::kNone;
+  }
 }
 
 std::size_t metric_index(Metric m) {
@@ -58,6 +104,15 @@ bool uses_deflection_measure(const ProblemSpec& spec) {
   return spec.pareto && measured(spec.pareto->metric);
 }
 
+bool reported_metric(const ProblemSpec& spec, Metric m) {
+  if (m.part == kWhole) return true;
+  for (const ObjectiveTerm& t : spec.objective.terms)
+    if (t.metric == m) return true;
+  for (const MetricBound& b : spec.metric_bounds)
+    if (b.metric == m) return true;
+  return spec.pareto && spec.pareto->metric == m;
+}
+
 MetricInfo metric_info(const ProblemSpec& spec, Metric m) {
   MetricInfo info = metric_info(m);
   if ((m == Metric::kMaxDeflection || m == Metric::kFocusMoveChange) &&
@@ -79,6 +134,23 @@ bool constraint_family_from_name(const std::string& name, ConstraintFamily* f) {
     }
   }
   return false;
+}
+
+PartKind family_parts(ConstraintFamily f) {
+  if (f == ConstraintFamily::kResolution) return PartKind::kAxis;
+  if (f == ConstraintFamily::kFirstMode) return PartKind::kMode;
+  return PartKind::kNone;
+}
+
+std::string part_suffix(PartKind kind, int part) {
+  if (kind == PartKind::kAxis) return kAxisNames[part];
+  return std::to_string(part + 1);
+}
+
+std::string constraint_name(const ConstraintChoice& c) {
+  const std::string name = constraint_family_name(c.family);
+  if (c.part == kWhole) return name;
+  return name + "." + part_suffix(family_parts(c.family), c.part);
 }
 
 }  // namespace hexapod

@@ -17,8 +17,15 @@
 //                         problem's DeflectionMeasure takes it (nominal pose), um or arcsec
 //   focus_move_change     the worst change of that deflection for the focus move, um or arcsec
 //   conditioning          max over the range poses of kappa_2 of the scaled Jacobian
+//   h_per_S_L.<axis>      max over the range poses of h_a / S_L = sum_j |(J_p^-1)_aj| (note Eq. 11)
+//   sigma_per_sigma_L.<axis>  max over the range poses of sqrt(sum_j (J_p^-1)_aj^2) (note Eq. 10)
+//   mode_frequency.<k>    the k-th eigenfrequency (ascending, k = 1..6), Hz: one piece, min-type
+//   mode_spacing          min over k of (f_{k+1} - f_k) / f_k, the smallest relative gap between
+//                         adjacent modes (0 at a degenerate pair, where it is not differentiable)
+//   max_leg_length        max over legs and range poses of L_i, m
 // clang-format on
-// A max-type metric can only be minimized, a min-type one only maximized (the epigraph form of
+// A parameterised metric is one kind and a part (the axis or the mode), named "kind.<part>". A
+// max-type metric can only be minimized, a min-type one only maximized (the epigraph form of
 // design/design_nlp.hpp needs it); isotropy_defect is minimized.
 #pragma once
 
@@ -32,7 +39,7 @@
 
 namespace hexapod {
 
-enum class Metric {
+enum class MetricKind {
   kMaxForcePerWeight,
   kAllowedStep,
   kFirstMode,
@@ -40,23 +47,61 @@ enum class Metric {
   kIsotropyDefect,
   kMaxDeflection,
   kFocusMoveChange,
-  kConditioning
+  kConditioning,
+  kHPerStep,        // part: the axis 0..5 (x, y, z, theta_x, theta_y, theta_z)
+  kSigmaPerStep,    // part: the axis
+  kModeFrequency,   // part: the mode 0..5 (ascending)
+  kModeSpacing,
+  kMaxLegLength
 };
+
+// What the part of a parameterised metric or constraint family selects: the pieces of one axis
+// or of one mode (term_family.hpp, TermFamily::part_of).
+enum class PartKind { kNone, kAxis, kMode };
+inline constexpr int kWhole = -1;  // no part: every piece
+
+// A metric: its kind and, for a parameterised one, its part. The plain metrics are the constants
+// Metric::kMaxForcePerWeight, ...; the others are made by h_per_step(axis) and the like.
+struct Metric {
+  MetricKind kind;
+  int part = kWhole;
+  bool operator==(const Metric&) const = default;
+
+  static const Metric kMaxForcePerWeight, kAllowedStep, kFirstMode, kStrokeUse, kIsotropyDefect,
+      kMaxDeflection, kFocusMoveChange, kConditioning, kModeSpacing, kMaxLegLength;
+  static Metric h_per_step(int axis) { return {MetricKind::kHPerStep, axis}; }
+  static Metric sigma_per_step(int axis) { return {MetricKind::kSigmaPerStep, axis}; }
+  static Metric mode_frequency(int mode) { return {MetricKind::kModeFrequency, mode}; }
+};
+inline const Metric Metric::kMaxForcePerWeight{MetricKind::kMaxForcePerWeight};
+inline const Metric Metric::kAllowedStep{MetricKind::kAllowedStep};
+inline const Metric Metric::kFirstMode{MetricKind::kFirstMode};
+inline const Metric Metric::kStrokeUse{MetricKind::kStrokeUse};
+inline const Metric Metric::kIsotropyDefect{MetricKind::kIsotropyDefect};
+inline const Metric Metric::kMaxDeflection{MetricKind::kMaxDeflection};
+inline const Metric Metric::kFocusMoveChange{MetricKind::kFocusMoveChange};
+inline const Metric Metric::kConditioning{MetricKind::kConditioning};
+inline const Metric Metric::kModeSpacing{MetricKind::kModeSpacing};
+inline const Metric Metric::kMaxLegLength{MetricKind::kMaxLegLength};
+
 enum class Aggregate { kMax, kMin };
 
 struct MetricInfo {
   Metric metric;
-  const char* name;   // in files
+  std::string name;   // in files: "first_mode", "h_per_S_L.theta_x"
   const char* words;  // in reports
   Aggregate aggregate;
   const char* unit;  // display unit ("" for a ratio)
   double unit_si;    // the display unit in SI
 };
 
+// Every metric, the parameterised ones once per part (each kind's parts together, in order).
 const std::vector<MetricInfo>& metric_infos();
 const MetricInfo& metric_info(Metric m);
 // The position of a metric in metric_infos().
 std::size_t metric_index(Metric m);
+// What a kind's part selects (kNone for a plain metric).
+PartKind metric_parts(MetricKind kind);
 
 // What max_deflection and focus_move_change take of the deflection dx = V g (core/deflection.hpp)
 // over the orientations: per-axis weights (max_k w_k |dx_k|, the axes all translations or all
@@ -76,6 +121,9 @@ struct ProblemSpec;
 bool uses_deflection_measure(const ProblemSpec& spec);
 // metric_info with the display unit of the problem's measure: arcsec for a rotational one.
 MetricInfo metric_info(const ProblemSpec& spec, Metric m);
+// Whether a report shows the metric: every plain one, and a parameterised one the problem names
+// (in the objective, a bound or the sweep).
+bool reported_metric(const ProblemSpec& spec, Metric m);
 
 // The constraint families, named as the check rows they keep (analysis/check.hpp); each needs a
 // requirement block (and design data) that the loader checks for; each is one entry of
@@ -93,7 +141,8 @@ MetricInfo metric_info(const ProblemSpec& spec, Metric m);
 //   focus_move   |change of the deflection for the move| <= limit  focus_move, mass, legs
 // clang-format on
 // The range poses are the corners of the required box and the nominal pose; the final design is
-// re-checked on the full sample by `check` (analysis/check.hpp).
+// re-checked on the full sample by `check` (analysis/check.hpp). resolution and first_mode can be
+// kept for one part: resolution.<axis> (a toleranced axis), first_mode.<k> (mode k only).
 enum class ConstraintFamily {
   kResolution,
   kLoad,
@@ -108,6 +157,20 @@ enum class ConstraintFamily {
 };
 const char* constraint_family_name(ConstraintFamily f);
 bool constraint_family_from_name(const std::string& name, ConstraintFamily* f);
+
+// A constraint family of a problem, whole or one part of it (resolution.theta_x: that axis's
+// rows; first_mode.2: mode 2's).
+struct ConstraintChoice {
+  ConstraintChoice(ConstraintFamily f, int p = kWhole) : family(f), part(p) {}
+  ConstraintFamily family;
+  int part;
+  bool operator==(const ConstraintChoice&) const = default;
+};
+// What a family's part selects (kNone: the family is whole only).
+PartKind family_parts(ConstraintFamily f);
+// "resolution", "resolution.theta_x", "first_mode.2"; "x", "2": a part's suffix.
+std::string part_suffix(PartKind kind, int part);
+std::string constraint_name(const ConstraintChoice& c);
 
 struct VariableBound {
   int index;     // into design_variables(parametrization)
@@ -145,7 +208,7 @@ struct ProblemSpec {
   Parametrization parametrization = Parametrization::kSymmetric;
   std::vector<VariableBound> variables;  // the free ones; every other value stays at the design's
   Objective objective;
-  std::vector<ConstraintFamily> constraints;
+  std::vector<ConstraintChoice> constraints;
   std::vector<MetricBound> metric_bounds;
   std::optional<ParetoSweep> pareto;
   DeflectionMeasure deflection;  // what max_deflection and focus_move_change measure

@@ -12,7 +12,7 @@ const TermFamily<double>& term_family(TermGroup g) {
 
 const TermFamily<double>& term_family(Metric m) {
   for (const TermFamily<double>& family : term_families<double>())
-    if (family.metric == m) return family;
+    if (family.metric && family.metric->kind == m.kind) return family;
   throw std::logic_error("term_family: no entry for a metric");
 }
 
@@ -24,6 +24,16 @@ const TermFamily<double>& term_family(ConstraintFamily f) {
 
 TermGroup metric_group(Metric m) { return term_family(m).group; }
 TermGroup family_group(ConstraintFamily f) { return term_family(f).group; }
+
+std::vector<int> part_pieces(const TermFamily<double>& family, const TermSetup& s, int count,
+                             int part) {
+  if (part != kWhole && !family.part_of)
+    throw std::logic_error("part_pieces: the group has no parts");
+  std::vector<int> pieces;
+  for (int q = 0; q < count; ++q)
+    if (part == kWhole || family.part_of(s, q) == part) pieces.push_back(q);
+  return pieces;
+}
 
 std::string term_user(const TermFamily<double>& family) {
   if (family.metric) return std::string("the metric ") + family.name;

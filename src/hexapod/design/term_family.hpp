@@ -48,6 +48,9 @@ struct TermFamily {
   std::string (*label)(const TermSetup&, int q);
   // Appends the group's pieces at one pose; false where the model is undefined there.
   bool (*evaluate)(PoseTerms<T>&, std::vector<T>*);
+  // The part (an axis 0..5 or a mode 0..5) piece q is about, for a group whose metric or family
+  // can be taken for one part ("h_per_S_L.theta_x", "resolution.z"); null otherwise.
+  int (*part_of)(const TermSetup&, int q) = nullptr;
 };
 
 // Every entry, in TermGroup order. The evaluation differs with the scalar, nothing else does:
@@ -62,6 +65,10 @@ const TermFamily<double>& term_family(ConstraintFamily f);
 // The group a metric is the worst piece of; a constraint family's group.
 TermGroup metric_group(Metric m);
 TermGroup family_group(ConstraintFamily f);
+
+// The indices of a group's `count` pieces that belong to `part` (all of them for kWhole).
+std::vector<int> part_pieces(const TermFamily<double>& family, const TermSetup& s, int count,
+                             int part);
 
 // Who needs the data, in messages: "the metric allowed_step", "the load constraint".
 std::string term_user(const TermFamily<double>& family);

@@ -50,6 +50,23 @@ std::string axis_pose_label(const TermSetup& s, int q) {
   return std::string(kAxisNames[axes[q % n]]) + ", " + pose_label(q / n);
 }
 
+std::string every_axis_pose_label(const TermSetup&, int q) {
+  return std::string(kAxisNames[q % 6]) + ", " + pose_label(q / 6);
+}
+
+std::string mode_gap_label(const TermSetup&, int q) {
+  return "modes " + std::to_string(q + 1) + "-" + std::to_string(q + 2);
+}
+
+int toleranced_axis_part(const TermSetup& s, int q) {
+  const std::vector<int> axes = toleranced_axes(s);
+  return axes[q % static_cast<int>(axes.size())];
+}
+
+int every_axis_part(const TermSetup&, int q) { return q % 6; }
+
+int mode_part(const TermSetup&, int q) { return q; }
+
 std::string leg_pose_label(const TermSetup&, int q) {
   return leg(q % 6) + ", " + pose_label(q / 6);
 }

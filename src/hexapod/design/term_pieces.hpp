@@ -169,4 +169,42 @@ bool first_mode_pieces(PoseTerms<T>& pose, std::vector<T>* out) {
   return true;
 }
 
+// h_a / S_L = sum_j |(J_p^-1)_aj| for all six axes (note Eq. 11), m/m or rad/m.
+template <typename T>
+bool h_per_step_pieces(PoseTerms<T>& pose, std::vector<T>* out) {
+  const Mat6<T>* inverse = pose.inverse_p();
+  if (!inverse) return false;
+  for (int a = 0; a < 6; ++a) {
+    T h(0);
+    for (int j = 0; j < 6; ++j) h += pose.abs_entry((*inverse)(a, j));
+    out->push_back(h);
+  }
+  return true;
+}
+
+// sigma_a / sigma_L = sqrt(sum_j (J_p^-1)_aj^2) for all six axes (note Eq. 10), m/m or rad/m.
+template <typename T>
+bool sigma_per_step_pieces(PoseTerms<T>& pose, std::vector<T>* out) {
+  const Mat6<T>* inverse = pose.inverse_p();
+  if (!inverse) return false;
+  for (int a = 0; a < 6; ++a) out->push_back(inverse->row(a).norm());
+  return true;
+}
+
+// (f_{k+1} - f_k) / f_k for the five adjacent pairs.
+template <typename T>
+bool mode_spacing_pieces(PoseTerms<T>& pose, std::vector<T>* out) {
+  const Vec6<T>* f = pose.frequencies();
+  if (!f) return false;
+  for (int m = 0; m + 1 < 6; ++m) out->push_back(((*f)[m + 1] - (*f)[m]) / (*f)[m]);
+  return true;
+}
+
+// L_i, m.
+template <typename T>
+bool leg_length_pieces(PoseTerms<T>& pose, std::vector<T>* out) {
+  for (int i = 0; i < kLegs; ++i) out->push_back(pose.kinematics.legs.lengths[i]);
+  return true;
+}
+
 }  // namespace hexapod

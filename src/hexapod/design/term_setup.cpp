@@ -29,7 +29,7 @@ TermSetup term_setup(const ProblemSpec& spec, const Design& design,
   for (const ObjectiveTerm& t : spec.objective.terms) want(metric_group(t.metric));
   for (const MetricBound& b : spec.metric_bounds) want(metric_group(b.metric));
   if (spec.pareto) want(metric_group(spec.pareto->metric));
-  for (ConstraintFamily f : spec.constraints) want(family_group(f));
+  for (const ConstraintChoice& c : spec.constraints) want(family_group(c.family));
 
   for (const TermFamily<double>& family : term_families<double>()) {
     if (!s.wanted[static_cast<int>(family.group)]) continue;

@@ -38,8 +38,13 @@ enum class TermGroup {
   kDeflection,       // constraint, 2 per limited axis
   kCorrection,       // constraint, 2 per limited axis
   kFocusMove,        // constraint, 2 per limited axis
+  kHPerStep,         // metric h_per_S_L.<axis>, m/m or rad/m, 6 axes per pose
+  kSigmaPerStep,     // metric sigma_per_sigma_L.<axis>, m/m or rad/m, 6 axes per pose
+  kModeFrequency,    // metric mode_frequency.<k>, Hz, 6
+  kModeSpacing,      // metric mode_spacing, 5 relative gaps
+  kMaxLegLength,     // metric max_leg_length, m, 6 per pose
 };
-inline constexpr int kTermGroups = 18;
+inline constexpr int kTermGroups = 23;
 
 // What stays fixed while the design values change: the parametrisation and the requirements'
 // numbers (SI). A group is computed only when `wanted`; each group's entry fills its part.

@@ -76,6 +76,7 @@ nlohmann::json result_entry(const LoadedProblem& problem, const OptimizationInpu
   nlohmann::json metrics = nlohmann::json::array();
   for (std::size_t m = 0; m < metric_infos().size(); ++m) {
     const MetricInfo info = metric_info(input.spec, metric_infos()[m].metric);
+    if (!reported_metric(input.spec, info.metric)) continue;
     const auto value = [&](const DesignEvaluation& e) {
       return m < e.metrics.size() ? optional_value(e.metrics[m]) : nlohmann::json(nullptr);
     };

@@ -123,11 +123,14 @@ std::string joined(const std::vector<std::string>& parts, const char* separator)
 std::vector<std::string> violation_words(const OptimizationInput& input,
                                          const OptimizationResult& r) {
   std::vector<std::string> words;
-  for (const ConstraintFamily f : r.violations.families) {
-    const std::vector<std::string> rows =
-        failing_rows_text(r.optimum.check, {constraint_family_name(f)});
+  for (const ConstraintChoice& f : r.violations.families) {
+    // resolution.theta_x is a check row of its own; first_mode.2 is held by the first_mode row.
+    const std::string rows_of =
+        f.family == ConstraintFamily::kFirstMode ? constraint_family_name(f.family)
+                                                 : constraint_name(f);
+    const std::vector<std::string> rows = failing_rows_text(r.optimum.check, {rows_of});
     if (rows.empty())
-      words.push_back(std::string(constraint_family_name(f)) +
+      words.push_back(constraint_name(f) +
                       " at its limit, within the solver's tolerance (the check passes it)");
     words.insert(words.end(), rows.begin(), rows.end());
   }
@@ -203,6 +206,7 @@ Table metric_table(const OptimizationInput& input, const OptimizationResult& r) 
   Table t{{{"metric", "start", "optimum", "change", ""}}};
   for (std::size_t k = 0; k < metric_infos().size(); ++k) {
     const MetricInfo info = metric_info(input.spec, metric_infos()[k].metric);
+    if (!reported_metric(input.spec, info.metric)) continue;
     if (!r.start.metrics[k] && !r.optimum.metrics[k]) continue;
     t.rows.push_back({info.name, metric_text(info, r.start.metrics[k]),
                       metric_text(info, r.optimum.metrics[k]),

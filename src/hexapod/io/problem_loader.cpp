@@ -48,10 +48,38 @@ std::vector<std::string_view> metric_names() {
   return names;
 }
 
+// The metrics as an error lists them: a parameterised kind once, "h_per_S_L.<axis>".
+std::string metric_list() {
+  std::vector<std::string> names;
+  for (const MetricInfo& info : metric_infos()) {
+    if (info.metric.part == kWhole) {
+      names.push_back(info.name);
+    } else if (info.metric.part == 0) {
+      const std::string kind = info.name.substr(0, info.name.find('.'));
+      names.push_back(kind + (metric_parts(info.metric.kind) == PartKind::kAxis ? ".<axis>"
+                                                                                 : ".<1-6>"));
+    }
+  }
+  return join(std::vector<std::string_view>(names.begin(), names.end()));
+}
+
 std::vector<std::string_view> family_names() {
   std::vector<std::string_view> names;
   for (int f = 0; f <= static_cast<int>(kLastFamily); ++f)
     names.push_back(constraint_family_name(static_cast<ConstraintFamily>(f)));
+  return names;
+}
+
+// Every constraint a file may name: the families, and the parts of those that have them
+// ("resolution.theta_x", "first_mode.2").
+std::vector<std::string> choice_names() {
+  std::vector<std::string> names;
+  for (int f = 0; f <= static_cast<int>(kLastFamily); ++f) {
+    const auto family = static_cast<ConstraintFamily>(f);
+    names.push_back(constraint_family_name(family));
+    if (family_parts(family) == PartKind::kNone) continue;
+    for (int part = 0; part < 6; ++part) names.push_back(constraint_name({family, part}));
+  }
   return names;
 }
 
@@ -84,7 +112,13 @@ std::size_t read_name(const Document& doc, const Value& value, Keys names, std::
 }
 
 Metric read_metric(const Document& doc, const Value& value) {
-  return metric_infos()[read_name(doc, value, metric_names(), "metric", "metrics")].metric;
+  const std::vector<std::string_view> names = metric_names();
+  const std::string text = read_text(doc, value);
+  const auto found = std::find(names.begin(), names.end(), text);
+  if (found == names.end())
+    doc.fail(value.place, "unknown metric " + quote_value(text) + did_you_mean(text, names) +
+                              " (metrics: " + metric_list() + ")");
+  return metric_infos()[found - names.begin()].metric;
 }
 
 Algorithm read_algorithm(const Document& doc, const Value& value) {
@@ -121,6 +155,9 @@ Dimension metric_dimension(const ProblemSpec& spec, Metric m) {
   if (unit == "um") return Dimension::kLength;
   if (unit == "arcsec") return Dimension::kAngle;
   if (unit == "Hz") return Dimension::kFrequency;
+  if (unit == "mm") return Dimension::kLength;
+  if (unit == "um/um") return Dimension::kDimensionless;
+  if (unit == "arcsec/um") return Dimension::kAnglePerLength;
   throw std::logic_error("metric_dimension: no dimension for the unit '" + std::string(unit) + "'");
 }
 
@@ -332,10 +369,45 @@ MetricBound read_metric_bound(const Document& doc, const Value& value,
   return bound;
 }
 
+// A constraint family, whole or one part ("resolution.theta_x": an axis the requirement set
+// tolerances; "first_mode.2").
+ConstraintChoice read_choice(const Document& doc, const Value& item, const std::string& name,
+                             const LoadedProblem& problem) {
+  const std::vector<std::string> all = choice_names();
+  const std::vector<std::string_view> names(all.begin(), all.end());
+  const auto found = std::find(names.begin(), names.end(), name);
+  if (found == names.end()) {
+    const std::vector<std::string_view> metrics = metric_names();
+    if (std::find(metrics.begin(), metrics.end(), name) != metrics.end())
+      doc.fail(item.place, name + " is a metric, not a constraint family: bound it as {metric: " +
+                               name + ", min: ..., max: ...}");
+    doc.fail(item.place, "unknown constraint family " + quote_value(name) +
+                             did_you_mean(name, names) + " (families: " + join(family_names()) +
+                             "; resolution.<axis> and first_mode.<1-6> keep one part; or a "
+                             "metric bound {metric: NAME, min: ..., max: ...})");
+  }
+  const std::size_t dot = name.find('.');
+  ConstraintFamily family;
+  constraint_family_from_name(name.substr(0, dot), &family);
+  if (dot == std::string::npos) return family;
+  const std::vector<std::string_view> axes(std::begin(kAxisNames), std::end(kAxisNames));
+  const std::string suffix = name.substr(dot + 1);
+  if (family_parts(family) == PartKind::kMode) return {family, std::stoi(suffix) - 1};
+  const int axis = static_cast<int>(std::find(axes.begin(), axes.end(), suffix) - axes.begin());
+  const std::optional<ToleranceRequirement>& tolerances = problem.requirements.tolerances;
+  if (tolerances && !tolerances->half_width[axis]) {
+    std::vector<std::string_view> given;
+    for (int a = 0; a < 6; ++a)
+      if (tolerances->half_width[a]) given.push_back(axes[a]);
+    doc.fail(item.place, name + " needs a tolerance on " + suffix + " in the requirement set " +
+                             problem.requirements_path + " (its tolerances give " + join(given) +
+                             ")");
+  }
+  return {family, axis};
+}
+
 void read_constraints(const Document& doc, const Value& value, const LoadedProblem& problem,
                       ProblemSpec* spec) {
-  const std::vector<std::string_view> families = family_names();
-  const std::vector<std::string_view> metrics = metric_names();
   std::vector<YAML::Mark> family_marks, bound_marks;  // where each entry of spec was given
   for (const Value& item : read_sequence(doc, value, "constraints")) {
     if (item.node.IsMap()) {
@@ -352,22 +424,18 @@ void read_constraints(const Document& doc, const Value& value, const LoadedProbl
       continue;
     }
     const std::string name = read_text(doc, item);
-    ConstraintFamily family;
-    if (!constraint_family_from_name(name, &family)) {
-      if (std::find(metrics.begin(), metrics.end(), name) != metrics.end())
-        doc.fail(item.place, name + " is a metric, not a constraint family: bound it as {metric: " +
-                                 name + ", min: ..., max: ...}");
-      doc.fail(item.place, "unknown constraint family " + quote_value(name) +
-                               did_you_mean(name, families) + " (families: " + join(families) +
-                               "; or a metric bound {metric: NAME, min: ..., max: ...})");
-    }
+    const ConstraintChoice choice = read_choice(doc, item, name, problem);
     for (std::size_t k = 0; k < spec->constraints.size(); ++k) {
-      if (spec->constraints[k] == family)
-        doc.fail(item.place, name + " is listed twice (first at line " +
-                                 std::to_string(family_marks[k].line + 1) + ")");
+      const ConstraintChoice& earlier = spec->constraints[k];
+      const std::string first = " (first at line " + std::to_string(family_marks[k].line + 1) + ")";
+      if (earlier == choice) doc.fail(item.place, name + " is listed twice" + first);
+      if (earlier.family == choice.family && (earlier.part == kWhole || choice.part == kWhole))
+        doc.fail(item.place, name + " and " + constraint_name(earlier) + " overlap" + first +
+                                 ": " + constraint_family_name(choice.family) +
+                                 " keeps every part; list it alone or only its parts");
     }
-    check_needs(doc, item.place, problem, term_family(family));
-    spec->constraints.push_back(family);
+    check_needs(doc, item.place, problem, term_family(choice.family));
+    spec->constraints.push_back(choice);
     family_marks.push_back(item.place.mark);
   }
 }

@@ -83,6 +83,9 @@ constexpr Unit kUnits[] = {
     {"mm/count", kLengthPerCount, 1, 1e3},
     {"um/count", kLengthPerCount, 1, 1e6},
     {"nm/count", kLengthPerCount, 1, 1e9},
+    {"rad/m", kAnglePerLength, 1, 1},
+    {"urad/um", kAnglePerLength, 1, 1},
+    {"arcsec/um", kAnglePerLength, units::kArcsec * 1e6, 1},
     {"%", kDimensionless, 1, 1e2},
     {"ppm", kDimensionless, 1, 1e6},
 };
@@ -119,6 +122,8 @@ std::string_view quantity_example(Dimension dimension) {
       return "75.69 mm/rev";
     case kLengthPerCount:
       return "50 nm/count";
+    case kAnglePerLength:
+      return "0.5 arcsec/um";
     case kDimensionless:
       return "0.3";
   }
@@ -214,6 +219,8 @@ std::string_view dimension_name(Dimension dimension) {
       return "a length per revolution";
     case kLengthPerCount:
       return "a length per count";
+    case kAnglePerLength:
+      return "an angle per length";
     case kDimensionless:
       return "a bare number";
   }

@@ -1,5 +1,5 @@
 // Quantities with units, as design files write them ("612.5 mm", "10 deg", "200 GPa"), parsed into
-// the internal SI units: m, rad, kg, N, Pa, m^2, Hz; an actuator reading's units (core/design.hpp,
+// the internal SI units: m, rad, kg, N, Pa, m^2, Hz, rad/m; an actuator reading's units (core/design.hpp,
 // ReadingUnit) are their own: a reading in rev or count, a gain in m/rev or m/count. Every
 // dimensional number carries its unit; a dimensionless quantity is a bare number, or a ratio in %
 // or ppm ("100 ppm" is 1e-4). The units accepted: docs/formats.md, "Units".
@@ -26,6 +26,7 @@ enum class Dimension {
   kCounts,               // a reading in encoder counts: count
   kLengthPerRevolution,  // a gain for readings in rev: m/rev
   kLengthPerCount,       // a gain for readings in counts: m/count
+  kAnglePerLength,       // a rotation per leg-length change: rad/m (h_per_S_L.theta_x)
   kDimensionless         // the last: the command line's checks run over those before it
 };
 
