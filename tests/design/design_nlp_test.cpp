@@ -130,5 +130,30 @@ TEST(DesignNlp, MissingDataIsADesignError) {
   EXPECT_THROW(DesignNlp(min_force_problem(), g.design, g.requirements), DesignError);
 }
 
+// resolution.theta_x keeps that axis's rows at every pose, first_mode.2 mode 2's row, and a bound
+// on mode_frequency.3 or h_per_S_L.z one piece or one per pose.
+TEST(DesignNlp, OnePartOfAFamilyOrAMetric) {
+  const Fixture f;
+  ProblemSpec spec = min_force_problem();
+  spec.constraints = {{ConstraintFamily::kResolution, 3}, {ConstraintFamily::kFirstMode, 1}};
+  spec.metric_bounds = {{Metric::mode_frequency(2), 20.0, std::nullopt},
+                        {Metric::h_per_step(2), std::nullopt, 10.0}};
+  const DesignNlp nlp(spec, f.design, f.requirements);
+  const int poses = static_cast<int>(nlp.setup().displacements.size());
+  std::vector<std::string> family, bound;
+  for (int i = 0; i < nlp.constraints(); ++i) {
+    const DesignNlp::ConstraintOrigin o = nlp.constraint_origin(i);
+    if (o.kind == DesignNlp::ConstraintKind::kFamily) family.push_back(nlp.constraint_name(i));
+    if (o.kind == DesignNlp::ConstraintKind::kBound) bound.push_back(nlp.constraint_name(i));
+  }
+  ASSERT_EQ(static_cast<int>(family.size()), poses + 1);
+  for (int k = 0; k < poses; ++k)
+    EXPECT_EQ(family[k].rfind("resolution[theta_x, ", 0), 0u) << family[k];
+  EXPECT_EQ(family.back(), "first_mode[mode 2]");
+  ASSERT_EQ(static_cast<int>(bound.size()), 1 + poses);
+  EXPECT_EQ(bound.front(), "mode_frequency[mode 3] (bound)");
+  for (int k = 1; k <= poses; ++k) EXPECT_EQ(bound[k].rfind("h_per_S_L[z, ", 0), 0u) << bound[k];
+}
+
 }  // namespace
 }  // namespace hexapod::design_nlp_test

@@ -359,8 +359,8 @@ TEST(DesignTerms, AxisAndModeGradientsEqualCentralDifferences) {
   expect_gradients_match(symmetric, values, "a perturbed symmetric design");
   // Every new metric, mode_spacing included, where no two modes coincide: the asymmetric design
   // splits the pairs (its smallest relative gap is checked to be well above the cluster width).
-  const TermSetup free = term_setup(axis_and_mode_metrics(Parametrization::kFree, true), f.design,
-                                    f.requirements);
+  const TermSetup free =
+      term_setup(axis_and_mode_metrics(Parametrization::kFree, true), f.design, f.requirements);
   std::vector<double> asymmetric = values_from_rings(Parametrization::kFree, *f.design.rings);
   std::mt19937 random(7);
   std::uniform_real_distribution<double> jitter(-0.02, 0.02);

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -212,6 +213,58 @@ TEST(Optimization, DeflectionForceFrontRunsBetweenTheTwoOptima) {
   EXPECT_NEAR(metric(points.front().result, Metric::kMaxForcePerWeight),
               metric(min_force, Metric::kMaxForcePerWeight),
               1e-4 * metric(min_force, Metric::kMaxForcePerWeight));
+}
+
+// One axis's worst pose error per actuator step, minimized over A' alone: the optimizer's optimum
+// is the lowest value on a fine scan of A' (the scan's spacing, 0.3 mm, moves the value by far
+// less than 1e-4 near the optimum; the solver converges it to ~1e-8).
+TEST(Optimization, OneAxisResolutionMetricIsMinimized) {
+  OptimizationInput in = problem("decam-min-force");
+  in.spec.variables = {{3, 350 * kMm, 650 * kMm}};
+  in.spec.objective = {false, {{Metric::h_per_step(3), 1}}};
+  in.spec.constraints = {{ConstraintFamily::kResolution, 2}};  // z only
+  in.spec.metric_bounds.clear();
+  in.solver.algorithm = Algorithm::kSlsqp;
+  const OptimizationResult r = optimize(in);
+  ASSERT_GE(r.solve.best, 0);
+  EXPECT_TRUE(r.converged && r.feasible) << io::optimize_verdict(in, r);
+  const std::size_t theta_x = metric_index(Metric::h_per_step(3));
+  const double optimum = *r.optimum.metrics[theta_x];
+  EXPECT_LT(optimum, *r.start.metrics[theta_x]);
+  TermSetup exact = term_setup(in.spec, in.design, in.requirements);
+  exact.exact = true;
+  double scanned = 1e9;
+  for (int k = 0; k <= 1000; ++k) {
+    std::vector<double> values = r.start.values;
+    values[3] = (350 + 0.3 * k) * kMm;
+    TermPieces<double> pieces;
+    ASSERT_TRUE(evaluate_terms<double>(exact, values, &pieces));
+    const std::vector<double>& z = pieces[TermGroup::kResolution];  // S_L h_z / (2 W_z) <= 1
+    if (*std::max_element(z.begin(), z.end()) > 1) continue;
+    scanned = std::min(scanned, worst_piece(Metric::h_per_step(3),
+                                            metric_pieces(Metric::h_per_step(3), exact, pieces)));
+  }
+  EXPECT_LE(optimum, scanned * (1 + 1e-4));
+}
+
+// The lowest eigenfrequency maximized as mode_frequency.1 under the x resolution alone: a run
+// that converges to a feasible point above the start, where the x rows hold and the first mode
+// equals the first_mode metric (the same piece).
+TEST(Optimization, FirstModeFrequencyIsMaximizedUnderOneAxisResolution) {
+  OptimizationInput in = problem("decam-min-force");
+  in.spec.objective = {true, {{Metric::mode_frequency(0), 1}}};
+  in.spec.constraints = {{ConstraintFamily::kResolution, 0}};
+  in.spec.metric_bounds.clear();
+  in.solver.algorithm = Algorithm::kSlsqp;
+  const OptimizationResult r = optimize(in);
+  ASSERT_GE(r.solve.best, 0);
+  EXPECT_TRUE(r.converged && r.feasible) << io::optimize_verdict(in, r);
+  const std::size_t mode = metric_index(Metric::mode_frequency(0));
+  EXPECT_GT(*r.optimum.metrics[mode], *r.start.metrics[mode] * 1.01);
+  EXPECT_EQ(*r.optimum.metrics[mode], *r.optimum.metrics[metric_index(Metric::kFirstMode)]);
+  const double h_x = *r.optimum.metrics[metric_index(Metric::h_per_step(0))];
+  EXPECT_LE(*in.requirements.actuator->step * h_x,
+            2 * *in.requirements.tolerances->half_width[0] * (1 + 1e-6));
 }
 
 }  // namespace

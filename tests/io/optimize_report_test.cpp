@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "hexapod/io/optimize_json.hpp"
 #include "hexapod/io/problem_loader.hpp"
 #include "support/text_lines.hpp"
 
@@ -70,6 +71,37 @@ TEST(OptimizeReport, TextShowsStartAgainstOptimumWithUnits) {
   EXPECT_NE(markdown.find("| motion_ring_radius | 612.500 mm |"), std::string::npos) << markdown;
   EXPECT_NE(markdown.find("![C](convergence.png)"), std::string::npos);
   EXPECT_NE(markdown.find("**OPTIMAL:"), std::string::npos);
+}
+
+// The metrics of one axis or one mode in the text and the JSON, in their units: h_per_S_L.theta_x
+// in arcsec/um (configuration 2's worst over the range poses is 0.614 arcsec/um, docs/math.md),
+// mode_frequency.2 in Hz, the longest leg in mm; an axis the problem does not name is not shown.
+TEST(OptimizeReport, AxisAndModeMetricsAreShownInTheirUnits) {
+  LoadedProblem p = load_problem_file(kProblems + "decam-min-force.yaml");
+  p.spec.objective = {false, {{Metric::h_per_step(3), 1}}};
+  p.spec.constraints = {{ConstraintFamily::kResolution, 2}};
+  p.spec.metric_bounds = {{Metric::mode_frequency(1), 20.0, std::nullopt}};
+  p.solver.max_evaluations = 1;  // the words, not the optimum
+  const OptimizationInput in{p.spec, p.solver, p.design, p.requirements};
+  const OptimizationResult r = optimize(in);
+  const std::string text = optimize_text(in, r, kContext);
+  for (const char* fragment :
+       {"objective: minimize h_per_S_L.theta_x", "h_per_S_L.theta_x     0.614 arcsec/um",
+        "mode_frequency.2            35.588 Hz", "max_leg_length             695.909 mm",
+        "mode_spacing                   0.0000"})
+    EXPECT_NE(text.find(fragment), std::string::npos) << fragment << "\n" << text;
+  EXPECT_EQ(text.find("h_per_S_L.x"), std::string::npos) << text;
+  for (const std::string& line : support::lines_of(text)) EXPECT_LE(line.size(), 100u) << line;
+  const nlohmann::json json = optimize_json(p, in, r, kContext);
+  bool theta_x = false;
+  for (const nlohmann::json& m : json["metrics"]) {
+    EXPECT_NE(m["name"], "h_per_S_L.x");
+    if (m["name"] != "h_per_S_L.theta_x") continue;
+    theta_x = true;
+    EXPECT_EQ(m["display_unit"], "arcsec/um");
+    EXPECT_NEAR(m["start"].get<double>() / m["display_unit_si"].get<double>(), 0.614, 5e-4);
+  }
+  EXPECT_TRUE(theta_x);
 }
 
 TEST(OptimizeReport, TheDeflectionMeasureIsWordedAndSetsTheUnit) {

@@ -743,13 +743,13 @@ TEST(ProblemLoaderTest, AxisAndModeMetricsInEveryPlace) {
 
 TEST(ProblemLoaderTest, ConstraintsOfOneAxisOrOneMode) {
   const LoadedProblem p =
-      load(kBase + "constraints:\n  - resolution.theta_x\n  - resolution.z\n  - first_mode.2\n"
-                   "  - load\n");
-  EXPECT_EQ(p.spec.constraints,
-            (std::vector<ConstraintChoice>{{ConstraintFamily::kResolution, 3},
-                                           {ConstraintFamily::kResolution, 2},
-                                           {ConstraintFamily::kFirstMode, 1},
-                                           ConstraintFamily::kLoad}));
+      load(kBase +
+           "constraints:\n  - resolution.theta_x\n  - resolution.z\n  - first_mode.2\n"
+           "  - load\n");
+  EXPECT_EQ(p.spec.constraints, (std::vector<ConstraintChoice>{{ConstraintFamily::kResolution, 3},
+                                                               {ConstraintFamily::kResolution, 2},
+                                                               {ConstraintFamily::kFirstMode, 1},
+                                                               ConstraintFamily::kLoad}));
   EXPECT_EQ(constraint_name(p.spec.constraints[0]), "resolution.theta_x");
   EXPECT_EQ(constraint_name(p.spec.constraints[2]), "first_mode.2");
 }
@@ -759,8 +759,9 @@ TEST(ProblemLoaderErrorTest, BadAxisAndModeConstraints) {
   EXPECT_EQ(error_of(kBase + "constraints:\n  - resolution.theta_z\n"),
             "p.yaml:9:5: constraints[1]: resolution.theta_z needs a tolerance on theta_z in the "
             "requirement set " +
-                kConfigs + "/requirements/decam-rfi.yaml (its tolerances give x, y, z, theta_x, "
-                           "theta_y)");
+                kConfigs +
+                "/requirements/decam-rfi.yaml (its tolerances give x, y, z, theta_x, "
+                "theta_y)");
   EXPECT_TRUE(Contains(error_of(kBase + "constraints:\n  - resolution.theta\n"),
                        "p.yaml:9:5: constraints[1]: unknown constraint family "
                        "'resolution.theta', did you mean 'resolution.theta_x'? (families: "
@@ -779,7 +780,8 @@ TEST(ProblemLoaderErrorTest, BadAxisAndModeConstraints) {
             "it as {metric: h_per_S_L.x, min: ..., max: ...}");
   EXPECT_TRUE(Contains(
       error_of(kBase + "constraints:\n  - {metric: h_per_S_L.theta_x, max: 2 arcsec}\n"),
-      "p.yaml:9:40: constraints[1].max: unit 'arcsec' is an angle, not an angle per length"));
+      "p.yaml:9:38: constraints[1].max: unit 'arcsec' is an angle, not an angle per length "
+      "(units: rad/m, urad/um, arcsec/um)"));
   EXPECT_TRUE(Contains(error_of(kHead + kVariables + "objective:\n  minimize: mode_frequency.1\n"),
                        "mode_frequency.1 is a lowest value: it can only be maximized"));
 }
@@ -845,12 +847,11 @@ TEST(ProblemLoaderErrorTest, BadWeightedSums) {
 // --- Errors: constraints ----------------------------------------------------------------------
 
 TEST(ProblemLoaderErrorTest, UnknownConstraintFamily) {
-  EXPECT_TRUE(Contains(
-      error_of(kBase + "constraints:\n  - load\n  - resolutoin\n"),
-      "p.yaml:10:5: constraints[2]: unknown constraint family 'resolutoin', did "
-      "you mean 'resolution'? (families: resolution, load, stroke, joint_angle, "
-      "clearance, conditioning, first_mode, deflection, correction, focus_move; or a metric "
-      "bound"));
+  EXPECT_TRUE(Contains(error_of(kBase + "constraints:\n  - load\n  - resolutoin\n"),
+                       "p.yaml:10:5: constraints[2]: unknown constraint family 'resolutoin', did "
+                       "you mean 'resolution'? (families: resolution, load, stroke, joint_angle, "
+                       "clearance, conditioning, first_mode, deflection, correction, focus_move; "
+                       "resolution.<axis> and first_mode.<1-6> keep one part; or a metric bound"));
   EXPECT_EQ(error_of(kBase + "constraints:\n  - max_force_per_weight\n"),
             "p.yaml:9:5: constraints[1]: max_force_per_weight is a metric, not a constraint "
             "family: bound it as {metric: max_force_per_weight, min: ..., max: ...}");

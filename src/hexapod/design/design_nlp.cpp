@@ -66,9 +66,9 @@ DesignNlp::DesignNlp(ProblemSpec spec, const Design& design, const Requirements&
     if (values.empty())
       throw DesignError(std::string(info.name) + " has nothing to evaluate in this problem");
     const double worst = worst_piece(term.metric, values);
-    ObjectivePart part{group,       pieces_of(term_family(term.metric), term.metric.part),
-                       info.aggregate, term.weight, std::abs(worst) > 0 ? std::abs(worst) : 1.0,
-                       -1};
+    ObjectivePart part{
+        group,       pieces_of(term_family(term.metric), term.metric.part), info.aggregate,
+        term.weight, std::abs(worst) > 0 ? std::abs(worst) : 1.0,           -1};
     if (values.size() > 1) {
       part.epigraph = static_cast<int>(lower_.size());
       lower_.push_back(0);

@@ -130,7 +130,9 @@ class PoseTerms {
   const Mat6<T>* inverse_p() { return inverted() ? &kinematics.inverse_p : nullptr; }
 
   // |x| as h_a takes it: smoothed unless the setup is exact.
-  T abs_entry(const T& x) const { return setup.exact ? detail::abs_value(x) : detail::smooth_abs(x); }
+  T abs_entry(const T& x) const {
+    return setup.exact ? detail::abs_value(x) : detail::smooth_abs(x);
+  }
 
   // The worst |F_i / w| over the orientations per leg; null where J_cm is singular.
   const Vec6<T>* worst_forces() {

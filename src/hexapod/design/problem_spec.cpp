@@ -19,15 +19,14 @@ void add_parts(std::vector<MetricInfo>* infos) {
                       "worst pose error interval per actuator step on one axis (range poses)",
                       Aggregate::kMax, a < 3 ? "um/um" : "arcsec/um", a < 3 ? 1.0 : kArcsecPerUm});
   for (int a = 0; a < 6; ++a)
-    infos->push_back(
-        {Metric::sigma_per_step(a), "sigma_per_sigma_L." + part_suffix(PartKind::kAxis, a),
-         "worst rms pose error per rms actuator error on one axis (range poses)", Aggregate::kMax,
-         a < 3 ? "um/um" : "arcsec/um", a < 3 ? 1.0 : kArcsecPerUm});
+    infos->push_back({Metric::sigma_per_step(a),
+                      "sigma_per_sigma_L." + part_suffix(PartKind::kAxis, a),
+                      "worst rms pose error per rms actuator error on one axis (range poses)",
+                      Aggregate::kMax, a < 3 ? "um/um" : "arcsec/um", a < 3 ? 1.0 : kArcsecPerUm});
   for (int k = 0; k < 6; ++k)
-    infos->push_back({Metric::mode_frequency(k),
-                      "mode_frequency." + part_suffix(PartKind::kMode, k),
-                      "one eigenfrequency, by its place in ascending order", Aggregate::kMin, "Hz",
-                      1.0});
+    infos->push_back(
+        {Metric::mode_frequency(k), "mode_frequency." + part_suffix(PartKind::kMode, k),
+         "one eigenfrequency, by its place in ascending order", Aggregate::kMin, "Hz", 1.0});
 }
 
 }  // namespace
@@ -35,30 +34,30 @@ void add_parts(std::vector<MetricInfo>* infos) {
 const std::vector<MetricInfo>& metric_infos() {
   static const std::vector<MetricInfo> infos = [] {
     std::vector<MetricInfo> list = {
-      {Metric::kMaxForcePerWeight, "max_force_per_weight",
-       "largest |F/w| over the orientations (nominal pose)", Aggregate::kMax, "", 1.0},
-      {Metric::kAllowedStep, "allowed_step",
-       "largest actuator step that keeps every toleranced axis in tolerance (range poses)",
-       Aggregate::kMin, "um", units::kUm},
-      {Metric::kFirstMode, "first_mode", "lowest eigenfrequency", Aggregate::kMin, "Hz", 1.0},
-      {Metric::kStrokeUse, "stroke_use", "largest leg-length change over its stroke limit",
-       Aggregate::kMax, "", 1.0},
-      {Metric::kIsotropyDefect, "isotropy_defect",
-       "distance of J_t^T J_t / 2 from the identity (squared Frobenius norm)", Aggregate::kMax, "",
-       1.0},
-      {Metric::kMaxDeflection, "max_deflection",
-       "worst gravity deflection over the orientations (nominal pose)", Aggregate::kMax, "um",
-       units::kUm},
-      {Metric::kFocusMoveChange, "focus_move_change",
-       "worst change of the gravity deflection for the focus move", Aggregate::kMax, "um",
-       units::kUm},
-      {Metric::kConditioning, "conditioning",
-       "largest condition number of the scaled Jacobian (range poses)", Aggregate::kMax, "", 1.0},
-      {Metric::kModeSpacing, "mode_spacing",
-       "smallest relative gap (f_k+1 - f_k) / f_k between adjacent eigenfrequencies",
-       Aggregate::kMin, "", 1.0},
-      {Metric::kMaxLegLength, "max_leg_length", "longest leg over the range poses", Aggregate::kMax,
-       "mm", units::kMm},
+        {Metric::kMaxForcePerWeight, "max_force_per_weight",
+         "largest |F/w| over the orientations (nominal pose)", Aggregate::kMax, "", 1.0},
+        {Metric::kAllowedStep, "allowed_step",
+         "largest actuator step that keeps every toleranced axis in tolerance (range poses)",
+         Aggregate::kMin, "um", units::kUm},
+        {Metric::kFirstMode, "first_mode", "lowest eigenfrequency", Aggregate::kMin, "Hz", 1.0},
+        {Metric::kStrokeUse, "stroke_use", "largest leg-length change over its stroke limit",
+         Aggregate::kMax, "", 1.0},
+        {Metric::kIsotropyDefect, "isotropy_defect",
+         "distance of J_t^T J_t / 2 from the identity (squared Frobenius norm)", Aggregate::kMax,
+         "", 1.0},
+        {Metric::kMaxDeflection, "max_deflection",
+         "worst gravity deflection over the orientations (nominal pose)", Aggregate::kMax, "um",
+         units::kUm},
+        {Metric::kFocusMoveChange, "focus_move_change",
+         "worst change of the gravity deflection for the focus move", Aggregate::kMax, "um",
+         units::kUm},
+        {Metric::kConditioning, "conditioning",
+         "largest condition number of the scaled Jacobian (range poses)", Aggregate::kMax, "", 1.0},
+        {Metric::kModeSpacing, "mode_spacing",
+         "smallest relative gap (f_k+1 - f_k) / f_k between adjacent eigenfrequencies",
+         Aggregate::kMin, "", 1.0},
+        {Metric::kMaxLegLength, "max_leg_length", "longest leg over the range poses",
+         Aggregate::kMax, "mm", units::kMm},
     };
     add_parts(&list);
     return list;

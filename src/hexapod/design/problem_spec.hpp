@@ -48,9 +48,9 @@ enum class MetricKind {
   kMaxDeflection,
   kFocusMoveChange,
   kConditioning,
-  kHPerStep,        // part: the axis 0..5 (x, y, z, theta_x, theta_y, theta_z)
-  kSigmaPerStep,    // part: the axis
-  kModeFrequency,   // part: the mode 0..5 (ascending)
+  kHPerStep,       // part: the axis 0..5 (x, y, z, theta_x, theta_y, theta_z)
+  kSigmaPerStep,   // part: the axis
+  kModeFrequency,  // part: the mode 0..5 (ascending)
   kModeSpacing,
   kMaxLegLength
 };

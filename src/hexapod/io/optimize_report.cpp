@@ -125,9 +125,9 @@ std::vector<std::string> violation_words(const OptimizationInput& input,
   std::vector<std::string> words;
   for (const ConstraintChoice& f : r.violations.families) {
     // resolution.theta_x is a check row of its own; first_mode.2 is held by the first_mode row.
-    const std::string rows_of =
-        f.family == ConstraintFamily::kFirstMode ? constraint_family_name(f.family)
-                                                 : constraint_name(f);
+    const std::string rows_of = f.family == ConstraintFamily::kFirstMode
+                                    ? constraint_family_name(f.family)
+                                    : constraint_name(f);
     const std::vector<std::string> rows = failing_rows_text(r.optimum.check, {rows_of});
     if (rows.empty())
       words.push_back(constraint_name(f) +

@@ -56,8 +56,8 @@ std::string metric_list() {
       names.push_back(info.name);
     } else if (info.metric.part == 0) {
       const std::string kind = info.name.substr(0, info.name.find('.'));
-      names.push_back(kind + (metric_parts(info.metric.kind) == PartKind::kAxis ? ".<axis>"
-                                                                                 : ".<1-6>"));
+      names.push_back(kind +
+                      (metric_parts(info.metric.kind) == PartKind::kAxis ? ".<axis>" : ".<1-6>"));
     }
   }
   return join(std::vector<std::string_view>(names.begin(), names.end()));
@@ -430,8 +430,8 @@ void read_constraints(const Document& doc, const Value& value, const LoadedProbl
       const std::string first = " (first at line " + std::to_string(family_marks[k].line + 1) + ")";
       if (earlier == choice) doc.fail(item.place, name + " is listed twice" + first);
       if (earlier.family == choice.family && (earlier.part == kWhole || choice.part == kWhole))
-        doc.fail(item.place, name + " and " + constraint_name(earlier) + " overlap" + first +
-                                 ": " + constraint_family_name(choice.family) +
+        doc.fail(item.place, name + " and " + constraint_name(earlier) + " overlap" + first + ": " +
+                                 constraint_family_name(choice.family) +
                                  " keeps every part; list it alone or only its parts");
     }
     check_needs(doc, item.place, problem, term_family(choice.family));

@@ -1,8 +1,8 @@
 // Quantities with units, as design files write them ("612.5 mm", "10 deg", "200 GPa"), parsed into
-// the internal SI units: m, rad, kg, N, Pa, m^2, Hz, rad/m; an actuator reading's units (core/design.hpp,
-// ReadingUnit) are their own: a reading in rev or count, a gain in m/rev or m/count. Every
-// dimensional number carries its unit; a dimensionless quantity is a bare number, or a ratio in %
-// or ppm ("100 ppm" is 1e-4). The units accepted: docs/formats.md, "Units".
+// the internal SI units: m, rad, kg, N, Pa, m^2, Hz, rad/m; an actuator reading's units
+// (core/design.hpp, ReadingUnit) are their own: a reading in rev or count, a gain in m/rev or
+// m/count. Every dimensional number carries its unit; a dimensionless quantity is a bare number, or
+// a ratio in % or ppm ("100 ppm" is 1e-4). The units accepted: docs/formats.md, "Units".
 #pragma once
 
 #include <stdexcept>
