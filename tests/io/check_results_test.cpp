@@ -31,7 +31,7 @@ TEST(CheckResults, TheDirectoryHoldsTheReportsAndNotesMissingGnuplot) {
   {
     const support::WithoutGnuplot no_figures;
     OutputDirectory out(dir, false);
-    write_check_results(out, req, result, context, "TEXT\n", "{}\n", log);
+    write_check_results(out, note::design(2), req, result, context, "TEXT\n", "{}\n", log);
     out.commit();
   }
   EXPECT_EQ(support::file_names(dir),

@@ -48,6 +48,7 @@ hexapod_layer(
           html_report.cpp
           input_file.cpp
           kinematics_report.cpp
+          layout_figures.cpp
           markdown_table.cpp
           markdown_width.cpp
           metrology_csv.cpp

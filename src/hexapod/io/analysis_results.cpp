@@ -9,6 +9,7 @@
 #include "hexapod/io/elastic_figures.hpp"
 #include "hexapod/io/force_figures.hpp"
 #include "hexapod/io/html_report.hpp"
+#include "hexapod/io/layout_figures.hpp"
 #include "hexapod/io/plot.hpp"
 #include "hexapod/io/series_csv.hpp"
 
@@ -51,6 +52,7 @@ std::vector<std::pair<Figure, std::string>> analysis_figures(
   const FigureDesign figure_design{design.name, context.design_origin};
   const ElasticAnalysis& e = r.elastic;
   std::vector<std::pair<Figure, std::string>> figures;
+  for (auto& figure : layout_figures(design, figure_design)) figures.push_back(std::move(figure));
   figures.emplace_back(figure_3(r.nominal.forces, figure_design),
                        "Actuator force per unit weight at theta = 90 deg over the rotation gamma "
                        "(note Figure 3)");

@@ -3,8 +3,9 @@
 // (io/analysis_markdown.hpp) and report.html (self-contained, the figures embedded:
 // io/html_report.hpp), the CSV series (io/series_csv.hpp: forces against gamma, resolution
 // against delta0, and where the design gives them the deflection and focus-move series and the
-// modes, in 1 deg steps) and, when gnuplot is installed, the note's Figures 3, 4, 7, 8 (with the
-// tolerances of the analysis as bands), 9 and the mode summary.
+// modes, in 1 deg steps) and, when gnuplot is installed, the note's Figures 1 and 2 (the layout,
+// io/layout_figures.hpp), 3, 4, 7, 8 (with the tolerances of the analysis as bands), 9 and the
+// mode summary.
 #pragma once
 
 #include <ostream>

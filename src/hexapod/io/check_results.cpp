@@ -8,17 +8,20 @@
 #include "hexapod/io/elastic_figures.hpp"
 #include "hexapod/io/force_figures.hpp"
 #include "hexapod/io/html_report.hpp"
+#include "hexapod/io/layout_figures.hpp"
 #include "hexapod/io/plot.hpp"
 
 namespace hexapod::io {
 namespace {
 
 // Each figure with its caption in report.md.
-std::vector<std::pair<Figure, std::string>> check_report_figures(const Requirements& requirements,
+std::vector<std::pair<Figure, std::string>> check_report_figures(const Design& design,
+                                                                 const Requirements& requirements,
                                                                  const CheckResult& result,
                                                                  const CheckContext& context) {
   const FigureDesign figure_design{result.design_name, context.design_origin};
   std::vector<std::pair<Figure, std::string>> figures;
+  for (auto& figure : layout_figures(design, figure_design)) figures.push_back(std::move(figure));
   if (result.range) {
     figures.emplace_back(check_legs_figure(*result.range, requirements.stroke, figure_design),
                          "Leg length change at every pose evaluated in the range of motion");
@@ -42,14 +45,15 @@ std::vector<std::pair<Figure, std::string>> check_report_figures(const Requireme
 
 }  // namespace
 
-void write_check_results(OutputDirectory& dir, const Requirements& requirements,
+void write_check_results(OutputDirectory& dir, const Design& design,
+                         const Requirements& requirements,
                          const CheckResult& result, const CheckContext& context,
                          const std::string& text, const std::string& json, std::ostream& log) {
   dir.write("check.txt", text);
   dir.write("check.json", json);
   std::vector<ReportFigure> report_figures;
   if (gnuplot_available()) {
-    for (auto& [figure, caption] : check_report_figures(requirements, result, context)) {
+    for (auto& [figure, caption] : check_report_figures(design, requirements, result, context)) {
       render_figure(figure, dir.staging_path());
       report_figures.push_back({figure.file_stem + ".png", caption});
     }

@@ -3,6 +3,7 @@
 #include "hexapod/io/design_loader.hpp"
 #include "hexapod/io/design_writer.hpp"
 #include "hexapod/io/figure_style.hpp"
+#include "hexapod/io/layout_figures.hpp"
 #include "hexapod/io/optimize_report.hpp"
 #include "hexapod/io/plot.hpp"
 
@@ -45,6 +46,9 @@ void write_optimize_results(OutputDirectory& dir, const LoadedProblem& problem,
   render_optional(convergence_figure(result.solve, problem_figure_design(problem)), dir,
                   "Convergence: the objective and the largest constraint violation per iteration",
                   &figures);
+  for (const auto& [figure, caption] :
+       layout_figures(result.optimum.design, problem_figure_design(problem), &input.design))
+    render_optional(figure, dir, caption, &figures);
   dir.write("design.yaml",
             optimized_design_yaml(problem, result.optimum,
                                   optimized_design_line(input, result, problem.path), context));

@@ -25,7 +25,10 @@ constexpr int kFont_pt = 14, kTitleFont_pt = 18, kFootnoteFont_pt = 11;
 constexpr double kLineWidth = 2;
 // Marks: those of a short sequence stand out, those of scattered data (hundreds of points) stay
 // apart; sizes in gnuplot's point-size units.
-constexpr double kMarkSize = 1.5, kScatterMarkSize = 0.6;
+constexpr double kMarkSize = 1.5, kScatterMarkSize = 0.6, kLargeMarkSize = 2.5;
+constexpr int kDashType = 2;  // gnuplot's dash pattern "-- "
+// Text labels are numbered from here, clear of the footnote's (1, 2, ...).
+constexpr int kFirstTextLabel = 100;
 // A bar's fill lets the grid show through a little; a band's lets the curves over it show.
 constexpr double kBarOpacity = 0.8, kBandOpacity = 0.2;
 constexpr int kHatchPattern = 4;  // gnuplot's diagonal hatch
@@ -130,6 +133,9 @@ void check(const Curve& curve, const std::string& on) {
     throw InputError(on + ": " + std::to_string(curve.x.size()) + " x values but " +
                      std::to_string(curve.y_high.size()) + " upper edges of the band");
   if (!band && !curve.y_high.empty()) throw InputError(on + ": upper edges on a curve not a band");
+  if (curve.style == CurveStyle::kSegments && curve.x.size() % 2 != 0)
+    throw InputError(on + ": " + std::to_string(curve.x.size()) +
+                     " points do not pair into segments");
   if (!(std::isfinite(curve.bar_width) && curve.bar_width > 0))
     throw InputError(on + ": the bar width " + significant(curve.bar_width, kPlotDigits) +
                      " is not positive");
@@ -163,6 +169,15 @@ void check(const Figure& figure) {
       throw InputError(at + ": " + std::to_string(panel.x_tic_labels.size()) + " tic labels for " +
                        std::to_string(panel.x_tics.size()) + " tics");
     for (const Curve& curve : panel.curves) check(curve, at + ", curve '" + curve.label + "'");
+    for (const TextLabel& label : panel.labels) {
+      const std::string on = at + ", label '" + label.text + "'";
+      if (!is_color(label.color))
+        throw InputError(on + ": color '" + label.color + "' is not #rrggbb");
+      if (!std::isfinite(label.x) || !std::isfinite(label.y) || !std::isfinite(label.rotation_deg))
+        throw InputError(on + ": (" + significant(label.x, kPlotDigits) + ", " +
+                         significant(label.y, kPlotDigits) + ") turned by " +
+                         significant(label.rotation_deg, kPlotDigits) + " deg is not finite");
+    }
   }
 }
 
@@ -180,6 +195,9 @@ std::string preamble(const Figure& figure) {
         if (curve.style == CurveStyle::kBand)
           out << ' ' << significant(curve.y_high[k], kPlotDigits);
         out << '\n';
+        // A blank line ends a segment: gnuplot joins no points across it.
+        if (curve.style == CurveStyle::kSegments && k % 2 == 1 && k + 1 < curve.x.size())
+          out << '\n';
       }
       out << "EOD\n";
     }
@@ -187,17 +205,39 @@ std::string preamble(const Figure& figure) {
   return out.str();
 }
 
+// gnuplot's point type of a marker (the same in pngcairo and svg).
+int point_type(Marker marker) {
+  switch (marker) {
+    case Marker::kDisc:
+      return 7;
+    case Marker::kCircle:
+      return 6;
+    case Marker::kSquare:
+      return 5;
+    case Marker::kTriangle:
+      return 9;
+    case Marker::kDiamond:
+      return 13;
+  }
+  return 7;
+}
+
 // The `using ... with ...` of a curve, up to its colour.
 std::string style_clause(const Curve& curve) {
   const std::string width = "(" + significant(curve.bar_width, kPlotDigits) + ")";
-  const std::string line = " lw " + significant(kLineWidth, kPlotDigits);
+  const std::string line = " lw " + significant(kLineWidth, kPlotDigits) +
+                           (curve.dashed ? " dt " + std::to_string(kDashType) : "");
+  const std::string points = " pt " + std::to_string(point_type(curve.marker)) + " ps ";
   switch (curve.style) {
     case CurveStyle::kLines:
+    case CurveStyle::kSegments:
       return "using 1:2 with lines" + line;
     case CurveStyle::kLinesPoints:
-      return "using 1:2 with linespoints pt 7 ps " + significant(kMarkSize, kPlotDigits) + line;
+      return "using 1:2 with linespoints" + points + significant(kMarkSize, kPlotDigits) + line;
     case CurveStyle::kPoints:
-      return "using 1:2 with points pt 7 ps " + significant(kScatterMarkSize, kPlotDigits);
+      return "using 1:2 with points" + points + significant(kScatterMarkSize, kPlotDigits);
+    case CurveStyle::kMarks:
+      return "using 1:2 with points" + points + significant(kLargeMarkSize, kPlotDigits) + line;
     case CurveStyle::kBars:
       return "using 1:2:" + width + " with boxes fs solid " +
              significant(kBarOpacity, kPlotDigits) + " noborder";
@@ -209,6 +249,39 @@ std::string style_clause(const Curve& curve) {
              significant(kBandOpacity, kPlotDigits) + " noborder";
   }
   return {};
+}
+
+const char* anchor_word(Anchor anchor) {
+  switch (anchor) {
+    case Anchor::kLeft:
+      return "left";
+    case Anchor::kCentre:
+      return "center";
+    case Anchor::kRight:
+      return "right";
+  }
+  return "center";
+}
+
+// The panel's texts as numbered labels, set before its plot and unset after it.
+std::string set_text_labels(const Panel& panel) {
+  std::ostringstream out;
+  for (std::size_t k = 0; k < panel.labels.size(); ++k) {
+    const TextLabel& label = panel.labels[k];
+    out << "set label " << kFirstTextLabel + k << ' ' << quoted(label.text) << " at first "
+        << significant(label.x, kPlotDigits) << ',' << significant(label.y, kPlotDigits) << ' '
+        << anchor_word(label.anchor) << " rotate by "
+        << significant(label.rotation_deg, kPlotDigits) << " tc rgb '" << label.color
+        << "' front\n";
+  }
+  return out.str();
+}
+
+std::string unset_text_labels(const Panel& panel) {
+  std::string out;
+  for (std::size_t k = 0; k < panel.labels.size(); ++k)
+    out += "unset label " + std::to_string(kFirstTextLabel + k) + '\n';
+  return out;
 }
 
 // Draws the figure from the datablocks into one output.
@@ -238,7 +311,8 @@ std::string drawing(const Figure& figure, const std::string& terminal_line,
         << "set xlabel " << quoted(panel.x_label) << '\n'
         << "set ylabel " << quoted(panel.y_label) << '\n';
     out << "set xrange " << range(panel.x_range) << '\n'
-        << "set yrange " << range(panel.y_range) << '\n';
+        << "set yrange " << range(panel.y_range) << '\n'
+        << (panel.equal_scales ? "set size ratio -1\n" : "") << set_text_labels(panel);
     if (panel.x_tics.empty()) {
       out << "set xtics autofreq\n";
     } else {
@@ -255,7 +329,7 @@ std::string drawing(const Figure& figure, const std::string& terminal_line,
       out << (c > 0 ? ", \\\n     " : "") << block_name(p, c) << ' ' << style_clause(curve)
           << " lc rgb '" << curve.color << "' title " << quoted(curve.label);
     }
-    out << '\n';
+    out << '\n' << unset_text_labels(panel) << (panel.equal_scales ? "set size noratio\n" : "");
     if (p == 0)
       for (std::size_t k = 0; k < footnote.size(); ++k) out << "unset label " << k + 1 << '\n';
   }

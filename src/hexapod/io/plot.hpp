@@ -2,10 +2,13 @@
 //
 // A Figure is a page of Panels in a grid (`set multiplot layout rows,columns title ...`), each
 // Panel a set of labelled, coloured Curves y(x) with a title, axis labels (which carry the units),
-// a key outside the plot (it never covers the data) and a grid. A Curve is drawn in the style its
+// a key outside the plot (it never covers the data), a grid, texts placed at data coordinates
+// and, for a drawing (a layout), equal scales on both axes. A Curve is drawn in the style its
 // data calls for: lines for a finely sampled function, points for scattered measurements, bars
 // for categories and histograms (hatched for a category without a value), a filled band between
-// two edges for a tolerance. Curves are drawn in order, so a band given first lies under the rest.
+// two edges for a tolerance, separate segments, large marks for a few points that matter; a line
+// may be dashed. Curves are drawn in order, so a band given first lies under the rest; a curve
+// with an empty label has no key entry.
 // gnuplot_script turns a Figure into a self-contained gnuplot script: the data inline as
 // $panel<p>_curve<c> datablocks, every text in single quotes (where gnuplot substitutes neither
 // `command` nor @macro; ' is written '') and rendered literally (noenhanced: '_' and '^' stay as
@@ -27,6 +30,22 @@ enum class CurveStyle {
   kBars,         // a filled bar from 0 to y at each x, bar_width wide: categories, histograms
   kHatchedBars,  // the same outlined and hatched: a category that has no value
   kBand,         // filled between y (the lower edge) and y_high at each x: a tolerance band
+  kSegments,     // points 1-2, 3-4, ... each joined, the pairs apart: separate segments
+  kMarks,        // each point marked large, nothing joined: a few points that matter
+};
+
+// The mark of kPoints, kLinesPoints and kMarks.
+enum class Marker { kDisc, kCircle, kSquare, kTriangle, kDiamond };
+
+// A text at data coordinates (x, y), anchored there by its left end, centre or right end, turned
+// by `rotation_deg` counter-clockwise (90: read from below).
+enum class Anchor { kLeft, kCentre, kRight };
+struct TextLabel {
+  std::string text;
+  double x, y;
+  Anchor anchor = Anchor::kCentre;
+  double rotation_deg = 0;
+  std::string color = "#000000";
 };
 
 struct Curve {
@@ -36,6 +55,8 @@ struct Curve {
   CurveStyle style = CurveStyle::kLines;
   double bar_width = 0.8;           // kBars and kHatchedBars: in x units
   std::vector<double> y_high = {};  // kBand only: the upper edge at each x
+  Marker marker = Marker::kDisc;
+  bool dashed = false;  // the line dashed: kLines, kLinesPoints, kSegments
 };
 
 struct Panel {
@@ -45,6 +66,8 @@ struct Panel {
   std::vector<double> x_tics;                    // tic positions; empty: automatic
   std::optional<std::array<double, 2>> y_range;  // empty: gnuplot's autoscale
   std::vector<std::string> x_tic_labels = {};    // one per x tic, for categories; empty: numbers
+  std::vector<TextLabel> labels = {};            // drawn over the curves
+  bool equal_scales = false;                     // one data unit as long on both axes (a drawing)
 };
 
 struct Figure {
@@ -62,8 +85,8 @@ bool gnuplot_available();
 // "set terminal pngcairo size 1600,1000") into `output_file`. Throws InputError when the figure
 // cannot be drawn: no panels, columns < 1, a panel without curves, tic labels not one per tic, an
 // empty curve, x and y (or a band's y_high) of different lengths, y_high on a curve that is not a
-// band, a bar width not positive, a color not "#rrggbb", or a number that is not finite (named by
-// figure, panel, curve and point).
+// band, segments with an odd number of points, a bar width not positive, a color not "#rrggbb",
+// or a number that is not finite (named by figure, panel, curve or label, and point).
 std::string gnuplot_script(const Figure& figure, const std::string& terminal_line,
                            const std::string& output_file);
 
