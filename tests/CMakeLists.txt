@@ -119,6 +119,7 @@ hexapod_add_tests(
           html_report_test.cpp
           input_file_test.cpp
           kinematics_report_test.cpp
+          layout_figures_test.cpp
           markdown_width_test.cpp
           metrology_csv_test.cpp
           null_direction_text_test.cpp

@@ -227,7 +227,7 @@ TEST(CheckCli, OutWritesTheReportAndABrowserRendersIt) {
   const BrowserResult page = open_in_browser(out / "report.html");
   ASSERT_TRUE(page.loaded) << page.error;
   EXPECT_NE(page.text.find("PASS: all 27 requirements pass"), std::string::npos);
-  ASSERT_EQ(page.images.size(), 4u);  // legs, scales, Figure 3, Figure 8
+  ASSERT_EQ(page.images.size(), 6u);  // Figures 1 and 2, legs, scales, Figure 3, Figure 8
   for (const BrowserImage& image : page.images) {
     EXPECT_TRUE(image.complete) << image.alt;
     EXPECT_GT(image.natural_width, 0) << image.alt;

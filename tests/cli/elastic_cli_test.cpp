@@ -43,7 +43,8 @@ TEST(ElasticCli, OutRendersTheFigures) {
   fs::remove_all(dir);
   const CommandResult r = run_hexapod("analyze --out " + dir.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* stem : {"figure-3", "figure-4", "figure-7", "figure-8", "figure-9", "modes"}) {
+  for (const char* stem : {"figure-1", "figure-2", "figure-3", "figure-4", "figure-7", "figure-8",
+                           "figure-9", "modes"}) {
     for (const char* ext : {".png", ".svg", ".gp"})
       EXPECT_GT(fs::file_size(dir / (std::string(stem) + ext)), 1000u) << stem << ext;
   }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -45,6 +46,16 @@ TEST(OptimizeCli, MinForceConvergesAndItsDesignPassesCheck) {
   EXPECT_EQ(values.find("nan"), std::string::npos);
   for (const char* file : {"design.yaml", "history.csv", "optimize.txt", "report.md"})
     EXPECT_TRUE(fs::exists(dir / file)) << file;
+  // With gnuplot: the convergence and the layout of the optimum over the start's, in report.md.
+  if (std::system("gnuplot --version >/dev/null 2>&1") == 0) {
+    const std::string report = read_file(dir / "report.md");
+    for (const std::string stem : {"convergence", "figure-1", "figure-2"}) {
+      for (const char* ext : {".png", ".svg", ".gp"})
+        EXPECT_GT(fs::file_size(dir / (stem + ext)), 1000u) << stem << ext;
+      EXPECT_NE(report.find("](" + stem + ".png)"), std::string::npos) << stem;
+    }
+    EXPECT_NE(report.find("the start design faint and dashed"), std::string::npos);
+  }
   // The provenance comment lines, then the header row.
   const std::string history = read_file(dir / "history.csv");
   EXPECT_EQ(history.rfind("# command: ", 0), 0u) << history.substr(0, 200);

@@ -41,13 +41,15 @@ TEST(AnalysisPageInBrowser, ShowsTheReportAndEveryFigure) {
         "Allowed actuator step", "Gravity deflection of the focal plane", "Vibration modes"})
     EXPECT_NE(page.text.find(words), std::string::npos) << words << "\n" << page.text;
   if (gnuplot_available()) {
-    // Figures 3, 4, 7, 8, 9 and the mode summary.
-    ASSERT_EQ(page.images.size(), 6u) << page.text;
+    // Figures 1, 2, 3, 4, 7, 8, 9 and the mode summary.
+    ASSERT_EQ(page.images.size(), 8u) << page.text;
     for (const support::BrowserImage& image : page.images) {
       EXPECT_GT(image.natural_width, 0) << image.alt;
       EXPECT_FALSE(image.alt.empty());
     }
-    EXPECT_NE(page.images[0].alt.find("note Figure 3"), std::string::npos) << page.images[0].alt;
+    EXPECT_NE(page.images[0].alt.find("note Figure 1"), std::string::npos) << page.images[0].alt;
+    EXPECT_NE(page.images[1].alt.find("note Figure 2"), std::string::npos) << page.images[1].alt;
+    EXPECT_NE(page.images[2].alt.find("note Figure 3"), std::string::npos) << page.images[2].alt;
   } else {
     EXPECT_TRUE(page.images.empty());
   }

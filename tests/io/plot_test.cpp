@@ -136,6 +136,56 @@ TEST(PlotScript, DrawsEachCurveInItsStyle) {
   EXPECT_NE(script.find("set xtics ('a' 0, 'b' 120, 'c''s' 240, 'd' 360)"), std::string::npos);
 }
 
+TEST(PlotScript, DrawsADrawingsSegmentsMarksAndTextsOnEqualScales) {
+  Figure f = figure(1, 1);
+  Panel& p = f.panels[0];
+  p.curves[0] = {"legs", "#606060", {0, 1, 2, 3}, {0, 1, 0, 1}, CurveStyle::kSegments};
+  p.curves[0].dashed = true;
+  p.curves[1] = {"joints", "#ff0000", {0, 1}, {0, 1}, CurveStyle::kMarks};
+  p.curves[1].marker = Marker::kCircle;
+  p.curves.push_back({"", "#000000", {5}, {5}, CurveStyle::kMarks});
+  p.labels = {{"leg 1's", 0.5, 0.25}, {"A", -1, 2, Anchor::kRight, 90, "#00ff00"}};
+  p.equal_scales = true;
+  const std::string script = gnuplot_script(f, kTerminal, "out.svg");
+  // A blank line between the segments, none after the last.
+  EXPECT_NE(script.find("$panel1_curve1 << EOD\n0 0\n1 1\n\n2 0\n3 1\nEOD\n"), std::string::npos)
+      << script;
+  EXPECT_NE(script.find("$panel1_curve1 using 1:2 with lines lw 2 dt 2 lc rgb '#606060'"),
+            std::string::npos);
+  EXPECT_NE(script.find("$panel1_curve2 using 1:2 with points pt 6 ps 2.5"), std::string::npos);
+  EXPECT_NE(script.find("$panel1_curve3 using 1:2 with points pt 7 ps 2.5"), std::string::npos);
+  EXPECT_NE(script.find("title ''"), std::string::npos);  // no key entry
+  EXPECT_NE(script.find("set label 100 'leg 1''s' at first 0.5,0.25 center rotate by 0 tc rgb "
+                        "'#000000' front\n"),
+            std::string::npos);
+  EXPECT_NE(script.find("set label 101 'A' at first -1,2 right rotate by 90 tc rgb '#00ff00'"),
+            std::string::npos);
+  // Set before the plot and unset after it, as the equal scales: the next panel is clear.
+  const std::size_t plot = script.find("\nplot ");
+  EXPECT_LT(script.find("set size ratio -1\n"), plot);
+  EXPECT_LT(script.find("set label 100"), plot);
+  EXPECT_GT(script.find("unset label 101\n"), plot);
+  EXPECT_GT(script.find("set size noratio\n"), plot);
+  EXPECT_EQ(gnuplot_script(figure(1, 1), kTerminal, "out.svg").find("set size"), std::string::npos);
+}
+
+TEST(PlotScript, RefusesOddSegmentsAndBadLabels) {
+  Figure odd = figure(1, 1);
+  odd.panels[0].curves[0].style = CurveStyle::kSegments;  // three points
+  EXPECT_THROW(gnuplot_script(odd, kTerminal, "out.svg"), InputError);
+  Figure nan = figure(1, 1);
+  nan.panels[0].labels = {{"x", std::numeric_limits<double>::quiet_NaN(), 0}};
+  try {
+    gnuplot_script(nan, kTerminal, "out.svg");
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("label 'x'"), std::string::npos) << e.what();
+  }
+  Figure color = figure(1, 1);
+  color.panels[0].labels = {{"x", 0, 0, Anchor::kLeft, 0, "black"}};
+  EXPECT_THROW(gnuplot_script(color, kTerminal, "out.svg"), InputError);
+}
+
 TEST(PlotScript, RefusesBadBandsBarsAndTicLabels) {
   Figure band = figure(1, 1);
   band.panels[0].curves[0].style = CurveStyle::kBand;
