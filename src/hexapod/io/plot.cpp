@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -388,8 +389,12 @@ Run run_gnuplot(const std::vector<std::string>& arguments, const fs::path& worki
   return run;
 }
 
+// The large canvas for several panels, and for a drawing on equal scales, which a long key
+// would otherwise squeeze.
 std::string terminal_size(const Figure& figure) {
-  return figure.panels.size() > 1
+  const bool drawing = std::any_of(figure.panels.begin(), figure.panels.end(),
+                                   [](const Panel& panel) { return panel.equal_scales; });
+  return figure.panels.size() > 1 || drawing
              ? std::to_string(kMultiPanelWidth_px) + ',' + std::to_string(kMultiPanelHeight_px)
              : std::to_string(kSinglePanelWidth_px) + ',' + std::to_string(kSinglePanelHeight_px);
 }

@@ -91,8 +91,9 @@ std::string gnuplot_script(const Figure& figure, const std::string& terminal_lin
                            const std::string& output_file);
 
 // Writes <stem>.gp into `dir`, a script as above (the data written once) that draws <stem>.svg and
-// <stem>.png (pngcairo; 1600 x 1000 px for several panels, 1200 x 800 px for one), and renders
-// both by running gnuplot on it in `dir`, so `gnuplot <stem>.gp` there re-renders them by hand.
+// <stem>.png (pngcairo; 1600 x 1000 px for several panels or a panel on equal scales, 1200 x 800
+// px for one other), and renders both by running gnuplot on it in `dir`, so `gnuplot <stem>.gp`
+// there re-renders them by hand.
 // Throws InputError as gnuplot_script does, when a file cannot be written, or with gnuplot's
 // stderr when gnuplot fails or leaves an output missing or empty.
 void render_figure(const Figure& figure, const std::filesystem::path& dir);
