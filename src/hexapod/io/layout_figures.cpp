@@ -374,8 +374,9 @@ std::vector<std::pair<Figure, std::string>> layout_figures(const Design& design,
   figures.emplace_back(figure_1(layout, figure_design, start_layout),
                        what + " seen from above, legs numbered" + under + " (note Figure 1)");
   figures.emplace_back(figure_2(layout, figure_design, start_layout),
-                       "Side view along y: the plates, the joint planes, the centre of mass and "
-                       "the focal plane with their heights and the note's A, A', B, C" +
+                       "Side view along the base axis that keeps the legs apart (named in the "
+                       "figure): the plates, the joint planes, the centre of mass and the focal "
+                       "plane with their heights and the note's A, A', B, C" +
                            under + " (note Figure 2)");
   return figures;
 }
