@@ -47,7 +47,8 @@ int run_check_command(const CheckCliOptions& options) {
   const std::string json = io::check_json(result, context).dump(2) + "\n";
   if (!options.output.dir.empty()) {
     io::OutputDirectory dir(options.output.dir, options.output.force);
-    io::write_check_results(dir, design.design, req.requirements, result, context, text, json, std::cerr);
+    io::write_check_results(dir, design.design, req.requirements, result, context, text, json,
+                            std::cerr);
     dir.commit();
     std::cerr << "hexapod: wrote " << options.output.dir << "/\n";
   }

@@ -46,9 +46,9 @@ std::vector<std::pair<Figure, std::string>> check_report_figures(const Design& d
 }  // namespace
 
 void write_check_results(OutputDirectory& dir, const Design& design,
-                         const Requirements& requirements,
-                         const CheckResult& result, const CheckContext& context,
-                         const std::string& text, const std::string& json, std::ostream& log) {
+                         const Requirements& requirements, const CheckResult& result,
+                         const CheckContext& context, const std::string& text,
+                         const std::string& json, std::ostream& log) {
   dir.write("check.txt", text);
   dir.write("check.json", json);
   std::vector<ReportFigure> report_figures;

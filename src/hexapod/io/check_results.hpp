@@ -20,8 +20,8 @@ namespace hexapod::io {
 // gnuplot failing).
 // `design` is the one `result` checked.
 void write_check_results(OutputDirectory& dir, const Design& design,
-                         const Requirements& requirements,
-                         const CheckResult& result, const CheckContext& context,
-                         const std::string& text, const std::string& json, std::ostream& log);
+                         const Requirements& requirements, const CheckResult& result,
+                         const CheckContext& context, const std::string& text,
+                         const std::string& json, std::ostream& log);
 
 }  // namespace hexapod::io

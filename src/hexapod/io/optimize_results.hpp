@@ -2,9 +2,9 @@
 // the caller commits): design.yaml (the optimum as a ring design that analyze and check load,
 // io/design_writer.hpp), history.csv, optimize.txt (the text as given) and report.md
 // (io/optimize_report.hpp) with the convergence figure and the optimum's layout, the note's
-// Figures 1 and 2 with the starting design faint and dashed under it (io/layout_figures.hpp); for a Pareto sweep pareto.csv,
-// pareto.txt, one pareto-K.yaml and pareto-K.txt per point and report.md with the front's figure.
-// Figures only when gnuplot is installed.
+// Figures 1 and 2 with the starting design faint and dashed under it (io/layout_figures.hpp); for a
+// Pareto sweep pareto.csv, pareto.txt, one pareto-K.yaml and pareto-K.txt per point and report.md
+// with the front's figure. Figures only when gnuplot is installed.
 #pragma once
 
 #include <string>
