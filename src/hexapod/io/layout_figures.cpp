@@ -50,10 +50,10 @@ std::string millimetres(double m) { return fixed(mm(m), kHeightDecimals) + " mm"
 std::optional<LayoutRing> ring_through(const std::array<Vec3<double>, kLegs>& points_plate,
                                        const Pose<double>& base_T_plate,
                                        std::optional<double> radius_m) {
-  double mean_radius = 0, mean_z = 0;
+  double mean_radius = 0, plane_z = 0;
   for (const Vec3<double>& p : points_plate) {
     mean_radius += p.head<2>().norm() / kLegs;
-    mean_z += p.z() / kLegs;
+    plane_z += p.z() / kLegs;
   }
   const bool radius_m_given = radius_m.has_value();
   if (!radius_m) {
@@ -65,7 +65,7 @@ std::optional<LayoutRing> ring_through(const std::array<Vec3<double>, kLegs>& po
   for (int k = 0; k <= kRingSegments; ++k) {
     const double angle = 2 * units::kPi * k / kRingSegments;
     ring.points_base.push_back(base_T_plate * Vec3<double>(*radius_m * std::cos(angle),
-                                                           *radius_m * std::sin(angle), mean_z));
+                                                           *radius_m * std::sin(angle), plane_z));
   }
   return ring;
 }
