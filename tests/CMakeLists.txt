@@ -32,6 +32,7 @@ hexapod_add_tests(
           geometry_test.cpp
           joint_angles_test.cpp
           kinematics_test.cpp
+          load_worst_test.cpp
           modal_test.cpp
           pencil_eigenvalues_test.cpp
           pose_kinematics_test.cpp
@@ -54,6 +55,7 @@ hexapod_add_tests(
           placement_limits_test.cpp
           range_of_motion_test.cpp
           reference_pose_test.cpp
+          ring_loads_test.cpp
           step_rounding_statistics_test.cpp
           whole_steps_test.cpp
   LINK hexapod::analysis)
@@ -135,6 +137,7 @@ hexapod_add_tests(
           reproduction_doc_test.cpp
           reproduction_results_test.cpp
           requirements_loader_test.cpp
+          ring_loads_report_test.cpp
           run_provenance_test.cpp
           sha256_test.cpp
           simulation_results_test.cpp

@@ -88,9 +88,9 @@ TEST(AnalysisMarkdown, EveryTableRowHasTheHeadersCells) {
     for (std::size_t r = k + 2; r < lines.size() && lines[r].rfind("|", 0) == 0; ++r)
       EXPECT_EQ(cells(lines[r]), header) << lines[r];
   }
-  // Leg lengths, resolution, 2 x (Jacobian, inverse), forces, steps, stiffness, deflection,
-  // focus move, modes.
-  EXPECT_EQ(tables, 12);
+  // Leg lengths, resolution, 2 x (Jacobian, inverse), forces, ring loads, steps, stiffness,
+  // deflection, focus move, modes.
+  EXPECT_EQ(tables, 13);
 }
 
 TEST(AnalysisMarkdown, ARigidDesignSaysWhatIsNotComputed) {

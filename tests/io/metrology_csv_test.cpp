@@ -346,6 +346,71 @@ TEST(MetrologyCsvTest, RoundTripGivesBackTheRows) {
   }
 }
 
+const std::string kEulerHeader =
+    "pose_id,x_mm,y_mm,z_mm,phi_deg,theta_deg,gamma_deg,L1_mm,L2_mm,L3_mm,L4_mm,L5_mm,L6_mm,"
+    "weight\n";
+
+TEST(MetrologyCsvTest, EulerAnglesAreTheNotesZyz) {
+  const MetrologyData data =
+      read(kEulerHeader + "p1,1.5,-2.25,700,30,0.5,-45,690.5,691,692,693,694,695,2\n");
+  EXPECT_EQ(data.orientation_form, OrientationForm::kEulerZyz);
+  EXPECT_EQ(data.orientation_columns, "phi_deg,theta_deg,gamma_deg");
+  const MetrologyRow& row = data.rows[0];
+  EXPECT_LE(
+      max_difference(row.base_T_platform.rotation, euler_zyz(30 * kDeg, 0.5 * kDeg, -45 * kDeg)),
+      kRotationAgreement);
+  EXPECT_EQ(row.orientation_values, Eigen::Vector4d(30 * kDeg, 0.5 * kDeg, -45 * kDeg, 0));
+  // The other conventions of the form re-read the same values.
+  const std::vector<std::vector<Measurement>> others = alternative_measurements(data);
+  ASSERT_EQ(others.size(), 2u);
+  EXPECT_LE(max_difference(others[1][0].base_T_platform.rotation,
+                           row.base_T_platform.rotation.transpose()),
+            kRotationAgreement);
+}
+
+// Written in the Euler form and read back: rotation -> Euler angles -> rotation, with the gimbal
+// pose theta = 0 (written phi + gamma, 0, 0), theta = 180 deg and poses near them.
+TEST(MetrologyCsvTest, EulerRoundTripGivesBackTheRowsAtTheGimbalPoseToo) {
+  std::vector<Measurement> measured;
+  const std::vector<Vec3<double>> euler = {{0.3, 0, 0.5},
+                                           {0.1, 1e-8, -0.2},
+                                           {-2.0, 0.01, 3.0},
+                                           {1.0, 1.2, 2.9},
+                                           {0.4, units::kPi, -0.1}};
+  for (std::size_t j = 0; j < euler.size(); ++j) {
+    Measurement m;
+    m.base_T_platform.rotation = euler_zyz(euler[j][0], euler[j][1], euler[j][2]);
+    m.base_T_platform.translation = Vec3<double>(1e-3 * j, -2e-3, 0.7);
+    for (int i = 0; i < kLegs; ++i) m.readings[i] = 0.69 + 1e-3 * i;
+    measured.push_back(m);
+  }
+  const MetrologyData data =
+      metrology_data("simulated", measured, LegReadings{}, OrientationForm::kEulerZyz);
+  const std::string text = metrology_csv(data, {});
+  EXPECT_TRUE(text.starts_with(kEulerHeader)) << text;
+  EXPECT_NE(text.find("\nP1,0,-2,700,45.8366236104659,0,0,"), std::string::npos)
+      << "theta = 0: phi carries phi + gamma = 0.8 rad, gamma is 0\n"
+      << text;
+  const MetrologyData back = read(text);
+  ASSERT_EQ(back.rows.size(), measured.size());
+  for (std::size_t j = 0; j < measured.size(); ++j)
+    EXPECT_LE(
+        max_difference(back.rows[j].base_T_platform.rotation, measured[j].base_T_platform.rotation),
+        kRoundTripRotation)
+        << j;
+}
+
+TEST(MetrologyCsvTest, AMalformedEulerAngleNamesItsRowAndColumn) {
+  const std::string row = "p1,1.5,-2.25,700,30,0.5,-45,690.5,691,692,693,694,695,2\n";
+  EXPECT_TRUE(
+      Contains(error_of(kEulerHeader + row + with_cell(with_cell(row, 1, "p2"), 6, "0.5deg")),
+               "m.csv:3: column theta_deg (column 6): '0.5deg' is not a number"));
+  EXPECT_TRUE(Contains(error_of(kEulerHeader + with_cell(row, 7, "")),
+                       "m.csv:2: column gamma_deg (column 7): empty cell"));
+  EXPECT_TRUE(Contains(error_of(kEulerHeader + with_cell(row, 5, "400")),
+                       "m.csv:2: column phi_deg (column 5): '400' is out of range"));
+}
+
 TEST(MetrologyCsvTest, CanonicalValuesAreWrittenBackAsTheyWere) {
   const std::string row = "p1,1.5,-2.25,700,0.1,-0.2,0.3,690.5,-0.001,0,693,694,695,2\n";
   EXPECT_EQ(metrology_csv(read(kHeader + row), {}), kHeader + row);
@@ -424,8 +489,14 @@ TEST(MetrologyCsvTest, OrientationBothNeitherOrPartial) {
                        "m.csv:1: two orientations: angles (column 4, rx_deg) and a quaternion "
                        "(column 7, qw); give one of them"));
   EXPECT_TRUE(Contains(error_of("x_mm,y_mm,z_mm" + legs),
-                       "m.csv:1: no orientation: give rx_deg, ry_deg, rz_deg (or _rad, _arcsec) "
-                       "or qw, qx, qy, qz"));
+                       "m.csv:1: no orientation: give rx_deg, ry_deg, rz_deg (or _rad, _arcsec), "
+                       "qw, qx, qy, qz or phi_deg, theta_deg, gamma_deg (or _rad, _arcsec)"));
+  EXPECT_TRUE(Contains(error_of("x_mm,y_mm,z_mm,qw,qx,qy,qz,phi_deg,theta_deg,gamma_deg" + legs),
+                       "m.csv:1: two orientations: a quaternion (column 4, qw) and Euler angles "
+                       "(column 8, phi_deg); give one of them"));
+  EXPECT_TRUE(Contains(error_of("x_mm,y_mm,z_mm,phi_rad,gamma_rad" + legs),
+                       "m.csv:1: missing column theta_rad (the Euler angles are phi, theta and "
+                       "gamma)"));
   EXPECT_TRUE(Contains(error_of("x_mm,y_mm,z_mm,qw,qx,qz" + legs),
                        "m.csv:1: missing column qy (the quaternion is qw, qx, qy, qz)"));
   EXPECT_TRUE(Contains(error_of("x_mm,y_mm,z_mm,rz_rad" + legs),

@@ -12,6 +12,7 @@ hexapod_layer(
           range_of_motion.cpp
           reference_pose.cpp
           requirements.cpp
+          ring_loads.cpp
           series.cpp
           step_rounding_statistics.cpp
           whole_steps.cpp

@@ -1,5 +1,6 @@
 // hexapod analyze [CONFIG]: the note's analysis of a design (analysis/design_analysis.hpp: leg
-// lengths, Jacobians at the motion plate and the focal plane, resolution, allowed steps, forces;
+// lengths, Jacobians at the motion plate and the focal plane, resolution, allowed steps, forces,
+// the loads on the rings;
 // and, when the design gives its payload and legs, the elastic deflection, focus-move change and
 // vibration modes), as text or JSON (io/analysis_report.hpp, io/elastic_report.hpp); --out DIR
 // also writes the report, the JSON, the CSV series and the figures (io/analysis_results.hpp).
@@ -17,6 +18,7 @@
 #include "hexapod/io/elastic_report.hpp"
 #include "hexapod/io/input_error.hpp"
 #include "hexapod/io/quantity.hpp"
+#include "hexapod/io/ring_loads_report.hpp"
 
 namespace hexapod::cli {
 namespace {
@@ -69,9 +71,11 @@ int run_analyze(const AnalyzeOptions& o) {
   } catch (const DesignError& e) {
     throw io::InputError(loaded.origin + ": " + e.what());
   }
-  const std::string text =
-      io::analysis_text(loaded.design, r.nominal, context) + io::elastic_text(r.elastic);
+  const std::string text = io::analysis_text(loaded.design, r.nominal, context) +
+                           io::ring_loads_text(loaded.design, r.ring_loads) +
+                           io::elastic_text(r.elastic);
   nlohmann::json report = io::analysis_json(loaded.design, r.nominal, context);
+  io::add_ring_loads_json(loaded.design, r.ring_loads, report);
   io::add_elastic_json(r.elastic, report);
   const std::string json = report.dump(2) + "\n";
   if (!o.output.dir.empty()) {

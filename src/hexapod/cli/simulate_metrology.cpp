@@ -36,7 +36,8 @@ struct SimulateOptions {
   std::string noise = "1 um", position_noise = "0 um", angle_noise = "0 arcsec";
   std::string translation = "20 mm", rotation = "1 deg";
   std::string reference = "motion_plate";
-  std::string at;  // a metrology CSV whose poses to measure at
+  std::string at;                      // a metrology CSV whose poses to measure at
+  std::string orientation = "angles";  // data.csv's orientation columns
   SimulationTargetOptions targets;
   OutputOptions output;
   bool json = false;
@@ -88,6 +89,9 @@ int run_simulate(const SimulateOptions& o) {
   settings.noise = o.noise;
   settings.position_noise = o.position_noise;
   settings.angle_noise = o.angle_noise;
+  settings.orientation = o.orientation == "quaternion"  ? io::OrientationForm::kQuaternion
+                         : o.orientation == "euler_zyz" ? io::OrientationForm::kEulerZyz
+                                                        : io::OrientationForm::kAngles;
   apply_simulation_target_options(o.targets, &s, &settings, &inputs);
   const SimulatedMetrology sim = simulate_metrology(loaded.design, s);
   const io::SimulationContext context{loaded.origin, loaded.text, settings,
@@ -138,6 +142,12 @@ void setup_simulate_metrology(CLI::App& app, Command* command) {
   sub->add_option("--at", options->at,
                   "measure at the poses of this metrology CSV (e.g. plan-calibration's "
                   "poses.csv; its readings are ignored) instead of drawing --poses of them");
+  sub->add_option("--orientation", options->orientation,
+                  "data.csv's orientation columns (the pose form): angles (rx_deg, ry_deg, "
+                  "rz_deg), quaternion (qw, qx, qy, qz) or euler_zyz (the note's Euler angles "
+                  "phi_deg, theta_deg, gamma_deg)")
+      ->check(CLI::IsMember({"angles", "quaternion", "euler_zyz"}))
+      ->capture_default_str();
   add_simulation_target_options(*sub, options->targets);
   sub->add_option("--out", options->output.dir, "the new directory for data.csv and truth.yaml")
       ->required();

@@ -10,13 +10,14 @@
 //
 // since |v| = max over phi of (cos phi, sin phi) . v and the two maxima commute. The pair's worst
 // phi is found by sampling every kPairSampleStep and a golden-section search about the best
-// sample (w is smooth and has one peak there). At that phi the gradient of the pair's worst with
-// respect to anything V depends on is w's own (the envelope theorem), so an optimizer evaluates w
-// at the phi found here. Units: those of V (m or rad per unit g).
+// sample (golden_section.hpp; w is smooth and has one peak there). At that phi the gradient of the
+// pair's worst with respect to anything V depends on is w's own (the envelope theorem), so an
+// optimizer evaluates w at the phi found here. Units: those of V (m or rad per unit g).
 #pragma once
 
 #include <cmath>
 
+#include "hexapod/core/golden_section.hpp"
 #include "hexapod/core/statics.hpp"
 #include "hexapod/core/types.hpp"
 #include "hexapod/core/units.hpp"
@@ -74,21 +75,10 @@ inline PairWorst worst_of_pair(const Vec3<double>& a, const Vec3<double>& b,
     const double phi = j * kPairSampleStep, value = w(phi);
     if (value > best.value) best = {value, phi};
   }
-  // Golden section on [best - step, best + step]: 60 steps shrink it by 0.618^60 ~ 3e-13.
-  const double ratio = (std::sqrt(5.0) - 1) / 2;
-  double lo = best.phi - kPairSampleStep, hi = best.phi + kPairSampleStep;
-  double p = hi - ratio * (hi - lo), q = lo + ratio * (hi - lo);
-  double wp = w(p), wq = w(q);
-  for (int k = 0; k < 60; ++k) {
-    if (wp < wq) {
-      lo = p, p = q, wp = wq;
-      q = lo + ratio * (hi - lo), wq = w(q);
-    } else {
-      hi = q, q = p, wq = wp;
-      p = hi - ratio * (hi - lo), wp = w(p);
-    }
-  }
-  const double phi = (lo + hi) / 2, value = w(phi);
+  // The peak lies within a sample step of the best sample.
+  const IntervalPeak peak =
+      golden_section_max(w, best.phi - kPairSampleStep, best.phi + kPairSampleStep);
+  const double phi = peak.x, value = peak.value;
   if (value > best.value) best = {value, phi};
   return best;
 }

@@ -68,6 +68,7 @@ hexapod_layer(
           reproduction_steps.cpp
           reproduction_results.cpp
           requirements_loader.cpp
+          ring_loads_report.cpp
           run_provenance.cpp
           series_csv.cpp
           sha256.cpp

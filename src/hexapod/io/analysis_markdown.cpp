@@ -8,6 +8,7 @@
 #include "hexapod/io/elastic_report.hpp"
 #include "hexapod/io/format.hpp"
 #include "hexapod/io/markdown_table.hpp"
+#include "hexapod/io/ring_loads_report.hpp"
 
 namespace hexapod::io {
 namespace {
@@ -219,6 +220,7 @@ std::string analysis_markdown(const Design& design, const DesignAnalysis& r,
   plane_section(out, design.geometry, a.motion_plate, "Eqs. 8-9, 12-13");
   plane_section(out, design.geometry, a.focal_plane, "Eqs. 16-17");
   analysis_forces_section(out, a.forces);
+  out << ring_loads_markdown(design, r.ring_loads);
   analysis_steps_section(out, a.steps, context.tolerance_source);
   elastic_sections(out, r.elastic);
   if (!figures.empty()) {

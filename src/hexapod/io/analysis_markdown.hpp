@@ -1,7 +1,8 @@
 // report.md of `hexapod analyze --out` (io/analysis_results.hpp turns it into report.html too):
 // the analysis as Markdown tables for a reader: a summary (the allowed actuator step, the largest
 // actuator force and, with an elastic model, the largest deflection and the lowest mode), then the
-// leg lengths, resolution and Jacobians at both planes, the forces, the allowed steps, and what the
+// leg lengths, resolution and Jacobians at both planes, the forces, the loads on the rings
+// (io/ring_loads_report.hpp), the allowed steps, and what the
 // design allows of the elastic analysis (leg stiffness, gravity deflection, focus move, modes),
 // then the figures by file name. Units as the text report: each deflection row in the unit its
 // values read well in (io/display_columns.hpp), leg lengths in mm.

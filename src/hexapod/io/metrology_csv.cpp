@@ -55,8 +55,8 @@ constexpr std::array<ColumnUnit, kReadingUnitSymbols.size()> kReadingUnits = [] 
 }();
 
 // The column families; the values index group_specs().
-enum class Group { kPoseId = 0, kPosition, kAngles, kQuaternion, kReadings, kWeight };
-constexpr int kGroups = 6;
+enum class Group { kPoseId = 0, kPosition, kAngles, kQuaternion, kReadings, kWeight, kEuler };
+constexpr int kGroups = 7;
 
 // A family of columns: its members' names before the unit ("x", "y", "z"), the units they may
 // take (none: a member's name is the column's), how messages name it, and the largest magnitude
@@ -86,6 +86,11 @@ const std::array<GroupSpec, kGroups>& group_specs() {
        "L1 to L6",
        kMaxLength_m},
       {Group::kWeight, {"weight"}, {}, "weight", 0},
+      {Group::kEuler,
+       {"phi", "theta", "gamma"},
+       kAngleUnits,
+       "phi, theta and gamma",
+       kMaxAngle_rad},
   }};
   return specs;
 }
@@ -140,7 +145,8 @@ const std::vector<std::string_view>& known_column_names() {
 
 constexpr std::string_view kKnownColumns =
     "known columns: pose_id; x_mm, y_mm, z_mm (or _m, _um); rx_deg, ry_deg, rz_deg (or _rad, "
-    "_arcsec) or qw, qx, qy, qz; L1_mm to L6_mm (or _m, _um, _rev, _count); weight";
+    "_arcsec) or qw, qx, qy, qz or phi_deg, theta_deg, gamma_deg (or _rad, _arcsec); L1_mm to "
+    "L6_mm (or _m, _um, _rev, _count); weight";
 
 // "a, b and c" (or "a, b or c").
 std::string listed(const std::vector<std::string>& names, std::string_view last = "and") {
@@ -166,6 +172,28 @@ std::string column_suggestion(std::string_view name) {
     }
   }
   return did_you_mean(name, known_column_names());
+}
+
+// The orientation groups: how messages name each and its members, and its form.
+struct OrientationGroup {
+  Group group;
+  OrientationForm form;
+  std::string_view what;
+  std::string_view members;
+};
+
+constexpr std::array<OrientationGroup, 3> kOrientationGroups = {{
+    {Group::kAngles, OrientationForm::kAngles, "angles", "the angles are rx, ry and rz"},
+    {Group::kQuaternion, OrientationForm::kQuaternion, "a quaternion",
+     "the quaternion is qw, qx, qy, qz"},
+    {Group::kEuler, OrientationForm::kEulerZyz, "Euler angles",
+     "the Euler angles are phi, theta and gamma"},
+}};
+
+const OrientationGroup& orientation_group(Group group) {
+  for (const OrientationGroup& o : kOrientationGroups)
+    if (o.group == group) return o;
+  return kOrientationGroups[0];
 }
 
 // Which column holds what, from the header row.
@@ -249,24 +277,30 @@ Layout read_header(const CsvReader& reader, std::string_view line) {
   const auto group = [&](Group g) -> const GroupColumns& { return found[static_cast<int>(g)]; };
   require_complete(reader, spec_of(Group::kPosition), group(Group::kPosition), layout,
                    "the position needs x, y and z");
-  const GroupColumns& angles = group(Group::kAngles);
-  const GroupColumns& quaternion = group(Group::kQuaternion);
-  if (angles.first && quaternion.first) {
-    reader.fail_line("two orientations: angles (column " + std::to_string(*angles.first + 1) +
-                     ", " + layout.names[*angles.first] + ") and a quaternion (column " +
-                     std::to_string(*quaternion.first + 1) + ", " +
-                     layout.names[*quaternion.first] + "); give one of them");
+  // Exactly one orientation: angles, a quaternion or the Euler angles.
+  std::optional<Group> orientation;
+  for (const OrientationGroup& o : kOrientationGroups) {
+    const GroupColumns& columns = group(o.group);
+    if (!columns.first) continue;
+    if (orientation) {
+      const int earlier = *group(*orientation).first;
+      reader.fail_line("two orientations: " + std::string(orientation_group(*orientation).what) +
+                       " (column " + std::to_string(earlier + 1) + ", " + layout.names[earlier] +
+                       ") and " + std::string(o.what) + " (column " +
+                       std::to_string(*columns.first + 1) + ", " + layout.names[*columns.first] +
+                       "); give one of them");
+    }
+    orientation = o.group;
   }
-  if (!angles.first && !quaternion.first) {
+  if (!orientation) {
     reader.fail_line(
-        "no orientation: give rx_deg, ry_deg, rz_deg (or _rad, _arcsec) or qw, qx, qy, qz");
+        "no orientation: give rx_deg, ry_deg, rz_deg (or _rad, _arcsec), qw, qx, qy, qz or "
+        "phi_deg, theta_deg, gamma_deg (or _rad, _arcsec)");
   }
-  layout.orientation = angles.first ? Group::kAngles : Group::kQuaternion;
-  const GroupSpec& orientation = spec_of(layout.orientation);
+  layout.orientation = *orientation;
   const GroupColumns& given = group(layout.orientation);
-  require_complete(
-      reader, orientation, given, layout,
-      angles.first ? "the angles are rx, ry and rz" : "the quaternion is qw, qx, qy, qz");
+  require_complete(reader, spec_of(layout.orientation), given, layout,
+                   std::string(orientation_group(layout.orientation).members));
   for (const std::optional<int>& column : given.columns) {
     if (!layout.orientation_columns.empty()) layout.orientation_columns += ',';
     layout.orientation_columns += layout.names[*column];
@@ -309,7 +343,7 @@ MetrologyRow read_row(CsvReader& reader, const Layout& layout,
       std::string limit = kind.unit != nullptr
                               ? general(max / kind.unit->si) + " " + std::string(kind.unit->suffix)
                               : general(max);
-      if (kind.group == Group::kAngles) limit += " (one turn)";
+      if (kind.group == Group::kAngles || kind.group == Group::kEuler) limit += " (one turn)";
       if (kind.group == Group::kPosition || kind.group == Group::kReadings) {
         if (kind.unit->si != 1.0) limit += " (" + general(max) + " m)";
       }
@@ -322,6 +356,7 @@ MetrologyRow read_row(CsvReader& reader, const Layout& layout,
         row.base_T_platform.translation[kind.member] = si;
         break;
       case Group::kAngles:
+      case Group::kEuler:
         angles_rad[kind.member] = si;
         break;
       case Group::kQuaternion:
@@ -335,10 +370,10 @@ MetrologyRow read_row(CsvReader& reader, const Layout& layout,
         break;
     }
   }
-  if (layout.orientation == Group::kAngles) {
+  if (layout.orientation != Group::kQuaternion) {
     row.orientation_values << angles_rad, 0;
-    row.base_T_platform.rotation =
-        rotation_under(OrientationConvention::kAnglesXyz, row.orientation_values);
+    row.base_T_platform.rotation = rotation_under(
+        documented_convention(orientation_group(layout.orientation).form), row.orientation_values);
     return row;
   }
   const double norm = quaternion.stableNorm();
@@ -363,8 +398,7 @@ MetrologyData read_metrology_text(const std::string& raw_text, const std::string
   MetrologyData data;
   data.source = display_name;
   data.orientation_columns = layout.orientation_columns;
-  data.orientation_form = layout.orientation == Group::kAngles ? OrientationForm::kAngles
-                                                               : OrientationForm::kQuaternion;
+  data.orientation_form = orientation_group(layout.orientation).form;
   const std::string_view reading_suffix = layout.kinds[layout.first_reading].unit->suffix;
   data.reading_unit = reading_unit_symbol(reading_suffix)->unit;
   data.reading_symbol = std::string(reading_suffix);
@@ -387,16 +421,21 @@ std::string metrology_csv(const MetrologyData& data,
   out << comment_header(header_comments);
   const std::optional<ReadingUnitSymbol> reading = reading_unit_symbol(data.reading_symbol);
   if (!reading) throw std::invalid_argument("metrology_csv: unknown reading unit");
-  out << "pose_id,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg";
+  const bool quaternion = data.orientation_form == OrientationForm::kQuaternion;
+  out << "pose_id,x_mm,y_mm,z_mm,"
+      << (quaternion                                            ? "qw,qx,qy,qz"
+          : data.orientation_form == OrientationForm::kEulerZyz ? "phi_deg,theta_deg,gamma_deg"
+                                                                : "rx_deg,ry_deg,rz_deg");
   for (int i = 1; i <= kLegs; ++i) out << ",L" << i << "_" << reading->symbol;
   out << ",weight\n";
   for (const MetrologyRow& row : data.rows) {
-    const Vec3<double> angles_rad = tip_tilt_twist_angles(row.base_T_platform.rotation);
+    const Eigen::Vector4d values =
+        orientation_values(data.orientation_form, row.base_T_platform.rotation);
     out << csv_cell(row.pose_id);
     for (int k = 0; k < 3; ++k)
       out << ',' << significant(row.base_T_platform.translation[k] / units::kMm, kRoundTripDigits);
-    for (int k = 0; k < 3; ++k)
-      out << ',' << significant(angles_rad[k] / units::kDeg, kRoundTripDigits);
+    for (int k = 0; k < (quaternion ? 4 : 3); ++k)
+      out << ',' << significant(quaternion ? values[k] : values[k] / units::kDeg, kRoundTripDigits);
     for (int i = 0; i < kLegs; ++i)
       out << ',' << significant(row.readings[i] / reading->per_symbol, kRoundTripDigits);
     out << ',' << significant(row.weight, kRoundTripDigits) << '\n';
@@ -437,9 +476,10 @@ std::string generated_pose_id(std::size_t index) {
 }
 
 MetrologyData metrology_data(const std::string& source, const std::vector<Measurement>& measured,
-                             const LegReadings& readings) {
+                             const LegReadings& readings, OrientationForm form) {
   MetrologyData data;
   data.source = source;
+  data.orientation_form = form;
   data.reading_unit = readings.unit;
   data.reading_symbol = std::string(reading_unit_symbol_of(readings));
   for (std::size_t n = 0; n < measured.size(); ++n) {
@@ -447,7 +487,7 @@ MetrologyData metrology_data(const std::string& source, const std::vector<Measur
     row.pose_id = generated_pose_id(n);
     row.line = 0;
     row.base_T_platform = measured[n].base_T_platform;
-    row.orientation_values << tip_tilt_twist_angles(row.base_T_platform.rotation), 0;
+    row.orientation_values = orientation_values(form, row.base_T_platform.rotation);
     row.readings = measured[n].readings;
     row.weight = measured[n].weight;
     data.rows.push_back(row);

@@ -29,7 +29,8 @@ struct MetrologyRow {
   std::string pose_id;
   int line = 0;                  // 1-based line in the file
   Pose<double> base_T_platform;  // SI (m); R from the angles or the quaternion
-  // The orientation columns as read, SI: (rx, ry, rz, 0) in rad or (qw, qx, qy, qz) by name.
+  // The orientation columns as read, SI: (rx, ry, rz, 0) or (phi, theta, gamma, 0) in rad, or
+  // (qw, qx, qy, qz) by name.
   Eigen::Vector4d orientation_values = Eigen::Vector4d::Zero();
   // The leg readings as the instrument reports them, in the reading unit: m for a length, rev
   // or count.
@@ -47,8 +48,8 @@ struct MetrologyColumn {
 struct MetrologyData {
   std::string source;  // the file as given
   std::vector<MetrologyRow> rows;
-  std::string orientation_columns;  // as found: "rx_deg,ry_deg,rz_deg" (or _rad, _arcsec) or
-                                    // "qw,qx,qy,qz"
+  std::string orientation_columns;  // as found: "rx_deg,ry_deg,rz_deg" (or _rad, _arcsec),
+                                    // "qw,qx,qy,qz" or "phi_deg,theta_deg,gamma_deg"
   OrientationForm orientation_form = OrientationForm::kAngles;
   // What the reading columns count and their unit's symbol as the columns name it ("mm", "um",
   // "m", "rev", "count": io/reading_units.hpp); the first of them as found (empty name when the
@@ -72,12 +73,14 @@ MetrologyData read_metrology_text(const std::string& text, const std::string& di
 bool is_metrology_column(std::string_view name);
 
 // The data in the canonical form: each of `header_comments` as a '#' line (a comment with several
-// lines gives several), then pose_id,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,L1_mm,...,L6_mm,weight
-// (the readings in the data's reading_symbol: L1_rev, ..., L1_um, ...) with 15 significant digits
+// lines gives several), then pose_id,x_mm,y_mm,z_mm,ORIENTATION,L1_mm,...,L6_mm,weight (the
+// readings in the data's reading_symbol: L1_rev, ..., L1_um, ...) with 15 significant digits
 // (each value to 5e-15 relative), so that reading it back gives the poses and readings to 1e-12 m
-// and 1e-12 rad. The angles are those of tip_tilt_twist_angles
-// (|ry| <= 90 deg); ry is exact to about 1e-16 / cos(ry), so within 1e-4 rad of +-90 deg, where
-// Rx Ry Rz is singular, the round trip is coarser than that.
+// and 1e-12 rad. ORIENTATION is the data's orientation_form in its documented convention
+// (orientation_values): rx_deg,ry_deg,rz_deg, qw,qx,qy,qz or phi_deg,theta_deg,gamma_deg. The
+// angles' round trip is coarser near their singular poses: ry within 1e-4 rad of +-90 deg (exact
+// to about 1e-16 / cos(ry)), theta within 1e-4 rad of 0 or 180 deg (phi and gamma to about
+// 1e-16 / sin(theta); at theta = 0 exactly gamma is 0 and phi carries phi + gamma).
 std::string metrology_csv(const MetrologyData& data,
                           const std::vector<std::string>& header_comments);
 
@@ -97,10 +100,11 @@ std::vector<std::vector<Measurement>> alternative_measurements(const MetrologyDa
 std::string generated_pose_id(std::size_t index);
 
 // Measurements as rows named by generated_pose_id (line 0: not read from a file), with readings in
-// the unit of `readings` (a design's), their orientation values the angles of
-// tip_tilt_twist_angles.
+// the unit of `readings` (a design's), their orientation values those of `form`
+// (orientation_values).
 MetrologyData metrology_data(const std::string& source, const std::vector<Measurement>& measured,
-                             const LegReadings& readings);
+                             const LegReadings& readings,
+                             OrientationForm form = OrientationForm::kAngles);
 
 // Throws InputError unless the data's readings count what the design's do (lengths, revolutions or
 // counts), naming the data's reading column and the design (`design_origin`, its file).

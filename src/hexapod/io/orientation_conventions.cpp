@@ -7,14 +7,23 @@
 namespace hexapod::io {
 
 OrientationConvention documented_convention(OrientationForm form) {
-  return form == OrientationForm::kAngles ? OrientationConvention::kAnglesXyz
-                                          : OrientationConvention::kQuaternionWxyz;
+  switch (form) {
+    case OrientationForm::kAngles:
+      return OrientationConvention::kAnglesXyz;
+    case OrientationForm::kQuaternion:
+      return OrientationConvention::kQuaternionWxyz;
+    case OrientationForm::kEulerZyz:
+      return OrientationConvention::kEulerZyz;
+  }
+  return OrientationConvention::kAnglesXyz;
 }
 
 std::vector<OrientationConvention> alternative_conventions(OrientationForm form) {
   if (form == OrientationForm::kAngles)
     return {OrientationConvention::kAnglesZyx, OrientationConvention::kAnglesXyzPassive,
             OrientationConvention::kAnglesZyxPassive};
+  if (form == OrientationForm::kEulerZyz)
+    return {OrientationConvention::kEulerZyzReversed, OrientationConvention::kEulerZyzPassive};
   return {OrientationConvention::kQuaternionXyzw, OrientationConvention::kQuaternionConjugate,
           OrientationConvention::kQuaternionXyzwConjugate};
 }
@@ -40,8 +49,33 @@ Mat3<double> rotation_under(OrientationConvention convention, const Eigen::Vecto
       return quaternion(v[0], v[1], v[2], v[3]).transpose();
     case OrientationConvention::kQuaternionXyzwConjugate:
       return quaternion(v[3], v[0], v[1], v[2]).transpose();
+    case OrientationConvention::kEulerZyz:
+      return euler_zyz(v[0], v[1], v[2]);
+    case OrientationConvention::kEulerZyzReversed:
+      return euler_zyz(v[2], v[1], v[0]);
+    case OrientationConvention::kEulerZyzPassive:
+      return euler_zyz(v[0], v[1], v[2]).transpose();
   }
   return Mat3<double>::Identity();
+}
+
+Eigen::Vector4d orientation_values(OrientationForm form, const Mat3<double>& rotation) {
+  Eigen::Vector4d values = Eigen::Vector4d::Zero();
+  switch (form) {
+    case OrientationForm::kAngles:
+      values.head<3>() = tip_tilt_twist_angles(rotation);
+      break;
+    case OrientationForm::kEulerZyz:
+      values.head<3>() = euler_zyz_angles(rotation);
+      break;
+    case OrientationForm::kQuaternion: {
+      Eigen::Quaterniond q(rotation);
+      if (q.w() < 0) q.coeffs() = -q.coeffs();
+      values << q.w(), q.x(), q.y(), q.z();
+      break;
+    }
+  }
+  return values;
 }
 
 std::string convention_text(OrientationConvention convention) {
@@ -62,6 +96,12 @@ std::string convention_text(OrientationConvention convention) {
       return "the conjugate quaternion (the passive rotation, R^T)";
     case OrientationConvention::kQuaternionXyzwConjugate:
       return "the quaternion written x, y, z, w in the columns qw, qx, qy, qz, conjugated (R^T)";
+    case OrientationConvention::kEulerZyz:
+      return "R = Rz(phi) Ry(theta) Rz(gamma) (the note's Euler angles, Eq. 27)";
+    case OrientationConvention::kEulerZyzReversed:
+      return "R = Rz(gamma) Ry(theta) Rz(phi) (the Euler angles in the reversed order)";
+    case OrientationConvention::kEulerZyzPassive:
+      return "R = (Rz(phi) Ry(theta) Rz(gamma))^T (the passive rotation)";
   }
   return "";
 }
@@ -84,6 +124,12 @@ std::string convention_name(OrientationConvention convention) {
       return "quaternion_conjugate";
     case OrientationConvention::kQuaternionXyzwConjugate:
       return "quaternion_xyzw_conjugate";
+    case OrientationConvention::kEulerZyz:
+      return "euler_zyz";
+    case OrientationConvention::kEulerZyzReversed:
+      return "euler_zyz_reversed";
+    case OrientationConvention::kEulerZyzPassive:
+      return "euler_zyz_passive";
   }
   return "";
 }

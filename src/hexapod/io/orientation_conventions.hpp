@@ -13,10 +13,14 @@
 //                                                 under the columns qw, qx, qy, qz
 //                              kQuaternionConjugate      R^T of kQuaternionWxyz (passive)
 //                              kQuaternionXyzwConjugate  R^T of kQuaternionXyzw
+//   Euler (phi, theta, gamma)  kEulerZyz          R = Rz(phi) Ry(theta) Rz(gamma)  documented
+//   (the note's Eq. 27)        kEulerZyzReversed  R = Rz(gamma) Ry(theta) Rz(phi)  reversed order
+//                              kEulerZyzPassive   R = (Rz(phi) Ry(theta) Rz(gamma))^T  passive
 // clang-format on
 //
 // q is Hamilton's, R its active rotation (as Eigen::Quaterniond), normalised. The values are the
-// columns as read, in SI: (rx, ry, rz) in rad, or (qw, qx, qy, qz) by column name.
+// columns as read, in SI: (rx, ry, rz) or (phi, theta, gamma) in rad, or (qw, qx, qy, qz) by
+// column name.
 #pragma once
 
 #include <Eigen/Core>
@@ -27,7 +31,7 @@
 
 namespace hexapod::io {
 
-enum class OrientationForm { kAngles, kQuaternion };
+enum class OrientationForm { kAngles, kQuaternion, kEulerZyz };
 
 enum class OrientationConvention {
   kAnglesXyz,
@@ -38,6 +42,9 @@ enum class OrientationConvention {
   kQuaternionXyzw,
   kQuaternionConjugate,
   kQuaternionXyzwConjugate,
+  kEulerZyz,
+  kEulerZyzReversed,
+  kEulerZyzPassive,
 };
 
 // The documented convention of a form.
@@ -48,6 +55,12 @@ std::vector<OrientationConvention> alternative_conventions(OrientationForm form)
 
 // R under a convention from the columns' values (angles: the first three).
 Mat3<double> rotation_under(OrientationConvention convention, const Eigen::Vector4d& values);
+
+// The values of R in a form's documented convention, the inverse of rotation_under: the angles
+// of tip_tilt_twist_angles (|ry| <= 90 deg); the quaternion with qw >= 0; the Euler angles of
+// euler_zyz_angles (theta in [0, 180] deg; at theta = 0 or 180 deg, where only phi + gamma or
+// phi - gamma is defined, gamma = 0). The last value is 0 for three angles.
+Eigen::Vector4d orientation_values(OrientationForm form, const Mat3<double>& rotation);
 
 // In words for a report: "R = Rz(rz) Ry(ry) Rx(rx) (the angles in the reversed order)".
 std::string convention_text(OrientationConvention convention);

@@ -73,9 +73,10 @@ void write_simulation_results(OutputDirectory& dir, const Design& nominal,
                                      header));
     dir.write("targets.yaml", survey_yaml(simulation.survey, header));
   } else {
-    dir.write("data.csv", metrology_csv(metrology_data(source, simulation.measurements,
-                                                       simulation.truth_readings),
-                                        header));
+    dir.write("data.csv",
+              metrology_csv(metrology_data(source, simulation.measurements,
+                                           simulation.truth_readings, context.settings.orientation),
+                            header));
   }
   dir.write("truth.yaml",
             joints_design_yaml(context.start_yaml, nominal.name + " as built (simulated)",

@@ -14,6 +14,7 @@
 
 #include "hexapod/calibration/simulated_metrology.hpp"
 #include "hexapod/core/design.hpp"
+#include "hexapod/io/orientation_conventions.hpp"
 #include "hexapod/io/output_dir.hpp"
 #include "hexapod/io/run_provenance.hpp"
 
@@ -33,6 +34,8 @@ struct SimulationSettings {
   int targets = 0, base_targets = 0;
   std::string survey, target_noise;
   std::string tracker_frame, metrology_frame, measured_frame;
+  // The pose form's orientation columns in data.csv (io/orientation_conventions.hpp).
+  OrientationForm orientation = OrientationForm::kAngles;
 };
 
 // "seed 3, pose seed 4; poses in +-20 mm and +-1 deg about the motion plate; joint errors 0.5
