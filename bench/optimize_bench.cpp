@@ -14,11 +14,15 @@
 //   min deflection    the whole run of that problem, as `optimize` does it
 //   deflection front  problems/decam-pareto-deflection-force.yaml: six Ipopt solves, each
 //                     re-evaluated and checked
+//   joints            one evaluation with gradients of problems/rubin-camera-min-stroke.yaml: an
+//                     explicit-joint design in the symmetric_joints form (12 free coordinates;
+//                     stroke use over the 64 corners, conditioning), and its naive baseline by
+//                     central differences; the whole run of that problem, as `optimize` does it
 //   global free       problems/decam-free-global.yaml: the free parametrization's 16 ring
 //                     variables, 32 SLSQP starts (configuration 2 and 31 Sobol points) on all
 //                     cores
-// main() checks once, untimed, that the Jet gradient and the central differences agree, and
-// aborts if not. Results per call.
+// main() checks once, untimed, that the Jet gradient and the central differences agree (both
+// evaluations with a naive baseline), and aborts if not. Results per call.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -123,6 +127,37 @@ void BM_ParetoDeflectionForce(benchmark::State& state) {
 }
 BENCHMARK(BM_ParetoDeflectionForce)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+const DesignNlp& rubin_joints_nlp() {
+  static const OptimizationInput in = input("rubin-camera-min-stroke");
+  static const DesignNlp nlp(in.spec, in.design, in.requirements);
+  return nlp;
+}
+
+void BM_EvaluationWithGradientsJoints(benchmark::State& state) {
+  const DesignNlp& nlp = rubin_joints_nlp();
+  NlpEvaluation e;
+  for (auto _ : state) benchmark::DoNotOptimize(nlp.evaluate(nlp.start().data(), true, &e));
+  state.counters["constraints"] = nlp.constraints();
+  state.counters["variables"] = nlp.variables();
+}
+BENCHMARK(BM_EvaluationWithGradientsJoints)->Unit(benchmark::kMicrosecond);
+
+void BM_EvaluationNaiveCentralDifferencesJoints(benchmark::State& state) {
+  const DesignNlp& nlp = rubin_joints_nlp();
+  NlpEvaluation e;
+  for (auto _ : state) {
+    central_differences(nlp, nlp.start(), &e);
+    benchmark::DoNotOptimize(e.jacobian.data());
+  }
+}
+BENCHMARK(BM_EvaluationNaiveCentralDifferencesJoints)->Unit(benchmark::kMicrosecond);
+
+void BM_OptimizeRubinJoints(benchmark::State& state) {
+  static const OptimizationInput in = input("rubin-camera-min-stroke");
+  for (auto _ : state) benchmark::DoNotOptimize(optimize(in));
+}
+BENCHMARK(BM_OptimizeRubinJoints)->Unit(benchmark::kMillisecond);
+
 void BM_SolveSymmetricMinForce(benchmark::State& state) {
   const DesignNlp nlp(min_force().spec, min_force().design, min_force().requirements,
                       kBackoffPerTolerance * min_force().solver.constraint_tolerance);
@@ -145,8 +180,7 @@ void BM_GlobalFree32Starts(benchmark::State& state) {
 }
 BENCHMARK(BM_GlobalFree32Starts)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-void check_gradients_agree() {
-  const DesignNlp& nlp = min_force_nlp();
+void check_gradients_agree(const DesignNlp& nlp) {
   NlpEvaluation exact, numeric;
   nlp.evaluate(nlp.start().data(), true, &exact);
   central_differences(nlp, nlp.start(), &numeric);
@@ -165,7 +199,8 @@ void check_gradients_agree() {
 }  // namespace hexapod
 
 int main(int argc, char** argv) {
-  hexapod::check_gradients_agree();
+  hexapod::check_gradients_agree(hexapod::min_force_nlp());
+  hexapod::check_gradients_agree(hexapod::rubin_joints_nlp());
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
