@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "hexapod/core/load_worst.hpp"
+#include "hexapod/core/rotation.hpp"
 
 namespace hexapod {
 namespace {
@@ -28,12 +29,6 @@ Mat3<double> joint_force_map(const Geometry<double>& g, const ForceAnalysis& f, 
   return sign * leg_direction(g, leg) * f.vectors.col(leg).transpose();
 }
 
-Mat3<double> cross_matrix(const Vec3<double>& d) {
-  Mat3<double> m;
-  m << 0, -d.z(), d.y(), d.z(), 0, -d.x(), -d.y(), d.x(), 0;
-  return m;
-}
-
 InsertionPairLoad pair_load(const Geometry<double>& g, const ForceAnalysis& f, Ring ring,
                             const std::array<Vec3<double>, kLegs>& joints,
                             std::array<int, 2> legs) {
@@ -42,7 +37,7 @@ InsertionPairLoad pair_load(const Geometry<double>& g, const ForceAnalysis& f, R
   for (const int leg : legs) {
     const Mat3<double> w = joint_force_map(g, f, ring, leg);
     resultant += w;
-    couple += cross_matrix(joints[leg] - midpoint) * w;
+    couple += skew(Vec3<double>(joints[leg] - midpoint)) * w;
   }
   InsertionPairLoad p;
   p.legs = legs;

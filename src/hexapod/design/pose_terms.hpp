@@ -1,13 +1,13 @@
 // What the term families evaluate on (term_pieces.hpp): the design at its values, and at each pose
 // the per-pose kernel (core/pose_kinematics.hpp) with the quantities that two groups share,
 // computed once on first use:
-//   h_a        sum_j |(J_p^-1)_aj| per toleranced axis a, m/m or rad/m (allowed step, resolution)
+//   h_a        sum_j |(J_p^-1)_aj| per axis a, m/m or rad/m (allowed step, resolution, h_per_S_L)
 //   |F_i / w|  the worst over the orientations per leg (force per weight, load)
 //   f_k        the eigenfrequencies, Hz (frequency, first mode)
 //   V          the gravity deflection matrix at the plane, dx = V g (max deflection, deflection,
 //              correction), and the focus-move matrix V(moved) - V (focus-move change, focus move)
 //   kappa_2    of J_p diag(I, I / l) (conditioning, the metric and the constraint)
-// and J_p^-1 itself (h_per_S_L, sigma_per_sigma_L of every axis).
+// and J_p^-1 itself (sigma_per_sigma_L of every axis).
 // |x| inside h_a is smoothed as sqrt(x^2 + eps^2), eps = kAbsSmoothing, unless the setup is exact.
 #pragma once
 
@@ -112,15 +112,16 @@ class PoseTerms {
   const bool nominal;
   PoseKinematics<T> kinematics;
 
-  // h_a for the toleranced axes (the others zero); null where J_cm is singular.
+  // h_a / S_L = sum_j |(J_p^-1)_aj| for every axis (resolution, allowed step and h_per_S_L take
+  // the axes they need); null where J_cm is singular.
   const Vec6<T>* sensitivities() {
     if (!sensitivities_ && inverted()) {
       Vec6<T> h = Vec6<T>::Zero();
       const Mat6<T>& inverse_p = kinematics.inverse_p;
-      for (int a = 0; a < 6; ++a) {
-        if (!setup.half_width[a]) continue;
-        for (int j = 0; j < 6; ++j) h[a] += abs_entry(inverse_p(a, j));
-      }
+      for (int a = 0; a < 6; ++a)
+        for (int j = 0; j < 6; ++j)
+          h[a] += setup.exact ? detail::abs_value(inverse_p(a, j))
+                              : detail::smooth_abs(inverse_p(a, j));
       sensitivities_ = h;
     }
     return sensitivities_ ? &*sensitivities_ : nullptr;
@@ -128,11 +129,6 @@ class PoseTerms {
 
   // J_p^-1, the pose change at the plane per leg-length change; null where J_cm is singular.
   const Mat6<T>* inverse_p() { return inverted() ? &kinematics.inverse_p : nullptr; }
-
-  // |x| as h_a takes it: smoothed unless the setup is exact.
-  T abs_entry(const T& x) const {
-    return setup.exact ? detail::abs_value(x) : detail::smooth_abs(x);
-  }
 
   // The worst |F_i / w| over the orientations per leg; null where J_cm is singular.
   const Vec6<T>* worst_forces() {

@@ -172,13 +172,9 @@ bool first_mode_pieces(PoseTerms<T>& pose, std::vector<T>* out) {
 // h_a / S_L = sum_j |(J_p^-1)_aj| for all six axes (note Eq. 11), m/m or rad/m.
 template <typename T>
 bool h_per_step_pieces(PoseTerms<T>& pose, std::vector<T>* out) {
-  const Mat6<T>* inverse = pose.inverse_p();
-  if (!inverse) return false;
-  for (int a = 0; a < 6; ++a) {
-    T h(0);
-    for (int j = 0; j < 6; ++j) h += pose.abs_entry((*inverse)(a, j));
-    out->push_back(h);
-  }
+  const Vec6<T>* h = pose.sensitivities();
+  if (!h) return false;
+  for (int a = 0; a < 6; ++a) out->push_back((*h)[a]);
   return true;
 }
 

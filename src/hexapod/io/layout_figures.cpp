@@ -45,16 +45,20 @@ double mm(double m) { return m / units::kMm; }
 
 std::string millimetres(double m) { return fixed(mm(m), kHeightDecimals) + " mm"; }
 
+double mean_z(const std::array<Vec3<double>, kLegs>& points) {
+  double z = 0;
+  for (const Vec3<double>& p : points) z += p.z() / kLegs;
+  return z;
+}
+
 // The circle through points given in a plate's frame, when they all lie on one about its z axis
 // (or `radius_m` when the design gives it), mapped into the base frame by `base_T_plate`.
 std::optional<LayoutRing> ring_through(const std::array<Vec3<double>, kLegs>& points_plate,
                                        const Pose<double>& base_T_plate,
                                        std::optional<double> radius_m) {
-  double mean_radius = 0, plane_z = 0;
-  for (const Vec3<double>& p : points_plate) {
-    mean_radius += p.head<2>().norm() / kLegs;
-    plane_z += p.z() / kLegs;
-  }
+  const double plane_z = mean_z(points_plate);
+  double mean_radius = 0;
+  for (const Vec3<double>& p : points_plate) mean_radius += p.head<2>().norm() / kLegs;
   const bool radius_m_given = radius_m.has_value();
   if (!radius_m) {
     for (const Vec3<double>& p : points_plate)
@@ -68,12 +72,6 @@ std::optional<LayoutRing> ring_through(const std::array<Vec3<double>, kLegs>& po
                                                            *radius_m * std::sin(angle), plane_z));
   }
   return ring;
-}
-
-double mean_z(const std::array<Vec3<double>, kLegs>& points) {
-  double z = 0;
-  for (const Vec3<double>& p : points) z += p.z() / kLegs;
-  return z;
 }
 
 // The levels top to bottom, those at one height merged (their names in order of height, then as
