@@ -102,25 +102,21 @@ std::string parametrization_name(Parametrization p) {
   return std::string(kParametrizations[static_cast<int>(p)]);
 }
 
-// One of `names`, as its index; else "unknown WHAT 'x', did you mean 'y'? (LIST: ...)".
+// One of `names`, as its index; else "unknown WHAT 'x', did you mean 'y'? (LIST: ...)", the
+// names listed as `listed` says (all of them when it is empty).
 std::size_t read_name(const Document& doc, const Value& value, Keys names, std::string_view what,
-                      std::string_view list) {
+                      std::string_view list, const std::string& listed = "") {
   const std::string text = read_text(doc, value);
   const auto found = std::find(names.begin(), names.end(), text);
   if (found != names.end()) return static_cast<std::size_t>(found - names.begin());
   doc.fail(value.place, "unknown " + std::string(what) + " " + quote_value(text) +
                             did_you_mean(text, names) + " (" + std::string(list) + ": " +
-                            join(names) + ")");
+                            (listed.empty() ? join(names) : listed) + ")");
 }
 
 Metric read_metric(const Document& doc, const Value& value) {
-  const std::vector<std::string_view> names = metric_names();
-  const std::string text = read_text(doc, value);
-  const auto found = std::find(names.begin(), names.end(), text);
-  if (found == names.end())
-    doc.fail(value.place, "unknown metric " + quote_value(text) + did_you_mean(text, names) +
-                              " (metrics: " + metric_list() + ")");
-  return metric_infos()[found - names.begin()].metric;
+  return metric_infos()[read_name(doc, value, metric_names(), "metric", "metrics", metric_list())]
+      .metric;
 }
 
 Algorithm read_algorithm(const Document& doc, const Value& value) {
